@@ -57,7 +57,7 @@ class Chain:
 
     # ----------------------------------------------------------- constructors
     @classmethod
-    def from_points(cls, points) -> "Chain":
+    def from_points(cls, points) -> Chain:
         """A chain through the given points q_0, …, q_{n−1}, e (shape ``(n + 1, d)``).
 
         Examples
@@ -68,7 +68,7 @@ class Chain:
         return cls(points)
 
     @classmethod
-    def straight(cls, lengths, dim: int = 2, root=None, direction=None) -> "Chain":
+    def straight(cls, lengths, dim: int = 2, root=None, direction=None) -> Chain:
         """A straight chain of bars of the given `lengths`, from `root` along `direction`.
 
         Parameters
@@ -99,7 +99,7 @@ class Chain:
         offsets = np.concatenate([[0.0], np.cumsum(lengths)])
         return cls(root + offsets[:, None] * (direction / norm))
 
-    def copy(self) -> "Chain":
+    def copy(self) -> Chain:
         """An independent copy of this chain (same class, same points)."""
         twin = object.__new__(type(self))
         twin.__dict__.update({k: np.copy(v) if isinstance(v, np.ndarray) else v
@@ -234,7 +234,8 @@ def _as_points(points) -> np.ndarray:
     try:
         array = np.asarray(points, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(f"points must be an (n + 1, 2) or (n + 1, 3) array, got {points!r}") from None
+        raise ValueError(
+            f"points must be an (n + 1, 2) or (n + 1, 3) array, got {points!r}") from None
     if array.ndim != 2 or array.shape[1] not in DIMENSIONS or array.shape[0] < 2:
         raise ValueError(
             "points must be an (n + 1, 2) or (n + 1, 3) array with n ≥ 1 "
@@ -249,7 +250,8 @@ def _as_lengths(lengths) -> np.ndarray:
     try:
         array = np.asarray(lengths, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(f"lengths must be a sequence of positive numbers, got {lengths!r}") from None
+        raise ValueError(
+            f"lengths must be a sequence of positive numbers, got {lengths!r}") from None
     if array.ndim != 1 or array.size == 0:
         raise ValueError(f"lengths must be a non-empty 1-D sequence, got shape {array.shape}")
     if not np.all(np.isfinite(array)) or np.any(array <= 0):

@@ -42,7 +42,7 @@ class RecordingChain(Chain):
         self.rotations: list[Rotation] = []
 
     @classmethod
-    def recording(cls, chain: Chain) -> "RecordingChain":
+    def recording(cls, chain: Chain) -> RecordingChain:
         """A recording chain with the same points as `chain`."""
         return cls(chain.points)
 
@@ -57,7 +57,7 @@ class RecordingChain(Chain):
             after=np.array(self.points),
         ))
 
-    def copy(self) -> "RecordingChain":
+    def copy(self) -> RecordingChain:
         twin = super().copy()
         twin.rotations = list(self.rotations)
         return twin

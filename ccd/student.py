@@ -10,8 +10,9 @@ from __future__ import annotations
 import linecache
 import os
 import traceback
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 
@@ -89,6 +90,8 @@ def call_student(function: Callable, *args, **kwargs) -> Outcome:
 def describe_error(function: Callable, exc: BaseException) -> StudentError:
     """Build the :class:`StudentError` for `exc`, raised while `function` ran."""
     name = getattr(function, "__name__", repr(function))
+    if isinstance(exc, NotImplementedError):
+        name = _raising_function(exc) or name
     number, text = _student_line(exc)
     return StudentError(
         function=name,
@@ -109,8 +112,88 @@ def _student_line(exc: BaseException) -> tuple[int | None, str]:
     return found
 
 
+def _raising_function(exc: BaseException) -> str | None:
+    """The name of the function in which `exc` was raised."""
+    frames = traceback.extract_tb(exc.__traceback__)
+    return frames[-1].name if frames and frames[-1].name != "<module>" else None
+
+
 def _is_student_file(filename: str) -> bool:
     path = os.path.abspath(filename)
     library = ("site-packages" in path or "dist-packages" in path
                or path.startswith(os.path.dirname(os.__file__)))
     return not path.startswith(_PACKAGE_DIR) and not library
+
+
+class _Status:
+    """A one-line status shown in a notebook instead of a traceback."""
+
+    def __init__(self, text: str, ok: bool) -> None:
+        self.text, self.ok = text, ok
+
+    def __repr__(self) -> str:
+        return self.text
+
+    def _repr_html_(self) -> str:
+        import html
+
+        colour = "#1b7f3b" if self.ok else "#b03a2e"
+        return f'<span style="color:{colour}">{html.escape(self.text)}</span>'
+
+
+def try_it(function: Callable, *args):
+    """Call the student's `function` on `args` and show what it returns, or what went wrong.
+
+    In a notebook, ``try_it(clock_inverse, 0, -1)`` shows the value, or a
+    friendly status (never a traceback) when the function is unwritten or raises.
+
+    Examples
+    --------
+    >>> try_it(abs, -2)
+    2
+    >>> def unwritten(x):
+    ...     raise NotImplementedError()
+    >>> try_it(unwritten, 1)
+    unwritten is not implemented yet: write it in its cell, run the cell, then try again.
+    """
+    outcome = call_student(function, *args)
+    if outcome.ok:
+        return outcome.value
+    prefix = "" if outcome.error.not_implemented else "✘ "
+    return _Status(prefix + outcome.error.summary, ok=False)
+
+
+def functions_from(notebook: str, *names: str) -> dict[str, Callable]:
+    """Your functions `names`, as defined in another notebook of the course (as saved).
+
+    Runs the cells of `notebook` that only import modules, then the cells that
+    define one of `names`, in a fresh namespace: nothing else of that notebook runs.
+
+    Parameters
+    ----------
+    notebook : str
+        Path of the ``.ipynb`` file, e.g. ``"03_ccd_2d.ipynb"`` (same folder).
+    names : str
+        The functions wanted, e.g. ``"compute_angle_2d", "ccd_step_2d"``.
+
+    Raises
+    ------
+    FileNotFoundError, LookupError
+        When the notebook is missing, or does not define one of `names`.
+    """
+    import json
+    import re
+
+    with open(notebook, encoding="utf-8") as file:
+        cells = [c for c in json.load(file)["cells"] if c["cell_type"] == "code"]
+    sources = ["".join(c["source"]) for c in cells]
+    wanted = [s for s in sources if any(re.search(rf"^def {n}\(", s, re.M) for n in names)]
+    imports = [s for s in sources if s.strip() and all(
+        line.startswith(("import ", "from ")) or not line.strip() for line in s.splitlines())]
+    namespace: dict[str, Any] = {}
+    for source in imports + wanted:
+        exec(compile(source, notebook, "exec"), namespace)  # the student's own cells
+    missing = [n for n in names if not callable(namespace.get(n))]
+    if missing:
+        raise LookupError(f"{notebook} does not define {', '.join(missing)}")
+    return {n: namespace[n] for n in names}

@@ -1,0 +1,157 @@
+"""Checks of the clock hand (seed §1.1): ``clock_forward`` and ``clock_inverse``.
+
+The expected points come from the chain engine (a one-bar chain turned by θ),
+the expected angles from properties: f(f⁻¹(p)) = p, θ ∈ [−π, π], sgn(0) = 1.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..chain import Chain
+from .formatting import fmt_angle, fmt_number, fmt_vector
+from .report import Case, CaseResult, Hint
+from .runner import Check, Verdict, relabel
+from .properties import close, first_hint, kind_hint, not_finite_hint
+from .running import as_array, as_number
+
+SEED = 2013
+
+FORWARD_HINTS = {
+    "cos_sin_swapped": "x and y are swapped: the hand's end is (cos θ, sin θ), x = cos θ first.",
+    "clockwise": "Your hand turns clockwise: with θ > 0 it must turn counter-clockwise "
+                 "(y = +sin θ).",
+    "degrees": "Degrees and radians are mixed up: θ is in radians, and np.cos / np.sin "
+               "take radians — no conversion is needed.",
+    "wrong_point": "This is not the point of the unit circle at angle θ from Ox.",
+}
+
+INVERSE_HINTS = {
+    "sign_reversed": "Your angle has the wrong sign: it turns the hand the other way "
+                     "(clockwise instead of counter-clockwise).",
+    "half_circle": "For y < 0 your angle is positive: acos(x) alone only gives angles in "
+                   "[0, π], the upper half of the circle. Multiply it by sgn(y).",
+    "degrees": "Your angle is in degrees: the course uses radians (np.arccos gives radians).",
+    "atan_quadrant": "Your angle is off by π when x < 0: atan(y / x) cannot tell (x, y) from "
+                     "(-x, -y). The course's f⁻¹ uses acos(x) and the sign of y.",
+    "out_of_range": "Your angle points at the right place but is outside [-π, π]: the "
+                    "contract asks for an angle in [-π, π].",
+    "sgn_zero": "For y = 0 the seed's convention is sgn(0) = 1 (np.sign(0) is 0): "
+                "clock_inverse(-1, 0) must be π and clock_inverse(1, 0) must be 0.",
+    "wrong_angle": "The hand at this angle does not point at (x, y).",
+}
+
+
+def hand_point(theta: float) -> np.ndarray:
+    """The end of a one-bar chain of length 1 turned by `theta` about its root (the engine).
+
+    Examples
+    --------
+    >>> np.round(hand_point(-np.pi / 2), 12)
+    array([ 0., -1.])
+    """
+    hand = Chain.straight([1.0])
+    hand.rotate_around(0, float(theta))
+    return hand.effector
+
+
+# ------------------------------------------------------------------ clock_forward
+def forward_cases() -> list[Case]:
+    """θ = 0 (2h15), −π/2 (2h30), … from the course, then seeded random angles in [−2π, 2π[."""
+    course = [(0.0, "2h15: the minute hand along Ox (Figure 1)"),
+              (-np.pi / 2, "2h30 (Figure 2)"), (np.pi / 2, "2h00: the hand points up"),
+              (np.pi, "2h45"), (-2 * np.pi, "θ = -2π, the start of the domain [-2π, 2π["),
+              (3 * np.pi / 4, "θ = 3π/4")]
+    rng = np.random.default_rng(SEED)
+    randoms = [(round(float(t), 3), "random") for t in rng.uniform(-2 * np.pi, 2 * np.pi, 30)]
+    return [Case(f"clock_forward({fmt_number(t, 6)})", (t,), note) for t, note in course + randoms]
+
+
+def _forward_expected(case: Case) -> str:
+    return f"{fmt_vector(hand_point(case.inputs[0]))}, the point of the unit circle at θ from Ox"
+
+
+def _forward_judge(case: Case, args: tuple, value) -> Verdict:
+    theta = case.inputs[0]
+    point = as_array(value, (2,))
+    if point is None:
+        return Verdict(str(value)[:80], kind_hint(value, "an array of shape (2,): (x, y)"))
+    if not np.all(np.isfinite(point)):
+        return Verdict(fmt_vector(point), not_finite_hint())
+    expected = hand_point(theta)
+    return Verdict(fmt_vector(point), () if close(point, expected) else first_hint([
+        (_hint(FORWARD_HINTS, "cos_sin_swapped"), lambda: close(point[::-1], expected)),
+        (_hint(FORWARD_HINTS, "clockwise"), lambda: close(point * [1, -1], expected)),
+        (_hint(FORWARD_HINTS, "degrees"), lambda: close(point, hand_point(np.deg2rad(theta)))
+         or close(point, hand_point(np.rad2deg(theta)))),
+        (_hint(FORWARD_HINTS, "wrong_point"), lambda: True)]))
+
+
+def forward_check() -> Check:
+    """The check of ``clock_forward(theta)``."""
+    return Check(forward_cases(), _forward_expected, _forward_judge)
+
+
+# ------------------------------------------------------------------ clock_inverse
+def inverse_cases() -> list[Case]:
+    """Points of the unit circle: the watch's times, y = 0 (sgn(0) = 1), random angles."""
+    s = np.sqrt(0.5)
+    course = [((0.0, -1.0), "set the watch to 2h30 (Figure 2)"),
+              ((1.0, 0.0), "2h15, y = 0: sgn(0) = 1"), ((-1.0, 0.0), "2h45, y = 0: sgn(0) = 1"),
+              ((0.0, 1.0), "2h00"), ((s, -s), "half-way between 2h15 and 2h30"),
+              ((-s, s), "x < 0, y > 0"), ((-s, -s), "x < 0, y < 0")]
+    rng = np.random.default_rng(SEED + 1)
+    angles = rng.uniform(-np.pi, np.pi, 30)
+    randoms = [((float(np.cos(t)), float(np.sin(t))), "random") for t in angles]
+    return [Case(f"clock_inverse({fmt_number(x)}, {fmt_number(y)})", (x, y), note)
+            for (x, y), note in course + randoms]
+
+
+def _inverse_expected(case: Case) -> str:
+    x, y = case.inputs
+    return f"an angle θ in [-π, π] with (cos θ, sin θ) = {fmt_vector((x, y))}"
+
+
+def _points_at(theta: float, x: float, y: float) -> bool:
+    return close([np.cos(theta), np.sin(theta)], [x, y])
+
+
+def _inverse_judge(case: Case, args: tuple, value) -> Verdict:
+    x, y = case.inputs
+    theta = as_number(value)
+    if theta is None:
+        return Verdict(str(value)[:80], kind_hint(value, "one number, the angle θ"))
+    got = f"θ = {fmt_angle(theta)}, which points at {fmt_vector((np.cos(theta), np.sin(theta)))}"
+    if not np.isfinite(theta):
+        return Verdict(got, not_finite_hint())
+    right_point = _points_at(theta, x, y)
+    in_range = -np.pi - 1e-9 <= theta <= np.pi + 1e-9
+    sgn_ok = y != 0 or theta >= 0
+    if right_point and in_range and sgn_ok:
+        return Verdict(got)
+    return Verdict(got, first_hint([
+        (_hint(INVERSE_HINTS, "out_of_range"), lambda: right_point and not in_range),
+        (_hint(INVERSE_HINTS, "sgn_zero"), lambda: y == 0 and (right_point or theta == 0)),
+        (_hint(INVERSE_HINTS, "sign_reversed"), lambda: _points_at(-theta, x, y)),
+        (_hint(INVERSE_HINTS, "degrees"), lambda: _points_at(np.deg2rad(theta), x, y)),
+        (_hint(INVERSE_HINTS, "atan_quadrant"), lambda: _points_at(theta + np.pi, x, y)),
+        (_hint(INVERSE_HINTS, "wrong_angle"), lambda: True)]))
+
+
+def _inverse_refine(results: list[CaseResult]) -> list[CaseResult]:
+    """Wrong sign for y < 0 only, right for y > 0: acos(x) without sgn(y)."""
+    reversed_ = [r for r in results if "sign_reversed" in r.codes]
+    only_lower = reversed_ and all(r.case.inputs[1] < 0 for r in reversed_)
+    upper_ok = any(r.passed and r.case.inputs[1] > 0 for r in results)
+    if only_lower and upper_ok:
+        return relabel(results, "sign_reversed", _hint(INVERSE_HINTS, "half_circle"))
+    return results
+
+
+def inverse_check() -> Check:
+    """The check of ``clock_inverse(x, y)``."""
+    return Check(inverse_cases(), _inverse_expected, _inverse_judge, refine=_inverse_refine)
+
+
+def _hint(table: dict[str, str], code: str) -> Hint:
+    return Hint(code, table[code])

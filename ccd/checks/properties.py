@@ -1,0 +1,96 @@
+"""Small tests of properties shared by the checks (closeness, alignment, kinds of value)."""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Iterable
+
+import numpy as np
+
+from .report import Hint
+from .running import describe_value
+
+TOLERANCE = 1e-6
+"""How far a result may be from what the property asks (rounding errors)."""
+
+TINY = 1e-9
+"""Vectors shorter than this count as zero (a target on a joint, …)."""
+
+
+def close(a, b, tolerance: float = TOLERANCE) -> bool:
+    """True when arrays `a` and `b` have the same shape and are equal up to `tolerance`.
+
+    Examples
+    --------
+    >>> close([1.0, 2.0], [1.0, 2.0 + 1e-9]), close([1.0], [1.0, 2.0])
+    (True, False)
+    """
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return a.shape == b.shape and bool(np.all(np.abs(a - b) <= tolerance * (1 + np.abs(b))))
+
+
+def direction(v) -> np.ndarray | None:
+    """`v` scaled to length 1, or None for a (nearly) zero vector.
+
+    Examples
+    --------
+    >>> direction([3.0, 4.0])
+    array([0.6, 0.8])
+    >>> direction([0.0, 0.0]) is None
+    True
+    """
+    v = np.asarray(v, dtype=float)
+    norm = float(np.linalg.norm(v))
+    return None if norm < TINY or not np.isfinite(norm) else v / norm
+
+
+def aligned(u, v, tolerance: float = TOLERANCE) -> bool:
+    """True when the non-zero vectors `u` and `v` point the same way.
+
+    Examples
+    --------
+    >>> aligned([1, 1], [2, 2]), aligned([1, 0], [-1, 0])
+    (True, False)
+    """
+    du, dv = direction(u), direction(v)
+    return du is not None and dv is not None and bool(np.linalg.norm(du - dv) <= tolerance)
+
+
+def first_hint(candidates: Iterable[tuple[Hint, Callable[[], bool]]]) -> tuple[Hint, ...]:
+    """The first hint whose test is true (tests run lazily, in order), as a 1-tuple.
+
+    Examples
+    --------
+    >>> first_hint([(Hint("a", ""), lambda: False), (Hint("b", ""), lambda: True)])
+    (Hint(code='b', message=''),)
+    """
+    for hint, test in candidates:
+        if _safe(test):
+            return (hint,)
+    return ()
+
+
+def _safe(test: Callable[[], bool]) -> bool:
+    try:
+        return bool(test())
+    except Exception:  # a test on a strange value simply does not match
+        return False
+
+
+def kind_hint(value: Any, wanted: str) -> tuple[Hint, ...]:
+    """The hint for a value of the wrong kind (None, a string, the wrong shape…).
+
+    Examples
+    --------
+    >>> kind_hint(None, "an array of shape (2,)")[0].code
+    'returned_none'
+    """
+    if value is None:
+        return (Hint("returned_none", "Your function returned None: did you forget the "
+                     "`return` statement?"),)
+    return (Hint("wrong_type", f"Return {wanted}; yours returned {describe_value(value)}."),)
+
+
+def not_finite_hint() -> tuple[Hint, ...]:
+    """The hint for NaN or infinite values."""
+    return (Hint("not_finite", "Your result contains NaN (not a number) or infinity: look for a "
+                 "division by zero, or acos of a number outside [-1, 1]."),)

@@ -1,0 +1,126 @@
+"""The check report as HTML (for a notebook) and as plain text (for ``print``).
+
+Failing cases come first, each with its input, what was expected, what came
+back and the likely mistake; passing cases are folded away.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from html import escape
+
+from .report import FAILED, NOT_IMPLEMENTED, PASSED, CaseResult, CheckReport
+
+SHOWN_FAILURES = 5
+"""At most this many failing cases are shown in full."""
+
+_COLOURS = {PASSED: ("#1b7f3b", "#eef8f0"), FAILED: ("#b03a2e", "#fdf0ee"),
+            NOT_IMPLEMENTED: ("#5a6470", "#f3f4f6")}
+_ICONS = {PASSED: "✔", FAILED: "✘", NOT_IMPLEMENTED: "✎"}
+
+
+def headline(report: CheckReport) -> str:
+    """One sentence on how the check went.
+
+    Examples
+    --------
+    >>> headline(CheckReport("clock_forward", "passed", ()))
+    '✔ clock_forward passed all 0 checks.'
+    """
+    icon = _ICONS.get(report.status, "?")
+    total, failed = len(report.cases), len(report.failures)
+    if report.status == PASSED:
+        return f"{icon} {report.function} passed all {total} checks."
+    if report.status == FAILED:
+        return f"{icon} {report.function} failed {failed} of {total} checks."
+    if report.status == NOT_IMPLEMENTED:
+        return (f"{icon} {report.function} is not implemented yet: write it in its cell, run the "
+                f"cell, then run ccd.check({report.function}) again.")
+    return f"{icon} {report.message}"
+
+
+def to_text(report: CheckReport) -> str:
+    """The report as plain text."""
+    lines = [headline(report)]
+    if report.main_hint is not None:
+        lines.append(f"Most likely: {report.main_hint.message}")
+    shown = report.failures[:SHOWN_FAILURES]
+    for result in shown:
+        lines += ["", f"✘ {result.case.call}    [{result.case.note}]",
+                  f"    expected: {result.expected}", f"    got:      {result.got}"]
+        if result.error is not None and result.error.line_number:
+            lines.append(f"    at line {result.error.line_number}: {result.error.line}")
+        lines += [f"    hint [{hint.code}]: {hint.message}" for hint in result.hints]
+    lines += _more_failures(report, len(shown))
+    passing = [r for r in report.cases if r.passed]
+    if passing and report.failures:
+        lines += ["", f"✔ {len(passing)} other cases passed."]
+    return "\n".join(lines + [""] + list(report.notes)).rstrip()
+
+
+def _more_failures(report: CheckReport, shown: int) -> list[str]:
+    rest = report.failures[shown:]
+    if not rest:
+        return []
+    counts = Counter(code for result in rest for code in result.codes)
+    detail = ", ".join(f"{code} ×{n}" for code, n in counts.most_common())
+    return ["", f"… and {len(rest)} more failing cases (hints: {detail})."]
+
+
+def to_html(report: CheckReport) -> str:
+    """The report as a compact HTML block (inline styles, readable in light and dark themes)."""
+    ink, paper = _COLOURS.get(report.status, ("#5a6470", "#f3f4f6"))
+    parts = [f'<div style="border-left:5px solid {ink};background:{paper};color:#1f2328;'
+             'padding:8px 12px;margin:4px 0;font-family:sans-serif;font-size:14px;'
+             'line-height:1.45;border-radius:4px">',
+             f'<div style="font-weight:bold;color:{ink};font-size:15px">'
+             f'{escape(headline(report))}</div>']
+    if report.main_hint is not None:
+        parts.append(f'<div style="margin-top:4px"><b>Most likely:</b> '
+                     f'{escape(report.main_hint.message)}</div>')
+    shown = report.failures[:SHOWN_FAILURES]
+    if shown:
+        parts.append(_failure_table(shown))
+    parts += [f"<div>{escape(line)}</div>" for line in _more_failures(report, len(shown)) if line]
+    parts.append(_passing_block(report))
+    parts += [f'<div style="color:#5a6470;margin-top:4px">{escape(n)}</div>' for n in report.notes]
+    return "".join(parts) + "</div>"
+
+
+_CELL = 'style="text-align:left;vertical-align:top;padding:4px 8px;border-top:1px solid #d8dce0"'
+
+
+def _failure_table(results: tuple[CaseResult, ...]) -> str:
+    head = "".join(f'<th {_CELL}>{title}</th>'
+                   for title in ("", "input", "expected", "you returned", "likely mistake"))
+    rows = "".join(_failure_row(result) for result in results)
+    return ('<table style="border-collapse:collapse;margin-top:6px;background:#ffffff;'
+            f'color:#1f2328;width:100%"><tr>{head}</tr>{rows}</table>')
+
+
+def _failure_row(result: CaseResult) -> str:
+    call = (f'<code>{escape(result.case.call)}</code><br>'
+            f'<span style="color:#5a6470">{escape(result.case.note)}</span>')
+    got = escape(result.got)
+    if result.error is not None and result.error.line_number:
+        got += (f'<br><span style="color:#5a6470">at line {result.error.line_number}:</span> '
+                f'<code>{escape(result.error.line)}</code>')
+    hints = "<br>".join(f'{escape(h.message)} <span style="color:#8a939c">[{h.code}]</span>'
+                        for h in result.hints)
+    cells = [f'<span style="color:#b03a2e;font-weight:bold">✘</span>', call,
+             escape(result.expected), got, hints]
+    return "<tr>" + "".join(f"<td {_CELL}>{cell}</td>" for cell in cells) + "</tr>"
+
+
+def _passing_block(report: CheckReport) -> str:
+    passing = [r for r in report.cases if r.passed]
+    if not passing:
+        return ""
+    items = "".join(f'<div><span style="color:#1b7f3b">✔</span> <code>{escape(r.case.call)}'
+                    f'</code> <span style="color:#5a6470">{escape(r.case.note)}</span></div>'
+                    for r in passing)
+    label = "cases passed" if report.failures else "cases, all passed"
+    return (f'<details style="margin-top:6px"><summary style="cursor:pointer">'
+            f'<span style="color:#1b7f3b">✔</span> {len(passing)} {label} (click to see them)'
+            f'</summary><div style="max-height:16em;overflow:auto;font-size:13px">{items}</div>'
+            "</details>")

@@ -1,0 +1,1 @@
+"""Course tooling: one source per notebook, student and teacher versions, the handout."""

@@ -1,0 +1,132 @@
+"""Generate ``exercises/`` (students) and ``solutions/`` (teachers) from ``notebooks/``.
+
+``python -m ccd build`` writes both; ``python -m ccd build --check`` writes
+nothing and lists every generated notebook that is stale (its source changed
+since it was built) or, for a solution, not fully executed.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import nbformat
+from nbclient import NotebookClient
+
+from .notebooks import read_source, student_version, teacher_version
+
+SOURCES = "notebooks"
+EXERCISES = "exercises"
+SOLUTIONS = "solutions"
+CELL_TIMEOUT = 300
+
+
+@dataclass
+class BuildReport:
+    """What a build did, or, with ``check=True``, what it found out of date."""
+
+    written: list[Path] = field(default_factory=list)
+    stale: list[str] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not self.stale
+
+
+def sources(root: Path) -> list[Path]:
+    """The source notebooks of the course, in order (``notebooks/NN_name.py``)."""
+    found = sorted((Path(root) / SOURCES).glob("[0-9][0-9]_*.py"))
+    if not found:
+        raise FileNotFoundError(f"no source notebooks (NN_name.py) in {Path(root) / SOURCES}")
+    return found
+
+
+def build(root: Path, check: bool = False, execute: bool = True,
+          only: str | None = None) -> BuildReport:
+    """Build (or, with `check`, verify) every generated notebook of the course.
+
+    Parameters
+    ----------
+    root : Path
+        The repository's root (holding ``notebooks/``).
+    check : bool
+        Write nothing; report the stale files instead.
+    execute : bool
+        Execute the teacher notebooks so that they carry their outputs.
+    only : str, optional
+        Build only the sources whose name contains this text.
+    """
+    root = Path(root)
+    report = BuildReport()
+    for source in sources(root):
+        if only and only not in source.stem:
+            continue
+        notebook = read_source(source)
+        targets = {
+            root / EXERCISES / f"{source.stem}.ipynb": student_version(notebook),
+            root / SOLUTIONS / f"{source.stem}.ipynb": teacher_version(notebook),
+        }
+        for path, generated in targets.items():
+            if check:
+                report.stale.extend(_problems(path, generated, root))
+            else:
+                if execute and path.parent.name == SOLUTIONS:
+                    generated = execute_notebook(generated, path.parent)
+                _write(path, generated)
+                report.written.append(path)
+    return report
+
+
+def execute_notebook(notebook: nbformat.NotebookNode, cwd: Path) -> nbformat.NotebookNode:
+    """Run every cell of `notebook` in a fresh kernel, in the folder `cwd`."""
+    client = NotebookClient(copy.deepcopy(notebook), timeout=CELL_TIMEOUT, kernel_name="python3",
+                            resources={"metadata": {"path": str(cwd)}})
+    executed = client.execute()
+    executed.metadata.pop("widgets", None)
+    return executed
+
+
+def without_outputs(notebook: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    """A copy of `notebook` with no outputs, execution counts nor widget state."""
+    bare = copy.deepcopy(notebook)
+    bare.metadata.pop("widgets", None)
+    for cell in bare.cells:
+        if cell.cell_type == "code":
+            cell.outputs = []
+            cell.execution_count = None
+        cell.metadata.pop("execution", None)
+    return bare
+
+
+def _problems(path: Path, generated: nbformat.NotebookNode, root: Path) -> list[str]:
+    name = str(path.relative_to(root))
+    if not path.exists():
+        return [f"{name}: missing"]
+    on_disk = nbformat.read(path, as_version=4)
+    if _text(without_outputs(on_disk)) != _text(without_outputs(generated)):
+        return [f"{name}: stale (its source in {SOURCES}/ changed)"]
+    if path.parent.name == SOLUTIONS and not _fully_executed(on_disk):
+        return [f"{name}: not fully executed"]
+    return []
+
+
+def _fully_executed(notebook: nbformat.NotebookNode) -> bool:
+    code = [cell for cell in notebook.cells if cell.cell_type == "code"]
+    ran = all(cell.execution_count is not None for cell in code)
+    failed = any(output.get("output_type") == "error" for cell in code for output in cell.outputs)
+    return ran and not failed
+
+
+def _text(notebook: nbformat.NotebookNode) -> str:
+    for cell in notebook.cells:
+        cell.pop("id", None)
+    return nbformat.writes(notebook)
+
+
+def _write(path: Path, notebook: nbformat.NotebookNode) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    for index, cell in enumerate(notebook.cells):
+        cell["id"] = f"{path.stem[:2]}-{index:03d}"
+    text = nbformat.writes(notebook)
+    path.write_text(text if text.endswith("\n") else text + "\n", encoding="utf-8")

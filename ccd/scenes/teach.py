@@ -1,0 +1,178 @@
+"""The panel of notebook 02: one slider per θ_i, the chain drawn by the student's
+own ``forward_kinematics_2d(lengths, thetas)``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Callable
+
+import ipywidgets
+import numpy as np
+
+from ..chain import _as_lengths
+from ..student import StudentError, call_student
+from .base import Scene, guarded, latest_definition
+
+
+def check_points(points, lengths: np.ndarray, function: str = "forward_kinematics_2d") -> np.ndarray:
+    """`points` as an ``(n + 1, 2)`` array, or a ValueError saying what is wrong with it.
+
+    Checks what the chain needs to be drawn: the shape (q_0 … q_{n−1}, e), finite
+    coordinates, and the root q_0 at the origin.
+
+    Examples
+    --------
+    >>> check_points([[0, 0], [1, 0]], np.array([1.0]))
+    array([[0., 0.],
+           [1., 0.]])
+    >>> check_points([[1, 0], [2, 0]], np.array([1.0]))
+    Traceback (most recent call last):
+    ...
+    ValueError: forward_kinematics_2d: q_0 (row 0) is at (1, 0); the root must be at the origin (0, 0)
+    """
+    n = len(lengths)
+    if points is None:
+        raise ValueError(f"{function} returned None: did you forget `return`?")
+    try:
+        array = np.asarray(points, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{function} must return an array of shape ({n + 1}, 2), "
+                         f"got {points!r}") from None
+    if array.shape != (n + 1, 2):
+        raise ValueError(f"{function} returned shape {array.shape}; expected ({n + 1}, 2): "
+                         f"the root q_0, the joints q_1 … q_{n - 1}, then the effector e")
+    bad = np.flatnonzero(~np.all(np.isfinite(array), axis=1))
+    if bad.size:
+        raise ValueError(f"{function}: row {bad[0]} holds NaN or infinity")
+    if not np.allclose(array[0], 0.0, atol=1e-9):
+        raise ValueError(f"{function}: q_0 (row 0) is at ({array[0, 0]:g}, {array[0, 1]:g}); "
+                         "the root must be at the origin (0, 0)")
+    return array
+
+
+def bar_length_problem(points: np.ndarray, lengths: np.ndarray) -> str:
+    """A sentence naming the first bar whose length differs from `lengths`, or "".
+
+    Examples
+    --------
+    >>> bar_length_problem(np.array([[0, 0], [2, 0]]), np.array([1.0]))
+    'bar c_0 has length 2.000 but lengths[0] = 1.000'
+    """
+    drawn = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    wrong = np.flatnonzero(np.abs(drawn - lengths) > 1e-6)
+    if not wrong.size:
+        return ""
+    i = int(wrong[0])
+    return f"bar c_{i} has length {drawn[i]:.3f} but lengths[{i}] = {lengths[i]:.3f}"
+
+
+class TeachPanel(Scene):
+    """Sliders θ_0 … θ_{n−1} and the chain drawn by `forward_kinematics_2d`.
+
+    Parameters
+    ----------
+    forward_kinematics_2d : callable
+        ``forward_kinematics_2d(lengths, thetas) -> (n + 1, 2) array``.
+    lengths : sequence of float
+        The n bar lengths.
+    thetas : sequence of float, optional
+        The starting angles (radians, in [−π, π]); all 0 by default.
+
+    Examples
+    --------
+    >>> def fk(lengths, thetas):
+    ...     angles = np.cumsum(thetas)
+    ...     steps = np.c_[np.cos(angles), np.sin(angles)] * np.asarray(lengths)[:, None]
+    ...     return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
+    >>> panel = TeachPanel(fk, [1.0, 1.0], thetas=[0.0, np.pi / 2])
+    >>> np.round(panel.effector, 12)
+    array([1., 1.])
+    """
+
+    def __init__(self, forward_kinematics_2d: Callable, lengths, thetas=None) -> None:
+        self._function = forward_kinematics_2d
+        self._lengths = _as_lengths(lengths)
+        self._thetas = self._as_thetas(np.zeros(len(self._lengths)) if thetas is None else thetas)
+        self._points: np.ndarray | None = None
+        self._student_error: StudentError | None = None
+        reach = float(self._lengths.sum())
+        config = {"width": 560, "height": 480, "extent": reach + 0.3, "reach": reach}
+        self._build("teach", config, self._controls())
+        self._redraw()
+
+    @property
+    def thetas(self) -> np.ndarray:
+        """θ_0 … θ_{n−1} (radians; assign to move the sliders)."""
+        return self._thetas.copy()
+
+    @thetas.setter
+    def thetas(self, value) -> None:
+        self._thetas = self._as_thetas(value)
+        for slider, theta in zip(self._sliders, self._thetas):
+            slider.value = float(theta)
+        self._redraw()
+
+    @property
+    def points(self) -> np.ndarray | None:
+        """q_0 … e as returned by the student's function (None when unusable)."""
+        return None if self._points is None else self._points.copy()
+
+    @property
+    def effector(self) -> np.ndarray | None:
+        """e, the last point (None when the function's output is unusable)."""
+        return None if self._points is None else self._points[-1].copy()
+
+    @property
+    def error(self) -> StudentError | None:
+        return self._student_error
+
+    def _as_thetas(self, value) -> np.ndarray:
+        thetas = np.asarray(value, dtype=float)
+        n = len(self._lengths)
+        if thetas.shape != (n,) or not np.all(np.isfinite(thetas)):
+            raise ValueError(f"thetas must be {n} finite angles θ_0 … θ_{n - 1}, got {value!r}")
+        if np.any(np.abs(thetas) > math.pi + 1e-12):
+            raise ValueError(f"every θ_i must be in [−π, π], got {thetas.tolist()}")
+        return thetas
+
+    def _run(self) -> None:
+        self._function = latest_definition(self._function)
+        name = getattr(self._function, "__name__", "forward_kinematics_2d")
+        outcome = call_student(self._function, self._lengths.copy(), self._thetas.copy())
+        if outcome.ok:
+            outcome = call_student(check_points, outcome.value, self._lengths, name)
+        self._student_error = outcome.error
+        self._points = outcome.value if outcome.ok else None
+        self._note = "" if self._points is None else bar_length_problem(self._points,
+                                                                          self._lengths)
+
+    def _redraw(self) -> None:
+        self._run()
+        effector = None if self._points is None else self._points[-1]
+        self._draw({"points": [] if self._points is None else self._points.tolist(),
+                    "target": None, "frame": 0, "distance": 0.0, "playing": False,
+                    "lines": self._readout_lines(effector)})
+
+    def _readout_lines(self, effector) -> list[str]:
+        lines = [f"θ_{i} = {t:+.2f} rad ({math.degrees(t):+.0f}°)" for i, t in enumerate(self._thetas)]
+        if effector is not None:
+            lines.append(f"e = ({effector[0]:.3f}, {effector[1]:.3f})")
+        return lines
+
+    def _controls(self) -> list:
+        self._sliders = []
+        for i, theta in enumerate(self._thetas):
+            slider = ipywidgets.FloatSlider(value=float(theta), min=-math.pi, max=math.pi,
+                                            step=0.01, description=f"θ_{i}",
+                                            readout_format=".2f", continuous_update=True)
+            slider.observe(self._on_slider, names="value")
+            self._sliders.append(slider)
+        return self._sliders
+
+    @guarded
+    def _on_slider(self, change) -> None:
+        thetas = self._thetas.copy()
+        thetas[self._sliders.index(change["owner"])] = change["new"]
+        self._thetas = thetas
+        self._redraw()

@@ -1,0 +1,95 @@
+# %% [markdown]
+# # 0 · Start here
+#
+# Welcome to **inverse kinematics** *(cinématique inverse)* with the **CCD** algorithm
+# (*Cyclic Coordinate Descent*). In video games and animation, a character's arm has to
+# reach for a door handle, a foot has to land on a step: we know where the end of the limb
+# must go, and we look for the angles of its joints that take it there. That is the
+# problem of inverse kinematics, and CCD is one of the simplest and most used ways of
+# solving it.
+#
+# This course adapts a practical session written for the Unity engine (Steve Tonneau,
+# IRISA). You need high-school maths (cosine, sine, vectors) and a little Python.
+#
+# ## The notebooks
+#
+# | notebook | what you learn | what you write |
+# |---|---|---|
+# | **01 · The clock hand** | forward and inverse kinematics of one bar | `clock_forward`, `clock_inverse` |
+# | **02 · Kinematic chains in 2D** | bars, joints, angles; reachable points | `forward_kinematics_2d` |
+# | **03 · CCD in 2D** | the CCD algorithm, a live scene | `compute_angle_2d`, `ccd_step_2d` |
+# | **04 · CCD in 3D** | one rotation about an axis u = a ∧ b | `compute_rotation_3d`, `ccd_step_3d` |
+#
+# Do them in order: each one uses what you wrote in the one before.
+
+# %% [markdown]
+# ## How each notebook works: read, fill, check, play
+#
+# 1. **Read** the explanation and the figures, top to bottom. Run each cell with
+#    **Shift + Enter** (or the ▶ button).
+# 2. **Fill** the skeleton functions. They look like this:
+#
+#    ```python
+#    def clock_forward(theta):
+#        # YOUR CODE HERE
+#        raise NotImplementedError()
+#    ```
+#
+#    Replace the two lines under the `def` by your code, then **run the cell**: Python only
+#    knows the new version of your function once its cell has run.
+# 3. **Check**: the cell after each function calls `check(...)` on it. It tries your
+#    function on examples from the course and on many random cases, and shows ✔ or ✘ for
+#    each, with, for a ✘, the input, what was expected, what your function gave, and a hint
+#    about the likely mistake. Fix, re-run your function's cell, re-run the check.
+# 4. **Play**: the live scenes use *your* functions. Sliders and the keyboard move the
+#    target, and your code moves the chain after it, frame after frame.
+#
+# Let us see a check on a function that is not written yet: it says so, calmly.
+
+# %%
+from ccd import check
+
+
+def clock_forward(theta):
+    # YOUR CODE HERE  (you will write it in notebook 01)
+    raise NotImplementedError()
+
+
+check(clock_forward)
+
+# %% [markdown]
+# ## The live scenes and the keyboard
+#
+# The Unity session had a script, `TargetController.cs`, that moved the target (a cube)
+# with the keyboard, and an `Update()` method called once per frame. The live scenes of
+# this course do the same in the notebook:
+#
+# | you do | the target does |
+# |---|---|
+# | click the scene once | the scene listens to the keyboard (a blue outline shows it) |
+# | ← → | moves along Ox |
+# | ↑ ↓ | moves along Oy |
+# | V, B | moves along Oz (3D scene) |
+# | drag the sliders *target x*, *target y*, *target z* | moves to the value you choose |
+# | drag with the mouse (3D scene) | turns the view around the chain |
+#
+# **▶ Play / ⏸ Pause** starts and stops the frame loop: at each frame, your CCD step is
+# called once. **Reset** puts the chain back straight. The readouts show the distance
+# |p_e p_t| from the effector to the target and the number of frames.
+#
+# If your function raises an error while a scene plays, the scene pauses and shows the
+# error with the line of *your* code where it happened. Fix the function, run its cell,
+# and press ▶ again: the scene takes your new version.
+
+# %% [markdown]
+# ## When something goes wrong
+#
+# - **A cell seems stuck** (`[*]` beside it): *Kernel → Interrupt Kernel*.
+# - **Strange results after many edits**: *Kernel → Restart Kernel and Run All Cells…*
+#   starts again from a clean state with your current code.
+# - **You want the original notebook back**: your teacher's handout has a fresh copy; or
+#   ask for it. Keep your own work in a copy of the notebook (*File → Save Notebook As…*).
+# - **A check fails and you do not see why**: read the hint, then try your function by
+#   hand in a new cell, on the input the check shows.
+#
+# Ready? Open **01 · The clock hand**.

@@ -1,0 +1,1 @@
+"""Browser tests: JupyterLab in headless Chromium (package so the harness does not shadow jupyterlab)."""

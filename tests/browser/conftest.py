@@ -1,0 +1,103 @@
+"""Fixtures of the browser tests: one JupyterLab server and one Chromium per session.
+
+Every test gets a fresh browser context (``page``) whose JavaScript errors are recorded
+in ``console_log``; after the test the context is closed, the kernels are shut down and,
+if the test failed, a screenshot ``failed-<test>.png`` is saved to the artifacts folder.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from . import jupyterlab as lab
+
+#: Console messages of JupyterLab itself that are not errors of the course.
+IGNORED_CONSOLE = (
+    "Failed to load resource: the server responded with a status of 404",
+)
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo) -> Any:
+    """Keep each phase's report on the item, so fixtures can tell whether the test failed."""
+    report = yield
+    setattr(item, f"report_{report.when}", report)
+    return report
+
+
+@pytest.fixture(scope="session")
+def lab_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[lab.LabServer]:
+    """A JupyterLab server whose root dir is an empty temporary folder."""
+    reason = lab.skip_reason()
+    if reason:
+        pytest.skip(reason)
+    root = tmp_path_factory.mktemp("lab_root")
+    server = lab.start_lab(root, tmp_path_factory.mktemp("lab_state"))
+    try:
+        yield server
+    finally:
+        lab.stop_lab(server)
+
+
+@pytest.fixture(scope="session")
+def chromium(lab_server: lab.LabServer) -> Iterator[Any]:
+    """Debian's Chromium, headless, driven by Playwright."""
+    from playwright.sync_api import sync_playwright
+
+    playwright = sync_playwright().start()
+    try:
+        browser = lab.launch_chromium(playwright)
+        try:
+            yield browser
+        finally:
+            browser.close()
+    finally:
+        playwright.stop()
+
+
+@pytest.fixture
+def console_log() -> lab.ConsoleLog:
+    """The JavaScript errors of the test's page."""
+    return lab.ConsoleLog(ignored=IGNORED_CONSOLE)
+
+
+@pytest.fixture
+def page(request: pytest.FixtureRequest, chromium: Any, lab_server: lab.LabServer,
+         console_log: lab.ConsoleLog) -> Iterator[Any]:
+    """A fresh page (own browser context) listening for JavaScript errors."""
+    context = chromium.new_context(viewport={"width": 1400, "height": 1000})
+    context.set_default_timeout(30_000)
+    page = context.new_page()
+    console_log.attach(page)
+    try:
+        yield page
+    finally:
+        report = getattr(request.node, "report_call", None)
+        if report is not None and report.failed:
+            name = re.sub(r"[^\w.-]+", "_", request.node.name)
+            lab.save_screenshot(page, f"failed-{name}")
+        context.close()
+        lab.shutdown_kernels(lab_server)
+
+
+@pytest.fixture
+def open_in_lab(page: Any, lab_server: lab.LabServer) -> Callable[..., str]:
+    """Copy a notebook (and companion files) into the server root and open it.
+
+    Call as ``open_in_lab(source, name, extra=())`` with ``name`` the path relative to the
+    server root; returns ``name``.
+    """
+    def open_(source: Path, name: str, extra: tuple[Path, ...] = ()) -> str:
+        if not source.exists():
+            pytest.fail(f"notebook under test not found: {source}")
+        for path in extra:
+            lab.copy_notebook(path, lab_server.root_dir, str(Path(name).parent / path.name))
+        lab.copy_notebook(source, lab_server.root_dir, name)
+        lab.open_notebook(page, lab_server, name)
+        return name
+    return open_

@@ -1,0 +1,552 @@
+"""A small harness that drives a real JupyterLab in headless Chromium.
+
+The server side starts ``python -m jupyter lab`` (same interpreter as the tests) on a
+free local port with a random token; the browser side uses Playwright's sync API on
+Debian's Chromium. The helpers below open a notebook, run all its cells, check that the
+cells really ran, collect every error a user would see, and read the live scenes'
+DOM contract (``.ccd-scene`` with ``data-*`` attributes).
+
+JupyterLab is started with ``expose_app_in_browser`` so that ``window.jupyterapp``
+(the application object) is available to the page: commands are executed through
+``jupyterapp.commands.execute`` and the notebook model is read from
+``jupyterapp.shell.currentWidget``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import secrets
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+CHROMIUM = Path("/usr/bin/chromium")
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+REPO_ROOT = Path(__file__).resolve().parents[2]
+RUN_ALL = "runmenu:run-all"
+WIDGET_ERROR_TEXTS = ("Error displaying widget", "Error rendering")
+WIDGET_LOADING_TEXT = "Loading widget..."
+STDERR_MIME = "application/vnd.jupyter.stderr"
+#: Settings written to the server's private user-settings dir: no news toast over screenshots.
+LAB_SETTINGS = {
+    "@jupyterlab/apputils-extension/notification.jupyterlab-settings": {
+        "fetchNews": "false",
+        "checkForUpdates": False,
+    },
+}
+
+
+# --------------------------------------------------------------------------- server
+
+
+@dataclass
+class LabServer:
+    """A running JupyterLab server started by :func:`start_lab`."""
+
+    process: subprocess.Popen
+    port: int
+    token: str
+    root_dir: Path
+    log_path: Path
+
+    @property
+    def base_url(self) -> str:
+        """``http://127.0.0.1:<port>``."""
+        return f"http://127.0.0.1:{self.port}"
+
+    def notebook_url(self, name: str) -> str:
+        """URL opening notebook ``name`` (relative to the root dir) in JupyterLab."""
+        return f"{self.base_url}/lab/tree/{name}?token={self.token}"
+
+    def log_tail(self, n_chars: int = 3000) -> str:
+        """The end of the server's log, for failure messages."""
+        try:
+            return self.log_path.read_text(errors="replace")[-n_chars:]
+        except OSError:
+            return ""
+
+
+def skip_reason() -> str | None:
+    """Why the browser tests cannot run here (``None`` when they can)."""
+    if not CHROMIUM.exists():
+        return f"Chromium not found at {CHROMIUM} (apt-get install chromium)"
+    try:
+        import playwright.sync_api  # noqa: F401
+    except ImportError:
+        return "the Python package 'playwright' is not installed"
+    return None
+
+
+def free_port() -> int:
+    """A TCP port on 127.0.0.1 that is free right now."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+def write_lab_settings(settings_dir: Path) -> None:
+    """Write :data:`LAB_SETTINGS` as JupyterLab user settings under ``settings_dir``."""
+    for name, values in LAB_SETTINGS.items():
+        path = settings_dir / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(values))
+
+
+def lab_command(port: int, token: str, root_dir: Path, state_dir: Path) -> list[str]:
+    """The command line starting JupyterLab with the same Python as the tests."""
+    return [
+        sys.executable, "-m", "jupyter", "lab",
+        "--no-browser", "--allow-root",
+        "--ServerApp.ip=127.0.0.1",
+        f"--ServerApp.port={port}",
+        "--ServerApp.port_retries=0",
+        f"--ServerApp.token={token}",
+        f"--ServerApp.root_dir={root_dir}",
+        "--LabApp.expose_app_in_browser=True",
+        f"--LabApp.user_settings_dir={state_dir / 'settings'}",
+        f"--LabApp.workspaces_dir={state_dir / 'workspaces'}",
+    ]
+
+
+def start_lab(root_dir: Path, state_dir: Path, timeout: float = 90.0) -> LabServer:
+    """Start JupyterLab serving ``root_dir``; return once ``/api/status`` answers.
+
+    ``state_dir`` receives the server's log, runtime files and user settings, so that
+    nothing of the developer's own JupyterLab configuration leaks in or is touched.
+    """
+    state_dir.mkdir(parents=True, exist_ok=True)
+    write_lab_settings(state_dir / "settings")
+    port, token = free_port(), secrets.token_hex(16)
+    env = dict(os.environ, JUPYTER_RUNTIME_DIR=str(state_dir / "runtime"),
+               JUPYTER_PLATFORM_DIRS="1")
+    log_path = state_dir / "jupyterlab.log"
+    with log_path.open("wb") as log:
+        process = subprocess.Popen(lab_command(port, token, root_dir, state_dir), env=env,
+                                   stdout=log, stderr=subprocess.STDOUT, cwd=root_dir)
+    server = LabServer(process, port, token, root_dir, log_path)
+    try:
+        wait_for_server(server, timeout)
+    except BaseException:
+        stop_lab(server)
+        raise
+    return server
+
+
+def api_get(server: LabServer, path: str, timeout: float = 5.0) -> Any:
+    """GET ``/api/<path>`` with the token; the decoded JSON answer."""
+    request = urllib.request.Request(f"{server.base_url}/api/{path}",
+                                     headers={"Authorization": f"token {server.token}"})
+    with urllib.request.urlopen(request, timeout=timeout) as answer:
+        return json.load(answer)
+
+
+def wait_for_server(server: LabServer, timeout: float) -> None:
+    """Poll ``/api/status`` until it answers; raise if the server dies or times out."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if server.process.poll() is not None:
+            raise RuntimeError(f"JupyterLab exited with code {server.process.returncode}:\n"
+                               f"{server.log_tail()}")
+        try:
+            api_get(server, "status", timeout=2.0)
+            return
+        except (urllib.error.URLError, OSError, ValueError):
+            time.sleep(0.25)
+    raise TimeoutError(f"JupyterLab did not answer within {timeout:.0f} s:\n"
+                       f"{server.log_tail()}")
+
+
+def shutdown_kernels(server: LabServer) -> None:
+    """Shut down every kernel of the server (between tests, to free CPU and memory)."""
+    for kernel in api_get(server, "kernels"):
+        request = urllib.request.Request(f"{server.base_url}/api/kernels/{kernel['id']}",
+                                         method="DELETE",
+                                         headers={"Authorization": f"token {server.token}"})
+        try:
+            urllib.request.urlopen(request, timeout=10).close()
+        except (urllib.error.URLError, OSError):
+            pass
+
+
+def stop_lab(server: LabServer, timeout: float = 15.0) -> None:
+    """Stop the server: terminate, wait up to ``timeout``, then kill."""
+    if server.process.poll() is not None:
+        return
+    server.process.terminate()
+    try:
+        server.process.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        server.process.kill()
+        server.process.wait(timeout=timeout)
+
+
+def copy_notebook(source: Path, root_dir: Path, name: str) -> str:
+    """Copy ``source`` to ``root_dir / name``; return ``name`` (POSIX) for the URL."""
+    destination = root_dir / name
+    destination.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(source, destination)
+    return Path(name).as_posix()
+
+
+# --------------------------------------------------------------------------- browser
+
+
+def launch_chromium(playwright: Any) -> Any:
+    """Launch Debian's Chromium (never a downloaded one) headless."""
+    return playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS,
+                                      headless=True)
+
+
+@dataclass
+class ConsoleLog:
+    """JavaScript errors of a page: ``console.error`` messages and uncaught exceptions."""
+
+    errors: list[str] = field(default_factory=list)
+    ignored: tuple[str, ...] = ()
+
+    def attach(self, page: Any) -> ConsoleLog:
+        """Start listening to ``page``; return self."""
+        page.on("console", self._on_console)
+        page.on("pageerror", lambda error: self._add(f"uncaught: {error}"))
+        return self
+
+    def _on_console(self, message: Any) -> None:
+        if message.type == "error":
+            self._add(f"console.error: {message.text}")
+
+    def _add(self, text: str) -> None:
+        if not any(pattern in text for pattern in self.ignored):
+            self.errors.append(text)
+
+
+def wait_until(predicate: Callable[[], Any], timeout: float, what: str,
+               interval: float = 0.2) -> Any:
+    """Call ``predicate`` until it returns something truthy; raise ``TimeoutError``."""
+    deadline = time.monotonic() + timeout
+    while True:
+        value = predicate()
+        if value:
+            return value
+        if time.monotonic() > deadline:
+            raise TimeoutError(f"timed out after {timeout:.0f} s waiting for {what}")
+        time.sleep(interval)
+
+
+#: JavaScript: a summary of the current notebook panel (None until it is ready).
+NOTEBOOK_STATE_JS = """() => {
+  const app = window.jupyterapp;
+  const panel = app && app.shell && app.shell.currentWidget;
+  if (!panel || !panel.content || !panel.sessionContext) return null;
+  const sc = panel.sessionContext;
+  const kernel = sc.session && sc.session.kernel;
+  const cells = panel.content.widgets.map(c => ({
+    type: c.model.type,
+    count: c.model.type === 'code' ? c.model.executionCount : null,
+    state: c.model.type === 'code' ? c.model.executionState : null,
+  }));
+  return {ready: sc.isReady, kernel: kernel ? kernel.status : null,
+          display: sc.kernelDisplayStatus, cells: cells};
+}"""
+
+
+@dataclass
+class NotebookState:
+    """What the notebook panel says about its kernel and cells."""
+
+    kernel: str | None
+    counts: list[int | None]
+    running: int
+
+    @property
+    def idle(self) -> bool:
+        """The kernel is idle and no cell is queued or running."""
+        return self.kernel == "idle" and self.running == 0
+
+    @property
+    def unexecuted(self) -> list[int]:
+        """Indices (among code cells) of cells without an execution count."""
+        return [i for i, count in enumerate(self.counts) if count is None]
+
+
+def notebook_state(page: Any) -> NotebookState | None:
+    """Read :class:`NotebookState` from ``window.jupyterapp`` (``None`` if not ready)."""
+    raw = page.evaluate(NOTEBOOK_STATE_JS)
+    if not raw or not raw["ready"]:
+        return None
+    code = [c for c in raw["cells"] if c["type"] == "code"]
+    running = sum(1 for c in code if c["state"] == "running")
+    return NotebookState(raw["kernel"], [c["count"] for c in code], running)
+
+
+def open_notebook(page: Any, server: LabServer, name: str, timeout: float = 60.0) -> None:
+    """Open notebook ``name`` and wait for the JupyterLab shell and an idle kernel."""
+    page.goto(server.notebook_url(name), timeout=timeout * 1000)
+    page.wait_for_function("() => window.jupyterapp && window.jupyterapp.shell",
+                           timeout=timeout * 1000)
+    page.wait_for_selector(".jp-NotebookPanel .jp-Notebook .jp-Cell", timeout=timeout * 1000)
+    wait_kernel_idle(page, timeout)
+
+
+def wait_kernel_idle(page: Any, timeout: float = 60.0) -> NotebookState:
+    """Wait until the kernel is idle and no cell is running; return the state."""
+    def idle_state() -> NotebookState | None:
+        state = notebook_state(page)
+        return state if state is not None and state.idle else None
+    return wait_until(idle_state, timeout, "an idle kernel")
+
+
+def execute_command(page: Any, command: str) -> None:
+    """Execute a JupyterLab command through ``window.jupyterapp.commands``."""
+    page.evaluate("c => window.jupyterapp.commands.execute(c)", command)
+
+
+@dataclass
+class RunResult:
+    """Outcome of :func:`run_all`."""
+
+    attempts: int
+    seconds: float
+    unexecuted: list[int]
+
+
+def _started(page: Any, before: list[int | None]) -> bool:
+    """Whether a Run All issued when the counts were ``before`` has visibly started."""
+    state = notebook_state(page)
+    return state is not None and (not state.idle or state.counts != before)
+
+
+def run_all_once(page: Any, start_timeout: float, timeout: float) -> bool:
+    """Issue Run All; wait for the run to finish. ``False`` if it never started."""
+    before = wait_kernel_idle(page, timeout).counts
+    execute_command(page, RUN_ALL)
+    try:
+        wait_until(lambda: _started(page, before), start_timeout, "Run All to start", 0.1)
+    except TimeoutError:
+        return False
+    settle_idle(page, timeout)
+    return True
+
+
+def settle_idle(page: Any, timeout: float, quiet: float = 1.0) -> NotebookState:
+    """Wait until the kernel has stayed idle for ``quiet`` seconds."""
+    deadline = time.monotonic() + timeout
+    state = wait_kernel_idle(page, timeout)
+    while time.monotonic() < deadline:
+        time.sleep(quiet)
+        again = wait_kernel_idle(page, max(deadline - time.monotonic(), 1.0))
+        if again.counts == state.counts:
+            return again
+        state = again
+    return state
+
+
+def run_all(page: Any, timeout: float = 90.0, attempts: int = 3,
+            start_timeout: float = 10.0) -> RunResult:
+    """Run all cells (command ``runmenu:run-all``) and check that they really ran.
+
+    Right after a fresh start JupyterLab sometimes drops a Run All: no cell runs. This is
+    detected (nothing started, or code cells left without an execution count while no
+    error output explains it) and Run All is issued again, up to ``attempts`` times.
+    """
+    began = time.monotonic()
+    for attempt in range(1, attempts + 1):
+        started = run_all_once(page, start_timeout, timeout)
+        unexecuted = wait_kernel_idle(page, timeout).unexecuted
+        if started and (not unexecuted or error_outputs(page)):
+            break
+    return RunResult(attempt, time.monotonic() - began, unexecuted)
+
+
+# --------------------------------------------------------------------------- errors
+
+#: JavaScript: error-like outputs of the notebook model (tracebacks, stderr streams).
+MODEL_ERRORS_JS = """() => {
+  const panel = window.jupyterapp.shell.currentWidget;
+  const found = [];
+  panel.content.widgets.forEach((cell, index) => {
+    if (cell.model.type !== 'code') return;
+    for (const out of cell.model.outputs.toJSON()) {
+      if (out.output_type === 'error')
+        found.push(`cell ${index}: ${out.ename}: ${out.evalue}`);
+      if (out.output_type === 'stream' && out.name === 'stderr')
+        found.push(`cell ${index}: stderr: ${[].concat(out.text).join('')}`);
+    }
+  });
+  return found;
+}"""
+
+#: JavaScript: error-like rendered outputs (stderr, tracebacks, widget errors).
+DOM_ERRORS_JS = """([stderrMime, widgetTexts]) => {
+  const found = [];
+  const text = el => (el.innerText || el.textContent || '').trim().slice(0, 500);
+  document.querySelectorAll(`.jp-OutputArea-output[data-mime-type="${stderrMime}"]`)
+    .forEach(el => found.push(`stderr output: ${text(el)}`));
+  document.querySelectorAll('.jp-OutputArea-output[data-mime-type$="error+json"],'
+                            + ' .jp-RenderedText[data-mime-type$="error"]')
+    .forEach(el => found.push(`error output: ${text(el)}`));
+  document.querySelectorAll('.jp-OutputArea-output, .jupyter-widgets').forEach(el => {
+    const t = el.textContent || '';
+    for (const w of widgetTexts)
+      if (t.includes(w) && !el.querySelector('.jp-OutputArea-output'))
+        found.push(`widget error: ${text(el)}`);
+  });
+  return found;
+}"""
+
+
+def error_outputs(page: Any) -> list[str]:
+    """Every error a user would see in the notebook: tracebacks, stderr, widget errors."""
+    from_model = page.evaluate(MODEL_ERRORS_JS)
+    from_dom = page.evaluate(DOM_ERRORS_JS, [STDERR_MIME, list(WIDGET_ERROR_TEXTS)])
+    return list(dict.fromkeys(from_model + from_dom))
+
+
+STUCK_WIDGETS_JS = """text => Array.from(document.querySelectorAll('.jp-OutputArea-output'))
+  .filter(el => (el.textContent || '').trim() === text).length"""
+
+
+def stuck_widgets(page: Any, grace: float = 5.0) -> list[str]:
+    """Widget outputs still showing "Loading widget..." after ``grace`` seconds."""
+    try:
+        wait_until(lambda: page.evaluate(STUCK_WIDGETS_JS, WIDGET_LOADING_TEXT) == 0,
+                   grace, "widgets to load")
+        return []
+    except TimeoutError:
+        count = page.evaluate(STUCK_WIDGETS_JS, WIDGET_LOADING_TEXT)
+        return [f"widget never loaded: {count} output(s) stuck on {WIDGET_LOADING_TEXT!r}"]
+
+
+def all_errors(page: Any, console: ConsoleLog) -> list[str]:
+    """Notebook error outputs, widgets that never loaded, the page's JavaScript errors."""
+    stuck = stuck_widgets(page)  # first: a widget still loading may turn into an error
+    return error_outputs(page) + stuck + console.errors
+
+
+# --------------------------------------------------------------------------- artifacts
+
+
+def artifacts_dir() -> Path:
+    """Where screenshots go: ``$CCD_ARTIFACTS`` or ``<repo>/artifacts`` (gitignored)."""
+    folder = Path(os.environ.get("CCD_ARTIFACTS") or REPO_ROOT / "artifacts")
+    folder.mkdir(parents=True, exist_ok=True)
+    return folder
+
+
+def save_screenshot(target: Any, name: str) -> Path:
+    """Save a PNG screenshot of a page or a locator as ``<artifacts>/<name>.png``."""
+    path = artifacts_dir() / f"{name}.png"
+    target.screenshot(path=str(path))
+    return path
+
+
+# --------------------------------------------------------------------------- scenes
+
+
+@dataclass(frozen=True)
+class SceneState:
+    """The ``data-*`` attributes of a ``.ccd-scene`` element, decoded."""
+
+    kind: str
+    frame: int
+    effector: list[float]
+    target: list[float] | None
+    distance: float
+    playing: bool
+    error: str
+
+
+SCENE_ATTRS_JS = """el => Object.fromEntries(
+  ['kind', 'frame', 'effector', 'target', 'distance', 'playing', 'error']
+    .map(k => [k, el.getAttribute('data-' + k)]))"""
+
+
+def scene_locator(page: Any, kind: str, timeout: float = 60.0) -> Any:
+    """The first ``.ccd-scene[data-kind=<kind>]``, once it is visible."""
+    scene = page.locator(f'.ccd-scene[data-kind="{kind}"]').first
+    scene.scroll_into_view_if_needed(timeout=timeout * 1000)
+    scene.wait_for(state="visible", timeout=timeout * 1000)
+    return scene
+
+
+def scene_state(scene: Any) -> SceneState:
+    """Decode the scene's DOM contract attributes into a :class:`SceneState`."""
+    raw = scene.evaluate(SCENE_ATTRS_JS)
+    missing = [k for k, v in raw.items() if v is None]
+    if missing:
+        raise AssertionError(f"scene lacks attributes {missing}: {raw}")
+    return SceneState(kind=raw["kind"], frame=int(raw["frame"]),
+                      effector=json.loads(raw["effector"]), target=json.loads(raw["target"]),
+                      distance=float(raw["distance"]), playing=raw["playing"] == "true",
+                      error=raw["error"])
+
+
+def scene_cell(page: Any, scene: Any) -> Any:
+    """The notebook cell whose output holds ``scene`` (to find its sliders and buttons)."""
+    return page.locator(".jp-Cell").filter(has=scene).last
+
+
+def ensure_playing(page: Any, scene: Any, timeout: float = 10.0) -> None:
+    """Click the Play button of the scene's cell if the scene is not playing."""
+    if scene_state(scene).playing:
+        return
+    scene_cell(page, scene).locator("button", has_text="Play").first.click()
+    wait_until(lambda: scene_state(scene).playing, timeout, "the scene to play")
+
+
+def press_keys(canvas: Any, keys: Iterable[str], delay: float = 0.05) -> None:
+    """Focus the canvas and press ``keys`` one by one."""
+    canvas.focus()
+    for key in keys:
+        canvas.press(key)
+        time.sleep(delay)
+
+
+def slider(page: Any, scene: Any, description: str) -> Any:
+    """The ipywidgets slider labelled ``description`` in the scene's cell."""
+    label = page.locator(".widget-label", has_text=description)
+    return scene_cell(page, scene).locator(".widget-slider").filter(has=label).first
+
+
+def set_slider(page: Any, scene: Any, description: str, value: float) -> None:
+    """Set a slider by typing in its editable readout and pressing Enter (ipywidgets 8)."""
+    readout = slider(page, scene, description).locator(".widget-readout")
+    readout.click()
+    page.keyboard.press("Control+A")
+    page.keyboard.type(f"{value:.2f}")
+    page.keyboard.press("Enter")
+
+
+def distance(a: Iterable[float], b: Iterable[float]) -> float:
+    """Euclidean distance between two points given as sequences."""
+    return sum((x - y) ** 2 for x, y in zip(a, b, strict=True)) ** 0.5
+
+
+def wait_converged(scene: Any, target: list[float], epsilon: float,
+                   timeout: float = 30.0) -> SceneState:
+    """Wait until the scene's target is ``target`` and the effector is within ε of it."""
+    def converged() -> SceneState | None:
+        state = scene_state(scene)
+        ok = (state.target is not None and distance(state.target, target) < 0.02
+              and state.distance < epsilon and distance(state.effector, state.target) < epsilon)
+        return state if ok else None
+    try:
+        return wait_until(converged, timeout, f"the effector to reach {target}")
+    except TimeoutError as error:
+        raise AssertionError(f"{error}; last scene state: {scene_state(scene)}") from None

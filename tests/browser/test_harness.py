@@ -1,0 +1,77 @@
+"""The browser harness itself: it must see errors and cells that did not run.
+
+Notebooks are generated with nbformat straight into the server's root dir, so these
+tests do not depend on the course's notebooks.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import nbformat
+import pytest
+from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+
+from . import jupyterlab as lab
+
+pytestmark = pytest.mark.browser
+
+MISSING_WIDGET = """from IPython.display import display
+display({'application/vnd.jupyter.widget-view+json':
+         {'model_id': 'no-such-model', 'version_major': 2, 'version_minor': 0}}, raw=True)"""
+BROKEN_VIEW = """import ipywidgets, traitlets
+class BrokenView(ipywidgets.DOMWidget):
+    _view_module = traitlets.Unicode('@jupyter-widgets/controls').tag(sync=True)
+    _view_module_version = traitlets.Unicode('2.0.0').tag(sync=True)
+    _view_name = traitlets.Unicode('NoSuchView').tag(sync=True)
+BrokenView()"""
+JS_ERROR = """from IPython.display import Javascript
+Javascript("console.error('deliberate console error')")"""
+
+
+def write_notebook(root: Path, name: str, sources: list[str]) -> str:
+    """Write a notebook of code cells (after a title) under ``root``; return its name."""
+    cells = [new_markdown_cell("# harness check"), *map(new_code_cell, sources)]
+    notebook = new_notebook(cells=cells)
+    notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                       "language": "python"}
+    path = root / "harness" / name
+    path.parent.mkdir(parents=True, exist_ok=True)
+    nbformat.write(notebook, path)
+    return f"harness/{name}"
+
+
+def test_errors_are_reported(page: Any, lab_server: lab.LabServer,
+                             console_log: lab.ConsoleLog) -> None:
+    """stderr, broken or missing widgets, console errors and tracebacks are reported."""
+    name = write_notebook(lab_server.root_dir, "errors.ipynb", [
+        "import sys; print('deliberate stderr', file=sys.stderr)",
+        MISSING_WIDGET,
+        BROKEN_VIEW,
+        JS_ERROR,
+        "raise ValueError('deliberate error')",
+        "after_the_error = True",
+    ])
+    lab.open_notebook(page, lab_server, name)
+    result = lab.run_all(page)
+    report = "\n".join(lab.all_errors(page, console_log))
+    assert result.attempts == 1, "an error must not be mistaken for a dropped Run All"
+    assert result.unexecuted == [5], "the cell after the error does not run"
+    for expected in ("deliberate stderr", "Error displaying widget", "never loaded",
+                     "deliberate console error", "ValueError: deliberate error"):
+        assert expected in report, f"{expected!r} not reported in:\n{report}"
+
+
+def test_unexecuted_cells_are_detected(page: Any, lab_server: lab.LabServer,
+                                       console_log: lab.ConsoleLog) -> None:
+    """Before Run All every code cell counts as unexecuted; after it, none does."""
+    name = write_notebook(lab_server.root_dir, "clean.ipynb",
+                          ["import ipywidgets as w", "w.FloatSlider(description='target x')",
+                           "print('ok')"])
+    lab.open_notebook(page, lab_server, name)
+    assert lab.wait_kernel_idle(page).unexecuted == [0, 1, 2]
+    result = lab.run_all(page)
+    assert result.unexecuted == []
+    assert lab.all_errors(page, console_log) == []
+    lab.save_screenshot(page, "harness-clean")

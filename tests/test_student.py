@@ -1,0 +1,72 @@
+import json
+
+import numpy as np
+import pytest
+
+from ccd.chain import Chain
+from ccd.student import call_student, functions_from, try_it
+
+
+def broken_step(chain, target, joint):
+    chain.rotate_around(joint, float("nan"))
+
+
+def unwritten_inner(x):
+    raise NotImplementedError()
+
+
+def calls_unwritten(x):
+    return unwritten_inner(x) + 1
+
+
+def test_an_exception_names_the_students_own_line_not_the_packages():
+    error = call_student(broken_step, Chain.straight([1.0]), np.zeros(2), 0).error
+    assert not error.not_implemented
+    assert error.exception.startswith("ValueError: angle must be a finite number")
+    assert error.line == 'chain.rotate_around(joint, float("nan"))'
+    assert "at line" in error.summary and error.function == "broken_step"
+
+
+def test_not_implemented_names_the_unwritten_function():
+    error = call_student(calls_unwritten, 1).error
+    assert error.not_implemented and error.function == "unwritten_inner"
+    assert error.summary.startswith("unwritten_inner is not implemented yet")
+
+
+def test_a_value_is_returned_untouched():
+    outcome = call_student(divmod, 7, 2)
+    assert outcome.ok and outcome.value == (3, 1)
+
+
+def test_recursion_error_is_caught():
+    def forever(n):
+        return forever(n + 1)
+
+    error = call_student(forever, 0).error
+    assert error.exception.startswith("RecursionError")
+
+
+def test_try_it_shows_a_status_instead_of_a_traceback():
+    status = try_it(lambda: 1 / 0)
+    assert "ZeroDivisionError" in repr(status) and "✘" in status._repr_html_()
+
+
+def write_notebook(path, sources):
+    cells = [{"cell_type": "code", "source": s, "metadata": {}, "outputs": [],
+              "execution_count": None} for s in sources]
+    path.write_text(json.dumps({"cells": cells, "metadata": {}, "nbformat": 4,
+                                "nbformat_minor": 5}))
+
+
+def test_functions_from_runs_imports_and_definitions_only(tmp_path):
+    notebook = tmp_path / "other.ipynb"
+    write_notebook(notebook, ["import math", "raise SystemExit('must not run')",
+                              "def double(x):\n    return math.floor(2 * x)"])
+    assert functions_from(str(notebook), "double")["double"](1.6) == 3
+
+
+def test_functions_from_says_what_is_missing(tmp_path):
+    notebook = tmp_path / "other.ipynb"
+    write_notebook(notebook, ["x = 1"])
+    with pytest.raises(LookupError, match="does not define ccd_step_2d"):
+        functions_from(str(notebook), "ccd_step_2d")
