@@ -10,8 +10,9 @@ Layers, each using only those before it:
 """
 
 from .chain import Chain
+from .student import try_it
 
-__all__ = ["Chain", "check"]
+__all__ = ["Chain", "check", "try_it"]
 
 
 def __getattr__(name):

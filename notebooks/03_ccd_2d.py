@@ -11,7 +11,7 @@
 import numpy as np
 
 from ccd import Chain, check
-from ccd.figures import figure_9
+from ccd.figures import FIGURE_9_POINTS, FIGURE_9_TARGET, figure_9
 from ccd.replay import replay_figure_9, replay_step
 from ccd.scenes import ChainScene2D
 
@@ -173,7 +173,7 @@ check(ccd_step_2d)
 # two frames): it should make the same rotations as the figure.
 
 # %%
-replay_step(ccd_step_2d, Chain.straight([1.0, 0.8, 0.6]), target=(0.4, 1.5), sweeps=2)
+replay_step(ccd_step_2d, Chain.from_points(FIGURE_9_POINTS), FIGURE_9_TARGET, sweeps=2)
 
 # %% [markdown]
 # ## The stop condition ε

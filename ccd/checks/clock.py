@@ -9,11 +9,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..chain import Chain
-from .formatting import fmt_angle, fmt_number, fmt_vector
-from .report import Case, CaseResult, Hint
+from .formatting import fmt_angle, fmt_call_angle, fmt_number, fmt_vector
+from .properties import close, first_hint, hint_from, kind_hint, not_finite_hint
+from .report import Case, CaseResult
 from .runner import Check, Verdict, relabel
-from .properties import close, first_hint, kind_hint, not_finite_hint
-from .running import as_array, as_number
+from .running import as_array, as_number, describe_value
 
 SEED = 2013
 
@@ -64,7 +64,7 @@ def forward_cases() -> list[Case]:
               (3 * np.pi / 4, "θ = 3π/4")]
     rng = np.random.default_rng(SEED)
     randoms = [(round(float(t), 3), "random") for t in rng.uniform(-2 * np.pi, 2 * np.pi, 30)]
-    return [Case(f"clock_forward({fmt_number(t, 6)})", (t,), note) for t, note in course + randoms]
+    return [Case(f"clock_forward({fmt_call_angle(t)})", (t,), note) for t, note in course + randoms]
 
 
 def _forward_expected(case: Case) -> str:
@@ -75,16 +75,16 @@ def _forward_judge(case: Case, args: tuple, value) -> Verdict:
     theta = case.inputs[0]
     point = as_array(value, (2,))
     if point is None:
-        return Verdict(str(value)[:80], kind_hint(value, "an array of shape (2,): (x, y)"))
+        return Verdict(describe_value(value), kind_hint(value, "an array of shape (2,): (x, y)"))
     if not np.all(np.isfinite(point)):
         return Verdict(fmt_vector(point), not_finite_hint())
     expected = hand_point(theta)
     return Verdict(fmt_vector(point), () if close(point, expected) else first_hint([
-        (_hint(FORWARD_HINTS, "cos_sin_swapped"), lambda: close(point[::-1], expected)),
-        (_hint(FORWARD_HINTS, "clockwise"), lambda: close(point * [1, -1], expected)),
-        (_hint(FORWARD_HINTS, "degrees"), lambda: close(point, hand_point(np.deg2rad(theta)))
+        (hint_from(FORWARD_HINTS, "cos_sin_swapped"), lambda: close(point[::-1], expected)),
+        (hint_from(FORWARD_HINTS, "clockwise"), lambda: close(point * [1, -1], expected)),
+        (hint_from(FORWARD_HINTS, "degrees"), lambda: close(point, hand_point(np.deg2rad(theta)))
          or close(point, hand_point(np.rad2deg(theta)))),
-        (_hint(FORWARD_HINTS, "wrong_point"), lambda: True)]))
+        (hint_from(FORWARD_HINTS, "wrong_point"), lambda: True)]))
 
 
 def forward_check() -> Check:
@@ -120,7 +120,7 @@ def _inverse_judge(case: Case, args: tuple, value) -> Verdict:
     x, y = case.inputs
     theta = as_number(value)
     if theta is None:
-        return Verdict(str(value)[:80], kind_hint(value, "one number, the angle θ"))
+        return Verdict(describe_value(value), kind_hint(value, "one number, the angle θ"))
     got = f"θ = {fmt_angle(theta)}, which points at {fmt_vector((np.cos(theta), np.sin(theta)))}"
     if not np.isfinite(theta):
         return Verdict(got, not_finite_hint())
@@ -130,12 +130,12 @@ def _inverse_judge(case: Case, args: tuple, value) -> Verdict:
     if right_point and in_range and sgn_ok:
         return Verdict(got)
     return Verdict(got, first_hint([
-        (_hint(INVERSE_HINTS, "out_of_range"), lambda: right_point and not in_range),
-        (_hint(INVERSE_HINTS, "sgn_zero"), lambda: y == 0 and (right_point or theta == 0)),
-        (_hint(INVERSE_HINTS, "sign_reversed"), lambda: _points_at(-theta, x, y)),
-        (_hint(INVERSE_HINTS, "degrees"), lambda: _points_at(np.deg2rad(theta), x, y)),
-        (_hint(INVERSE_HINTS, "atan_quadrant"), lambda: _points_at(theta + np.pi, x, y)),
-        (_hint(INVERSE_HINTS, "wrong_angle"), lambda: True)]))
+        (hint_from(INVERSE_HINTS, "out_of_range"), lambda: right_point and not in_range),
+        (hint_from(INVERSE_HINTS, "sgn_zero"), lambda: y == 0 and (right_point or theta == 0)),
+        (hint_from(INVERSE_HINTS, "sign_reversed"), lambda: _points_at(-theta, x, y)),
+        (hint_from(INVERSE_HINTS, "degrees"), lambda: _points_at(np.deg2rad(theta), x, y)),
+        (hint_from(INVERSE_HINTS, "atan_quadrant"), lambda: _points_at(theta + np.pi, x, y)),
+        (hint_from(INVERSE_HINTS, "wrong_angle"), lambda: True)]))
 
 
 def _inverse_refine(results: list[CaseResult]) -> list[CaseResult]:
@@ -144,14 +144,10 @@ def _inverse_refine(results: list[CaseResult]) -> list[CaseResult]:
     only_lower = reversed_ and all(r.case.inputs[1] < 0 for r in reversed_)
     upper_ok = any(r.passed and r.case.inputs[1] > 0 for r in results)
     if only_lower and upper_ok:
-        return relabel(results, "sign_reversed", _hint(INVERSE_HINTS, "half_circle"))
+        return relabel(results, "sign_reversed", hint_from(INVERSE_HINTS, "half_circle"))
     return results
 
 
 def inverse_check() -> Check:
     """The check of ``clock_inverse(x, y)``."""
     return Check(inverse_cases(), _inverse_expected, _inverse_judge, refine=_inverse_refine)
-
-
-def _hint(table: dict[str, str], code: str) -> Hint:
-    return Hint(code, table[code])

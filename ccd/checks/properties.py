@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from typing import Any, Callable, Iterable
+from collections.abc import Callable, Iterable
+from typing import Any
 
 import numpy as np
 
@@ -94,3 +95,34 @@ def not_finite_hint() -> tuple[Hint, ...]:
     """The hint for NaN or infinite values."""
     return (Hint("not_finite", "Your result contains NaN (not a number) or infinity: look for a "
                  "division by zero, or acos of a number outside [-1, 1]."),)
+
+
+def hint_from(table: dict[str, str], code: str) -> Hint:
+    """The hint `code` of a module's table of hint messages.
+
+    Examples
+    --------
+    >>> hint_from({"degrees": "Use radians."}, "degrees")
+    Hint(code='degrees', message='Use radians.')
+    """
+    return Hint(code, table[code])
+
+
+def cosine_rounds_past_one(a, b) -> bool:
+    """True when a usual way of computing cos(a, b) = a·b / (|a| |b|) rounds past ±1.
+
+    Such a cosine makes ``acos`` return NaN (the mistake of not clipping it).
+
+    Examples
+    --------
+    >>> cosine_rounds_past_one([0.06, 0.07], [0.186, 0.21700000000000003])
+    True
+    >>> cosine_rounds_past_one([1.0, 0.0], [0.0, 1.0])
+    False
+    """
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    na, nb = np.linalg.norm(a), np.linalg.norm(b)
+    if na < TINY or nb < TINY:
+        return False
+    ways = (a @ b / (na * nb), (a / na) @ (b / nb), a @ b / np.sqrt((a @ a) * (b @ b)))
+    return any(abs(float(c)) > 1.0 for c in ways)

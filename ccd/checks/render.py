@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections import Counter
 from html import escape
 
-from .report import FAILED, NOT_IMPLEMENTED, PASSED, CaseResult, CheckReport
+from .report import FAILED, NOT_IMPLEMENTED, PASSED, CaseResult, CheckReport, Hint
 
 SHOWN_FAILURES = 5
 """At most this many failing cases are shown in full."""
@@ -35,7 +35,7 @@ def headline(report: CheckReport) -> str:
         return f"{icon} {report.function} failed {failed} of {total} checks."
     if report.status == NOT_IMPLEMENTED:
         return (f"{icon} {report.function} is not implemented yet: write it in its cell, run the "
-                f"cell, then run ccd.check({report.function}) again.")
+                f"cell, then run its check again.")
     return f"{icon} {report.message}"
 
 
@@ -50,7 +50,7 @@ def to_text(report: CheckReport) -> str:
                   f"    expected: {result.expected}", f"    got:      {result.got}"]
         if result.error is not None and result.error.line_number:
             lines.append(f"    at line {result.error.line_number}: {result.error.line}")
-        lines += [f"    hint [{hint.code}]: {hint.message}" for hint in result.hints]
+        lines += [f"    hint [{h.code}]: {_hint_text(h, report.main_hint)}" for h in result.hints]
     lines += _more_failures(report, len(shown))
     passing = [r for r in report.cases if r.passed]
     if passing and report.failures:
@@ -80,7 +80,7 @@ def to_html(report: CheckReport) -> str:
                      f'{escape(report.main_hint.message)}</div>')
     shown = report.failures[:SHOWN_FAILURES]
     if shown:
-        parts.append(_failure_table(shown))
+        parts.append(_failure_table(shown, report.main_hint))
     parts += [f"<div>{escape(line)}</div>" for line in _more_failures(report, len(shown)) if line]
     parts.append(_passing_block(report))
     parts += [f'<div style="color:#5a6470;margin-top:4px">{escape(n)}</div>' for n in report.notes]
@@ -90,24 +90,29 @@ def to_html(report: CheckReport) -> str:
 _CELL = 'style="text-align:left;vertical-align:top;padding:4px 8px;border-top:1px solid #d8dce0"'
 
 
-def _failure_table(results: tuple[CaseResult, ...]) -> str:
+def _failure_table(results: tuple[CaseResult, ...], main: Hint | None) -> str:
     head = "".join(f'<th {_CELL}>{title}</th>'
-                   for title in ("", "input", "expected", "you returned", "likely mistake"))
-    rows = "".join(_failure_row(result) for result in results)
+                   for title in ("", "input", "expected", "what came back", "likely mistake"))
+    rows = "".join(_failure_row(result, main) for result in results)
     return ('<table style="border-collapse:collapse;margin-top:6px;background:#ffffff;'
             f'color:#1f2328;width:100%"><tr>{head}</tr>{rows}</table>')
 
 
-def _failure_row(result: CaseResult) -> str:
+def _hint_text(hint: Hint, main: Hint | None) -> str:
+    """The hint's message, or a pointer to the headline when it is the same."""
+    return "Same mistake as above." if main is not None and hint == main else hint.message
+
+
+def _failure_row(result: CaseResult, main: Hint | None) -> str:
     call = (f'<code>{escape(result.case.call)}</code><br>'
             f'<span style="color:#5a6470">{escape(result.case.note)}</span>')
     got = escape(result.got)
     if result.error is not None and result.error.line_number:
         got += (f'<br><span style="color:#5a6470">at line {result.error.line_number}:</span> '
                 f'<code>{escape(result.error.line)}</code>')
-    hints = "<br>".join(f'{escape(h.message)} <span style="color:#8a939c">[{h.code}]</span>'
-                        for h in result.hints)
-    cells = [f'<span style="color:#b03a2e;font-weight:bold">✘</span>', call,
+    hints = "<br>".join(f'{escape(_hint_text(h, main))} <span style="color:#8a939c">[{h.code}]'
+                        '</span>' for h in result.hints)
+    cells = ['<span style="color:#b03a2e;font-weight:bold">✘</span>', call,
              escape(result.expected), got, hints]
     return "<tr>" + "".join(f"<td {_CELL}>{cell}</td>" for cell in cells) + "</tr>"
 

@@ -130,7 +130,7 @@ class CheckReport:
     def main_hint(self) -> Hint | None:
         """The most frequent hint among the failing cases."""
         codes = self.hint_codes
-        hints = (h for result in self.failures for h in result.hints if codes and h.code == codes[0])
+        hints = (h for r in self.failures for h in r.hints if codes and h.code == codes[0])
         return next(hints, None)
 
     @property

@@ -8,8 +8,9 @@ A check is a list of :class:`~ccd.checks.report.Case` plus two functions:
 from __future__ import annotations
 
 import copy
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
-from typing import Any, Callable, Sequence
+from typing import Any
 
 from ..student import StudentError
 from .report import FAILED, NOT_IMPLEMENTED, PASSED, Case, CaseResult, CheckReport, Hint
@@ -91,7 +92,7 @@ ERROR_HINTS = (
      "The recursion never stops: the call for joint 0 must not call the function again."),
     ("TooSlow", "too_slow",
      "Your function ran for more than a second and was stopped: is there a loop that never ends?"),
-    ("angle must be a finite number of radians, got nan", "nan_angle",
+    (("finite number of radians", "nan"), "nan_angle",
      "Your step passed an angle NaN (not a number) to chain.rotate_around: check the angle "
      "function first, on zero and parallel vectors."),
     ("axis must be a non-zero", "zero_axis",
@@ -115,7 +116,8 @@ def error_hints(error: StudentError) -> tuple[Hint, ...]:
     ['zero_division']
     """
     for marker, code, message in ERROR_HINTS:
-        if marker in error.exception:
+        markers = (marker,) if isinstance(marker, str) else marker
+        if all(m in error.exception for m in markers):
             return (Hint(code, message),)
     where = f" (line {error.line_number}: {error.line})" if error.line_number else ""
     return (Hint("raised", f"Your function raised {error.exception}{where}."),)

@@ -11,7 +11,8 @@ import io
 import signal
 import threading
 import warnings
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 

@@ -84,6 +84,7 @@ def execute_notebook(notebook: nbformat.NotebookNode, cwd: Path) -> nbformat.Not
                             resources={"metadata": {"path": str(cwd)}})
     executed = client.execute()
     executed.metadata.pop("widgets", None)
+    executed.metadata["language_info"] = notebook.metadata.get("language_info", {})
     return executed
 
 
@@ -119,8 +120,8 @@ def _fully_executed(notebook: nbformat.NotebookNode) -> bool:
 
 
 def _text(notebook: nbformat.NotebookNode) -> str:
-    for cell in notebook.cells:
-        cell.pop("id", None)
+    for index, cell in enumerate(notebook.cells):
+        cell["id"] = str(index)
     return nbformat.writes(notebook)
 
 

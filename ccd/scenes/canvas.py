@@ -10,7 +10,7 @@ Nothing here knows about CCD: the scenes of :mod:`ccd.scenes` drive it.
 from __future__ import annotations
 
 import pathlib
-from typing import Callable
+from collections.abc import Callable
 
 import anywidget
 import traitlets
@@ -29,7 +29,8 @@ class SceneCanvas(anywidget.AnyWidget):
     config : dict
         Static settings (``width``, ``height``, ``extent``, ``reach``, ``center``).
     on_key : callable, optional
-        Called with ``"left"``, ``"right"``, ``"up"``, ``"down"``, ``"v"`` or ``"b"``.
+        Called with ``"left"``, ``"right"``, ``"up"``, ``"down"``, ``"v"`` or ``"b"``
+        at each key press on the canvas (auto-repeats included).
     on_views : callable, optional
         Called with the number of views open in front ends, when it changes.
 

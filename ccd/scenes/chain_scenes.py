@@ -9,7 +9,8 @@ effector e visibly converges on t over the frames.
 
 from __future__ import annotations
 
-from typing import Callable
+import time
+from collections.abc import Callable
 
 import ipywidgets
 import numpy as np
@@ -22,6 +23,8 @@ from .loop import FrameLoop
 
 KEY_STEP = 0.05
 """How far one key press moves the target."""
+SLIDER_PERIOD = 0.1
+"""While playing, the sliders follow the target at most this often (seconds)."""
 KEY_MOVES = {"left": (0, -1), "right": (0, 1), "down": (1, -1), "up": (1, 1),
              "b": (2, -1), "v": (2, 1)}
 """Key → (axis, sign); V moves the target up Oz, B down (as TargetController.cs)."""
@@ -50,6 +53,8 @@ class ChainScene(Scene):
         self._frame_count = 0
         self._playing = False
         self._syncing = False
+        self._sliders_synced = 0.0
+        self._sliders_stale = False
         self._sent: tuple | None = None
         self._unsent = 0
         self._loop = FrameLoop(self._tick)
@@ -131,8 +136,19 @@ class ChainScene(Scene):
 
     @guarded
     def _tick(self) -> None:
-        if self._playing:
-            self._advance()
+        if not self._playing:
+            return
+        self._advance()
+        if self._sliders_stale and time.monotonic() - self._sliders_synced > SLIDER_PERIOD:
+            self._sync_sliders()
+
+    def _moved(self, target: np.ndarray, keys, distance: float) -> np.ndarray:
+        target, bound = target.copy(), self._bound()
+        for key in keys:
+            axis, sign = KEY_MOVES[key]
+            if axis < self.dim:
+                target[axis] = float(np.clip(target[axis] + sign * distance, -bound, bound))
+        return target
 
     def _target_moved(self) -> None:
         if self._playing:
@@ -171,7 +187,7 @@ class ChainScene(Scene):
         reach = self.chain.reach
         extent = self._bound() + 0.15
         return {"width": 640, "height": 480, "extent": extent, "reach": reach,
-                "center": [0.0, 0.0, reach * 0.3]}
+                "center": [0.0, 0.0, reach * 0.2]}
 
     def _bound(self) -> float:
         return round(self.chain.reach + 0.5, 1)
@@ -193,7 +209,7 @@ class ChainScene(Scene):
             ipywidgets.FloatSlider(value=float(np.clip(v, -bound, bound)), min=-bound,
                                    max=bound, step=0.01, description=f"target {axis}",
                                    continuous_update=True, readout_format=".2f")
-            for axis, v in zip("xyz", self._target)
+            for axis, v in zip("xyz"[:self.dim], self._target, strict=True)
         ]
         for slider in self._sliders:
             slider.observe(self._on_slider, names="value")
@@ -206,9 +222,10 @@ class ChainScene(Scene):
         return [ipywidgets.HBox([self._play_button, reset]), *self._sliders]
 
     def _sync_sliders(self) -> None:
+        self._sliders_stale, self._sliders_synced = False, time.monotonic()
         self._syncing = True
         try:
-            for slider, v in zip(self._sliders, self._target):
+            for slider, v in zip(self._sliders, self._target, strict=True):
                 slider.value = float(np.clip(v, slider.min, slider.max))
         finally:
             self._syncing = False
@@ -233,13 +250,15 @@ class ChainScene(Scene):
 
     @guarded
     def _on_key(self, key: str) -> None:
-        axis, sign = KEY_MOVES.get(key, (None, 0))
-        if axis is None or axis >= self.dim:
+        """A key pressed on the canvas: ← → ↑ ↓ (and V B in 3D) move the target."""
+        if key not in KEY_MOVES or KEY_MOVES[key][0] >= self.dim:
             return
-        target = self._target.copy()
-        bound = self._bound()
-        target[axis] = float(np.clip(target[axis] + sign * KEY_STEP, -bound, bound))
-        self.target = target
+        self._target = self._moved(self._target, [key], KEY_STEP)
+        self._target_moved()
+        if self._playing:
+            self._sliders_stale = True  # the frame loop syncs them, at most every 0.1 s
+        else:
+            self._sync_sliders()
 
     @guarded
     def _on_play_button(self, change) -> None:

@@ -9,7 +9,7 @@ the scene is driven by ``step_once()`` instead.
 from __future__ import annotations
 
 import asyncio
-from typing import Callable
+from collections.abc import Callable
 
 FRAME_RATE = 60.0
 
@@ -40,6 +40,11 @@ class FrameLoop:
         self._tick = tick
         self._period = 1.0 / rate
         self._task: asyncio.Task | None = None
+
+    @property
+    def rate(self) -> float:
+        """Frames per second asked for."""
+        return 1.0 / self._period
 
     @property
     def running(self) -> bool:

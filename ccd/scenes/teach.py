@@ -5,17 +5,18 @@ own ``forward_kinematics_2d(lengths, thetas)``.
 from __future__ import annotations
 
 import math
-from typing import Callable
+from collections.abc import Callable
 
 import ipywidgets
 import numpy as np
 
-from ..chain import _as_lengths
+from ..chain import Chain
 from ..student import StudentError, call_student
 from .base import Scene, guarded, latest_definition
 
 
-def check_points(points, lengths: np.ndarray, function: str = "forward_kinematics_2d") -> np.ndarray:
+def check_points(points, lengths: np.ndarray,
+                 function: str = "forward_kinematics_2d") -> np.ndarray:
     """`points` as an ``(n + 1, 2)`` array, or a ValueError saying what is wrong with it.
 
     Checks what the chain needs to be drawn: the shape (q_0 … q_{n−1}, e), finite
@@ -29,7 +30,7 @@ def check_points(points, lengths: np.ndarray, function: str = "forward_kinematic
     >>> check_points([[1, 0], [2, 0]], np.array([1.0]))
     Traceback (most recent call last):
     ...
-    ValueError: forward_kinematics_2d: q_0 (row 0) is at (1, 0); the root must be at the origin (0, 0)
+    ValueError: forward_kinematics_2d: q_0 (row 0) is at (1, 0); the root must be at the ...
     """
     n = len(lengths)
     if points is None:
@@ -92,7 +93,7 @@ class TeachPanel(Scene):
 
     def __init__(self, forward_kinematics_2d: Callable, lengths, thetas=None) -> None:
         self._function = forward_kinematics_2d
-        self._lengths = _as_lengths(lengths)
+        self._lengths = Chain.straight(lengths).lengths
         self._thetas = self._as_thetas(np.zeros(len(self._lengths)) if thetas is None else thetas)
         self._points: np.ndarray | None = None
         self._student_error: StudentError | None = None
@@ -109,7 +110,7 @@ class TeachPanel(Scene):
     @thetas.setter
     def thetas(self, value) -> None:
         self._thetas = self._as_thetas(value)
-        for slider, theta in zip(self._sliders, self._thetas):
+        for slider, theta in zip(self._sliders, self._thetas, strict=True):
             slider.value = float(theta)
         self._redraw()
 
@@ -155,7 +156,8 @@ class TeachPanel(Scene):
                     "lines": self._readout_lines(effector)})
 
     def _readout_lines(self, effector) -> list[str]:
-        lines = [f"θ_{i} = {t:+.2f} rad ({math.degrees(t):+.0f}°)" for i, t in enumerate(self._thetas)]
+        lines = [f"θ_{i} = {t:+.2f} rad ({math.degrees(t):+.0f}°)"
+                 for i, t in enumerate(self._thetas)]
         if effector is not None:
             lines.append(f"e = ({effector[0]:.3f}, {effector[1]:.3f})")
         return lines

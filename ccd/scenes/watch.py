@@ -8,8 +8,8 @@ student's ``clock_inverse(x, y)`` finds θ to set the watch to a given time. At
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import ipywidgets
 import numpy as np
@@ -167,6 +167,9 @@ class WatchScene(Scene):
         Returns the θ it gave (None if it failed; the banner says why).
         """
         wanted = WatchTime(int(hours), int(minutes))
+        if not (1 <= wanted.hours <= 12 and 0 <= wanted.minutes <= 59):
+            raise ValueError(f"a time is 1 … 12 hours and 0 … 59 minutes, got {hours}h{minutes}")
+        self._hours.value, self._minutes.value = wanted.hours, wanted.minutes
         x, y = minute_hand_tip(wanted.minutes)
         theta = self._run_inverse(x, y)
         if theta is not None:
@@ -254,11 +257,13 @@ def _as_theta(value, function: str) -> float:
 
 
 def _set_message(wanted: WatchTime, x: float, y: float, theta: float) -> str:
-    asked = f"{wanted}: the minute hand's tip is at ({x:.3f}, {y:.3f}); clock_inverse gives θ = {theta:.3f}"
+    asked = (f"{wanted}: the minute hand's tip is at ({x:.3f}, {y:.3f}); "
+             f"clock_inverse gives θ = {theta:.3f}")
     reads = watch_time(theta)
     if reads == wanted:
         return f"{asked}, and the watch reads {reads}."
     other = angle_for_time(theta, wanted)
-    hint = f"; θ {'−' if other < theta else '+'} 2π = {other:.3f} reads {wanted}" if other is not None else ""
+    hint = "" if other is None else (
+        f"; θ {'−' if other < theta else '+'} 2π = {other:.3f} reads {wanted}")
     return (f"{asked}: the minute hand is right but the watch reads {reads}: "
             f"f⁻¹ only sees the position, not the hour{hint}.")

@@ -1,1 +1,1 @@
-"""Browser tests: JupyterLab in headless Chromium (package so the harness does not shadow jupyterlab)."""
+"""Browser tests (a package, so that the harness module does not shadow jupyterlab)."""

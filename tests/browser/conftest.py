@@ -16,10 +16,8 @@ import pytest
 
 from . import jupyterlab as lab
 
-#: Console messages of JupyterLab itself that are not errors of the course.
-IGNORED_CONSOLE = (
-    "Failed to load resource: the server responded with a status of 404",
-)
+#: Console messages of JupyterLab itself that are not errors of the course (none so far).
+IGNORED_CONSOLE: tuple[str, ...] = ()
 
 
 @pytest.hookimpl(wrapper=True)

@@ -72,8 +72,11 @@ class LabServer:
         return f"http://127.0.0.1:{self.port}"
 
     def notebook_url(self, name: str) -> str:
-        """URL opening notebook ``name`` (relative to the root dir) in JupyterLab."""
-        return f"{self.base_url}/lab/tree/{name}?token={self.token}"
+        """URL opening notebook ``name`` (relative to the root dir) in JupyterLab.
+
+        ``reset`` empties the saved workspace, so tabs of earlier tests do not reopen.
+        """
+        return f"{self.base_url}/lab/tree/{name}?reset&token={self.token}"
 
     def log_tail(self, n_chars: int = 3000) -> str:
         """The end of the server's log, for failure messages."""
@@ -295,12 +298,19 @@ def notebook_state(page: Any) -> NotebookState | None:
     return NotebookState(raw["kernel"], [c["count"] for c in code], running)
 
 
+CURRENT_PATH_IS_JS = """name => {
+  const app = window.jupyterapp;
+  const panel = app && app.shell && app.shell.currentWidget;
+  return !!(panel && panel.context && panel.context.path === name && panel.content);
+}"""
+
+
 def open_notebook(page: Any, server: LabServer, name: str, timeout: float = 60.0) -> None:
     """Open notebook ``name`` and wait for the JupyterLab shell and an idle kernel."""
     page.goto(server.notebook_url(name), timeout=timeout * 1000)
-    page.wait_for_function("() => window.jupyterapp && window.jupyterapp.shell",
-                           timeout=timeout * 1000)
-    page.wait_for_selector(".jp-NotebookPanel .jp-Notebook .jp-Cell", timeout=timeout * 1000)
+    page.wait_for_function(CURRENT_PATH_IS_JS, arg=name, timeout=timeout * 1000)
+    page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Cell").first.wait_for(
+        state="visible", timeout=timeout * 1000)
     wait_kernel_idle(page, timeout)
 
 
@@ -332,10 +342,16 @@ def _started(page: Any, before: list[int | None]) -> bool:
     return state is not None and (not state.idle or state.counts != before)
 
 
-def run_all_once(page: Any, start_timeout: float, timeout: float) -> bool:
+def issue_run_all(page: Any) -> None:
+    """Ask JupyterLab to run all cells (command ``runmenu:run-all``)."""
+    execute_command(page, RUN_ALL)
+
+
+def run_all_once(page: Any, start_timeout: float, timeout: float,
+                 issue: Callable[[Any], None] = issue_run_all) -> bool:
     """Issue Run All; wait for the run to finish. ``False`` if it never started."""
     before = wait_kernel_idle(page, timeout).counts
-    execute_command(page, RUN_ALL)
+    issue(page)
     try:
         wait_until(lambda: _started(page, before), start_timeout, "Run All to start", 0.1)
     except TimeoutError:
@@ -357,21 +373,23 @@ def settle_idle(page: Any, timeout: float, quiet: float = 1.0) -> NotebookState:
     return state
 
 
-def run_all(page: Any, timeout: float = 90.0, attempts: int = 3,
-            start_timeout: float = 10.0) -> RunResult:
+def run_all(page: Any, timeout: float = 90.0, attempts: int = 3, start_timeout: float = 10.0,
+            issue: Callable[[Any], None] = issue_run_all) -> RunResult:
     """Run all cells (command ``runmenu:run-all``) and check that they really ran.
 
     Right after a fresh start JupyterLab sometimes drops a Run All: no cell runs. This is
     detected (nothing started, or code cells left without an execution count while no
     error output explains it) and Run All is issued again, up to ``attempts`` times.
+    ``issue`` sends the request (replaceable, to test this very retry).
     """
-    began = time.monotonic()
-    for attempt in range(1, attempts + 1):
-        started = run_all_once(page, start_timeout, timeout)
+    began, done = time.monotonic(), 0
+    while done < attempts:
+        done += 1
+        started = run_all_once(page, start_timeout, timeout, issue)
         unexecuted = wait_kernel_idle(page, timeout).unexecuted
         if started and (not unexecuted or error_outputs(page)):
             break
-    return RunResult(attempt, time.monotonic() - began, unexecuted)
+    return RunResult(done, time.monotonic() - began, unexecuted)
 
 
 # --------------------------------------------------------------------------- errors
@@ -407,6 +425,8 @@ DOM_ERRORS_JS = """([stderrMime, widgetTexts]) => {
       if (t.includes(w) && !el.querySelector('.jp-OutputArea-output'))
         found.push(`widget error: ${text(el)}`);
   });
+  document.querySelectorAll('.jupyter-widgets-error-widget')
+    .forEach(el => found.push(`widget error view: ${text(el)}`));
   return found;
 }"""
 
@@ -447,6 +467,13 @@ def artifacts_dir() -> Path:
     folder = Path(os.environ.get("CCD_ARTIFACTS") or REPO_ROOT / "artifacts")
     folder.mkdir(parents=True, exist_ok=True)
     return folder
+
+
+def centre_in_view(element: Any) -> Any:
+    """Scroll the notebook so that ``element`` sits in the middle of the view; return it."""
+    element.evaluate("el => el.scrollIntoView({block: 'center', inline: 'nearest'})")
+    time.sleep(0.3)
+    return element
 
 
 def save_screenshot(target: Any, name: str) -> Path:

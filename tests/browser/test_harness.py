@@ -58,7 +58,7 @@ def test_errors_are_reported(page: Any, lab_server: lab.LabServer,
     report = "\n".join(lab.all_errors(page, console_log))
     assert result.attempts == 1, "an error must not be mistaken for a dropped Run All"
     assert result.unexecuted == [5], "the cell after the error does not run"
-    for expected in ("deliberate stderr", "Error displaying widget", "never loaded",
+    for expected in ("deliberate stderr", "Error displaying widget", "widget error view",
                      "deliberate console error", "ValueError: deliberate error"):
         assert expected in report, f"{expected!r} not reported in:\n{report}"
 
@@ -75,3 +75,17 @@ def test_unexecuted_cells_are_detected(page: Any, lab_server: lab.LabServer,
     assert result.unexecuted == []
     assert lab.all_errors(page, console_log) == []
     lab.save_screenshot(page, "harness-clean")
+
+
+def test_dropped_run_all_is_retried(page: Any, lab_server: lab.LabServer) -> None:
+    """A Run All that runs nothing (seen after a fresh start) is detected and reissued."""
+    name = write_notebook(lab_server.root_dir, "dropped.ipynb", ["a = 1", "b = a + 1"])
+    lab.open_notebook(page, lab_server, name)
+    issued: list[int] = []
+
+    def drop_first(page_: Any) -> None:
+        issued.append(len(issued))
+        if len(issued) > 1:
+            lab.issue_run_all(page_)
+    result = lab.run_all(page, start_timeout=3.0, issue=drop_first)
+    assert (result.attempts, result.unexecuted) == (2, [])

@@ -125,8 +125,7 @@ def drive_chain_scene(page: Any, console_log: lab.ConsoleLog, kind: str, shot: s
     end = lab.wait_converged(scene, goal, EPSILON)
     assert end.frame > start.frame, f"no frame played: {start.frame} -> {end.frame}"
     assert_no_errors(page, scene, console_log)
-    scene.scroll_into_view_if_needed()
-    lab.save_screenshot(page, shot)
+    lab.save_screenshot(lab.centre_in_view(scene).page, shot)
 
 
 def drag_on_canvas(page: Any, canvas: Any, dx: float = 120, dy: float = 60) -> None:
@@ -171,4 +170,4 @@ def test_clock_hand_watch_renders(page: Any, console_log: lab.ConsoleLog,
     run_notebook(page)
     scene = lab.scene_locator(page, "watch")
     assert_no_errors(page, scene, console_log)
-    lab.save_screenshot(page, "01_clock_hand-watch")
+    lab.save_screenshot(lab.centre_in_view(scene).page, "01_clock_hand-watch")

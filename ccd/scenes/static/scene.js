@@ -155,14 +155,14 @@ function drawPlane(ctx, width, height, config, frame) {
 // ---------------------------------------------------------------- 3D view
 function camera(view, width, height, config) {
   const c = config.center || [0, 0, 0];
-  const distance = (config.extent || 3) * 3.2;
+  const distance = (config.extent || 3) * 2.3;
   const cp = Math.cos(view.pitch), sp = Math.sin(view.pitch);
   const eye = [c[0] + distance * cp * Math.cos(view.yaw), c[1] + distance * cp * Math.sin(view.yaw),
     c[2] + distance * sp];
   const f = normalise([c[0] - eye[0], c[1] - eye[1], c[2] - eye[2]]);
   const r = normalise(cross(f, [0, 0, 1]));
   const u = cross(r, f);
-  const focal = Math.min(width, height) * 1.45;
+  const focal = Math.min(width, height) * 1.25;
   const project = (p) => {
     const d = [p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]];
     const z = Math.max(dot(d, f), 1e-3);
@@ -369,6 +369,7 @@ function orbit(canvas, view, redraw) {
   canvas.addEventListener("pointercancel", release);
 }
 
+// Each key press (auto-repeats included) moves the target by one step in the kernel.
 function keyboard(canvas, model) {
   canvas.addEventListener("keydown", (event) => {
     const key = KEYS[event.key];
@@ -377,7 +378,9 @@ function keyboard(canvas, model) {
     event.stopPropagation();
     model.send({ type: "key", key });
   });
+  // JupyterLab focuses the notebook on mousedown: take the focus back once the click is over.
   canvas.addEventListener("pointerdown", () => canvas.focus());
+  canvas.addEventListener("click", () => canvas.focus());
 }
 
 function render({ model, el }) {

@@ -1,0 +1,103 @@
+"""``ccd.check(f)``: check one of the student's functions and say precisely what is wrong.
+
+The function is found by its name (the fixed contract of the course). The
+checks verify properties — never a copy of a solution — on cases from the
+course and on seeded random cases, and turn the failures into hints that name
+the likely mistake.
+
+Examples
+--------
+>>> import numpy as np
+>>> def clock_forward(theta):
+...     return np.array([np.cos(theta), np.sin(theta)])
+>>> check(clock_forward).passed
+True
+>>> def clock_inverse(x, y):
+...     raise NotImplementedError("write me")
+>>> check(clock_inverse).status
+'not_implemented'
+"""
+
+from __future__ import annotations
+
+import os
+import traceback
+from collections.abc import Callable
+from typing import Any
+
+from . import chain2d, chain3d, clock
+from .report import (
+    INTERNAL_ERROR,
+    NOT_CALLABLE,
+    UNKNOWN_FUNCTION,
+    Case,
+    CaseResult,
+    CheckReport,
+    Hint,
+)
+from .runner import Check, run_check
+
+__all__ = ["check", "CHECKS", "CheckReport", "CaseResult", "Case", "Hint"]
+
+CHECKS: dict[str, Callable[[], Check]] = {
+    "clock_forward": clock.forward_check,
+    "clock_inverse": clock.inverse_check,
+    "forward_kinematics_2d": chain2d.forward_kinematics_check,
+    "compute_angle_2d": chain2d.angle_check,
+    "ccd_step_2d": chain2d.step_check,
+    "compute_rotation_3d": chain3d.rotation_check,
+    "ccd_step_3d": chain3d.step_check,
+}
+"""The functions of the contract, by name, and how to build their check."""
+
+
+def check(function: Any) -> CheckReport:
+    """Check the student's `function` (one of :data:`CHECKS`, found by its ``__name__``).
+
+    Never raises: an unknown name, a non-callable, an unwritten function or a
+    bug of the check itself all give a report saying so.
+
+    Parameters
+    ----------
+    function : callable
+        The student's function, e.g. ``clock_inverse`` (the function itself, no quotes).
+
+    Returns
+    -------
+    CheckReport
+        ``report.passed`` says whether it passed; a notebook shows the report as HTML.
+    """
+    if not callable(function):
+        return CheckReport(_name_of(function), NOT_CALLABLE, message=_not_callable(function))
+    name = getattr(function, "__name__", "")
+    if name not in CHECKS:
+        return CheckReport(str(name), UNKNOWN_FUNCTION, message=_unknown(name))
+    try:
+        return run_check(function, CHECKS[name]())
+    except Exception as exc:  # a bug of the check must not look like the student's
+        return CheckReport(name, INTERNAL_ERROR, message=_internal_error(name, exc))
+
+
+def _name_of(value: Any) -> str:
+    return value if isinstance(value, str) else type(value).__name__
+
+
+def _not_callable(value: Any) -> str:
+    if isinstance(value, str):
+        return (f"ccd.check needs the function itself, without quotes: "
+                f"ccd.check({value}), not ccd.check({value!r}).")
+    return (f"ccd.check needs one of your functions, e.g. ccd.check(clock_inverse); "
+            f"it got a {type(value).__name__}, which cannot be called.")
+
+
+def _unknown(name: str) -> str:
+    names = ", ".join(CHECKS)
+    return (f"There is no check for a function named {name!r}. The functions that can be "
+            f"checked are: {names}. Keep the name given in the exercise.")
+
+
+def _internal_error(name: str, exc: Exception) -> str:
+    frame = traceback.extract_tb(exc.__traceback__)[-1]
+    where = f"{os.path.basename(frame.filename)}, line {frame.lineno}"
+    return (f"The check of {name} itself failed ({type(exc).__name__}: {exc}, in {where}). "
+            "This is a bug in the course, not in your code: please tell your teacher.")

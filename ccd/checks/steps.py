@@ -1,0 +1,224 @@
+"""Checks of a CCD step, in 2D or 3D, from the rotations it made.
+
+The student's ``ccd_step_2d`` / ``ccd_step_3d`` runs on a
+:class:`~ccd.recording.RecordingChain`; the recorded rotations must turn
+q_joint, q_joint−1, …, q_0 once each, in that order, each leaving q_i p_e
+pointing toward q_i p_t (unless a vector is zero), never moving the effector
+away from the target. A joint may be skipped only when it needed no turn.
+"""
+
+from __future__ import annotations
+
+from functools import partial
+
+import numpy as np
+
+from ..chain import Chain
+from ..geometry import rotation_matrix_2d, rotation_matrix_3d
+from ..recording import RecordingChain, Rotation
+from .formatting import fmt_number, fmt_points, fmt_vector
+from .properties import TINY, aligned, close, first_hint
+from .report import Case, Hint
+from .runner import Check, Verdict
+
+REACHED = 1e-6
+"""An effector this close to the target needs no more turns."""
+
+
+def step_case(points, target, joint: int, note: str, dim: int) -> Case:
+    """A case of ``ccd_step_{dim}d``: the chain through `points`, the `target`, the `joint`."""
+    name = f"ccd_step_{dim}d"
+    call = (f"{name}(Chain.from_points({fmt_points(points)}), "
+            f"target={fmt_vector(target)}, joint={joint})")
+    points = tuple(tuple(float(x) for x in p) for p in points)
+    return Case(call, (points, tuple(float(x) for x in target), int(joint)), note)
+
+
+def make_step_check(cases: list[Case], dim: int) -> Check:
+    """The check of a CCD step on `cases` (built by :func:`step_case`)."""
+    return Check(cases, _expected, partial(_judge, dim=dim), prepare=_prepare)
+
+
+def _prepare(case: Case) -> tuple:
+    points, target, joint = case.inputs
+    return RecordingChain(np.array(points)), np.array(target), joint
+
+
+def _expected(case: Case) -> str:
+    joint = case.inputs[2]
+    order = ", ".join(f"q_{i}" for i in range(joint, -1, -1))
+    return (f"{order} turned once each, in this order; each turn about q_i makes q_i p_e "
+            "point toward q_i p_t")
+
+
+def _judge(case: Case, args: tuple, value, dim: int) -> Verdict:
+    chain, target, joint = args
+    start = np.array(case.inputs[0])
+    rotations = list(chain.rotations)
+    hints = _order_hints(rotations, start, target, joint, dim)
+    hints += tuple(h for h in (_turn_hint(r, target, dim) for r in rotations) if h is not None)
+    if not close(chain.points, rotations[-1].after if rotations else start):
+        hints += (Hint("moved_outside", "The chain moved without chain.rotate_around: move it "
+                       "only with chain.rotate_around."),)
+    unique = tuple({h.code: h for h in reversed(hints)}.values())[::-1]
+    return Verdict(_describe(rotations, start, target), unique)
+
+
+# ------------------------------------------------------------------ order of the turns
+def _order_hints(rotations: list[Rotation], start, target, joint: int, dim: int) -> tuple:
+    turned = [r.joint for r in rotations]
+    wanted = list(range(joint, -1, -1))
+    if turned == wanted or _skips_harmless(rotations, start, target, wanted):
+        return ()
+    return (_order_hint(turned, rotations, start, target, joint, dim),)
+
+
+def _skips_harmless(rotations: list[Rotation], start, target, wanted: list[int]) -> bool:
+    turned = [r.joint for r in rotations]
+    if any(j not in wanted for j in turned) or turned != sorted(set(turned), reverse=True):
+        return False
+    for j in set(wanted) - set(turned):
+        earlier = [r for r in rotations if r.joint > j]
+        points = earlier[-1].after if earlier else start
+        if not _needs_no_turn(points, j, target):
+            return False
+    return True
+
+
+def _needs_no_turn(points, i: int, target) -> bool:
+    to_effector, to_target = points[-1] - points[i], target - points[i]
+    return (np.linalg.norm(points[-1] - target) < REACHED or _degenerate(points, i, target)
+            or aligned(to_effector, to_target))
+
+
+def _degenerate(points, i: int, target) -> bool:
+    return min(np.linalg.norm(points[-1] - points[i]), np.linalg.norm(target - points[i])) < TINY
+
+
+def _order_hint(turned, rotations, start, target, joint: int, dim: int) -> Hint:
+    name = f"ccd_step_{dim}d"
+    wanted = list(range(joint, -1, -1))
+    mine, theirs = _joint_list(turned), _joint_list(wanted)
+    if not turned:
+        return Hint("nothing_turned", "Your step turned no joint: call chain.rotate_around "
+                    f"for each joint, from q_{joint} down to q_0.")
+    if max(turned) > joint:
+        return Hint("joint_ignored", f"Your step started at q_{turned[0]}, but joint = {joint}: "
+                    "start at the joint you are given (it is not always n − 1).")
+    if len(set(turned)) < len(turned):
+        return Hint("same_joint_twice", f"A joint turned more than once ({mine}): in one step, "
+                    f"each of {theirs} turns exactly once.")
+    if joint > 0 and turned == wanted[::-1]:
+        return Hint("from_root", f"Your step goes from the root up ({mine}): CCD starts at the "
+                    f"joint next to the effector and goes down to the root ({theirs}).")
+    if turned == wanted[: len(turned)]:
+        return _stopped_hint(turned, rotations, joint, name, float(np.sum(_lengths(start))), target)
+    return Hint("wrong_order", f"Your step turned {mine}; it should turn {theirs}, in this order.")
+
+
+def _stopped_hint(turned, rotations, joint, name, reach, target) -> Hint:
+    if np.linalg.norm(rotations[-1].after[-1] - target) < 0.05 * reach:
+        return Hint("stopped_early", "Your step stopped before q_0 because the effector was close "
+                    "to the target: here a step always turns every joint down to q_0 (no ε "
+                    "test is needed, see question 4).")
+    if turned == list(range(joint, 0, -1)):
+        return Hint("root_skipped", "The root q_0 never turned: the seed's test 'if i > 1' stops "
+                    "one joint too early. The course turns q_0 too: go on while joint > 0, "
+                    "with joint − 1.")
+    if len(turned) == 1:
+        return Hint("no_recursion", f"Only q_{joint} turned: then go on with joint − 1 "
+                    f"({name}(chain, target, joint - 1)), down to q_0.")
+    return Hint("missing_joints", f"Your step turned only {_joint_list(turned)}; it must go on "
+                "down to q_0.")
+
+
+def _joint_list(joints) -> str:
+    return ", ".join(f"q_{j}" for j in joints) or "nothing"
+
+
+def _lengths(points) -> np.ndarray:
+    return np.linalg.norm(np.diff(np.asarray(points), axis=0), axis=1)
+
+
+# ------------------------------------------------------------------ each turn
+def _turn_hint(r: Rotation, target, dim: int) -> Hint | None:
+    i, before, after = r.joint, r.before, r.after
+    if _degenerate(before, i, target):
+        return None
+    farther = _distance(after, target) > _distance(before, target) * (1 + 1e-9) + 1e-12
+    if aligned(after[-1] - after[i], target - after[i]) and not farther:
+        return None
+    toward = partial(_aligns, r, target)
+    angle_function = "compute_angle_2d" if dim == 2 else "compute_rotation_3d"
+    check_first = f"(Check {angle_function} first: ccd.check({angle_function}).)"
+    found = first_hint([
+        (Hint("wrong_sign", f"Turning q_{i} moved the effector away from the target: the turn "
+              f"goes the wrong way (it turns q_{i} p_t onto q_{i} p_e instead of q_{i} p_e onto "
+              f"q_{i} p_t). {check_first}"), lambda: toward(-r.angle)),
+        (Hint("degrees", "The angle given to chain.rotate_around seems to be in degrees; it "
+              "takes radians."), lambda: toward(np.deg2rad(r.angle))),
+        (Hint("vector_reversed", f"After turning q_{i}, q_{i} p_e points exactly away from the "
+              f"target: one of your vectors is reversed (q_{i} p_e = p_e − p_{i}, "
+              f"q_{i} p_t = p_t − p_{i})."), lambda: aligned(after[i] - after[-1],
+                                                              target - after[i])),
+        (Hint("vectors_from_origin", f"Your angle for q_{i} was computed between the positions "
+              f"p_e and p_t (arrows from the origin), not between the vectors q_{i} p_e and "
+              f"q_{i} p_t (arrows from the joint)."), lambda: _from_origin(r, target)),
+        (Hint("distance_increased", f"Turning q_{i} moved the effector farther from the target: "
+              f"|p_e p_t| must never grow."), lambda: farther),
+        (Hint("not_aligned", f"After turning q_{i}, q_{i} p_e does not point toward q_{i} p_t "
+              f"(see what your step did). {check_first}"), lambda: True)])
+    return found[0]
+
+
+def _distance(points, target) -> float:
+    return float(np.linalg.norm(points[-1] - target))
+
+
+def _aligns(r: Rotation, target, angle: float) -> bool:
+    """Would turning q_i by `angle` (about the student's axis) have aligned q_i p_e with q_i p_t?"""
+    chain = Chain.from_points(r.before)
+    chain.rotate_around(r.joint, float(angle), r.axis)
+    pivot = chain.joint(r.joint)
+    return aligned(chain.effector - pivot, target - pivot)
+
+
+def _from_origin(r: Rotation, target) -> bool:
+    if np.linalg.norm(r.before[r.joint]) < TINY:
+        return False
+    dim = len(target)
+    matrix = (rotation_matrix_2d(r.angle) if dim == 2
+              else rotation_matrix_3d(r.axis, r.angle))
+    return aligned(matrix @ r.before[-1], target)
+
+
+# ------------------------------------------------------------------ what the step did
+def _describe(rotations: list[Rotation], start, target, shown: int = 6) -> str:
+    if not rotations:
+        return f"no joint turned; |p_e p_t| stayed {fmt_number(_distance(start, target), 3)}"
+    turns = ", ".join(_describe_turn(r) for r in rotations[:shown])
+    more = f", … ({len(rotations)} turns in all)" if len(rotations) > shown else ""
+    distances = [_distance(start, target)] + [_distance(r.after, target) for r in rotations]
+    trail = " → ".join(fmt_number(d, 3) for d in distances[: shown + 1])
+    text = f"turned {turns}{more}; |p_e p_t|: {trail}"
+    wrong = next((r for r in rotations if _misaligned(r, target)), None)
+    if wrong is not None:
+        i, after = wrong.joint, wrong.after
+        text += (f"; after turning q_{i}, q_{i} p_e points {_direction(after[-1] - after[i])} "
+                 f"but q_{i} p_t points {_direction(target - after[i])}")
+    return text
+
+
+def _describe_turn(r: Rotation) -> str:
+    axis = "" if r.axis is None else f" about {fmt_vector(r.axis, 3)}"
+    return f"q_{r.joint} by {fmt_number(r.angle, 3)}{axis}"
+
+
+def _misaligned(r: Rotation, target) -> bool:
+    i = r.joint
+    return not _degenerate(r.before, i, target) and not aligned(r.after[-1] - r.after[i],
+                                                                target - r.after[i])
+
+
+def _direction(v) -> str:
+    return fmt_vector(np.asarray(v) / np.linalg.norm(v), 3)

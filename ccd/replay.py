@@ -1,0 +1,152 @@
+"""Replaying CCD rotation by rotation: a small widget (slider + previous/next).
+
+:class:`RotationReplay` shows one panel per recorded rotation (the joint q_i,
+the vectors q_i p_e and q_i p_t, the angle α, and |p_e p_t| after it), drawn
+with :mod:`ccd.drawing` into an ``Output`` as a PNG image, whatever the
+matplotlib backend. :func:`replay_step` records the student's ``ccd_step_2d``
+on a :class:`~ccd.recording.RecordingChain` and replays it.
+
+Examples
+--------
+>>> replay = replay_figure_9()
+>>> replay.n_rotations
+6
+>>> replay.slider.value = 3
+>>> replay.label.value
+'rotation 3 of 6: q₀, α = 61.9°'
+"""
+
+from __future__ import annotations
+
+import html
+import io
+from collections.abc import Callable, Sequence
+
+import ipywidgets as widgets
+import numpy as np
+from IPython.display import Image
+from matplotlib.figure import Figure
+
+from .chain import Chain
+from .drawing import PALETTE, draw_chain, draw_distance, draw_rotation, tidy_axes
+from .geometry import as_vector
+from .recording import RecordingChain, Rotation
+from .student import call_student
+
+_SUBSCRIPTS = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
+
+
+class RotationReplay(widgets.VBox):
+    """A slider "rotation k of N", previous/next buttons, and the panel of rotation k.
+
+    Parameters
+    ----------
+    rotations : sequence of Rotation
+        Recorded rotations of a 2D chain (``ccd.recording.Rotation``).
+    target : array_like
+        p_t.
+    start : array_like, optional
+        The initial points, needed only when `rotations` is empty.
+
+    Rotation 0 is the initial pose.
+    """
+
+    def __init__(self, rotations: Sequence[Rotation], target, start=None) -> None:
+        self.rotations = list(rotations)
+        self.target = as_vector(target, 2, "target")
+        if not self.rotations and start is None:
+            raise ValueError("give the initial points `start` when there is no rotation")
+        self.start = np.array(self.rotations[0].before if self.rotations else start, float)
+        n = len(self.rotations)
+        self.slider = widgets.IntSlider(value=0, min=0, max=n, description="rotation",
+                                        continuous_update=True)
+        self.previous = widgets.Button(description="◀ previous", layout={"width": "110px"})
+        self.next = widgets.Button(description="next ▶", layout={"width": "110px"})
+        self.label = widgets.Label()
+        self.output = widgets.Output()
+        self.previous.on_click(lambda _: self._step(-1))
+        self.next.on_click(lambda _: self._step(+1))
+        self.slider.observe(lambda change: self.show(change["new"]), names="value")
+        controls = widgets.HBox([self.previous, self.slider, self.next, self.label])
+        super().__init__([controls, self.output])
+        self.show(0)
+
+    @property
+    def n_rotations(self) -> int:
+        """N, the number of recorded rotations."""
+        return len(self.rotations)
+
+    def _step(self, delta: int) -> None:
+        self.slider.value = int(np.clip(self.slider.value + delta, 0, self.n_rotations))
+
+    def figure(self, k: int) -> Figure:
+        """The panel of rotation k (0: the initial pose), as a matplotlib Figure."""
+        if not 0 <= k <= self.n_rotations:
+            raise ValueError(f"k must be from 0 to {self.n_rotations}, got {k}")
+        fig = Figure(figsize=(6.5, 5), layout="constrained")
+        ax = fig.subplots()
+        view = [self.start, self.target] + [r.after for r in self.rotations]
+        if k == 0:
+            draw_chain(ax, self.start, self.target)
+            draw_distance(ax, self.start[-1], self.target)
+        else:
+            r = self.rotations[k - 1]
+            draw_rotation(ax, r.before, r.after, r.joint, self.target)
+        ax.set_title(self._caption(k), fontsize=PALETTE.text_size)
+        tidy_axes(ax, view, margin=0.35)
+        return fig
+
+    def _caption(self, k: int) -> str:
+        if k == 0:
+            return f"initial pose ({self.n_rotations} rotations to replay)"
+        r = self.rotations[k - 1]
+        joint = str(r.joint).translate(_SUBSCRIPTS)
+        return f"rotation {k} of {self.n_rotations}: q{joint}, α = {np.degrees(r.angle):.1f}°"
+
+    def show(self, k: int) -> None:
+        """Show rotation k in the Output (as a PNG image) and in the label."""
+        self.label.value = self._caption(k)
+        self.output.outputs = ()
+        self.output.append_display_data(Image(data=_png(self.figure(k))))
+
+
+def _png(fig: Figure) -> bytes:
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=90)
+    return buffer.getvalue()
+
+
+def replay_figure_9() -> RotationReplay:
+    """The replay of Figure 9: the 6 recorded rotations of two sweeps over q_2, q_1, q_0."""
+    from .figures import FIGURE_9_TARGET, figure_9_rotations
+
+    return RotationReplay(figure_9_rotations(), FIGURE_9_TARGET)
+
+
+def replay_step(step: Callable, chain: Chain, target, sweeps: int = 2) -> widgets.Widget:
+    """Run the student's ``ccd_step_2d`` `sweeps` times and replay its rotations.
+
+    Each sweep calls ``step(chain, target, n − 1)`` on a recording copy of
+    `chain` (which is not moved). If the step is unwritten or raises, the
+    widget returned says so instead.
+    """
+    if isinstance(sweeps, bool) or not isinstance(sweeps, int) or sweeps < 1:
+        raise ValueError(f"sweeps must be a positive integer, got {sweeps!r}")
+    target = as_vector(target, 2, "target")
+    recording = RecordingChain.recording(chain)
+    for _ in range(sweeps):
+        outcome = call_student(step, recording, target.copy(), recording.n_joints - 1)
+        if not outcome.ok:
+            return message_widget(outcome.error.summary)
+    if not recording.rotations:
+        name = getattr(step, "__name__", "the step")
+        return message_widget(f"{name} made no rotation: it should call "
+                              "chain.rotate_around(joint, angle).")
+    return RotationReplay(recording.rotations, target, start=chain.points)
+
+
+def message_widget(message: str) -> widgets.HTML:
+    """A framed message in place of a replay (e.g. the StudentError's summary)."""
+    style = (f"color:{PALETTE.target};background:#fff4ec;border:1px solid {PALETTE.target};"
+             "border-radius:6px;padding:8px 12px;font-size:15px")
+    return widgets.HTML(f'<div style="{style}">{html.escape(message)}</div>')

@@ -1,0 +1,70 @@
+"""CCD's founding property, on the engine: aiming q_i p_e at p_t never moves e away from t.
+
+The aligning rotation is computed here, in the test (the package holds no CCD solver,
+since students write it): this checks that the chain's rotations follow the conventions
+the course teaches (counter-clockwise in 2D, right-hand rule in 3D).
+"""
+
+import numpy as np
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+from ccd.chain import Chain
+
+coords = st.floats(-4, 4, allow_nan=False)
+lengths = st.lists(st.floats(0.2, 2.0), min_size=1, max_size=5)
+turns = st.lists(st.floats(-np.pi, np.pi), min_size=5, max_size=5)
+
+
+def posed(lengths, turns, dim):
+    chain = Chain.straight(lengths, dim=dim)
+    for i in range(chain.n_joints):
+        axis = None if dim == 2 else [np.cos(3 * turns[i]), np.sin(2 * turns[i]), 0.5]
+        chain.rotate_around(i, turns[i], axis)
+    return chain
+
+
+def aim_2d(chain, target, i):
+    a, b = chain.effector - chain.joint(i), target - chain.joint(i)
+    chain.rotate_around(i, np.arctan2(a[0] * b[1] - a[1] * b[0], a @ b))
+
+
+def aim_3d(chain, target, i):
+    a, b = chain.effector - chain.joint(i), target - chain.joint(i)
+    axis = np.cross(a, b)
+    if np.linalg.norm(axis) > 1e-12:
+        cosine = np.clip(a @ b / (np.linalg.norm(a) * np.linalg.norm(b)), -1, 1)
+        chain.rotate_around(i, np.arccos(cosine), axis)
+
+
+@settings(max_examples=150)
+@given(lengths, turns, st.tuples(coords, coords), st.integers(0, 4))
+def test_2d_aiming_rotation_never_increases_the_distance(lengths, turns, target, joint):
+    chain, target = posed(lengths, turns, 2), np.array(target)
+    joint %= chain.n_joints
+    before = chain.distance_to(target)
+    aim_2d(chain, target, joint)
+    assert chain.distance_to(target) <= before + 1e-9
+
+
+@settings(max_examples=150)
+@given(lengths, turns, st.tuples(coords, coords, coords), st.integers(0, 4))
+def test_3d_aiming_rotation_never_increases_the_distance(lengths, turns, target, joint):
+    chain, target = posed(lengths, turns, 3), np.array(target)
+    joint %= chain.n_joints
+    before = chain.distance_to(target)
+    aim_3d(chain, target, joint)
+    assert chain.distance_to(target) <= before + 1e-9
+    assert np.all(np.isfinite(chain.points))
+
+
+@settings(max_examples=60)
+@given(lengths, turns, st.tuples(coords, coords))
+def test_sweeps_reach_a_reachable_target(lengths, turns, target):
+    chain, target = posed(lengths, turns, 2), np.array(target)
+    assume(0.05 * chain.reach < np.linalg.norm(target) < 0.95 * chain.reach)
+    assume(2 * max(lengths) - sum(lengths) < np.linalg.norm(target) - 0.05 * chain.reach)
+    for _ in range(300):
+        for i in reversed(range(chain.n_joints)):
+            aim_2d(chain, target, i)
+    assert chain.distance_to(target) < 1e-2

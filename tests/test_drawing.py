@@ -1,0 +1,178 @@
+"""Tests of ccd.drawing: primitives drawn on plain matplotlib Figures (no pyplot)."""
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from matplotlib.figure import Figure
+from matplotlib.patches import Annulus, Circle
+
+from ccd import drawing
+
+
+def new_axes():
+    return Figure().subplots()
+
+
+def texts(ax):
+    return [t.get_text() for t in ax.texts if t.get_text()]
+
+
+# ------------------------------------------------------------------ watch
+@pytest.mark.parametrize("theta, reading, minute_tip, hour_degrees", [
+    (0.0, "2h15", (1.0, 0.0), 90 - 360 * 2.25 / 12),
+    (-np.pi / 2, "2h30", (0.0, -1.0), 90 - 360 * 2.5 / 12),
+    (np.pi / 2, "2h00", (0.0, 1.0), 90 - 360 * 2.0 / 12),
+])
+def test_draw_watch_puts_the_hands_where_the_time_says(theta, reading, minute_tip, hour_degrees):
+    watch = drawing.draw_watch(new_axes(), theta)
+    assert watch.text == reading
+    np.testing.assert_allclose(watch.minute_tip, minute_tip, atol=1e-12)
+    hour = np.radians(hour_degrees)
+    np.testing.assert_allclose(watch.hour_tip, 0.58 * np.array([np.cos(hour), np.sin(hour)]),
+                               atol=1e-12)
+
+
+def test_draw_watch_has_twelve_numbers_and_no_hands_when_asked():
+    ax = new_axes()
+    drawing.draw_watch(ax, 0.0, hands=False)
+    assert sorted(texts(ax), key=int) == [str(i) for i in range(1, 13)]
+    assert len(ax.lines) == 12  # the marks only
+
+
+@given(st.floats(-2 * np.pi, 2 * np.pi, exclude_max=True))
+def test_watch_minutes_follow_theta_clockwise(theta):
+    hour, minutes = drawing.watch_time(theta)
+    assert hour == 2 and 0 <= minutes < 60
+    turned = drawing.watch_time(theta - np.pi / 30)[1]  # 6° clockwise = one more minute
+    assert np.isclose((turned - minutes) % 60, 1.0, atol=1e-6)
+
+
+# ------------------------------------------------------------------ chain
+def test_draw_chain_labels_joints_effector_and_target():
+    ax = new_axes()
+    drawing.draw_chain(ax, [[0, 0], [1, 0], [2, 0], [2, 1]], target=(3, 3))
+    assert sorted(texts(ax)) == ["$e$", "$q_{0}$", "$q_{1}$", "$q_{2}$", "$t$"]
+    assert any(line.get_marker() == "s" for line in ax.lines), "the target is a square"
+
+
+def test_draw_chain_ghost_and_custom_labels():
+    ax = new_axes()
+    drawing.draw_chain(ax, [[0, 0], [1, 0]], ghost=True)
+    assert texts(ax) == []
+    drawing.draw_chain(ax, [[0, 0], [1, 0]], labels=["root", ""])
+    assert texts(ax) == ["root"]
+
+
+@pytest.mark.parametrize("points", [[[0, 0]], [[0, 0, 0], [1, 0, 0]], [[0, 0], [np.nan, 1]]])
+def test_draw_chain_rejects_bad_points(points):
+    with pytest.raises(ValueError, match="points must be"):
+        drawing.draw_chain(new_axes(), points)
+
+
+def test_draw_chain_rejects_a_wrong_number_of_labels():
+    with pytest.raises(ValueError, match="one name per point"):
+        drawing.draw_chain(new_axes(), [[0, 0], [1, 0]], labels=["a"])
+
+
+def test_effector_label_dodges_a_target_in_its_way():
+    ax = new_axes()
+    drawing.draw_chain(ax, [[0, 0], [1, 0]], target=(1.1, 0.0), labels=["", "$e$"])
+    (label,) = [t for t in ax.texts if t.get_text() == "$e$"]
+    offset = np.asarray(label.xyann)
+    assert abs(offset[0]) < 1e-9 and abs(offset[1]) > 1  # turned to the side of the bar
+
+
+# ----------------------------------------------------------- angles, vectors
+@pytest.mark.parametrize("a, b", [((1, 0), (0, 1)), ((1, 0), (0, -2)), ((1, 0), (-1, 0)),
+                                  ((1, 0, 0), (0, 0, 3)), ((0, 0, 1), (0, 0, -1))])
+def test_arc_directions_run_on_the_unit_circle_from_a_to_b(a, b):
+    arc = drawing.arc_directions(a, b)
+    np.testing.assert_allclose(np.linalg.norm(arc, axis=1), 1.0)
+    np.testing.assert_allclose(arc[0], np.asarray(a) / np.linalg.norm(a), atol=1e-12)
+    np.testing.assert_allclose(arc[-1], np.asarray(b) / np.linalg.norm(b), atol=1e-12)
+    steps = np.linalg.norm(np.diff(arc, axis=0), axis=1)
+    assert steps.max() < 0.2, "the arc has no jump"
+
+
+def test_arc_directions_take_the_shorter_way():
+    arc = drawing.arc_directions((1, 0), (0, -1))
+    assert np.all(arc[:, 1] <= 1e-12), "from Ox to −Oy the arc goes clockwise, below Ox"
+
+
+def test_draw_angle_labels_the_arc_and_skips_zero_vectors():
+    ax = new_axes()
+    drawing.draw_angle(ax, (0, 0), (1, 0), (0, 0), r"$\alpha$")
+    assert texts(ax) == []
+    drawing.draw_angle(ax, (0, 0), (1, 0), (1, 1), r"$\alpha$")
+    assert texts(ax) == [r"$\alpha$"]
+
+
+def test_draw_vector_and_frame_labels():
+    ax = new_axes()
+    drawing.draw_vector(ax, (0, 0), (1, 1), "$a$")
+    drawing.draw_frame(ax)
+    assert texts(ax) == ["$a$", r"$\overrightarrow{Ox}$", r"$\overrightarrow{Oy}$", "$O$"]
+
+
+# --------------------------------------------------------------- workspace
+lengths_lists = st.lists(st.floats(0.01, 10.0), min_size=1, max_size=6)
+
+
+@given(lengths_lists)
+def test_workspace_radii(lengths):
+    radii = drawing.workspace_radii(lengths)
+    longest, others = max(lengths), sum(lengths) - max(lengths)
+    assert np.isclose(radii.outer, sum(lengths))
+    assert np.isclose(radii.inner, max(0.0, longest - others), atol=1e-9)
+    assert 0.0 <= radii.inner <= radii.outer
+    assert (radii.inner > 1e-9) == (longest > others + 1e-9) or np.isclose(longest, others)
+
+
+@pytest.mark.parametrize("lengths, patch", [((1.0, 1.0), Circle), ((3.0, 1.0), Annulus)])
+def test_draw_workspace_has_a_hole_only_when_one_bar_is_too_long(lengths, patch):
+    ax = new_axes()
+    drawing.draw_workspace(ax, lengths)
+    assert [type(p) for p in ax.patches] == [patch]
+
+
+@pytest.mark.parametrize("lengths", [(), (1.0, -1.0), (0.0,), (np.inf,)])
+def test_workspace_radii_rejects_bad_lengths(lengths):
+    with pytest.raises(ValueError, match="positive"):
+        drawing.workspace_radii(lengths)
+
+
+# ---------------------------------------------------------------- rotation
+def test_draw_rotation_shows_the_joint_the_angle_and_the_distance():
+    ax = new_axes()
+    before = np.array([[0, 0], [1, 0], [2, 0]], float)
+    after = np.array([[0, 0], [1, 0], [1, 1]], float)
+    distance = drawing.draw_rotation(ax, before, after, 1, (1, 2), title="rotation 1")
+    assert distance == pytest.approx(1.0)
+    labels = texts(ax)
+    assert {"$q_{1}$", "$e$", "$t$", r"$\alpha$", "$q_{1} p_e$", "$q_{1} p_t$"} <= set(labels)
+    assert any("|p_e p_t| = 1.000" in t for t in labels)
+    assert ax.get_title() == "rotation 1"
+
+
+def test_draw_rotation_rejects_a_joint_out_of_range():
+    with pytest.raises(ValueError, match="joint"):
+        drawing.draw_rotation(new_axes(), [[0, 0], [1, 0]], [[0, 0], [0, 1]], 1, (0, 1))
+
+
+# ---------------------------------------------------------------------- 3D
+def test_3d_primitives_draw_labels():
+    ax = Figure().add_subplot(projection="3d")
+    drawing.draw_chain_3d(ax, [[0, 0, 0], [1, 0, 0], [1, 1, 1]], target=(0, 1, 1))
+    drawing.draw_frame_3d(ax)
+    drawing.draw_arc_3d(ax, (0, 0, 0), (1, 0, 0), (0, 1, 0), r"$\alpha$")
+    drawing.draw_turn_3d(ax, (0, 0, 0), (0, 0, 1), 0.3, r"$\theta_z$")
+    drawing.tidy_axes_3d(ax)
+    assert {"$q_{0}$", "$q_{1}$", "$e$", "$t$", r"$\overrightarrow{Oz}$", r"$\alpha$",
+            r"$\theta_z$"} <= set(texts(ax))
+
+
+def test_course_figure_shows_itself_as_png():
+    fig = drawing.CourseFigure(figsize=(2, 2))
+    drawing.draw_watch(fig.subplots(), 0.0)
+    assert fig._repr_png_().startswith(b"\x89PNG")

@@ -1,0 +1,188 @@
+"""Tests of ccd.figures: every figure of the seed builds, with the expected labels."""
+
+import numpy as np
+import pytest
+from matplotlib.figure import Figure
+
+import ccd.drawing
+import ccd.figures
+import ccd.replay
+from ccd import figures
+from ccd.chain import Chain
+
+
+def all_texts(fig):
+    found = [fig._suptitle.get_text()] if fig._suptitle else []
+    for ax in fig.axes:
+        found += [ax.get_title()] + [t.get_text() for t in ax.texts]
+        legend = ax.get_legend()
+        if legend:
+            found += [t.get_text() for t in legend.get_texts()]
+    return [t for t in found if t]
+
+
+def joined(fig):
+    return " ".join(all_texts(fig))
+
+
+def posed(lengths, thetas):
+    """A test-side stand-in for the student's forward_kinematics_2d."""
+    chain = Chain.straight(lengths)
+    for i, theta in enumerate(thetas):
+        chain.rotate_around(i, float(theta))
+    return np.array(chain.points)
+
+
+def test_figure_1_two_watches_at_2h15_the_second_with_the_frame():
+    fig = figures.figure_1()
+    assert isinstance(fig, Figure) and len(fig.axes) == 2
+    left, right = ([t.get_text() for t in ax.texts] for ax in fig.axes)
+    assert "2h15" in fig.axes[0].get_title()
+    assert r"$\overrightarrow{Ox}$" in right and r"$\overrightarrow{Ox}$" not in left
+
+
+def test_figure_2_reads_2h30_with_the_effector_at_0_minus_1():
+    text = joined(figures.figure_2())
+    assert "2h30" in text and "$e = (0, -1)$" in text and r"\theta = -\pi/2" in text
+
+
+def test_figure_3_names_the_root_and_the_effector():
+    text = joined(figures.figure_3())
+    assert "root $q_0$" in text and "effector" in text and "$e$" in text
+
+
+def test_figure_4_annotates_bars_joints_and_relative_angles():
+    labels = set(all_texts(figures.figure_4()))
+    for i in range(4):
+        assert {f"$c_{{{i}}}$", f"$q_{{{i}}}$", rf"$\theta_{{{i}}}$"} <= labels
+    assert "$e$" in labels
+
+
+def test_figure_4_needs_one_angle_per_bar():
+    with pytest.raises(ValueError, match="one angle"):
+        figures.figure_4(lengths=(1, 1), thetas=(0.1,))
+
+
+def test_figure_5_says_whether_the_target_can_be_reached():
+    assert "cannot be reached" in joined(figures.figure_5())
+    assert "can be reached" in joined(figures.figure_5(target=(1.0, 1.0)))
+    assert "reachable workspace" in joined(figures.figure_5())
+
+
+def test_figure_6_draws_the_students_poses_reaching_one_point():
+    fig = figures.figure_6(posed)
+    text = joined(fig)
+    assert "same effector position" in text
+    assert "elbow down" in text and "elbow up" in text
+    assert len(fig.axes[0].get_legend().get_texts()) == 2
+
+
+def test_figure_6_tells_when_the_students_effectors_differ():
+    def forgets_relative_angles(lengths, thetas):
+        points = np.zeros((len(lengths) + 1, 2))
+        for i, (length, theta) in enumerate(zip(lengths, thetas, strict=True)):
+            points[i + 1] = points[i] + length * np.array([np.cos(theta), np.sin(theta)])
+        return points
+
+    assert "different places" in joined(figures.figure_6(forgets_relative_angles))
+
+
+def unwritten(lengths, thetas):
+    raise NotImplementedError
+
+
+def crashes(lengths, thetas):
+    return 1 / 0
+
+
+def forgets_return(lengths, thetas):
+    pass
+
+
+def wrong_shape(lengths, thetas):
+    return np.zeros((len(lengths), 2))
+
+
+@pytest.mark.parametrize("function, expected", [
+    (unwritten, "not implemented yet"), (crashes, "ZeroDivisionError"),
+    (forgets_return, "returned None"), (wrong_shape, "shape (2, 2)"),
+])
+def test_figure_6_shows_the_students_mistake_instead_of_crashing(function, expected):
+    text = joined(figures.figure_6(function)).replace("\n", " ")
+    assert expected in text
+
+
+def test_figure_7_three_rotations_about_the_three_axes():
+    fig = figures.figure_7()
+    assert fig.axes[0].name == "3d"
+    labels = set(all_texts(fig))
+    assert {r"$\theta_x$", r"$\theta_y$", r"$\theta_z$", "$q_i$"} <= labels
+    assert {r"$\overrightarrow{Ox}$", r"$\overrightarrow{Oy}$", r"$\overrightarrow{Oz}$"} <= labels
+
+
+def test_figure_8_vectors_axis_and_angle():
+    labels = set(all_texts(figures.figure_8()))
+    expected = {r"$\vec{a}$", r"$\vec{b}$", r"$\vec{u} = \vec{a} \wedge \vec{b}$", r"$\alpha$"}
+    assert expected <= labels
+
+
+def test_figure_8_refuses_parallel_vectors():
+    with pytest.raises(ValueError, match="parallel"):
+        figures.figure_8(a=(1, 0, 0), b=(2, 0, 0))
+
+
+# ----------------------------------------------------------------- figure 9
+def test_figure_9_has_the_initial_pose_and_six_rotation_panels():
+    fig = figures.figure_9()
+    assert len(fig.axes) == 7
+    titles = [ax.get_title() for ax in fig.axes]
+    assert titles[0] == "initial pose"
+    joints = [j for j, _ in figures.FIGURE_9_ROTATIONS]
+    assert all(f"$q_{{{j}}}$" in t for t, j in zip(titles[1:], joints, strict=True))
+    assert all(f"rotation {k}" in titles[k] for k in range(1, 7))
+    for ax in fig.axes[1:]:
+        assert r"$\alpha$" in [t.get_text() for t in ax.texts]
+
+
+def test_figure_9_rotations_sweep_twice_from_q2_to_q0():
+    assert [r.joint for r in figures.figure_9_rotations()] == [2, 1, 0, 2, 1, 0]
+
+
+def test_each_recorded_rotation_aligns_qi_pe_with_qi_pt():
+    target = np.asarray(figures.FIGURE_9_TARGET)
+    for rotation in figures.figure_9_rotations():
+        q = rotation.after[rotation.joint]
+        to_effector = rotation.after[-1] - q
+        to_target = target - q
+        to_effector, to_target = (v / np.linalg.norm(v) for v in (to_effector, to_target))
+        cross = to_effector[0] * to_target[1] - to_effector[1] * to_target[0]
+        assert abs(cross) < 1e-9 and to_effector @ to_target > 0
+
+
+def test_figure_9_reaches_the_target_within_epsilon():
+    final = figures.figure_9_rotations()[-1].after[-1]
+    distance = np.linalg.norm(final - np.asarray(figures.FIGURE_9_TARGET))
+    assert distance < figures.EPSILON
+    assert "< \\varepsilon" in figures.figure_9()._suptitle.get_text()
+    assert "\\geq" in figures.figure_9_caption(0.5)
+
+
+def test_figure_9_distances_decrease_at_every_rotation():
+    target = np.asarray(figures.FIGURE_9_TARGET)
+    distances = [np.linalg.norm(r.after[-1] - target) for r in figures.figure_9_rotations()]
+    assert all(b < a for a, b in zip(distances, distances[1:], strict=False))
+
+
+# ------------------------------------------------------------ no answers here
+STUDENT_FUNCTIONS = ("clock_forward", "clock_inverse", "forward_kinematics_2d",
+                     "compute_angle_2d", "ccd_step_2d", "compute_rotation_3d", "ccd_step_3d")
+
+
+@pytest.mark.parametrize("module", [ccd.drawing, ccd.figures, ccd.replay])
+def test_the_drawing_layer_holds_no_answer_to_the_exercises(module):
+    assert not [name for name in STUDENT_FUNCTIONS if hasattr(module, name)]
+
+
+def test_every_figure_displays_as_png():
+    for fig in (figures.figure_1(), figures.figure_9()):
+        assert fig._repr_png_().startswith(b"\x89PNG")
