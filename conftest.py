@@ -8,6 +8,11 @@ cell, against the outputs they were built with (see tests/nbval_sanitize.cfg).
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
+
+# Two shared cores: a property is judged on its result, never on its speed.
+settings.register_profile("course", deadline=None)
+settings.load_profile("course")
 
 SOLUTIONS = Path(__file__).parent / "solutions"
 

@@ -1,20 +1,38 @@
-"""How fast do the live scenes answer? ccd.scenes against a naive ipympl figure.
+"""How fast do the live scenes answer? ccd.scenes against a minimal floor and ipympl.
 
-Starts JupyterLab on 127.0.0.1, opens a generated notebook in headless Chromium
-and measures, in the same run:
+Starts JupyterLab on 127.0.0.1 and, for each subject in turn, opens a notebook that
+shows that subject *alone* (its own page and kernel, both closed before the next), in
+headless Chromium:
 
-- latency: a key press on the focused scene → the chain redrawn on screen
-  (a requestAnimationFrame loop in the page watches the canvas pixels; the same
-  detection for ours and for the baseline);
-- frames per second while the target keeps moving (held keys, auto-repeat at 30 Hz):
-  redraws seen on screen, and for our scenes the frame loop's own rate.
+- ``ChainScene2D``, ``ChainScene3D``: the course's scenes, frame loop playing;
+- ``minimal floor``: the least a kernel-driven canvas can do — an anywidget canvas whose
+  key press goes to the kernel as a custom message, the kernel runs the same CCD step
+  and sends the points back as a custom message, JavaScript draws them; a bare asyncio
+  loop steps it 60 times a second. No scene can answer faster on this machine;
+- ``ipympl baseline``: a naive ``%matplotlib widget`` figure redrawn on each key.
 
-Run: ``/work/venv/bin/python benchmarks/scene_speed.py`` (about 1–2 minutes).
+Measured for each:
+
+- latency: a real key press (CDP input) on the focused canvas → the first animation
+  frame whose canvas shows the chain moved by it. A ``requestAnimationFrame`` loop of
+  the page reads, once per frame, what the canvas shows: for ours and the floor, the
+  key sequence number that the drawn frame answers (``data-keys``, written by the draw
+  itself: cheap, and exact even while the loop keeps drawing); for ipympl, whose
+  drawing we do not own, a hash of the canvas pixels. ``--cross-check`` also measures
+  ChainScene2D with the pixel detector, to show the detectors agree;
+- redraws/s: animation frames whose canvas changed, per second, while held keys
+  (auto-repeat at 30 Hz) keep the target moving; and the kernel's frame loop rate.
+
+Run: ``/work/venv/bin/python benchmarks/scene_speed.py [--presses N] [--only NAME ...]``
+(about 2 minutes; the server and the browser are stopped at the end).
 """
 
 from __future__ import annotations
 
+import argparse
 import contextlib
+import json
+import os
 import secrets
 import socket
 import statistics
@@ -32,10 +50,12 @@ CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
                  "--disable-component-update", "--disable-sync", "--no-first-run"]
 PRESSES = 40
+ROUNDS = 2
 GOAL = {"median_ms": 25.0, "p90_ms": 45.0, "fps": 50.0}
 
 STEPS = '''\
 import numpy as np
+from ccd import Chain
 from ccd.scenes import ChainScene2D, ChainScene3D
 
 def ccd_step_2d(chain, target, joint):
@@ -56,11 +76,77 @@ def ccd_step_3d(chain, target, joint):
         ccd_step_3d(chain, target, joint - 1)
 '''
 
+FLOOR_JS = r'''
+export default { render({ model, el }) {
+  const root = document.createElement("div"); root.className = "floor-scene"; el.appendChild(root);
+  const canvas = document.createElement("canvas"); canvas.width = 640; canvas.height = 480;
+  canvas.tabIndex = 0; root.appendChild(canvas);
+  const ctx = canvas.getContext("2d");
+  let keys = 0;
+  canvas.addEventListener("keydown", (e) => {
+    if (!e.key.startsWith("Arrow")) return;
+    e.preventDefault(); e.stopPropagation(); keys += 1;
+    model.send({ key: e.key, seq: keys });
+  });
+  const screen = (p) => [320 + p[0] * 70, 240 - p[1] * 70];
+  model.on("msg:custom", (m) => {
+    ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, 640, 480);
+    ctx.lineWidth = 9; ctx.strokeStyle = "#2f6db5"; ctx.beginPath();
+    m.points.map(screen).forEach((s, i) => (i ? ctx.lineTo(s[0], s[1]) : ctx.moveTo(s[0], s[1])));
+    ctx.stroke();
+    const t = screen(m.target);
+    ctx.strokeStyle = "#d7263d"; ctx.strokeRect(t[0] - 10, t[1] - 10, 20, 20);
+    root.dataset.frame = String(m.frame); root.dataset.keys = String(m.keys);
+  });
+} };
+'''
+
+FLOOR = '''\
+import asyncio
+import anywidget
+
+class Floor(anywidget.AnyWidget):
+    """Key → custom message → the kernel steps and sends the points → JS draws."""
+    _esm = FLOOR_JS
+    MOVES = {"ArrowLeft": (0, -1), "ArrowRight": (0, 1), "ArrowDown": (1, -1), "ArrowUp": (1, 1)}
+
+    def __init__(self):
+        super().__init__()
+        self.chain, self.target = Chain.straight([1.0, 0.8, 0.6, 0.4]), np.array([1.2, 1.0])
+        self.frame = self.key_seq = 0
+        self.sent = None
+        self.on_msg(self.on_key)
+        self.task = asyncio.get_running_loop().create_task(self.loop())
+
+    def on_key(self, _widget, content, _buffers):
+        axis, sign = self.MOVES[content["key"]]
+        self.target[axis] += 0.05 * sign
+        self.key_seq = content["seq"]
+        self.step()
+
+    def step(self):
+        ccd_step_2d(self.chain, self.target, self.chain.n_joints - 1)
+        self.frame += 1
+        state = (self.chain.points.copy(), self.target.copy(), self.key_seq)
+        if (self.sent is None or self.sent[2] != state[2]
+                or np.max(np.abs(state[0] - self.sent[0])) > 1e-6):
+            self.sent = state
+            self.send({"points": state[0].tolist(), "target": state[1].tolist(),
+                       "frame": self.frame, "keys": self.key_seq})
+
+    async def loop(self):
+        while True:
+            self.step()
+            await asyncio.sleep(1 / 60)
+
+floor = Floor()
+floor
+'''
+
 BASELINE = '''\
 %matplotlib widget
 import matplotlib
 import matplotlib.pyplot as plt
-from ccd import Chain
 for name in ("keymap.back", "keymap.forward", "keymap.pan", "keymap.zoom"):
     matplotlib.rcParams[name] = []
 base_chain = Chain.straight([1.0, 0.8, 0.6, 0.4])
@@ -86,11 +172,41 @@ fig.canvas
 '''
 
 
-def bench_notebook() -> nbformat.NotebookNode:
-    """The notebook: (a) ChainScene2D, (b) ChainScene3D, (c) the ipympl baseline."""
-    cells = [STEPS, "scene_2d = ChainScene2D(ccd_step_2d)\nscene_2d",
-             "scene_3d = ChainScene3D(ccd_step_3d)\nscene_3d", BASELINE]
-    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(c) for c in cells])
+@dataclass(frozen=True)
+class Subject:
+    """One thing measured: the notebook cell that shows it and how its redraws are seen.
+
+    `root` is the element whose ``data-keys`` / ``data-frame`` the drawing code writes
+    (None: ipympl, seen by its pixels); `canvas` and `focus` are CSS selectors.
+    """
+
+    name: str
+    cell: str
+    canvas: str
+    focus: str
+    root: str | None
+    ours: bool
+
+    @property
+    def detector(self) -> str:
+        return "data-keys at rAF" if self.root else "pixel hash at rAF"
+
+
+SUBJECTS = [
+    Subject("minimal floor", "FLOOR_JS = " + repr(FLOOR_JS) + "\n" + FLOOR,
+            ".floor-scene canvas", ".floor-scene canvas", ".floor-scene", False),
+    Subject("ChainScene2D", "scene = ChainScene2D(ccd_step_2d)\nscene",
+            ".ccd-scene canvas", ".ccd-scene canvas", ".ccd-scene", True),
+    Subject("ChainScene3D", "scene = ChainScene3D(ccd_step_3d)\nscene",
+            ".ccd-scene canvas", ".ccd-scene canvas", ".ccd-scene", True),
+    Subject("ipympl baseline", BASELINE, ".jupyter-matplotlib-canvas-div canvas",
+            ".jupyter-matplotlib-canvas-div", None, False),
+]
+
+
+def notebook(subject: Subject) -> nbformat.NotebookNode:
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(c)
+                                         for c in (STEPS, subject.cell)])
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
                                  "language": "python"}
     return nb
@@ -108,6 +224,18 @@ class Lab:
 
     def notebook_url(self, name: str) -> str:
         return f"{self.url}/lab/tree/{name}?token={self.token}&reset"
+
+    def api(self, path: str, method: str = "GET"):
+        request = urllib.request.Request(f"{self.url}/api/{path}?token={self.token}",
+                                         method=method)
+        with urllib.request.urlopen(request, timeout=10) as response:
+            body = response.read()
+        return json.loads(body) if body else None
+
+    def shutdown_kernels(self) -> None:
+        for kernel in self.api("kernels"):
+            with contextlib.suppress(OSError):
+                self.api(f"kernels/{kernel['id']}", method="DELETE")
 
 
 def free_port() -> int:
@@ -187,166 +315,251 @@ def open_notebook(browser, lab: Lab, name: str, width: int = 1300, height: int =
 
 
 # --------------------------------------------------------------------- measuring
-WATCHER = """(canvas) => {
-  // The watched canvas is copied at a quarter of its size, then hashed: cheap
-  // enough not to slow the page down, fine enough to see the chain move.
-  const small = document.createElement('canvas');
-  small.width = Math.max(1, Math.round(canvas.width / 4));
-  small.height = Math.max(1, Math.round(canvas.height / 4));
-  const ctx = small.getContext('2d', { willReadFrequently: true });
-  const hash = () => {
-    ctx.drawImage(canvas, 0, 0, small.width, small.height);
-    const data = ctx.getImageData(0, 0, small.width, small.height).data;
-    let h = 0;
-    for (let i = 0; i < data.length; i += 4) h = (h * 31 + data[i] + 7 * data[i + 1] + 13 * data[i + 2]) | 0;
-    return h;
-  };
-  const w = { last: hash(), t0: null, latencies: [], changes: 0, stop: false };
+WATCHER = """([canvas, root]) => {
+  // Once per animation frame, read what the canvas shows: the key sequence number its
+  // drawn frame answers and its frame number (root's data-keys, data-frame), or, with
+  // no root, a hash of its pixels (copied at a quarter of the size).
+  let pixels = null;
+  if (!root) {
+    const small = document.createElement('canvas');
+    small.width = Math.max(1, Math.round(canvas.width / 4));
+    small.height = Math.max(1, Math.round(canvas.height / 4));
+    const ctx = small.getContext('2d', { willReadFrequently: true });
+    pixels = () => {
+      ctx.drawImage(canvas, 0, 0, small.width, small.height);
+      const data = ctx.getImageData(0, 0, small.width, small.height).data;
+      let h = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        h = (h * 31 + data[i] + 7 * data[i + 1] + 13 * data[i + 2]) | 0;
+      }
+      return h;
+    };
+  }
+  const read = pixels ? () => { const h = pixels(); return [h, h]; }
+                      : () => [root.dataset.keys, root.dataset.frame];
+  if (window.__watch) window.__watch.stop = true;
+  const [key, shown] = read();
+  const w = { key, shown, t0: null, latencies: [], changes: 0, changedAt: performance.now(),
+              record: true, stop: false };
   window.__watch = w;
-  window.addEventListener('keydown', () => { if (w.t0 === null) w.t0 = performance.now(); }, true);
+  if (!window.__keyListener) {
+    window.__keyListener = true;
+    window.addEventListener('keydown', () => {
+      const v = window.__watch;
+      if (v.record && v.t0 === null) v.t0 = performance.now();
+    }, true);
+  }
   const loop = () => {
     if (w.stop) return;
-    const h = hash();
-    if (h !== w.last) {
-      w.changes += 1;
-      if (w.t0 !== null) { w.latencies.push(performance.now() - w.t0); w.t0 = null; }
-      w.last = h;
+    const now = performance.now(), [k, s] = read();
+    if (s !== w.shown) { w.shown = s; w.changes += 1; w.changedAt = now; }
+    if (k !== w.key) {
+      w.key = k;
+      if (w.t0 !== null) { w.latencies.push(now - w.t0); w.t0 = null; }
     }
     requestAnimationFrame(loop);
   };
   requestAnimationFrame(loop);
 }"""
+SETTLE = """([quiet, timeout]) => new Promise(done => {
+  // Until the canvas has not changed for `quiet` ms (at most `timeout` ms).
+  const w = window.__watch, start = performance.now();
+  const check = () => {
+    const now = performance.now();
+    if ((now - w.changedAt > quiet && w.t0 === null) || now - start > timeout) done();
+    else setTimeout(check, 10);
+  };
+  check();
+})"""
 FLOOD = """async ([target, seconds, rate]) => {
   // What a held key sends: keydown, auto-repeated keydowns (repeat: true) at `rate`,
-  // keyup; a new key every 0.75 s. The same event stream for ours and the baseline.
-  const w = window.__watch, root = target.closest('.ccd-scene');
+  // keyup; a new key every 0.75 s. The same event stream for every subject.
+  const w = window.__watch, root = target.closest('.ccd-scene, .floor-scene');
   const frame = () => (root ? Number(root.dataset.frame) : 0);
   const keys = ['ArrowRight', 'ArrowUp', 'ArrowLeft', 'ArrowDown'];
   const fire = (type, key, repeat) => target.dispatchEvent(
     new KeyboardEvent(type, { key, repeat, bubbles: true, cancelable: true }));
-  w.t0 = -1;
+  w.record = false;
   const changes0 = w.changes, frame0 = frame(), t0 = performance.now();
-  let presses = 0, current = null, sent = 0;
+  let current = null, sent = 0;
   await new Promise(done => {
     const timer = setInterval(() => {
       const elapsed = performance.now() - t0;
       const key = keys[Math.floor(elapsed / 750) % 4];
       if (key !== current) {
         if (current) fire('keyup', current, false);
-        current = key; presses += 1; fire('keydown', key, false);
+        current = key; fire('keydown', key, false);
       } else fire('keydown', key, true);
       sent += 1;
       if (elapsed > seconds * 1000) { fire('keyup', current, false); clearInterval(timer); done(); }
     }, 1000 / rate);
   });
   const dt = (performance.now() - t0) / 1000;
-  w.t0 = null;
-  return { redraws: (w.changes - changes0) / dt, loop: (frame() - frame0 - sent) / dt, presses, sent };
+  w.record = true;
+  return { redraws: (w.changes - changes0) / dt, loop: (frame() - frame0 - sent) / dt, sent };
 }"""
 
 
-def settle(page, quiet_ms: int = 150, timeout_ms: int = 3000) -> None:
-    """Wait until the watched canvas has not changed for `quiet_ms`."""
-    page.evaluate("""([quiet, timeout]) => new Promise(done => {
-      const w = window.__watch, start = performance.now();
-      let changes = w.changes, since = performance.now();
-      const check = () => {
-        if (w.changes !== changes) { changes = w.changes; since = performance.now(); }
-        if (performance.now() - since > quiet || performance.now() - start > timeout) done();
-        else setTimeout(check, 10);
-      };
-      check();
-    })""", [quiet_ms, timeout_ms])
+def watch(page, subject: Subject) -> None:
+    canvas = page.locator(subject.canvas).first.element_handle()
+    root = page.locator(subject.root).first.element_handle() if subject.root else None
+    page.evaluate(WATCHER, [canvas, root])
 
 
-def measure_latency(page, canvas, focus, presses: int = PRESSES) -> list[float]:
-    """Milliseconds from each key press to the next change of the canvas pixels."""
+def settle(page, quiet_ms: int = 100, timeout_ms: int = 1500) -> None:
+    page.evaluate(SETTLE, [quiet_ms, timeout_ms])
+
+
+def measure_latency(page, subject: Subject, presses: int) -> list[float]:
+    """Milliseconds from each key press to the first animation frame showing its answer."""
+    focus = page.locator(subject.focus).first
     focus.scroll_into_view_if_needed()
     focus.click(position={"x": 5, "y": 5})
-    page.evaluate(WATCHER, canvas)
+    watch(page, subject)
     settle(page)
     page.evaluate("() => { window.__watch.latencies = []; window.__watch.t0 = null; }")
     for i in range(presses):
         page.keyboard.press("ArrowRight" if (i // 10) % 2 == 0 else "ArrowLeft")
         page.wait_for_function("(n) => window.__watch.latencies.length > n", arg=i,
                                timeout=5000)
-        settle(page, quiet_ms=120)
-    latencies = page.evaluate("() => window.__watch.latencies")
-    page.evaluate("() => { window.__watch.stop = true; }")
-    return latencies
+        settle(page)
+    return page.evaluate("() => window.__watch.latencies")
 
 
-def measure_fps(page, canvas, focus, seconds: float = 3.0) -> dict:
-    """Redraws per second while held keys move the target (and our loop's rate)."""
-    page.evaluate(WATCHER, canvas)
-    result = page.evaluate(FLOOD, [focus, seconds, 30])
-    page.evaluate("() => { window.__watch.stop = true; }")
-    return result
+def measure_fps(page, subject: Subject, seconds: float = 3.0) -> dict:
+    """Redraws on screen per second while held keys move the target (and the loop's rate)."""
+    watch(page, subject)
+    focus = page.locator(subject.canvas).first.element_handle()
+    return page.evaluate(FLOOD, [focus, seconds, 30])
 
 
 # --------------------------------------------------------------------- report
 @dataclass
 class Row:
     name: str
-    median: float
-    p90: float
-    fps: float
-    loop_fps: float | None
+    detector: str
+    latencies: list[float]
+    fps: list[float]
+    loop_fps: list[float] | None
+
+    @property
+    def median(self) -> float:
+        return statistics.median(self.latencies)
+
+    @property
+    def p90(self) -> float:
+        ordered = sorted(self.latencies)
+        return ordered[min(len(ordered) - 1, int(round(0.9 * (len(ordered) - 1))))]
+
+    @property
+    def redraws(self) -> float | None:
+        return statistics.mean(self.fps) if self.fps else None
+
+    @property
+    def loop(self) -> float | None:
+        return statistics.mean(self.loop_fps) if self.loop_fps else None
 
 
-def summarise(name: str, latencies: list[float], fps: dict, ours: bool) -> Row:
-    ordered = sorted(latencies)
-    p90 = ordered[min(len(ordered) - 1, int(round(0.9 * (len(ordered) - 1))))]
-    return Row(name, statistics.median(ordered), p90, fps["redraws"],
-               fps["loop"] if ours else None)
+def measure(browser, lab: Lab, subject: Subject, presses: int, cross_check: bool) -> list[Row]:
+    """Open `subject` alone in a fresh page and kernel, measure it, close both."""
+    name = subject.name.replace(" ", "_") + ".ipynb"
+    nbformat.write(notebook(subject), lab.root / name)
+    started = time.monotonic()
+    page = open_notebook(browser, lab, name)
+    try:
+        page.wait_for_selector(subject.canvas, timeout=30000)
+        page.wait_for_timeout(500)
+        opened = time.monotonic()
+        latencies = measure_latency(page, subject, presses)
+        fps = measure_fps(page, subject)
+        rows = [Row(subject.name, subject.detector, latencies, [fps["redraws"]],
+                    [fps["loop"]] if subject.root else None)]
+        if cross_check and subject.root:
+            pixels = Subject(subject.name + " (px)", subject.cell, subject.canvas,
+                             subject.focus, None, subject.ours)
+            settle(page, timeout_ms=3000)
+            rows.append(Row(pixels.name, pixels.detector,
+                            measure_latency(page, pixels, presses), [], None))
+        print(f"  {subject.name}: opened in {opened - started:.0f} s, measured in "
+              f"{time.monotonic() - opened:.0f} s", file=sys.stderr)
+        return rows
+    finally:
+        page.close()
+        lab.shutdown_kernels()
+
+
+def merge(rows: list[Row]) -> list[Row]:
+    """The rows of all rounds, one per subject (latencies pooled, rates averaged)."""
+    merged: dict[str, Row] = {}
+    for row in rows:
+        if row.name not in merged:
+            merged[row.name] = Row(row.name, row.detector, [], [], None)
+        into = merged[row.name]
+        into.latencies += row.latencies
+        into.fps += row.fps
+        if row.loop_fps is not None:
+            into.loop_fps = (into.loop_fps or []) + row.loop_fps
+    return list(merged.values())
 
 
 def print_table(rows: list[Row]) -> None:
-    base = rows[-1]
-    print(f"\n{'scene':<16}{'median ms':>10}{'p90 ms':>9}{'redraws/s':>11}{'loop fps':>10}"
-          f"{'median ×':>10}{'redraws ×':>11}")
+    base = next((r for r in rows if r.name == "ipympl baseline"), None)
+    floor = next((r for r in rows if r.name == "minimal floor"), None)
+    print(f"\n{'subject':<20}{'presses':>8}{'median':>8}{'p90':>7}{'redraws/s':>10}"
+          f"{'loop fps':>9}{'- floor':>9}{'base/ours':>10}{'ours/base':>10}  detected by")
+    print(f"{'':<20}{'':>8}{'ms':>8}{'ms':>7}{'':>10}{'':>9}{'ms':>9}{'latency':>10}"
+          f"{'redraws':>10}")
     for row in rows:
-        loop = f"{row.loop_fps:.1f}" if row.loop_fps is not None else "—"
-        print(f"{row.name:<16}{row.median:>10.1f}{row.p90:>9.1f}{row.fps:>11.1f}{loop:>10}"
-              f"{base.median / row.median:>10.2f}{row.fps / base.fps:>11.2f}")
-    print(f"goal: median ≤ {GOAL['median_ms']:.0f} ms, p90 ≤ {GOAL['p90_ms']:.0f} ms, "
-          f"loop ≥ {GOAL['fps']:.0f} frames/s ('×' = baseline / ours for latency, "
-          "ours / baseline for redraws)")
+        redraws, loop = row.redraws, row.loop
+        cells = [f"{redraws:.1f}" if redraws is not None else "—",
+                 f"{loop:.1f}" if loop is not None else "—",
+                 f"{row.median - floor.median:+.1f}" if floor else "—",
+                 f"{base.median / row.median:.2f}" if base else "—",
+                 f"{redraws / base.redraws:.1f}" if base and redraws is not None else "—"]
+        print(f"{row.name:<20}{len(row.latencies):>8}{row.median:>8.1f}{row.p90:>7.1f}"
+              f"{cells[0]:>10}{cells[1]:>9}{cells[2]:>9}{cells[3]:>10}{cells[4]:>10}"
+              f"  {row.detector}")
+    print(f"goal: median <= {GOAL['median_ms']:.0f} ms, p90 <= {GOAL['p90_ms']:.0f} ms, "
+          f"frame loop >= {GOAL['fps']:.0f} frames/s.\n"
+          "latency: real key press -> first animation frame showing the answer; '- floor': "
+          "median minus the floor's;\nredraws/s: animation frames whose canvas changed while "
+          "keys are held (auto-repeat 30 Hz); loop fps: steps of the kernel's frame loop.")
 
 
-def measure_all(page) -> list[Row]:
-    scenes = page.locator(".ccd-scene")
-    page.wait_for_function("() => document.querySelectorAll('.ccd-scene').length >= 2")
-    page.wait_for_selector(".jupyter-matplotlib-canvas-div canvas")
-    rows = []
-    for k, name in enumerate(["ChainScene2D", "ChainScene3D"]):
-        canvas = scenes.nth(k).locator("canvas")
-        latencies = measure_latency(page, canvas.element_handle(), canvas)
-        rows.append(summarise(name, latencies, measure_fps(page, canvas.element_handle(),
-                                                           canvas.element_handle()), True))
-    div = page.locator(".jupyter-matplotlib-canvas-div").first
-    canvas = div.locator("canvas").first.element_handle()
-    latencies = measure_latency(page, canvas, div)
-    rows.append(summarise("ipympl baseline", latencies,
-                          measure_fps(page, canvas, div.element_handle()), False))
-    return rows
-
-
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
     from playwright.sync_api import sync_playwright
 
-    started = time.monotonic()
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--presses", type=int, default=PRESSES,
+                        help="key presses per subject, split over the rounds")
+    parser.add_argument("--rounds", type=int, default=ROUNDS,
+                        help="the subjects are measured in turn, this many times")
+    parser.add_argument("--only", nargs="*", help="names of subjects to measure, in order")
+    parser.add_argument("--cross-check", action="store_true",
+                        help="also measure ChainScene2D with the pixel detector")
+    args = parser.parse_args(argv)
+    by_name = {s.name: s for s in SUBJECTS}
+    unknown = [name for name in args.only or [] if name not in by_name]
+    if unknown:
+        parser.error(f"unknown subjects {unknown}; choose among {list(by_name)}")
+    subjects = [by_name[name] for name in args.only] if args.only else SUBJECTS
+    per_round = max(1, -(-args.presses // args.rounds))
+    started, load = time.monotonic(), os.getloadavg()[0]
+    rows: list[Row] = []
     with tempfile.TemporaryDirectory() as tmp, jupyter_lab(Path(tmp)) as lab:
-        nbformat.write(bench_notebook(), Path(tmp) / "bench.ipynb")
         with sync_playwright() as p:
             browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
             try:
-                page = open_notebook(browser, lab, "bench.ipynb")
-                rows = measure_all(page)
+                for _round in range(args.rounds):
+                    for subject in subjects:
+                        rows += measure(browser, lab, subject, per_round,
+                                        args.cross_check and subject.name == "ChainScene2D")
             finally:
                 browser.close()
-    print_table(rows)
-    print(f"(measured in {time.monotonic() - started:.0f} s, {PRESSES} presses per scene)")
+    print_table(merge(rows))
+    print(f"(measured in {time.monotonic() - started:.0f} s: {args.rounds} rounds, each "
+          f"subject alone in a fresh page and kernel; load average {load:.1f} -> "
+          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)")
     return 0
 
 

@@ -150,8 +150,7 @@ def figure_5(lengths: Sequence[float] = (1.0, 0.8, 0.6),
     """Figure 5 — a target t the effector e cannot reach, with the reachable workspace."""
     target = np.asarray(target, dtype=float)
     radii = workspace_radii(lengths)
-    toward = target if np.linalg.norm(target) > 1e-9 else np.array([1.0, 0.0])
-    points = Chain.straight(lengths, direction=toward).points
+    points = _closest_pose(lengths, target)
     fig = CourseFigure(figsize=(7, 6.5), layout="constrained")
     ax = fig.subplots()
     draw_workspace(ax, lengths, label="reachable workspace")
@@ -160,7 +159,10 @@ def figure_5(lengths: Sequence[float] = (1.0, 0.8, 0.6),
     reachable = radii.inner <= distance <= radii.outer
     verdict = "can be reached" if reachable else "cannot be reached by e"
     ax.set_title(f"The target t {verdict}", fontsize=PALETTE.text_size)
-    ax.text(0.02, 0.02, rf"$|q_0 t| = {distance:.2f}$,  reach $\sum c_i = {radii.outer:.2f}$",
+    reach = rf"reach $l_0 + \dots + l_{{n-1}} = {radii.outer:.2f}$"
+    if radii.inner > 0:
+        reach += f",  hole radius {radii.inner:.2f}"
+    ax.text(0.02, 0.02, rf"$|q_0 t| = {distance:.2f}$,  {reach}",
             transform=ax.transAxes, fontsize=PALETTE.small_text + 1, color=PALETTE.bar)
     ax.legend(loc="upper left", fontsize=PALETTE.small_text, frameon=False)
     extent = max(radii.outer, distance) + 0.3
@@ -340,6 +342,21 @@ def _rotation_title(k: int, rotation) -> str:
 
 
 # ---------------------------------------------------------------- helpers
+def _closest_pose(lengths: Sequence[float], target: np.ndarray) -> np.ndarray:
+    """The chain as close to `target` as it gets: stretched toward it, or, for a target
+    in the hole of the workspace, the longest bar toward it and the others folded back."""
+    toward = target if np.linalg.norm(target) > 1e-9 else np.array([1.0, 0.0])
+    chain = Chain.straight(lengths, direction=toward)
+    longest = int(np.argmax(lengths))
+    if np.linalg.norm(target) < workspace_radii(lengths).inner:
+        if longest > 0:
+            chain.rotate_around(0, np.pi)
+            chain.rotate_around(longest, np.pi)
+        if longest + 1 < len(lengths):
+            chain.rotate_around(longest + 1, np.pi)
+    return np.array(chain.points)
+
+
 def _pose(lengths: Sequence[float], thetas: Sequence[float]) -> np.ndarray:
     """The points of the chain of bars `lengths` posed with relative angles θ_i."""
     if len(thetas) != len(lengths):

@@ -60,15 +60,21 @@ def as_angle(value, name: str = "angle") -> float:
     --------
     >>> as_angle(np.pi / 2)
     1.5707963267948966
-    >>> as_angle(float("nan"))
+    >>> as_angle(float("inf"))
     Traceback (most recent call last):
     ...
-    ValueError: angle must be a finite number of radians, got nan
+    ValueError: angle must be a finite number of radians, got inf
     """
     is_number = isinstance(value, numbers.Real) or (
         isinstance(value, np.ndarray) and value.shape == () and value.dtype.kind in "fiu"
     )
-    if isinstance(value, bool) or not is_number or not np.isfinite(float(value)):
+    if isinstance(value, bool) or not is_number:
+        raise ValueError(f"{name} must be a finite number of radians, got {value!r}")
+    if np.isnan(float(value)):
+        raise ValueError(f"{name} must be a finite number of radians, got nan: the angle "
+                         "was computed from a NaN, e.g. arccos of a value past ±1 (clip it), "
+                         "or 0/0 for a zero vector")
+    if not np.isfinite(float(value)):
         raise ValueError(f"{name} must be a finite number of radians, got {value!r}")
     return float(value)
 

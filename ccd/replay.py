@@ -31,12 +31,13 @@ from .chain import Chain
 from .drawing import PALETTE, draw_chain, draw_distance, draw_rotation, tidy_axes
 from .geometry import as_vector
 from .recording import RecordingChain, Rotation
+from .scenes.offline import OfflineNotice
 from .student import call_student
 
 _SUBSCRIPTS = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 
 
-class RotationReplay(widgets.VBox):
+class RotationReplay(OfflineNotice, widgets.VBox):
     """A slider "rotation k of N", previous/next buttons, and the panel of rotation k.
 
     Parameters
@@ -50,6 +51,8 @@ class RotationReplay(widgets.VBox):
 
     Rotation 0 is the initial pose.
     """
+
+    offline_notice = "A replay of the rotations, one by one"
 
     def __init__(self, rotations: Sequence[Rotation], target, start=None) -> None:
         self.rotations = list(rotations)

@@ -7,12 +7,17 @@ an exception into a :class:`StudentError` that names the student's own line.
 
 from __future__ import annotations
 
+import json
 import linecache
 import os
+import re
 import traceback
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
+
+import numpy as np
 
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 
@@ -82,7 +87,9 @@ def call_student(function: Callable, *args, **kwargs) -> Outcome:
     True
     """
     try:
-        return Outcome(value=function(*args, **kwargs))
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore", RuntimeWarning)  # NaNs are reported, not printed
+            return Outcome(value=function(*args, **kwargs))
     except Exception as exc:  # the student's code may raise anything
         return Outcome(error=describe_error(function, exc))
 
@@ -125,11 +132,15 @@ def _is_student_file(filename: str) -> bool:
     return not path.startswith(_PACKAGE_DIR) and not library
 
 
-class _Status:
-    """A one-line status shown in a notebook instead of a traceback."""
+@dataclass(frozen=True)
+class Status:
+    """A one-line status shown in a notebook instead of a traceback.
 
-    def __init__(self, text: str, ok: bool) -> None:
-        self.text, self.ok = text, ok
+    `calm` statuses (a function not written yet) are shown in grey, the others in red.
+    """
+
+    text: str
+    calm: bool
 
     def __repr__(self) -> str:
         return self.text
@@ -137,30 +148,32 @@ class _Status:
     def _repr_html_(self) -> str:
         import html
 
-        colour = "#1b7f3b" if self.ok else "#b03a2e"
+        colour = "#5f6b7a" if self.calm else "#b03a2e"
         return f'<span style="color:{colour}">{html.escape(self.text)}</span>'
 
 
 def try_it(function: Callable, *args):
     """Call the student's `function` on `args` and show what it returns, or what went wrong.
 
-    In a notebook, ``try_it(clock_inverse, 0, -1)`` shows the value, or a
-    friendly status (never a traceback) when the function is unwritten or raises.
+    In a notebook, ``try_it(clock_inverse, 0, -1)`` shows the value (numpy scalars as
+    plain numbers), or a friendly :class:`Status` (never a traceback) when the function
+    is unwritten or raises.
 
     Examples
     --------
-    >>> try_it(abs, -2)
-    2
+    >>> try_it(abs, np.float64(-2.5))
+    2.5
     >>> def unwritten(x):
     ...     raise NotImplementedError()
     >>> try_it(unwritten, 1)
-    unwritten is not implemented yet: write it in its cell, run the cell, then try again.
+    ✎ unwritten is not implemented yet: write it in its cell, run the cell, then try again.
     """
     outcome = call_student(function, *args)
     if outcome.ok:
-        return outcome.value
-    prefix = "" if outcome.error.not_implemented else "✘ "
-    return _Status(prefix + outcome.error.summary, ok=False)
+        value = outcome.value
+        return value.item() if isinstance(value, np.generic) else value
+    calm = outcome.error.not_implemented
+    return Status(("✎ " if calm else "✘ ") + outcome.error.summary, calm=calm)
 
 
 def functions_from(notebook: str, *names: str) -> dict[str, Callable]:
@@ -181,9 +194,6 @@ def functions_from(notebook: str, *names: str) -> dict[str, Callable]:
     FileNotFoundError, LookupError
         When the notebook is missing, or does not define one of `names`.
     """
-    import json
-    import re
-
     with open(notebook, encoding="utf-8") as file:
         cells = [c for c in json.load(file)["cells"] if c["cell_type"] == "code"]
     sources = ["".join(c["source"]) for c in cells]
@@ -192,8 +202,15 @@ def functions_from(notebook: str, *names: str) -> dict[str, Callable]:
         line.startswith(("import ", "from ")) or not line.strip() for line in s.splitlines())]
     namespace: dict[str, Any] = {}
     for source in imports + wanted:
-        exec(compile(source, notebook, "exec"), namespace)  # the student's own cells
+        exec(_compiled(source, f"{notebook}, cell {sources.index(source) + 1}"), namespace)
     missing = [n for n in names if not callable(namespace.get(n))]
     if missing:
         raise LookupError(f"{notebook} does not define {', '.join(missing)}")
     return {n: namespace[n] for n in names}
+
+
+def _compiled(source: str, name: str):
+    """Compile a cell of another notebook so that tracebacks show its own lines."""
+    filename = f"<{name}>"
+    linecache.cache[filename] = (len(source), None, source.splitlines(True), filename)
+    return compile(source, filename, "exec")

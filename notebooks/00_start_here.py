@@ -73,13 +73,13 @@ check(clock_forward)
 # | drag the sliders *target x*, *target y*, *target z* | moves to the value you choose |
 # | drag with the mouse (3D scene) | turns the view around the chain |
 #
-# **▶ Play / ⏸ Pause** starts and stops the frame loop: at each frame, your CCD step is
+# **Play / Pause** starts and stops the frame loop: at each frame, your CCD step is
 # called once. **Reset** puts the chain back straight. The readouts show the distance
 # |p_e p_t| from the effector to the target and the number of frames.
 #
 # If your function raises an error while a scene plays, the scene pauses and shows the
 # error with the line of *your* code where it happened. Fix the function, run its cell,
-# and press ▶ again: the scene takes your new version.
+# and press **Play** again: the scene takes your new version.
 
 # %% [markdown]
 # ## When something goes wrong
@@ -87,8 +87,10 @@ check(clock_forward)
 # - **A cell seems stuck** (`[*]` beside it): *Kernel → Interrupt Kernel*.
 # - **Strange results after many edits**: *Kernel → Restart Kernel and Run All Cells…*
 #   starts again from a clean state with your current code.
-# - **You want the original notebook back**: your teacher's handout has a fresh copy; or
-#   ask for it. Keep your own work in a copy of the notebook (*File → Save Notebook As…*).
+# - **Save your work** with *File → Save Notebook* (Ctrl + S), under the notebook's own
+#   name: notebook 04 reads your 2D functions from the file `03_ccd_2d.ipynb`.
+# - **You want the original notebook back**: the handout your teacher gave out has a fresh
+#   copy of every notebook.
 # - **A check fails and you do not see why**: read the hint, then try your function by
 #   hand in a new cell, on the input the check shows.
 #

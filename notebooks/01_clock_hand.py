@@ -25,8 +25,8 @@ from ccd.scenes import WatchScene
 # ## The watch and its frame
 #
 # Figure 1 shows a watch reading 2h15 (left), then the same watch with a Cartesian frame
-# (Ox, Oy) whose origin O is the centre of the watch (right). The unit of length is the
-# length of the minute hand: the hand has length 1.
+# *(repère cartésien)* (Ox, Oy) whose origin O is the centre of the watch (right). The
+# unit of length is the length of the minute hand: the hand has length 1.
 #
 # We call the free end of the hand the **effector** *(effecteur)*. When the hand turns,
 # the effector moves along the unit circle of the frame: the hand turns by an angle θ

@@ -20,9 +20,9 @@ from ccd.scenes import TeachPanel
 # bars** *(barres rigides)* c_i, i = 0, 1, …, n − 1, held together two by two at their
 # ends by **joints** *(articulations)* q_i:
 #
-# - the joint q_j, j = 1, …, n − 1, connects the bars c_{j−1} and c_j;
+# - the joint q_j, j = 1, …, n − 1, connects the bars $c_{j-1}$ and c_j;
 # - the joint q_0 connects the first bar to the world around it: it is the **root**
-#   *(racine)*, and it never moves;
+#   *(racine)*: it can turn, but it stays in place;
 # - the last bar is connected at one end only; its free end is the **effector**
 #   *(effecteur)* e.
 #
@@ -34,7 +34,7 @@ figure_3()
 
 # %% [markdown]
 # Each joint q_i turns by an angle θ_i. θ_0 is measured from Ox; each following θ_i is
-# **relative**: it is measured from the direction of the bar before, c_{i−1}. When θ_1 = 0
+# **relative**: it is measured from the direction of the bar before, $c_{i-1}$. When θ_1 = 0
 # the bar c_1 continues c_0 in a straight line. Figure 4 shows a chain of four bars.
 
 # %%
@@ -59,7 +59,7 @@ figure_4()
 # ### Exercise 3 — `forward_kinematics_2d(lengths, thetas)`
 #
 # Write `forward_kinematics_2d(lengths, thetas)`: given the n bar lengths and the n
-# relative angles, it returns all n + 1 points q_0, q_1, …, q_{n−1}, e as a numpy array of
+# relative angles, it returns all n + 1 points q_0, q_1, …, $q_{n-1}$, e as a numpy array of
 # shape (n + 1, 2), the root first, at the origin. `np.cumsum` computes running sums.
 
 # %%
@@ -110,6 +110,15 @@ TeachPanel(forward_kinematics_2d, lengths=[1.0, 0.8, 0.6, 0.4])
 figure_5()
 
 # %% [markdown]
+# Here the first bar (1.6) is longer than the two others together (0.5 + 0.4 = 0.9): even
+# folded back along it, they leave the effector at least 1.6 − 0.9 = 0.7 from the root.
+# The target t, 0.51 from the root, is in the hole of the ring: the closest e gets is the
+# folded pose below.
+
+# %%
+figure_5(lengths=(1.6, 0.5, 0.4), target=(-0.45, 0.25))
+
+# %% [markdown]
 # **f is not one-to-one** *(pas injective)*: several combinations of angles can put the
 # effector at the same point. In Figure 6, drawn with **your** `forward_kinematics_2d`,
 # an "elbow up" and an "elbow down" pose of the same chain reach the same point.
@@ -136,7 +145,7 @@ figure_6(forward_kinematics_2d)
 # %% [markdown]
 # ## What we saw
 #
-# - A chain is n bars, n joints q_0 … q_{n−1} (the root q_0 first) and an effector e.
+# - A chain is n bars, n joints q_0 … $q_{n-1}$ (the root q_0 first) and an effector e.
 # - Forward kinematics adds up the relative angles along the chain: easy.
 # - Inverse kinematics may have no solution (out of the workspace) or many (elbow up,
 #   elbow down). For long chains, writing f⁻¹ as a formula becomes hard, or impossible.

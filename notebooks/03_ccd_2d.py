@@ -24,7 +24,7 @@ from ccd.scenes import ChainScene2D
 # - p_e is the position of the effector e;
 # - p_t is the position of the **target** *(cible)* t to reach.
 #
-# We start with the joint closest to the effector, q_i = q_{n−1}.
+# We start with the joint closest to the effector, q_i = $q_{n-1}$.
 #
 # 1. Compute the angle α between the vectors q_i p_e (from the joint to the effector) and
 #    q_i p_t (from the joint to the target).
@@ -32,13 +32,13 @@ from ccd.scenes import ChainScene2D
 #    before q_i do not move; the bars after it turn as one block.)
 # 3. If the distance |p_e p_t| from the effector to the target is smaller than a number
 #    ε, stop: the target is reached.
-# 4. Otherwise, if i > 0, do it again with the joint q_{i−1}; if i = 0, we have reached
-#    the root: start again from q_{n−1}.
+# 4. Otherwise, if i > 0, do it again with the joint $q_{i-1}$; if i = 0, we have reached
+#    the root: start again from $q_{n-1}$.
 #
-# ⚠ The session writes "if i > 1, repeat with q_{i−1}; otherwise we have reached the
+# ⚠ The session writes "if i > 1, repeat with $q_{i-1}$; otherwise we have reached the
 # root". Taken to the letter, that would never turn the root q_0, and a chain whose root
 # never turns cannot reach a target on the other side of it. The root q_0 turns too: the
-# sweep goes q_{n−1}, q_{n−2}, …, q_1, q_0.
+# sweep goes $q_{n-1}$, $q_{n-2}$, …, q_1, q_0.
 #
 # Figure 9 shows CCD on a chain of three bars: each panel is one rotation, and 6 rotations
 # (two sweeps) bring the effector onto the target.
@@ -64,7 +64,7 @@ replay_figure_9()
 # | `target` | p_t, a numpy array `[x, y]` | |
 # | `joint` | the index i of the joint to turn now | |
 #
-# `chain.rotate_around(i, angle)` turns everything after q_i (q_{i+1}, …, e) about p_i by
+# `chain.rotate_around(i, angle)` turns everything after q_i ($q_{i+1}$, …, e) about p_i by
 # `angle` radians, counter-clockwise, as Unity's `Transform.RotateAround` turns the
 # children of a joint. Positions are numpy arrays, so `chain.effector - chain.joint(i)`
 # is the vector q_i p_e. Try it:
@@ -84,7 +84,7 @@ print("after turning q_1 by π/2: p_e =", np.round(chain.effector, 3))
 # is not enough: it is always positive, and cannot tell a left turn from a right turn.
 #
 # Two numbers tell all: the dot product a·b = a_x b_x + a_y b_y (it is |a||b| cos α) and
-# the 2D cross product a ∧ b = a_x b_y − a_y b_x (it is |a||b| sin α). From the cosine and
+# the 2D cross product *(produit vectoriel)* a ∧ b = a_x b_y − a_y b_x (it is |a||b| sin α). From the cosine and
 # the sine, `np.arctan2(sin, cos)` gives the angle in (−π, π]. When a or b is the zero
 # vector there is no direction: return 0 (no rotation).
 #
@@ -129,11 +129,11 @@ check(compute_angle_2d)
 #
 # ### BEGIN SOLUTION
 # `gameObject` is the **effector** e, the last sphere of the hierarchy: the script is
-# attached to it, the step starts from its parent q_{n−1}, the joint closest to the
+# attached to it, the step starts from its parent $q_{n-1}$, the joint closest to the
 # effector, and climbs the hierarchy of parents up to the root. Here there are no game
 # objects: the effector is `chain.effector`, and the call
 # `ccd_step_2d(chain, target, chain.n_joints - 1)` starts at the index of its parent,
-# q_{n−1}.
+# $q_{n-1}$.
 # ### END SOLUTION
 
 # %% [markdown]
@@ -179,7 +179,7 @@ replay_step(ccd_step_2d, Chain.from_points(FIGURE_9_POINTS), FIGURE_9_TARGET, sw
 # ## The stop condition ε
 #
 # The algorithm stops when |p_e p_t| < ε, but your step does not test it: it sweeps once,
-# from q_{n−1} to q_0, and returns.
+# from $q_{n-1}$ to q_0, and returns.
 #
 # **Question.** Why is dropping this stop condition not dangerous here?
 
@@ -206,8 +206,8 @@ replay_step(ccd_step_2d, Chain.from_points(FIGURE_9_POINTS), FIGURE_9_TARGET, sw
 #
 # - a target within reach, then one out of reach: what does the chain do?
 # - a target very close to the root;
-# - **Pause**, move the target, then advance frame by frame with ▶ to count how many frames
-#   CCD needs.
+# - **Pause**, move the target, then press **Step** to advance one frame at a time (one call
+#   of your step, one sweep): how many frames does CCD need?
 
 # %%
 scene = ChainScene2D(ccd_step_2d, lengths=[1.0, 0.8, 0.6, 0.4], target=(1.2, 1.0))

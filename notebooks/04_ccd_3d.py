@@ -121,8 +121,9 @@ check(ccd_step_3d)
 # The session ends with a remark: "in Unity, it is even easier to work in 3D than in 2D".
 # Let us make it concrete. A flat chain (every z = 0) and a target in the same plane: the
 # 3D step, which never computed a signed angle, should turn the chain exactly as the 2D
-# step did. The cell below takes **your** `compute_angle_2d` and `ccd_step_2d` from
-# notebook 03 (as you saved it), runs one step of each, and compares.
+# step did. The cell below takes **your** `compute_angle_2d` and `ccd_step_2d` from the
+# file `03_ccd_2d.ipynb` (as you last **saved** it: save notebook 03 first), runs one step
+# of each, and compares.
 
 # %%
 def compare_2d_and_3d(step_2d, step_3d, lengths=(1.0, 0.8, 0.6), target=(0.4, 1.5)):
@@ -167,4 +168,4 @@ scene
 # - The CCD step itself does not change: one sweep per frame, from the effector's parent
 #   down to the root.
 #
-# You have written a complete inverse-kinematics solver, the one many games use. 🎉
+# You have written a complete inverse-kinematics solver, the one many games use.

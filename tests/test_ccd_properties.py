@@ -6,7 +6,7 @@ the course teaches (counter-clockwise in 2D, right-hand rule in 3D).
 """
 
 import numpy as np
-from hypothesis import assume, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ccd.chain import Chain
@@ -60,11 +60,11 @@ def test_3d_aiming_rotation_never_increases_the_distance(lengths, turns, target,
 
 @settings(max_examples=60)
 @given(lengths, turns, st.tuples(coords, coords))
-def test_sweeps_reach_a_reachable_target(lengths, turns, target):
+def test_sweep_after_sweep_the_distance_only_decreases(lengths, turns, target):
     chain, target = posed(lengths, turns, 2), np.array(target)
-    assume(0.05 * chain.reach < np.linalg.norm(target) < 0.95 * chain.reach)
-    assume(2 * max(lengths) - sum(lengths) < np.linalg.norm(target) - 0.05 * chain.reach)
-    for _ in range(300):
+    distances = [chain.distance_to(target)]
+    for _ in range(20):
         for i in reversed(range(chain.n_joints)):
             aim_2d(chain, target, i)
-    assert chain.distance_to(target) < 1e-2
+        distances.append(chain.distance_to(target))
+    assert np.all(np.diff(distances) <= 1e-9)

@@ -289,6 +289,14 @@ def step_endless(chain, target, joint):
             turn_toward(chain, target, i)
 
 
+@named("ccd_step_2d")
+def step_stale_effector(chain, target, joint):
+    effector = chain.effector  # read once, before the sweep
+    for i in range(joint, -1, -1):
+        q = chain.joint(i)
+        chain.rotate_around(i, angle_right(effector - q, np.asarray(target) - q))
+
+
 @pytest.mark.parametrize("right", [step_recursive, step_iterative, step_skips_zero_turns])
 def test_right_ccd_steps_pass(right):
     report = ccd.check(right)
@@ -300,7 +308,8 @@ def test_right_ccd_steps_pass(right):
     (step_wrong_sign, "wrong_sign"), (step_from_root, "from_root"),
     (step_ignores_joint, "joint_ignored"), (step_past_root, "past_root"),
     (step_twice, "same_joint_twice"), (step_positions, "vectors_from_origin"),
-    (step_nan_angle, "nan_angle"), (step_epsilon, "stopped_early")])
+    (step_nan_angle, "nan_angle"), (step_epsilon, "stopped_early"),
+    (step_stale_effector, "stale_effector")])
 def test_ccd_step_2d_mistakes_get_their_hint(mutant, code):
     report = ccd.check(mutant)
     assert not report.passed
@@ -329,3 +338,24 @@ def test_an_endless_loop_is_stopped():
     assert not report.passed
     assert "too_slow" in report.hint_codes
     assert len(report.cases) < 30 and report.notes
+
+
+def test_a_step_that_never_recurses_is_told_so_on_every_case():
+    report = ccd.check(step_single)
+    assert report.hint_codes == ("no_recursion",)
+    joint_one = next(r for r in report.failures if r.case.inputs[2] == 1)
+    assert joint_one.codes == ("no_recursion",) and "q_1" in joint_one.hints[0].message
+
+
+def test_the_seed_slip_keeps_its_hint_on_joint_one():
+    report = ccd.check(step_seed_slip)
+    assert "no_recursion" not in report.hint_codes
+    joint_one = next(r for r in report.failures if r.case.inputs[2] == 1)
+    assert joint_one.codes == ("root_skipped",)
+
+
+def test_a_stale_effector_is_the_main_hint_and_not_blamed_on_the_right_step():
+    report = ccd.check(step_stale_effector)
+    assert report.main_hint.code == "stale_effector"
+    assert "chain.effector" in report.main_hint.message
+    assert "stale_effector" not in ccd.check(step_wrong_sign).hint_codes

@@ -145,6 +145,20 @@ def step_unnormalised_zero_axis(chain, target, joint):
         chain.rotate_around(i, rotation_right(a, b)[1], np.cross(a, b))
 
 
+@named("ccd_step_3d")
+def step_stale_effector(chain, target, joint):
+    effector = chain.effector  # read once, before the sweep
+    for i in range(joint, -1, -1):
+        q = chain.joint(i)
+        axis, angle = rotation_right(effector - q, np.asarray(target) - q)
+        chain.rotate_around(i, angle, axis)
+
+
+@named("ccd_step_3d")
+def step_single(chain, target, joint):
+    turn_toward(chain, target, joint)
+
+
 @pytest.mark.parametrize("right", [step_recursive, step_iterative])
 def test_right_ccd_step_3d_passes(right):
     report = ccd.check(right)
@@ -153,7 +167,8 @@ def test_right_ccd_step_3d_passes(right):
 
 @pytest.mark.parametrize("mutant, code", [
     (step_seed_slip, "root_skipped"), (step_reversed_axis, "wrong_sign"),
-    (step_ignores_joint, "joint_ignored"), (step_unnormalised_zero_axis, "zero_axis")])
+    (step_ignores_joint, "joint_ignored"), (step_unnormalised_zero_axis, "zero_axis"),
+    (step_stale_effector, "stale_effector")])
 def test_ccd_step_3d_mistakes_get_their_hint(mutant, code):
     report = ccd.check(mutant)
     assert not report.passed
@@ -163,3 +178,7 @@ def test_ccd_step_3d_mistakes_get_their_hint(mutant, code):
 def test_a_planar_3d_chain_behaves_as_in_2d():
     case = next(r for r in ccd.check(step_iterative).cases if "planar" in r.case.note)
     assert case.passed
+
+
+def test_a_3d_step_that_never_recurses_is_told_so_on_every_case():
+    assert ccd.check(step_single).hint_codes == ("no_recursion",)

@@ -114,6 +114,11 @@ def inverse_two_pi(x, y):
     return math.atan2(y, x) % (2 * math.pi)
 
 
+@named("clock_inverse")
+def inverse_arcsin(x, y):
+    return np.arcsin(y)
+
+
 @pytest.mark.parametrize("right", [inverse_right, inverse_arctan2])
 def test_right_clock_inverse_passes(right):
     assert ccd.check(right).passed
@@ -123,7 +128,8 @@ def test_right_clock_inverse_passes(right):
     (inverse_reversed, "sign_reversed"), (inverse_degrees, "degrees"),
     (inverse_half_circle, "half_circle"), (inverse_np_sign, "sgn_zero"),
     (inverse_sgn_zero_negative, "sgn_zero"), (inverse_atan, "atan_quadrant"),
-    (inverse_two_pi, "out_of_range")])
+    (inverse_two_pi, "out_of_range"),
+    (inverse_arcsin, "arcsin_left_half")])
 def test_clock_inverse_mistakes_get_their_hint(mutant, code):
     report = ccd.check(mutant)
     assert not report.passed
@@ -156,3 +162,15 @@ def test_the_2h30_case_shows_input_expected_and_got():
     assert case.case.inputs == (0.0, -1.0)
     assert "(0, -1)" in case.expected
     assert "π/2" in case.got  # the student's θ = +π/2
+
+
+def test_an_arcsin_answer_is_named_on_the_whole_left_half_and_only_there():
+    report = ccd.check(inverse_arcsin)
+    assert report.hint_codes == ("arcsin_left_half",)  # (-1, 0) too: not np.sign(0)
+    assert all(r.case.inputs[0] < 0 for r in report.failures)
+    assert "arcsin" in report.main_hint.message
+
+
+def test_np_sign_alone_still_gets_the_sgn_zero_hint_at_minus_one():
+    result = next(r for r in ccd.check(inverse_np_sign).failures if r.case.inputs == (-1.0, 0.0))
+    assert result.codes == ("sgn_zero",)

@@ -7,6 +7,7 @@ from hypothesis import strategies as st
 
 import ccd
 from ccd.checks import CHECKS, CheckReport
+from ccd.checks.render import SAME_AS_MAIN, SHOWN_FAILURES, hint_text
 
 
 def named(name):
@@ -49,6 +50,14 @@ def test_an_unwritten_function_is_not_implemented_yet():
     assert report.cases == () and report.error.not_implemented
     assert "not implemented yet" in str(report) and "Traceback" not in str(report)
     assert "✘" not in report._repr_html_()
+
+
+def test_the_not_implemented_report_is_calm_and_says_what_to_do():
+    report = ccd.check(inverse_unwritten)
+    for step in ("write the function in its cell", "run that cell", "run this check again"):
+        assert step in report.headline
+    html = report._repr_html_()
+    assert "✎" in html and "#b03a2e" not in html  # not the red of a failure
 
 
 def test_an_exception_shows_the_student_line():
@@ -110,6 +119,30 @@ def test_the_html_report_of_a_failure_shows_crosses_and_the_hint():
     assert "cos_sin_swapped" in html and "<details" not in html  # no passing case to fold
     assert html.count("<tr>") == 1 + 5  # the header and the first failures only
     assert "more failing cases" in html
+
+
+@named("compute_angle_2d")
+def angle_dot_only(a, b):
+    return np.arccos(np.dot(a, b))  # neither normalised nor signed
+
+
+def test_a_row_points_to_most_likely_only_when_it_is_that_very_hint():
+    report = ccd.check(angle_dot_only)
+    main, shown = report.main_hint, report.failures[:SHOWN_FAILURES]
+    assert main.code == "not_normalised"
+    assert any(main not in r.hints for r in shown)  # a row with another hint is shown
+    for result in shown:
+        texts = [hint_text(h, main) for h in result.hints]
+        assert (SAME_AS_MAIN in texts) == (main in result.hints)
+        assert all(text == h.message for h, text in zip(result.hints, texts, strict=True)
+                   if h != main)
+    assert "Most likely" in SAME_AS_MAIN
+
+
+def test_the_html_table_wraps_long_inputs_in_fixed_columns():
+    html = ccd.check(angle_dot_only)._repr_html_()
+    assert "table-layout:fixed" in html and "<colgroup>" in html
+    assert "overflow-wrap:anywhere" in html
 
 
 def test_the_text_report_of_a_failure_shows_crosses_and_the_hint():

@@ -11,6 +11,8 @@ from hypothesis import strategies as st
 
 from ccd.scenes import ChainScene2D, ChainScene3D, TeachPanel, WatchScene
 from ccd.scenes.base import latest_definition
+from ccd.scenes.canvas import SceneCanvas
+from ccd.scenes.chain_scenes import COUNTER_EVERY, SLIDER_QUIET
 from ccd.scenes.teach import check_points
 from ccd.scenes.watch import WatchTime, angle_for_time, minute_hand_tip, watch_time
 
@@ -56,11 +58,12 @@ def fk(lengths, thetas):
 def test_frames_converge_on_a_reachable_target(scene_class, step, target):
     scene = scene_class(step, target=target, play=False)
     start = scene.distance
-    for _ in range(30):
+    for _ in range(2 * COUNTER_EVERY):
         scene.step_once()
-    assert scene.frame_count == 30
+    assert scene.frame_count == 2 * COUNTER_EVERY
     assert scene.distance < 1e-3 < start
-    assert scene.canvas.frame["frame"] >= 15  # sent at least every COUNTER_EVERY frames
+    # still, the chain is not sent again, but the frame counter is, every COUNTER_EVERY frames
+    assert COUNTER_EVERY <= scene.canvas.frame["frame"] < 2 * COUNTER_EVERY
 
 
 @settings(max_examples=25, deadline=None)
@@ -131,6 +134,28 @@ def test_keys_and_sliders_move_the_target():
     assert scene.canvas.frame["target"] == pytest.approx([-0.5, 0.85, 0.65])
 
 
+def test_the_sliders_echoing_an_old_value_do_not_move_the_target_back():
+    scene = ChainScene2D(reference_step_2d, play=True)  # no event loop: nothing ticks
+    scene._on_key("up")
+    scene._sync_sliders()  # as the frame loop does, once the keys are still: y = 1.05
+    for _ in range(3):
+        scene._on_key("up")  # while the browser still shows y = 1.05
+    scene._sliders[1].value = 1.05 - 1e-15  # 1.05 coming back, rounded by the browser
+    np.testing.assert_allclose(scene.target, [1.2, 1.2])
+    scene._sliders[1].value = 0.5  # the student drags the slider
+    np.testing.assert_allclose(scene.target, [1.2, 0.5])
+
+
+def test_while_keys_move_the_target_the_sliders_wait_for_the_keys_to_stop():
+    scene = ChainScene2D(reference_step_2d, play=True)  # no event loop: nothing ticks
+    scene._on_key("right")
+    scene._sync_stale_sliders()  # the tick just after the key: too soon
+    assert scene._sliders[0].value == pytest.approx(1.2)
+    scene._key_moved_at -= SLIDER_QUIET  # the keys have been still long enough
+    scene._sync_stale_sliders()
+    assert scene._sliders[0].value == pytest.approx(1.25)
+
+
 def test_keys_along_oz_do_nothing_in_2d():
     scene = ChainScene2D(reference_step_2d, play=False)
     scene._on_key("v")
@@ -166,6 +191,30 @@ def test_the_buttons_drive_the_loop():
 def test_latest_definition_leaves_library_functions_alone():
     assert latest_definition(np.cos) is np.cos
     assert latest_definition(reference_step_2d) is reference_step_2d
+
+
+# ------------------------------------------------------------------ canvas
+def test_frames_go_to_open_views_as_messages_and_wait_in_first_frame_otherwise():
+    keys, sent = [], []
+    canvas = SceneCanvas("chain2d", {"width": 64, "height": 48}, on_key=keys.append)
+    canvas.send = lambda content, buffers=None: sent.append(content)
+    canvas.show({"points": [[0, 0], [1, 0]]})
+    assert sent == [] and canvas.first_frame == {"points": [[0, 0], [1, 0]], "keys": 0}
+    canvas._receive(canvas, {"type": "view", "open": True}, [])
+    assert sent == [{"type": "frame", "frame": canvas.first_frame}]  # the new view's frame
+    canvas._receive(canvas, {"type": "key", "key": "up", "seq": 7}, [])
+    canvas.show({"points": [[0, 0], [0, 1]]})
+    assert keys == ["up"]
+    assert sent[-1] == {"type": "frame", "frame": {"points": [[0, 0], [0, 1]], "keys": 7}}
+    assert canvas.first_frame["points"] == [[0, 0], [1, 0]]  # no trait sync per frame
+    canvas._receive(canvas, {"type": "view", "open": False}, [])
+    assert canvas.first_frame == canvas.frame and canvas.views == 0
+
+
+def test_a_key_that_changes_nothing_is_still_answered_by_a_frame():
+    scene = ChainScene2D(reference_step_2d, target=(0.0, 3.3), play=False)  # at the bound
+    scene.canvas._receive(scene.canvas, {"type": "key", "key": "up", "seq": 3}, [])
+    assert scene.canvas.frame["keys"] == 3
 
 
 # ------------------------------------------------------------------ watch
@@ -249,3 +298,59 @@ def test_teach_panel_names_a_bar_of_the_wrong_length():
 def test_teach_panel_validates_thetas():
     with pytest.raises(ValueError, match="thetas must be 2 finite angles"):
         TeachPanel(fk, [1.0, 1.0], thetas=[0.0])
+
+
+# ------------------------------------------------------------------ added behaviours
+def press(scene, description):
+    buttons = [w for box in scene.children if hasattr(box, "children") for w in box.children]
+    next(b for b in buttons if getattr(b, "description", "") == description).click()
+
+
+def test_the_step_button_pauses_and_runs_exactly_one_frame():
+    scene = ChainScene2D(reference_step_2d, play=False)
+    scene._playing = True  # as if playing, without an event loop
+    press(scene, "Step")
+    assert not scene.playing and scene.frame_count == 1
+    press(scene, "Step")
+    assert scene.frame_count == 2
+
+
+def test_the_step_button_takes_the_fixed_step_and_clears_the_banner():
+    scene = ChainScene2D(broken_step, play=False)
+    scene.step_once()
+    assert scene.error is not None
+    scene._step = reference_step_2d  # as if the student had fixed the function
+    press(scene, "Step")
+    assert scene.error is None and scene.banner == ""
+
+
+@pytest.mark.parametrize("scene", [
+    lambda: ChainScene2D(reference_step_2d, play=False),
+    lambda: ChainScene3D(reference_step_3d, play=False),
+    lambda: WatchScene(np.cos),
+    lambda: TeachPanel(fk, [1.0, 1.0]),
+])
+def test_a_scene_read_without_its_kernel_says_to_run_the_notebook(scene):
+    bundle = scene()._repr_mimebundle_()
+    assert "run the notebook" in bundle["text/plain"] and "run the notebook" in bundle["text/html"]
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+
+
+def test_the_watch_slider_echo_keeps_the_students_angle_and_message():
+    def clock_inverse(x, y):
+        return math.acos(x) * (-1 if y < 0 else 1)
+
+    watch = WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]), clock_inverse)
+    watch.set_time(2, 30)
+    message = watch._message.value
+    watch._slider.value = -1.57  # the browser's rounded copy of −π/2
+    assert watch.theta == pytest.approx(-math.pi / 2) and watch._message.value == message
+    assert watch._slider.min <= 0.0 <= watch._slider.max
+    assert round((0.0 - watch._slider.min) / watch._slider.step, 9) % 1 == 0
+
+
+def test_a_wrong_clock_inverse_is_told_the_minute_hand_is_wrong():
+    watch = WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]), lambda x, y: math.acos(x))
+    watch.set_time(2, 30)  # acos(0) = π/2 without sgn: the hand points to 12, not 6
+    assert "minute hand is not at" in watch._message.value
+    assert "check(clock_inverse)" in watch._message.value

@@ -70,3 +70,10 @@ def test_functions_from_says_what_is_missing(tmp_path):
     write_notebook(notebook, ["x = 1"])
     with pytest.raises(LookupError, match="does not define ccd_step_2d"):
         functions_from(str(notebook), "ccd_step_2d")
+
+
+def test_an_error_in_a_function_from_another_notebook_shows_that_notebooks_line(tmp_path):
+    notebook = tmp_path / "other.ipynb"
+    write_notebook(notebook, ["def step(x):\n    y = 2 * x\n    return y / 0"])
+    error = call_student(functions_from(str(notebook), "step")["step"], 1).error
+    assert error.line == "return y / 0" and error.line_number == 3

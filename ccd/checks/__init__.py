@@ -9,9 +9,10 @@ Examples
 --------
 >>> import numpy as np
 >>> def clock_forward(theta):
-...     return np.array([np.cos(theta), np.sin(theta)])
->>> check(clock_forward).passed
-True
+...     return np.array([np.sin(theta), np.cos(theta)])
+>>> report = check(clock_forward)
+>>> report.passed, report.hint_codes[0]
+(False, 'cos_sin_swapped')
 >>> def clock_inverse(x, y):
 ...     raise NotImplementedError("write me")
 >>> check(clock_inverse).status

@@ -34,6 +34,10 @@ INVERSE_HINTS = {
     "degrees": "Your angle is in degrees: the course uses radians (np.arccos gives radians).",
     "atan_quadrant": "Your angle is off by π when x < 0: atan(y / x) cannot tell (x, y) from "
                      "(-x, -y). The course's f⁻¹ uses acos(x) and the sign of y.",
+    "arcsin_left_half": "Your angle is right for x > 0 but wrong for x < 0, the left half of "
+                        "the circle: there it points at (-x, y), the mirror image across Oy. "
+                        "arcsin(y) only gives angles in [-π/2, π/2], the right half of the "
+                        "circle. The course's f⁻¹ uses acos(x) and the sign of y.",
     "out_of_range": "Your angle points at the right place but is outside [-π, π]: the "
                     "contract asks for an angle in [-π, π].",
     "sgn_zero": "For y = 0 the seed's convention is sgn(0) = 1 (np.sign(0) is 0): "
@@ -134,11 +138,18 @@ def _inverse_judge(case: Case, args: tuple, value) -> Verdict:
         (hint_from(INVERSE_HINTS, "sgn_zero"), lambda: y == 0 and (right_point or theta == 0)),
         (hint_from(INVERSE_HINTS, "sign_reversed"), lambda: _points_at(-theta, x, y)),
         (hint_from(INVERSE_HINTS, "degrees"), lambda: _points_at(np.deg2rad(theta), x, y)),
+        (hint_from(INVERSE_HINTS, "arcsin_left_half"), lambda: x < 0 < abs(y)
+         and _points_at(theta, -x, y)),
         (hint_from(INVERSE_HINTS, "atan_quadrant"), lambda: _points_at(theta + np.pi, x, y)),
         (hint_from(INVERSE_HINTS, "wrong_angle"), lambda: True)]))
 
 
 def _inverse_refine(results: list[CaseResult]) -> list[CaseResult]:
+    """Name the mistakes that only show on all the cases together (half circles)."""
+    return _left_half_refine(_lower_half_refine(results))
+
+
+def _lower_half_refine(results: list[CaseResult]) -> list[CaseResult]:
     """Wrong sign for y < 0 only, right for y > 0: acos(x) without sgn(y)."""
     reversed_ = [r for r in results if "sign_reversed" in r.codes]
     only_lower = reversed_ and all(r.case.inputs[1] < 0 for r in reversed_)
@@ -146,6 +157,18 @@ def _inverse_refine(results: list[CaseResult]) -> list[CaseResult]:
     if only_lower and upper_ok:
         return relabel(results, "sign_reversed", hint_from(INVERSE_HINTS, "half_circle"))
     return results
+
+
+def _left_half_refine(results: list[CaseResult]) -> list[CaseResult]:
+    """Mirrored across Oy for x < 0: then θ = 0 at (-1, 0) is that mistake too, not sgn(0).
+
+    An arcsin-based answer gives 0 at (-1, 0), as np.sign(0) = 0 would; the
+    other points of the left half of the circle tell the two apart.
+    """
+    if not any("arcsin_left_half" in r.codes for r in results):
+        return results
+    arcsin = hint_from(INVERSE_HINTS, "arcsin_left_half")
+    return [relabel([r], "sgn_zero", arcsin)[0] if r.case.inputs[0] < 0 else r for r in results]
 
 
 def inverse_check() -> Check:

@@ -15,7 +15,7 @@ SHOWN_FAILURES = 5
 """At most this many failing cases are shown in full."""
 
 _COLOURS = {PASSED: ("#1b7f3b", "#eef8f0"), FAILED: ("#b03a2e", "#fdf0ee"),
-            NOT_IMPLEMENTED: ("#5a6470", "#f3f4f6")}
+            NOT_IMPLEMENTED: ("#3d6a99", "#eef3f9")}
 _ICONS = {PASSED: "✔", FAILED: "✘", NOT_IMPLEMENTED: "✎"}
 
 
@@ -34,8 +34,8 @@ def headline(report: CheckReport) -> str:
     if report.status == FAILED:
         return f"{icon} {report.function} failed {failed} of {total} checks."
     if report.status == NOT_IMPLEMENTED:
-        return (f"{icon} {report.function} is not implemented yet: write it in its cell, run the "
-                f"cell, then run its check again.")
+        return (f"{icon} {report.function} is not implemented yet: write the function in its "
+                "cell, run that cell, then run this check again.")
     return f"{icon} {report.message}"
 
 
@@ -50,7 +50,7 @@ def to_text(report: CheckReport) -> str:
                   f"    expected: {result.expected}", f"    got:      {result.got}"]
         if result.error is not None and result.error.line_number:
             lines.append(f"    at line {result.error.line_number}: {result.error.line}")
-        lines += [f"    hint [{h.code}]: {_hint_text(h, report.main_hint)}" for h in result.hints]
+        lines += [f"    hint [{h.code}]: {hint_text(h, report.main_hint)}" for h in result.hints]
     lines += _more_failures(report, len(shown))
     passing = [r for r in report.cases if r.passed]
     if passing and report.failures:
@@ -72,7 +72,8 @@ def to_html(report: CheckReport) -> str:
     ink, paper = _COLOURS.get(report.status, ("#5a6470", "#f3f4f6"))
     parts = [f'<div style="border-left:5px solid {ink};background:{paper};color:#1f2328;'
              'padding:8px 12px;margin:4px 0;font-family:sans-serif;font-size:14px;'
-             'line-height:1.45;border-radius:4px">',
+             'line-height:1.45;border-radius:4px;box-sizing:border-box;max-width:100%;'
+             'overflow-x:auto;overflow-wrap:anywhere">',
              f'<div style="font-weight:bold;color:{ink};font-size:15px">'
              f'{escape(headline(report))}</div>']
     if report.main_hint is not None:
@@ -87,42 +88,67 @@ def to_html(report: CheckReport) -> str:
     return "".join(parts) + "</div>"
 
 
-_CELL = 'style="text-align:left;vertical-align:top;padding:4px 8px;border-top:1px solid #d8dce0"'
+_CELL = ("text-align:left;vertical-align:top;padding:4px 8px;border-top:1px solid #d8dce0;"
+         "white-space:normal;overflow-wrap:anywhere;word-break:break-word")
+_CODE = ("white-space:pre-wrap;overflow-wrap:anywhere;word-break:break-word;font-size:12.5px;"
+         "background:#eef0f2;color:#1f2328;padding:0 3px;border-radius:3px")
+_COLUMNS = (("", "1.8em"), ("input", "30%"), ("expected", "21%"), ("what came back", "21%"),
+            ("likely mistake", "auto"))
+"""The columns of the failure table and their widths (fixed layout: long text wraps)."""
+
+
+def _code(text: str) -> str:
+    return f'<code style="{_CODE}">{escape(text)}</code>'
 
 
 def _failure_table(results: tuple[CaseResult, ...], main: Hint | None) -> str:
-    head = "".join(f'<th {_CELL}>{title}</th>'
-                   for title in ("", "input", "expected", "what came back", "likely mistake"))
+    cols = "".join(f'<col style="width:{width}">' for _, width in _COLUMNS)
+    head = "".join(f'<th style="{_CELL}">{title}</th>' for title, _ in _COLUMNS)
     rows = "".join(_failure_row(result, main) for result in results)
-    return ('<table style="border-collapse:collapse;margin-top:6px;background:#ffffff;'
-            f'color:#1f2328;width:100%"><tr>{head}</tr>{rows}</table>')
+    return ('<table style="border-collapse:collapse;table-layout:fixed;width:100%;'
+            'margin:6px 0 0 0;background:#ffffff;color:#1f2328;font-size:13px">'
+            f'<colgroup>{cols}</colgroup><thead><tr>{head}</tr></thead>'
+            f'<tbody>{rows}</tbody></table>')
 
 
-def _hint_text(hint: Hint, main: Hint | None) -> str:
-    """The hint's message, or a pointer to the headline when it is the same."""
-    return "Same mistake as above." if main is not None and hint == main else hint.message
+SAME_AS_MAIN = "Same mistake as “Most likely” at the top."
+"""What a row says instead of repeating the headline's hint."""
+
+
+def hint_text(hint: Hint, main: Hint | None) -> str:
+    """The hint's message, or a pointer to the headline's "Most likely" when it is that hint.
+
+    Examples
+    --------
+    >>> main = Hint("unsigned", "Your angle is never negative.")
+    >>> hint_text(main, main) == SAME_AS_MAIN
+    True
+    >>> hint_text(Hint("zero_vector", "Return 0."), main)
+    'Return 0.'
+    """
+    return SAME_AS_MAIN if main is not None and hint == main else hint.message
 
 
 def _failure_row(result: CaseResult, main: Hint | None) -> str:
-    call = (f'<code>{escape(result.case.call)}</code><br>'
-            f'<span style="color:#5a6470">{escape(result.case.note)}</span>')
+    call = f'{_code(result.case.call)}<br><span style="color:#5a6470">' \
+           f'{escape(result.case.note)}</span>'
     got = escape(result.got)
     if result.error is not None and result.error.line_number:
         got += (f'<br><span style="color:#5a6470">at line {result.error.line_number}:</span> '
-                f'<code>{escape(result.error.line)}</code>')
-    hints = "<br>".join(f'{escape(_hint_text(h, main))} <span style="color:#8a939c">[{h.code}]'
+                f'{_code(result.error.line)}')
+    hints = "<br>".join(f'{escape(hint_text(h, main))} <span style="color:#8a939c">[{h.code}]'
                         '</span>' for h in result.hints)
     cells = ['<span style="color:#b03a2e;font-weight:bold">✘</span>', call,
              escape(result.expected), got, hints]
-    return "<tr>" + "".join(f"<td {_CELL}>{cell}</td>" for cell in cells) + "</tr>"
+    return "<tr>" + "".join(f'<td style="{_CELL}">{cell}</td>' for cell in cells) + "</tr>"
 
 
 def _passing_block(report: CheckReport) -> str:
     passing = [r for r in report.cases if r.passed]
     if not passing:
         return ""
-    items = "".join(f'<div><span style="color:#1b7f3b">✔</span> <code>{escape(r.case.call)}'
-                    f'</code> <span style="color:#5a6470">{escape(r.case.note)}</span></div>'
+    items = "".join(f'<div><span style="color:#1b7f3b">✔</span> {_code(r.case.call)}'
+                    f' <span style="color:#5a6470">{escape(r.case.note)}</span></div>'
                     for r in passing)
     label = "cases passed" if report.failures else "cases, all passed"
     return (f'<details style="margin-top:6px"><summary style="cursor:pointer">'

@@ -57,7 +57,8 @@ class CaseResult:
     """How the student's function did on one :class:`Case`.
 
     `expected` says what the property asks for, `got` what came back, `hints`
-    the likely mistakes (empty when the case passed), `error` the exception raised.
+    the likely mistakes (empty when the case passed), `error` the exception raised,
+    `detail` what the judge saw beyond `got` (e.g. the joints a step turned).
     """
 
     case: Case
@@ -66,6 +67,7 @@ class CaseResult:
     got: str = ""
     hints: tuple[Hint, ...] = ()
     error: StudentError | None = None
+    detail: object = None
 
     @property
     def codes(self) -> tuple[str, ...]:

@@ -23,7 +23,9 @@ Judge = Callable[[Case, tuple, Any], "Verdict"]
 class Verdict:
     """What the judge of a case found: what came back (`got`) and the mistakes (`hints`).
 
-    The case passed when there is no hint.
+    The case passed when there is no hint. `detail` keeps what the judge saw
+    (e.g. the joints a step turned) for the check's ``refine``, which looks at
+    all the cases together.
 
     Examples
     --------
@@ -33,6 +35,7 @@ class Verdict:
 
     got: str
     hints: tuple[Hint, ...] = ()
+    detail: Any = None
 
     @property
     def passed(self) -> bool:
@@ -64,7 +67,7 @@ def run_check(function: Callable, check: Check) -> CheckReport:
         verdict = (check.judge(case, args, outcome.value) if outcome.ok
                    else Verdict(f"an error: {outcome.error.exception}", error_hints(outcome.error)))
         results.append(CaseResult(case, verdict.passed, check.expected(case), verdict.got,
-                                  verdict.hints, outcome.error))
+                                  verdict.hints, outcome.error, verdict.detail))
         if outcome.error is not None and "TooSlow" in outcome.error.exception:
             break
     results = check.refine(results)

@@ -5,10 +5,14 @@ The student's ``ccd_step_2d`` / ``ccd_step_3d`` runs on a
 q_joint, q_joint−1, …, q_0 once each, in that order, each leaving q_i p_e
 pointing toward q_i p_t (unless a vector is zero), never moving the effector
 away from the target. A joint may be skipped only when it needed no turn.
+
+Some mistakes only show on all the cases together (:func:`_refine`): a step
+that never recurses turns only the joint it is given, whatever that joint is.
 """
 
 from __future__ import annotations
 
+from dataclasses import replace
 from functools import partial
 
 import numpy as np
@@ -18,7 +22,7 @@ from ..geometry import rotation_matrix_2d, rotation_matrix_3d
 from ..recording import RecordingChain, Rotation
 from .formatting import fmt_number, fmt_points, fmt_vector
 from .properties import TINY, aligned, close, first_hint
-from .report import Case, Hint
+from .report import Case, CaseResult, Hint
 from .runner import Check, Verdict
 
 REACHED = 1e-6
@@ -36,7 +40,8 @@ def step_case(points, target, joint: int, note: str, dim: int) -> Case:
 
 def make_step_check(cases: list[Case], dim: int) -> Check:
     """The check of a CCD step on `cases` (built by :func:`step_case`)."""
-    return Check(cases, _expected, partial(_judge, dim=dim), prepare=_prepare)
+    return Check(cases, _expected, partial(_judge, dim=dim), prepare=_prepare,
+                 refine=partial(_refine, dim=dim))
 
 
 def _prepare(case: Case) -> tuple:
@@ -56,12 +61,14 @@ def _judge(case: Case, args: tuple, value, dim: int) -> Verdict:
     start = np.array(case.inputs[0])
     rotations = list(chain.rotations)
     hints = _order_hints(rotations, start, target, joint, dim)
-    hints += tuple(h for h in (_turn_hint(r, target, dim) for r in rotations) if h is not None)
+    hints += tuple(h for h in (_turn_hint(r, target, dim, start[-1]) for r in rotations)
+                   if h is not None)
     if not close(chain.points, rotations[-1].after if rotations else start):
         hints += (Hint("moved_outside", "The chain moved without chain.rotate_around: move it "
                        "only with chain.rotate_around."),)
     unique = tuple({h.code: h for h in reversed(hints)}.values())[::-1]
-    return Verdict(_describe(rotations, start, target), unique)
+    return Verdict(_describe(rotations, start, target), unique,
+                   detail=tuple(r.joint for r in rotations))
 
 
 # ------------------------------------------------------------------ order of the turns
@@ -126,10 +133,38 @@ def _stopped_hint(turned, rotations, joint, name, reach, target) -> Hint:
                     "one joint too early. The course turns q_0 too: go on while joint > 0, "
                     "with joint − 1.")
     if len(turned) == 1:
-        return Hint("no_recursion", f"Only q_{joint} turned: then go on with joint − 1 "
-                    f"({name}(chain, target, joint - 1)), down to q_0.")
+        return _no_recursion_hint(joint, name)
     return Hint("missing_joints", f"Your step turned only {_joint_list(turned)}; it must go on "
                 "down to q_0.")
+
+
+def _no_recursion_hint(joint: int, name: str) -> Hint:
+    return Hint("no_recursion", f"Only q_{joint} turned: then go on with joint − 1 "
+                f"({name}(chain, target, joint - 1)), down to q_0.")
+
+
+STOPPED = frozenset({"root_skipped", "stopped_early", "missing_joints", "no_recursion"})
+"""The codes of a step that turned q_joint, q_joint−1, … but stopped before q_0."""
+
+
+def _refine(results: list[CaseResult], dim: int) -> list[CaseResult]:
+    """Only the given joint ever turned: say "no recursion" on every case, joint = 1 too.
+
+    Per case, turning only q_1 for joint = 1 looks like the seed's 'if i > 1'
+    (root_skipped); the cases with joint ≥ 2 tell the two mistakes apart.
+    """
+    stopped = [r for r in results if STOPPED & set(r.codes)]
+    never_recursed = any("no_recursion" in r.codes and r.case.inputs[2] >= 2 for r in stopped)
+    if not never_recursed or any(r.detail is None or len(r.detail) != 1 for r in stopped):
+        return results
+    ids = {id(r) for r in stopped}
+    return [_as_no_recursion(r, dim) if id(r) in ids else r for r in results]
+
+
+def _as_no_recursion(result: CaseResult, dim: int) -> CaseResult:
+    hint = _no_recursion_hint(result.case.inputs[2], f"ccd_step_{dim}d")
+    hints = tuple(hint if h.code in STOPPED else h for h in result.hints)
+    return replace(result, hints=tuple({h.code: h for h in hints}.values()))
 
 
 def _joint_list(joints) -> str:
@@ -141,7 +176,17 @@ def _lengths(points) -> np.ndarray:
 
 
 # ------------------------------------------------------------------ each turn
-def _turn_hint(r: Rotation, target, dim: int) -> Hint | None:
+STALE_EFFECTOR = Hint("stale_effector", "Your angles were computed with the effector's position "
+                      "from before the step, but each turn moves e. Read chain.effector (and "
+                      "chain.joint(i)) again just before each rotation, not once before the loop.")
+"""The hint for p_e read once before the sweep (see :func:`_stale_effector`)."""
+
+
+def _turn_hint(r: Rotation, target, dim: int, start_effector) -> Hint | None:
+    """The mistake of one turn about q_i, or None when it is right.
+
+    `start_effector` is p_e before the step, to spot an angle computed from it.
+    """
     i, before, after = r.joint, r.before, r.after
     if _degenerate(before, i, target):
         return None
@@ -152,6 +197,7 @@ def _turn_hint(r: Rotation, target, dim: int) -> Hint | None:
     angle_function = "compute_angle_2d" if dim == 2 else "compute_rotation_3d"
     check_first = f"(Check {angle_function} first: ccd.check({angle_function}).)"
     found = first_hint([
+        (STALE_EFFECTOR, lambda: _stale_effector(r, target, start_effector)),
         (Hint("wrong_sign", f"Turning q_{i} moved the effector away from the target: the turn "
               f"goes the wrong way (it turns q_{i} p_t onto q_{i} p_e instead of q_{i} p_e onto "
               f"q_{i} p_t). {check_first}"), lambda: toward(-r.angle)),
@@ -169,6 +215,16 @@ def _turn_hint(r: Rotation, target, dim: int) -> Hint | None:
         (Hint("not_aligned", f"After turning q_{i}, q_{i} p_e does not point toward q_{i} p_t "
               f"(see what your step did). {check_first}"), lambda: True)])
     return found[0]
+
+
+def _stale_effector(r: Rotation, target, start_effector) -> bool:
+    """Would the student's turn have aligned q_i p_e with q_i p_t for the *initial* p_e?"""
+    pivot, start_effector = r.before[r.joint], np.asarray(start_effector)
+    if np.linalg.norm(r.before[-1] - start_effector) < 1e-6:
+        return False  # e had not moved yet: the position was not stale
+    matrix = (rotation_matrix_2d(r.angle) if r.axis is None
+              else rotation_matrix_3d(r.axis, r.angle))
+    return aligned(matrix @ (start_effector - pivot), target - pivot)
 
 
 def _distance(points, target) -> float:

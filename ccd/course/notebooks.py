@@ -63,7 +63,11 @@ def read_source(path: Path) -> nbformat.NotebookNode:
 
 
 def teacher_version(source: nbformat.NotebookNode) -> nbformat.NotebookNode:
-    """The source with nbgrader metadata on its cells (markers kept, as nbgrader expects)."""
+    """The source with nbgrader metadata on its cells.
+
+    Code cells keep their markers, as nbgrader expects; a written answer loses them (it
+    reads as the model answer, and nbgrader replaces a whole Markdown solution cell).
+    """
     notebook = _copy(source)
     answers = 0
     for cell in notebook.cells:
@@ -71,6 +75,9 @@ def teacher_version(source: nbformat.NotebookNode) -> nbformat.NotebookNode:
         if metadata:
             answers += metadata["grade_id"].startswith("answer")
             cell.metadata["nbgrader"] = metadata
+        if cell.cell_type == "markdown" and has_solution(cell):
+            cell.source = "\n".join(line for line in cell.source.splitlines()
+                                    if line.strip() not in (BEGIN_SOLUTION, END_SOLUTION))
     return notebook
 
 
@@ -78,13 +85,13 @@ def student_version(source: nbformat.NotebookNode) -> nbformat.NotebookNode:
     """The teacher version with every solution replaced by a stub, hidden tests dropped,
     no outputs."""
     notebook = teacher_version(source)
-    for cell in notebook.cells:
+    for cell, original in zip(notebook.cells, source.cells, strict=True):
         if cell.cell_type == "code":
             cell.source = strip_hidden_tests(replace_solutions(cell.source, code=True))
             cell.outputs = []
             cell.execution_count = None
         elif cell.cell_type == "markdown":
-            cell.source = replace_solutions(cell.source, code=False)
+            cell.source = replace_solutions(original.source, code=False)
     return notebook
 
 

@@ -15,6 +15,7 @@ import ipywidgets
 
 from ..student import StudentError
 from .canvas import SceneCanvas
+from .offline import OfflineNotice
 
 
 def latest_definition(function: Callable) -> Callable:
@@ -57,12 +58,14 @@ def guarded(method: Callable) -> Callable:
     return wrapper
 
 
-class Scene(ipywidgets.VBox):
+class Scene(OfflineNotice, ipywidgets.VBox):
     """Base of the scenes: a :class:`SceneCanvas` above a row of controls.
 
     Subclasses call :meth:`_build` with their controls, and :meth:`_draw`
     with the points, target and readout lines of the current frame.
     """
+
+    offline_notice = "A live scene"
 
     def _build(self, kind: str, config: dict, controls: list, on_key=None) -> None:
         self._error: StudentError | None = None

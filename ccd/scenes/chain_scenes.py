@@ -9,6 +9,7 @@ effector e visibly converges on t over the frames.
 
 from __future__ import annotations
 
+import asyncio
 import time
 from collections.abc import Callable
 
@@ -23,14 +24,21 @@ from .loop import FrameLoop
 
 KEY_STEP = 0.05
 """How far one key press moves the target."""
-SLIDER_PERIOD = 0.1
-"""While playing, the sliders follow the target at most this often (seconds)."""
+SLIDER_QUIET = 0.2
+"""The sliders follow the keys' target once no key has moved it for this long (seconds):
+the canvas shows t at once, and a slider update landing next to a key's frame would
+cost the browser more than drawing that frame."""
+SLIDER_PERIOD = 0.5
+"""While a key is held, the sliders still follow at least this often (seconds)."""
+SLIDER_STEP = 0.01
+"""The sliders' step; a slider value within half a step of the one the scene last set is
+that value coming back from the browser (rounded to the step), not the student's move."""
 KEY_MOVES = {"left": (0, -1), "right": (0, 1), "down": (1, -1), "up": (1, 1),
              "b": (2, -1), "v": (2, 1)}
 """Key → (axis, sign); V moves the target up Oz, B down (as TargetController.cs)."""
 STILL = 1e-6
 """Points that moved less than this are not sent again."""
-COUNTER_EVERY = 15
+COUNTER_EVERY = 30
 """While nothing moves, the frame counter is still sent every that many frames."""
 
 
@@ -53,8 +61,8 @@ class ChainScene(Scene):
         self._frame_count = 0
         self._playing = False
         self._syncing = False
-        self._sliders_synced = 0.0
-        self._sliders_stale = False
+        self._stale_since: float | None = None  # sliders behind the target since then
+        self._key_moved_at = 0.0
         self._sent: tuple | None = None
         self._unsent = 0
         self._loop = FrameLoop(self._tick)
@@ -139,8 +147,7 @@ class ChainScene(Scene):
         if not self._playing:
             return
         self._advance()
-        if self._sliders_stale and time.monotonic() - self._sliders_synced > SLIDER_PERIOD:
-            self._sync_sliders()
+        self._sync_stale_sliders()
 
     def _moved(self, target: np.ndarray, keys, distance: float) -> np.ndarray:
         target, bound = target.copy(), self._bound()
@@ -159,7 +166,7 @@ class ChainScene(Scene):
     # ------------------------------------------------------------ drawing
     def _redraw(self, force: bool = False) -> None:
         points = np.array(self.chain.points)
-        state = (points, self._target.copy(), self._playing, self.banner)
+        state = (points, self._target.copy(), self._playing, self.banner, self.canvas.key_seq)
         self._unsent += 1
         if not (force or self._changed(state) or self._unsent >= COUNTER_EVERY):
             return
@@ -173,9 +180,9 @@ class ChainScene(Scene):
     def _changed(self, state: tuple) -> bool:
         if self._sent is None:
             return True
-        points, target, playing, banner = state
-        old_points, old_target, old_playing, old_banner = self._sent
-        return (playing != old_playing or banner != old_banner
+        points, target, playing, banner, key_seq = state
+        old_points, old_target, old_playing, old_banner, old_key_seq = self._sent
+        return (playing != old_playing or banner != old_banner or key_seq != old_key_seq
                 or not np.array_equal(target, old_target)
                 or points.shape != old_points.shape
                 or float(np.max(np.abs(points - old_points))) > STILL)
@@ -187,7 +194,7 @@ class ChainScene(Scene):
         reach = self.chain.reach
         extent = self._bound() + 0.15
         return {"width": 640, "height": 480, "extent": extent, "reach": reach,
-                "center": [0.0, 0.0, reach * 0.2]}
+                "center": [0.0, 0.0, reach * 0.3]}
 
     def _bound(self) -> float:
         return round(self.chain.reach + 0.5, 1)
@@ -207,28 +214,49 @@ class ChainScene(Scene):
         bound = self._bound()
         self._sliders = [
             ipywidgets.FloatSlider(value=float(np.clip(v, -bound, bound)), min=-bound,
-                                   max=bound, step=0.01, description=f"target {axis}",
+                                   max=bound, step=SLIDER_STEP, description=f"target {axis}",
                                    continuous_update=True, readout_format=".2f")
             for axis, v in zip("xyz"[:self.dim], self._target, strict=True)
         ]
+        self._slider_values = [slider.value for slider in self._sliders]
         for slider in self._sliders:
             slider.observe(self._on_slider, names="value")
         self._play_button = ipywidgets.ToggleButton(value=False, description="Play",
                                                     icon="play", tooltip="Play / Pause")
         self._play_button.observe(self._on_play_button, names="value")
+        step = ipywidgets.Button(description="Step", icon="step-forward",
+                                 tooltip="pause, then one frame: one call of the step")
+        step.on_click(self._on_step)
         reset = ipywidgets.Button(description="Reset", icon="undo",
                                   tooltip="straight chain, frame count 0")
         reset.on_click(self._on_reset)
-        return [ipywidgets.HBox([self._play_button, reset]), *self._sliders]
+        return [ipywidgets.HBox([self._play_button, step, reset]), *self._sliders]
 
     def _sync_sliders(self) -> None:
-        self._sliders_stale, self._sliders_synced = False, time.monotonic()
+        self._stale_since = None
+        self._slider_values = [float(np.clip(v, s.min, s.max))
+                               for s, v in zip(self._sliders, self._target, strict=True)]
         self._syncing = True
         try:
-            for slider, v in zip(self._sliders, self._target, strict=True):
-                slider.value = float(np.clip(v, slider.min, slider.max))
+            for slider, value in zip(self._sliders, self._slider_values, strict=True):
+                slider.value = value
         finally:
             self._syncing = False
+
+    @guarded
+    def _sync_stale_sliders(self) -> None:
+        now = time.monotonic()
+        if self._stale_since is not None and (now - self._key_moved_at >= SLIDER_QUIET
+                                              or now - self._stale_since >= SLIDER_PERIOD):
+            self._sync_sliders()
+
+    def _sync_sliders_later(self) -> None:
+        try:
+            loop = asyncio.get_running_loop()
+        except RuntimeError:  # plain Python, tests: nothing to wait for
+            self._sync_sliders()
+            return
+        loop.call_later(SLIDER_QUIET, self._sync_stale_sliders)
 
     def _sync_button(self) -> None:
         self._syncing = True
@@ -241,10 +269,12 @@ class ChainScene(Scene):
 
     @guarded
     def _on_slider(self, change) -> None:
-        if self._syncing:
-            return
+        axis = self._sliders.index(change["owner"])
+        if self._syncing or abs(change["new"] - self._slider_values[axis]) < SLIDER_STEP / 2:
+            return  # the scene's own value, echoed: the keys may have moved t since
+        self._slider_values[axis] = change["new"]
         target = self._target.copy()
-        target[self._sliders.index(change["owner"])] = change["new"]
+        target[axis] = change["new"]
         self._target = target
         self._target_moved()
 
@@ -254,16 +284,25 @@ class ChainScene(Scene):
         if key not in KEY_MOVES or KEY_MOVES[key][0] >= self.dim:
             return
         self._target = self._moved(self._target, [key], KEY_STEP)
-        self._target_moved()
-        if self._playing:
-            self._sliders_stale = True  # the frame loop syncs them, at most every 0.1 s
-        else:
-            self._sync_sliders()
+        self._target_moved()  # the frame is sent now; the sliders follow later
+        self._key_moved_at = time.monotonic()
+        if self._stale_since is None:
+            self._stale_since = self._key_moved_at
+        if not self._playing:  # no frame loop to sync them: a timer does
+            self._sync_sliders_later()
 
     @guarded
     def _on_play_button(self, change) -> None:
         if not self._syncing:
             self.play() if change["new"] else self.pause()
+
+    @guarded
+    def _on_step(self, _button) -> None:
+        if self._playing:
+            self.pause()
+        self._step = latest_definition(self._step)
+        self._error, self._note = None, ""
+        self.step_once()
 
     @guarded
     def _on_reset(self, _button) -> None:
@@ -295,6 +334,8 @@ class ChainScene2D(ChainScene):
     1
     """
 
+    offline_notice = "The live 2D scene"
+
     dim = 2
     kind = "chain2d"
 
@@ -317,6 +358,8 @@ class ChainScene3D(ChainScene):
     >>> scene.distance
     2.23606797749979
     """
+
+    offline_notice = "The live 3D scene"
 
     dim = 3
     kind = "chain3d"

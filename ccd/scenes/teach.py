@@ -91,6 +91,8 @@ class TeachPanel(Scene):
     array([1., 1.])
     """
 
+    offline_notice = "The teach panel (one slider per joint angle)"
+
     def __init__(self, forward_kinematics_2d: Callable, lengths, thetas=None) -> None:
         self._function = forward_kinematics_2d
         self._lengths = Chain.straight(lengths).lengths

@@ -22,6 +22,8 @@ THETA_MIN, THETA_MAX = -2 * math.pi, 2 * math.pi
 MINUTES_AT_ZERO = 135.0
 """θ = 0 reads 2h15, i.e. 135 minutes after 12h00."""
 HOUR_HAND = 0.6
+SLIDER_STEP = 0.01
+"""The θ slider moves by 0.01 rad from −6.28 to 6.28: 0 is on its grid."""
 
 
 @dataclass(frozen=True)
@@ -121,6 +123,8 @@ class WatchScene(Scene):
     ('2h30', array([ 0., -1.]))
     """
 
+    offline_notice = "The live watch"
+
     def __init__(self, clock_forward: Callable, clock_inverse: Callable | None = None) -> None:
         self._forward = clock_forward
         self._inverse = clock_inverse
@@ -210,12 +214,13 @@ class WatchScene(Scene):
 
     def _readout_lines(self) -> list[str]:
         tip = "" if self._tip is None else f"e = ({self._tip[0]:.3f}, {self._tip[1]:.3f})"
-        return [f"θ = {self._theta:.3f} rad", f"the watch reads {self.reading}", tip]
+        return [line for line in (f"θ = {self._theta:.3f} rad",
+                                  f"the watch reads {self.reading}", tip) if line]
 
     # ------------------------------------------------------------ controls
     def _controls(self) -> list:
-        self._slider = ipywidgets.FloatSlider(value=0.0, min=THETA_MIN, max=THETA_MAX - 0.001,
-                                              step=0.01, description="θ",
+        self._slider = ipywidgets.FloatSlider(value=0.0, min=-6.28, max=6.28,
+                                              step=SLIDER_STEP, description="θ",
                                               readout_format=".2f", continuous_update=True)
         self._slider.observe(self._on_slider, names="value")
         self._hours = ipywidgets.BoundedIntText(value=2, min=1, max=12, description="set to",
@@ -231,7 +236,9 @@ class WatchScene(Scene):
 
     @guarded
     def _on_slider(self, change) -> None:
-        if abs(change["new"] - self._theta) > 1e-12:
+        # The browser rounds the value set from here to the slider's grid and sends it
+        # back: only a move of half a step or more is the student's.
+        if abs(change["new"] - self._theta) >= SLIDER_STEP / 2:
             self._theta = float(change["new"])
             self._said, self._inverse_error = "", None
             self._redraw()
@@ -262,6 +269,10 @@ def _set_message(wanted: WatchTime, x: float, y: float, theta: float) -> str:
     reads = watch_time(theta)
     if reads == wanted:
         return f"{asked}, and the watch reads {reads}."
+    if watch_time(theta).minutes != wanted.minutes:
+        return (f"{asked}: the minute hand is not at ({x:.3f}, {y:.3f}) but at "
+                f"({math.cos(theta):.3f}, {math.sin(theta):.3f}), and the watch reads {reads}. "
+                "Check clock_inverse with check(clock_inverse).")
     other = angle_for_time(theta, wanted)
     hint = "" if other is None else (
         f"; θ {'−' if other < theta else '+'} 2π = {other:.3f} reads {wanted}")

@@ -1,6 +1,7 @@
 // The one canvas component of the course's live scenes (ccd.scenes).
 // Drawing modes: "chain2d", "teach" (2D chain), "chain3d" (orbit view), "watch" (dial).
-// The kernel sends `frame` (points, target, readouts); keys go back as custom messages.
+// The kernel sends frames (points, target, readouts) as custom messages; keys go back
+// the same way, numbered, and each frame says which key it answers (data-keys).
 // Orbiting the 3D view is done here only: it never waits for the kernel.
 
 const COLOURS = {
@@ -132,7 +133,7 @@ function drawPointLabels(ctx, screen) {
   });
 }
 
-function drawPlane(ctx, width, height, config, frame) {
+function planeBackdrop(ctx, width, height, config) {
   const extent = config.extent || 3;
   const view = plane(width, height, extent);
   drawGrid2d(ctx, view, width, height, extent);
@@ -146,6 +147,10 @@ function drawPlane(ctx, width, height, config, frame) {
     ctx.stroke();
     ctx.setLineDash([]);
   }
+}
+
+function drawPlane(ctx, width, height, config, frame) {
+  const view = plane(width, height, config.extent || 3);
   const points = frame.points || [];
   const screen = points.map(view.toScreen);
   if (frame.target) drawTarget2d(ctx, view.toScreen(frame.target));
@@ -153,9 +158,13 @@ function drawPlane(ctx, width, height, config, frame) {
 }
 
 // ---------------------------------------------------------------- 3D view
+// The camera looks at config.center from CAMERA_FIT reaches away: the sphere the chain
+// can reach fills most of the canvas, the ground and the axes just around it.
+const CAMERA_FIT = 2.6;
+
 function camera(view, width, height, config) {
   const c = config.center || [0, 0, 0];
-  const distance = (config.extent || 3) * 2.3;
+  const distance = (config.reach || config.extent || 3) * CAMERA_FIT;
   const cp = Math.cos(view.pitch), sp = Math.sin(view.pitch);
   const eye = [c[0] + distance * cp * Math.cos(view.yaw), c[1] + distance * cp * Math.sin(view.yaw),
     c[2] + distance * sp];
@@ -177,8 +186,8 @@ function cross(a, b) {
 }
 function normalise(a) { const n = Math.hypot(a[0], a[1], a[2]) || 1; return [a[0] / n, a[1] / n, a[2] / n]; }
 
-function drawGround(ctx, cam, extent) {
-  const size = Math.ceil(extent), step = 0.5;
+function drawGround(ctx, cam, radius) {
+  const size = Math.ceil(radius), step = 0.5;
   for (let v = -size; v <= size + 1e-9; v += step) {
     segment(ctx, cam.project([v, -size, 0]), cam.project([v, size, 0]), COLOURS.grid, 1, "butt");
     segment(ctx, cam.project([-size, v, 0]), cam.project([size, v, 0]), COLOURS.grid, 1, "butt");
@@ -186,10 +195,10 @@ function drawGround(ctx, cam, extent) {
   const names = ["x", "y", "z"];
   for (let k = 0; k < 3; k++) {
     const tip = [0, 0, 0];
-    tip[k] = size + 0.3;
+    tip[k] = k === 2 ? radius + 0.3 : size + 0.3;
     const s = cam.project(tip);
     arrow(ctx, cam.project([0, 0, 0]), s, COLOURS.axis, 1.8);
-    label(ctx, "O" + names[k], "", s[0] + 6, s[1] - 8, COLOURS.axis, 15);
+    label(ctx, "O" + names[k], "", s[0] + 8, s[1] + (k === 2 ? 6 : -8), COLOURS.axis, 15);
   }
 }
 
@@ -260,7 +269,6 @@ function drawSpace(ctx, width, height, config, frame, view) {
   const cam = camera(view, width, height, config);
   const points = frame.points || [];
   const target = frame.target;
-  drawGround(ctx, cam, config.extent || 3);
   drawShadows(ctx, cam, points, target);
   for (const item of sceneItems3d(cam, points, target, 0.09)) item.draw(ctx);
   const n = points.length - 1;
@@ -303,10 +311,14 @@ function drawWatchAxes(ctx, view) {
   label(ctx, "y", "", y[0], y[1], COLOURS.axis, 14);
 }
 
-function drawWatch(ctx, width, height, config, frame) {
+function watchBackdrop(ctx, width, height) {
   const view = plane(width, height, 1.55);
   drawDial(ctx, view);
   drawWatchAxes(ctx, view);
+}
+
+function drawWatch(ctx, width, height, config, frame) {
+  const view = plane(width, height, 1.55);
   const o = view.toScreen([0, 0]);
   if (frame.hour) segment(ctx, o, view.toScreen(frame.hour), COLOURS.hour, 9);
   const points = frame.points || [];
@@ -330,9 +342,37 @@ function setAttributes(root, kind, frame) {
   root.dataset.distance = String(Number.isFinite(frame.distance) ? frame.distance : 0);
   root.dataset.playing = frame.playing ? "true" : "false";
   root.dataset.error = frame.error || "";
+  root.dataset.keys = String(frame.keys || 0);
 }
 
-function paint(canvas, kind, config, frame, view) {
+// What does not move between frames (grid, axes, dial; the 3D ground for one
+// orbit position) is drawn once into an offscreen canvas, then copied each frame.
+function drawBackdrop(ctx, kind, width, height, config, view) {
+  if (kind === "chain3d") {
+    drawGround(ctx, camera(view, width, height, config), config.reach || config.extent || 3);
+  }
+  else if (kind === "watch") watchBackdrop(ctx, width, height);
+  else planeBackdrop(ctx, width, height, config);
+}
+
+function backdrop(cache, kind, width, height, ratio, config, view) {
+  const key = JSON.stringify([kind, width, height, ratio, config,
+    kind === "chain3d" ? [view.yaw, view.pitch] : null]);
+  if (cache.key !== key) {
+    cache.canvas = cache.canvas || document.createElement("canvas");
+    cache.canvas.width = Math.round(width * ratio);
+    cache.canvas.height = Math.round(height * ratio);
+    const ctx = cache.canvas.getContext("2d");
+    ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+    ctx.fillStyle = COLOURS.paper;
+    ctx.fillRect(0, 0, width, height);
+    drawBackdrop(ctx, kind, width, height, config, view);
+    cache.key = key;
+  }
+  return cache.canvas;
+}
+
+function paint(canvas, kind, config, frame, view, cache) {
   const ratio = window.devicePixelRatio || 1;
   const width = config.width || 640, height = config.height || 480;
   if (canvas.width !== Math.round(width * ratio)) {
@@ -342,9 +382,9 @@ function paint(canvas, kind, config, frame, view) {
     canvas.style.height = `${height}px`;
   }
   const ctx = canvas.getContext("2d");
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.drawImage(backdrop(cache, kind, width, height, ratio, config, view), 0, 0);
   ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
-  ctx.fillStyle = COLOURS.paper;
-  ctx.fillRect(0, 0, width, height);
   if (kind === "chain3d") drawSpace(ctx, width, height, config, frame, view);
   else if (kind === "watch") drawWatch(ctx, width, height, config, frame);
   else drawPlane(ctx, width, height, config, frame);
@@ -371,18 +411,53 @@ function orbit(canvas, view, redraw) {
 
 // Each key press (auto-repeats included) moves the target by one step in the kernel.
 function keyboard(canvas, model) {
+  let seq = 0;
   canvas.addEventListener("keydown", (event) => {
     const key = KEYS[event.key];
     if (!key || event.ctrlKey || event.metaKey || event.altKey) return;
     event.preventDefault();
     event.stopPropagation();
-    model.send({ type: "key", key });
+    seq += 1;
+    model.send({ type: "key", key, seq });
   });
   // JupyterLab focuses the notebook on mousedown: take the focus back once the click is over.
   canvas.addEventListener("pointerdown", () => canvas.focus());
   canvas.addEventListener("click", () => canvas.focus());
 }
 
+// The readout is for eyes: at most READOUT_HZ text changes a second (the last one
+// always shown), so that a 60 Hz loop does not re-lay out the page every frame.
+const READOUT_HZ = 12;
+
+function readoutWriter(readout) {
+  let due = 0, timer = null, text = null;
+  const write = () => {
+    timer = null;
+    if (readout.textContent !== text) readout.textContent = text;
+    due = performance.now() + 1000 / READOUT_HZ;
+  };
+  return (lines) => {
+    text = (lines || []).join("   ·   ");
+    if (timer !== null || text === readout.textContent) return;
+    const wait = due - performance.now();
+    if (wait <= 0) write();
+    else timer = setTimeout(write, wait);
+  };
+}
+
+function bannerWriter(banner) {
+  let shown = null;
+  return (error, calm) => {
+    const key = `${calm ? 1 : 0}${error}`;
+    if (key === shown) return;
+    shown = key;
+    banner.textContent = error;
+    banner.style.display = error ? "block" : "none";
+    banner.classList.toggle("ccd-calm", calm);
+  };
+}
+
+// Frames arrive as custom messages and are drawn at once, one paint per message.
 function render({ model, el }) {
   const root = makeElement("div", "ccd-scene", el);
   root.setAttribute("data-lm-suppress-shortcuts", "true");
@@ -392,25 +467,31 @@ function render({ model, el }) {
   canvas.tabIndex = 0;
   const readout = makeElement("div", "ccd-readout", root);
   const hint = makeElement("div", "ccd-hint", root);
-  const view = { yaw: -2.2, pitch: 0.42 };
+  const kind = model.get("kind");
+  hint.textContent = HINTS[kind] || "";
+  const view = { yaw: -2.2, pitch: 0.42 }, cache = {};
+  const showReadout = readoutWriter(readout), showBanner = bannerWriter(banner);
+  let frame = model.get("first_frame") || {};
   const redraw = () => {
-    const kind = model.get("kind"), frame = model.get("frame") || {};
     setAttributes(root, kind, frame);
-    banner.textContent = frame.error || "";
-    banner.style.display = frame.error ? "block" : "none";
-    banner.classList.toggle("ccd-calm", Boolean(frame.calm));
-    readout.textContent = (frame.lines || []).join("   ·   ");
-    hint.textContent = HINTS[kind] || "";
-    paint(canvas, kind, model.get("config") || {}, frame, view);
+    showBanner(frame.error || "", Boolean(frame.calm));
+    showReadout(frame.lines);
+    paint(canvas, kind, model.get("config") || {}, frame, view, cache);
   };
+  const onMessage = (msg) => {
+    if (msg && msg.type === "frame" && msg.frame) { frame = msg.frame; redraw(); }
+  };
+  const onFirstFrame = () => { frame = model.get("first_frame") || {}; redraw(); };
   keyboard(canvas, model);
-  if (model.get("kind") === "chain3d") orbit(canvas, view, redraw);
-  model.on("change:frame", redraw);
+  if (kind === "chain3d") orbit(canvas, view, redraw);
+  model.on("msg:custom", onMessage);
+  model.on("change:first_frame", onFirstFrame);
   model.on("change:config", redraw);
   redraw();
   model.send({ type: "view", open: true });
   return () => {
-    model.off("change:frame", redraw);
+    model.off("msg:custom", onMessage);
+    model.off("change:first_frame", onFirstFrame);
     model.off("change:config", redraw);
     model.send({ type: "view", open: false });
   };
