@@ -354,3 +354,15 @@ def test_a_wrong_clock_inverse_is_told_the_minute_hand_is_wrong():
     watch.set_time(2, 30)  # acos(0) = π/2 without sgn: the hand points to 12, not 6
     assert "minute hand is not at" in watch._message.value
     assert "check(clock_inverse)" in watch._message.value
+
+
+def test_the_frame_loop_does_not_start_without_an_event_loop():
+    from threading import Thread
+
+    from ccd.scenes.loop import FrameLoop
+
+    started = []
+    thread = Thread(target=lambda: started.append(FrameLoop(lambda: None).start()))
+    thread.start()
+    thread.join()
+    assert started == [False]

@@ -42,9 +42,14 @@ def lab_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[lab.LabServ
         lab.stop_lab(server)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def chromium(lab_server: lab.LabServer) -> Iterator[Any]:
-    """Debian's Chromium, headless, driven by Playwright."""
+    """Debian's Chromium, headless, driven by Playwright.
+
+    Module-scoped: Playwright's sync API holds an asyncio loop marked as running in
+    this thread while it is started, which would leak into the tests that the same
+    worker runs next (anything that starts an event loop of its own).
+    """
     from playwright.sync_api import sync_playwright
 
     playwright = sync_playwright().start()
