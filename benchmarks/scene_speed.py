@@ -41,7 +41,7 @@ import sys
 import tempfile
 import time
 import urllib.request
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import nbformat
@@ -340,13 +340,23 @@ WATCHER = """([canvas, root]) => {
   if (window.__watch) window.__watch.stop = true;
   const [key, shown] = read();
   const w = { key, shown, t0: null, latencies: [], changes: 0, changedAt: performance.now(),
-              record: true, stop: false };
+              record: true, stop: false, d0: null, drawn: [] };
   window.__watch = w;
+  if (root) {
+    // The moment the draw itself runs: it writes data-keys right after drawing the
+    // canvas, and a MutationObserver sees it before the browser paints the frame.
+    if (window.__drawObserver) window.__drawObserver.disconnect();
+    window.__drawObserver = new MutationObserver(() => {
+      const v = window.__watch;
+      if (v.d0 !== null) { v.drawn.push(performance.now() - v.d0); v.d0 = null; }
+    });
+    window.__drawObserver.observe(root, { attributes: true, attributeFilter: ['data-keys'] });
+  }
   if (!window.__keyListener) {
     window.__keyListener = true;
     window.addEventListener('keydown', () => {
       const v = window.__watch;
-      if (v.record && v.t0 === null) v.t0 = performance.now();
+      if (v.record && v.t0 === null) { v.t0 = performance.now(); v.d0 = v.t0; }
     }, true);
   }
   const loop = () => {
@@ -417,13 +427,14 @@ def measure_latency(page, subject: Subject, presses: int) -> list[float]:
     focus.click(position={"x": 5, "y": 5})
     watch(page, subject)
     settle(page)
-    page.evaluate("() => { window.__watch.latencies = []; window.__watch.t0 = null; }")
+    page.evaluate("() => { const w = window.__watch; w.latencies = []; w.drawn = [];"
+                  " w.t0 = null; w.d0 = null; }")
     for i in range(presses):
         page.keyboard.press("ArrowRight" if (i // 10) % 2 == 0 else "ArrowLeft")
         page.wait_for_function("(n) => window.__watch.latencies.length > n", arg=i,
                                timeout=5000)
         settle(page)
-    return page.evaluate("() => window.__watch.latencies")
+    return page.evaluate("() => [window.__watch.latencies, window.__watch.drawn]")
 
 
 def measure_fps(page, subject: Subject, seconds: float = 3.0) -> dict:
@@ -434,6 +445,11 @@ def measure_fps(page, subject: Subject, seconds: float = 3.0) -> dict:
 
 
 # --------------------------------------------------------------------- report
+def percentile_90(values: list[float]) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(round(0.9 * (len(ordered) - 1))))]
+
+
 @dataclass
 class Row:
     name: str
@@ -441,6 +457,7 @@ class Row:
     latencies: list[float]
     fps: list[float]
     loop_fps: list[float] | None
+    drawn: list[float] = field(default_factory=list)
 
     @property
     def median(self) -> float:
@@ -448,8 +465,15 @@ class Row:
 
     @property
     def p90(self) -> float:
-        ordered = sorted(self.latencies)
-        return ordered[min(len(ordered) - 1, int(round(0.9 * (len(ordered) - 1))))]
+        return percentile_90(self.latencies)
+
+    @property
+    def drawn_median(self) -> float | None:
+        return statistics.median(self.drawn) if self.drawn else None
+
+    @property
+    def drawn_p90(self) -> float | None:
+        return percentile_90(self.drawn) if self.drawn else None
 
     @property
     def redraws(self) -> float | None:
@@ -470,16 +494,16 @@ def measure(browser, lab: Lab, subject: Subject, presses: int, cross_check: bool
         page.wait_for_selector(subject.canvas, timeout=30000)
         page.wait_for_timeout(500)
         opened = time.monotonic()
-        latencies = measure_latency(page, subject, presses)
+        latencies, drawn = measure_latency(page, subject, presses)
         fps = measure_fps(page, subject)
         rows = [Row(subject.name, subject.detector, latencies, [fps["redraws"]],
-                    [fps["loop"]] if subject.root else None)]
+                    [fps["loop"]] if subject.root else None, drawn)]
         if cross_check and subject.root:
             pixels = Subject(subject.name + " (px)", subject.cell, subject.canvas,
                              subject.focus, None, subject.ours)
             settle(page, timeout_ms=3000)
             rows.append(Row(pixels.name, pixels.detector,
-                            measure_latency(page, pixels, presses), [], None))
+                            measure_latency(page, pixels, presses)[0], [], None))
         print(f"  {subject.name}: opened in {opened - started:.0f} s, measured in "
               f"{time.monotonic() - opened:.0f} s", file=sys.stderr)
         return rows
@@ -496,6 +520,7 @@ def merge(rows: list[Row]) -> list[Row]:
             merged[row.name] = Row(row.name, row.detector, [], [], None)
         into = merged[row.name]
         into.latencies += row.latencies
+        into.drawn += row.drawn
         into.fps += row.fps
         if row.loop_fps is not None:
             into.loop_fps = (into.loop_fps or []) + row.loop_fps
@@ -505,10 +530,11 @@ def merge(rows: list[Row]) -> list[Row]:
 def print_table(rows: list[Row]) -> None:
     base = next((r for r in rows if r.name == "ipympl baseline"), None)
     floor = next((r for r in rows if r.name == "minimal floor"), None)
-    print(f"\n{'subject':<20}{'presses':>8}{'median':>8}{'p90':>7}{'redraws/s':>10}"
-          f"{'loop fps':>9}{'- floor':>9}{'base/ours':>10}{'ours/base':>10}  detected by")
-    print(f"{'':<20}{'':>8}{'ms':>8}{'ms':>7}{'':>10}{'':>9}{'ms':>9}{'latency':>10}"
-          f"{'redraws':>10}")
+    print(f"\n{'subject':<20}{'presses':>8}{'drawn':>7}{'p90':>6}{'screen':>8}{'p90':>6}"
+          f"{'redraws/s':>10}{'loop fps':>9}{'- floor':>9}{'base/ours':>10}{'ours/base':>10}"
+          "  detected by")
+    print(f"{'':<20}{'':>8}{'ms':>7}{'ms':>6}{'ms':>8}{'ms':>6}{'':>10}{'':>9}{'ms':>9}"
+          f"{'latency':>10}{'redraws':>10}")
     for row in rows:
         redraws, loop = row.redraws, row.loop
         cells = [f"{redraws:.1f}" if redraws is not None else "—",
@@ -516,14 +542,17 @@ def print_table(rows: list[Row]) -> None:
                  f"{row.median - floor.median:+.1f}" if floor else "—",
                  f"{base.median / row.median:.2f}" if base else "—",
                  f"{redraws / base.redraws:.1f}" if base and redraws is not None else "—"]
-        print(f"{row.name:<20}{len(row.latencies):>8}{row.median:>8.1f}{row.p90:>7.1f}"
+        drawn = (f"{row.drawn_median:>7.1f}{row.drawn_p90:>6.1f}" if row.drawn
+                 else f"{'—':>7}{'—':>6}")
+        print(f"{row.name:<20}{len(row.latencies):>8}{drawn}{row.median:>8.1f}{row.p90:>6.1f}"
               f"{cells[0]:>10}{cells[1]:>9}{cells[2]:>9}{cells[3]:>10}{cells[4]:>10}"
               f"  {row.detector}")
     print(f"goal: median <= {GOAL['median_ms']:.0f} ms, p90 <= {GOAL['p90_ms']:.0f} ms, "
           f"frame loop >= {GOAL['fps']:.0f} frames/s.\n"
-          "latency: real key press -> first animation frame showing the answer; '- floor': "
-          "median minus the floor's;\nredraws/s: animation frames whose canvas changed while "
-          "keys are held (auto-repeat 30 Hz); loop fps: steps of the kernel's frame loop.")
+          "drawn: real key press -> the scene's draw of the answer has run (a MutationObserver "
+          "on data-keys);\nscreen: key press -> first animation frame showing it; '- floor': "
+          "screen median minus the floor's;\nredraws/s: animation frames whose canvas changed "
+          "while keys are held (auto-repeat 30 Hz); loop fps: steps of the kernel's frame loop.")
 
 
 def main(argv: list[str] | None = None) -> int:

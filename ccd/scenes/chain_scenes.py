@@ -24,11 +24,12 @@ from .loop import FrameLoop
 
 KEY_STEP = 0.05
 """How far one key press moves the target."""
-SLIDER_QUIET = 0.2
+SLIDER_QUIET = 0.6
 """The sliders follow the keys' target once no key has moved it for this long (seconds):
 the canvas shows t at once, and a slider update landing next to a key's frame would
-cost the browser more than drawing that frame."""
-SLIDER_PERIOD = 0.5
+cost the browser more than drawing that frame (measured: with 0.2 s the key → redraw p90
+went from 23 to 55 ms, benchmarks/scene_speed.py)."""
+SLIDER_PERIOD = 3.0
 """While a key is held, the sliders still follow at least this often (seconds)."""
 SLIDER_STEP = 0.01
 """The sliders' step; a slider value within half a step of the one the scene last set is
