@@ -80,8 +80,28 @@ def reachable_goal(effector: list[float]) -> list[float]:
     return [round(0.9 * value, 2) for value in turned]
 
 
+def sliders_show_target(page: Any, scene: Any) -> bool:
+    """True when every "target x/y/z" slider's readout shows the scene's target."""
+    target = lab.scene_state(scene).target or []
+    for axis, value in zip("xyz", target, strict=False):
+        readout = lab.slider(page, scene, f"target {axis}").locator(".widget-readout")
+        try:
+            shown = float(readout.inner_text(timeout=2000))
+        except ValueError:
+            return False
+        if abs(shown - value) > 0.011:
+            return False
+    return True
+
+
 def set_target_with_sliders(page: Any, scene: Any, goal: list[float]) -> None:
-    """Type ``goal`` into the "target x/y/z" sliders' readouts; check the scene took it."""
+    """Type ``goal`` into the "target x/y/z" sliders' readouts; check the scene took it.
+
+    The sliders catch up with the keys' target once the keys are still: wait for that
+    first, as a student would see them settle, so that typing does not race it.
+    """
+    lab.wait_until(lambda: sliders_show_target(page, scene), KEY_TIMEOUT,
+                   "the sliders to catch up with the keys")
     for axis, value in zip("xyz", goal, strict=False):
         lab.set_slider(page, scene, f"target {axis}", value)
 
