@@ -366,3 +366,14 @@ def test_the_frame_loop_does_not_start_without_an_event_loop():
     thread.start()
     thread.join()
     assert started == [False]
+
+
+def test_a_slider_moved_after_keys_catches_the_other_sliders_up_at_once():
+    scene = ChainScene2D(reference_step_2d, target=(1.0, 1.0), play=False)
+    scene._playing = True  # frames are sent at once; no timer syncs the sliders
+    scene._on_key("up")
+    x, y = scene._sliders
+    assert y.value == pytest.approx(1.0)  # behind the keys' target, for now
+    x.value = 0.5
+    assert y.value == pytest.approx(1.05) and scene._stale_since is None
+    np.testing.assert_allclose(scene.target, [0.5, 1.05])

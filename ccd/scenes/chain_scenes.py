@@ -233,14 +233,16 @@ class ChainScene(Scene):
         reset.on_click(self._on_reset)
         return [ipywidgets.HBox([self._play_button, step, reset]), *self._sliders]
 
-    def _sync_sliders(self) -> None:
+    def _sync_sliders(self, skip: int | None = None) -> None:
+        """Set the sliders to the target (all but the slider `skip`, which the student holds)."""
         self._stale_since = None
-        self._slider_values = [float(np.clip(v, s.min, s.max))
-                               for s, v in zip(self._sliders, self._target, strict=True)]
+        values = [float(np.clip(v, s.min, s.max))
+                  for s, v in zip(self._sliders, self._target, strict=True)]
         self._syncing = True
         try:
-            for slider, value in zip(self._sliders, self._slider_values, strict=True):
-                slider.value = value
+            for axis, (slider, value) in enumerate(zip(self._sliders, values, strict=True)):
+                if axis != skip:
+                    slider.value = self._slider_values[axis] = value
         finally:
             self._syncing = False
 
@@ -277,6 +279,10 @@ class ChainScene(Scene):
         target = self._target.copy()
         target[axis] = change["new"]
         self._target = target
+        if self._stale_since is not None:
+            # The keys moved t since the sliders last followed: catch the others up now,
+            # rather than later, in the middle of the student's use of the sliders.
+            self._sync_sliders(skip=axis)
         self._target_moved()
 
     @guarded
