@@ -123,7 +123,8 @@ check(ccd_step_3d)
 # 3D step, which never computed a signed angle, should turn the chain exactly as the 2D
 # step did. The cell below takes **your** `compute_angle_2d` and `ccd_step_2d` from the
 # file `03_ccd_2d.ipynb` (as you last **saved** it: save notebook 03 first), runs one step
-# of each, and compares.
+# of each, and compares. If it says that `ccd_step_2d` or `compute_angle_2d` is not
+# implemented yet, write it in notebook 03, save that notebook, and run this cell again.
 
 # %%
 def compare_2d_and_3d(step_2d, step_3d, lengths=(1.0, 0.8, 0.6), target=(0.4, 1.5)):
