@@ -68,14 +68,10 @@ def as_angle(value, name: str = "angle") -> float:
     is_number = isinstance(value, numbers.Real) or (
         isinstance(value, np.ndarray) and value.shape == () and value.dtype.kind in "fiu"
     )
-    if isinstance(value, bool) or not is_number:
-        raise ValueError(f"{name} must be a finite number of radians, got {value!r}")
-    if np.isnan(float(value)):
-        raise ValueError(f"{name} must be a finite number of radians, got nan: the angle "
-                         "was computed from a NaN, e.g. arccos of a value past ±1 (clip it), "
-                         "or 0/0 for a zero vector")
-    if not np.isfinite(float(value)):
-        raise ValueError(f"{name} must be a finite number of radians, got {value!r}")
+    if isinstance(value, bool) or not is_number or not np.isfinite(float(value)):
+        why = (": the angle was computed from a NaN, e.g. arccos of a value past ±1 (clip it),"
+               " or 0/0 for a zero vector") if is_number and np.isnan(float(value)) else ""
+        raise ValueError(f"{name} must be a finite number of radians, got {value!r}{why}")
     return float(value)
 
 
