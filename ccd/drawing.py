@@ -489,13 +489,13 @@ def tidy_axes_3d(ax3d, half_width: float = 1.5, center=(0.0, 0.0, 0.0),
 
 
 def draw_frame_3d(ax3d, origin=(0.0, 0.0, 0.0), length: float = 1.2,
-                  color: str | None = None) -> None:
-    """Draw the frame Ox, Oy, Oz as three arrows from `origin`."""
+                  colors: Sequence[str] | None = None, width: float = 1.5) -> None:
+    """Draw the frame Ox, Oy, Oz as three arrows from `origin` (`colors`: one per axis)."""
     origin = as_vector(origin, 3, "origin")
     names = (r"$\overrightarrow{Ox}$", r"$\overrightarrow{Oy}$", r"$\overrightarrow{Oz}$")
-    for axis, name in zip(np.eye(3), names, strict=True):
-        draw_vector_3d(ax3d, origin, origin + length * axis, name, color or PALETTE.frame,
-                       width=1.5)
+    colors = colors or (PALETTE.frame,) * 3
+    for axis, name, color in zip(np.eye(3), names, colors, strict=True):
+        draw_vector_3d(ax3d, origin, origin + length * axis, name, color, width=width)
 
 
 def draw_vector_3d(ax3d, start, end, label: str = "", color: str | None = None,

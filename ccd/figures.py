@@ -31,6 +31,7 @@ from .drawing import (
     draw_chain_3d,
     draw_distance,
     draw_frame,
+    draw_frame_3d,
     draw_rotation,
     draw_turn_3d,
     draw_vector_3d,
@@ -240,12 +241,10 @@ def figure_7() -> Figure:
     draw_chain_3d(ax, [(0.08, 0.41, -0.74), (0.0, 0.0, 0.0), (0.16, -0.62, 0.56)],
                   labels=False)
     ax.text(-0.2, 0.2, 0.1, "$q_i$", fontsize=PALETTE.text_size, color=PALETTE.bar)
-    names = (r"$\theta_x$", r"$\theta_y$", r"$\theta_z$")
     colors = ("#c62828", "#2e7d32", "#1565c0")
-    for axis, name, color, label in zip(np.eye(3), names, colors,
-                                        (r"$\overrightarrow{Ox}$", r"$\overrightarrow{Oy}$",
-                                         r"$\overrightarrow{Oz}$"), strict=True):
-        draw_vector_3d(ax, (0, 0, 0), 1.25 * axis, label, color, width=1.8)
+    draw_frame_3d(ax, length=1.25, colors=colors, width=1.8)
+    names = (r"$\theta_x$", r"$\theta_y$", r"$\theta_z$")
+    for axis, name, color in zip(np.eye(3), names, colors, strict=True):
         draw_turn_3d(ax, 0.95 * axis, axis, 0.22, name, color)
     ax.set_title("A joint in 3D: three rotations", fontsize=PALETTE.text_size)
     tidy_axes_3d(ax, half_width=1.1)
