@@ -77,6 +77,9 @@ class Outcome:
 def call_student(function: Callable, *args, **kwargs) -> Outcome:
     """Call ``function(*args, **kwargs)``; never raise because of the student's code.
 
+    Warnings (NumPy's "invalid value encountered in arccos", …) are silenced: a check
+    or a scene names the NaN they announce, instead of a red block under the cell.
+
     Examples
     --------
     >>> call_student(abs, -2).value
@@ -88,7 +91,7 @@ def call_student(function: Callable, *args, **kwargs) -> Outcome:
     """
     try:
         with warnings.catch_warnings(), np.errstate(all="ignore"):
-            warnings.simplefilter("ignore", RuntimeWarning)  # NaNs are reported, not printed
+            warnings.simplefilter("ignore")  # checks and scenes report NaNs; nothing printed
             return Outcome(value=function(*args, **kwargs))
     except Exception as exc:  # the student's code may raise anything
         return Outcome(error=describe_error(function, exc))

@@ -56,7 +56,8 @@ def time_limit(seconds: float):
 
 
 def call_quietly(function: Callable, args: tuple, printed: list[str]) -> Outcome:
-    """Call ``function(*args)`` with warnings off, printing captured into `printed`.
+    """Call ``function(*args)`` (through :func:`~ccd.student.call_student`, which silences
+    warnings), with a time limit, printing captured into `printed`.
 
     Examples
     --------
@@ -65,8 +66,7 @@ def call_quietly(function: Callable, args: tuple, printed: list[str]) -> Outcome
     (True, ['hello\\n'])
     """
     buffer = io.StringIO()
-    with contextlib.redirect_stdout(buffer), warnings.catch_warnings(), np.errstate(all="ignore"):
-        warnings.simplefilter("ignore")
+    with contextlib.redirect_stdout(buffer):
         try:
             with time_limit(TIME_LIMIT):
                 outcome = call_student(function, *args)
