@@ -99,6 +99,26 @@ class Chain:
         offsets = np.concatenate([[0.0], np.cumsum(lengths)])
         return cls(root + offsets[:, None] * (direction / norm))
 
+    @classmethod
+    def from_angles(cls, lengths, thetas) -> Chain:
+        """The 2D chain of bars `lengths` posed at the relative angles `thetas`.
+
+        The pose of forward kinematics: θ_0 is measured from Ox, θ_i from the direction
+        of bar c_{i−1} (see :attr:`thetas`, its inverse).
+
+        Examples
+        --------
+        >>> np.round(Chain.from_angles([1.0, 1.0], [np.pi / 2, -np.pi / 2]).points, 12)
+        array([[0., 0.],
+               [0., 1.],
+               [1., 1.]])
+        """
+        lengths = _as_lengths(lengths)
+        thetas = _as_thetas(thetas, lengths.size)
+        angles = np.cumsum(thetas)
+        bars = lengths[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
+        return cls(np.vstack([np.zeros((1, 2)), np.cumsum(bars, axis=0)]))
+
     def copy(self) -> Chain:
         """An independent copy of this chain (same class, same points)."""
         twin = object.__new__(type(self))
@@ -256,4 +276,16 @@ def _as_lengths(lengths) -> np.ndarray:
         raise ValueError(f"lengths must be a non-empty 1-D sequence, got shape {array.shape}")
     if not np.all(np.isfinite(array)) or np.any(array <= 0):
         raise ValueError(f"every bar length must be a positive finite number, got {array.tolist()}")
+    return array
+
+
+def _as_thetas(thetas, n: int) -> np.ndarray:
+    try:
+        array = np.asarray(thetas, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"thetas must be a sequence of {n} angles in radians, got {thetas!r}") from None
+    if array.shape != (n,):
+        raise ValueError(f"thetas must hold one angle per bar ({n}), got shape {array.shape}")
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"every angle θ_i must be a finite number of radians, got {array.tolist()}")
     return array

@@ -1,8 +1,6 @@
-"""Calling the student's functions safely.
+"""What a notebook shows of the student's functions: ``try_it`` and ``functions_from``.
 
-Checks and live scenes call code the student wrote. Whatever it does, they must
-not crash nor hide the problem: :func:`call_student` runs a function and turns
-an exception into a :class:`StudentError` that names the student's own line.
+Both run the student's code through the one guarded call of :mod:`ccd.sandbox`.
 """
 
 from __future__ import annotations
@@ -11,128 +9,15 @@ import json
 import linecache
 import os
 import re
-import traceback
-import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from .sandbox import Outcome, StudentError, call_student, describe_error  # noqa: F401
+
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
-
-
-@dataclass(frozen=True)
-class StudentError:
-    """What went wrong when the student's function ran.
-
-    Attributes
-    ----------
-    function : str
-        The name of the student's function.
-    not_implemented : bool
-        True when the function still raises ``NotImplementedError`` (unwritten).
-    exception : str
-        The exception's type and message, e.g. ``"ZeroDivisionError: division by zero"``.
-    line_number : int or None
-        The line, in the student's cell, where it was raised.
-    line : str
-        The text of that line ("" when unknown).
-    """
-
-    function: str
-    not_implemented: bool
-    exception: str
-    line_number: int | None = None
-    line: str = ""
-
-    @property
-    def summary(self) -> str:
-        """One sentence for a status line.
-
-        Examples
-        --------
-        >>> StudentError("clock_forward", True, "NotImplementedError").summary
-        'clock_forward is not implemented yet: write it in its cell, run the cell, then try again.'
-        """
-        if self.not_implemented:
-            return (f"{self.function} is not implemented yet: write it in its cell, "
-                    "run the cell, then try again.")
-        where = f" at line {self.line_number}: {self.line}" if self.line_number else ""
-        return f"{self.function} raised {self.exception}{where}"
-
-
-@dataclass(frozen=True)
-class Outcome:
-    """The result of :func:`call_student`: a `value`, or an `error`."""
-
-    value: Any = None
-    error: StudentError | None = None
-
-    @property
-    def ok(self) -> bool:
-        return self.error is None
-
-
-def call_student(function: Callable, *args, **kwargs) -> Outcome:
-    """Call ``function(*args, **kwargs)``; never raise because of the student's code.
-
-    Warnings (NumPy's "invalid value encountered in arccos", …) are silenced: a check
-    or a scene names the NaN they announce, instead of a red block under the cell.
-
-    Examples
-    --------
-    >>> call_student(abs, -2).value
-    2
-    >>> def unwritten(x):
-    ...     raise NotImplementedError()
-    >>> call_student(unwritten, 1).error.not_implemented
-    True
-    """
-    try:
-        with warnings.catch_warnings(), np.errstate(all="ignore"):
-            warnings.simplefilter("ignore")  # checks and scenes report NaNs; nothing printed
-            return Outcome(value=function(*args, **kwargs))
-    except Exception as exc:  # the student's code may raise anything
-        return Outcome(error=describe_error(function, exc))
-
-
-def describe_error(function: Callable, exc: BaseException) -> StudentError:
-    """Build the :class:`StudentError` for `exc`, raised while `function` ran."""
-    name = getattr(function, "__name__", repr(function))
-    if isinstance(exc, NotImplementedError):
-        name = _raising_function(exc) or name
-    number, text = _student_line(exc)
-    return StudentError(
-        function=name,
-        not_implemented=isinstance(exc, NotImplementedError),
-        exception="".join(traceback.format_exception_only(type(exc), exc)).strip(),
-        line_number=number,
-        line=text,
-    )
-
-
-def _student_line(exc: BaseException) -> tuple[int | None, str]:
-    """The deepest frame of the traceback that is not in this package nor a library."""
-    found: tuple[int | None, str] = (None, "")
-    for frame in traceback.extract_tb(exc.__traceback__):
-        if _is_student_file(frame.filename):
-            text = frame.line or linecache.getline(frame.filename, frame.lineno or 0)
-            found = (frame.lineno, text.strip())
-    return found
-
-
-def _raising_function(exc: BaseException) -> str | None:
-    """The name of the function in which `exc` was raised."""
-    frames = traceback.extract_tb(exc.__traceback__)
-    return frames[-1].name if frames and frames[-1].name != "<module>" else None
-
-
-def _is_student_file(filename: str) -> bool:
-    path = os.path.abspath(filename)
-    library = ("site-packages" in path or "dist-packages" in path
-               or path.startswith(os.path.dirname(os.__file__)))
-    return not path.startswith(_PACKAGE_DIR) and not library
 
 
 @dataclass(frozen=True)

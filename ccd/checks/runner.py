@@ -114,7 +114,7 @@ def error_hints(error: StudentError) -> tuple[Hint, ...]:
 
     Examples
     --------
-    >>> error = StudentError("f", False, "ZeroDivisionError: division by zero")
+    >>> error = StudentError("f", "zero_division", "ZeroDivisionError: division by zero")
     >>> [hint.code for hint in error_hints(error)]
     ['zero_division']
     """

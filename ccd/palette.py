@@ -1,0 +1,70 @@
+"""The course's one palette: the colours of the figures (matplotlib) and of the live
+scenes (the browser's canvas), defined once.
+
+The figures read :data:`PALETTE` directly; the scenes send :func:`scene_colours` to
+the browser with their configuration, so ``scene.js`` holds no colour of its own.
+
+Examples
+--------
+>>> PALETTE.effector == scene_colours()["effector"]
+True
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+
+
+@dataclass(frozen=True)
+class Palette:
+    """Colours (CSS strings) and sizes shared by every picture of the course.
+
+    Readable on a projector; the same bar, joint, effector and target colours in a
+    figure and in a scene.
+    """
+
+    paper: str = "#ffffff"
+    text: str = "#1f2933"
+    grid: str = "#e8ecf2"
+    axis: str = "#5b6675"
+    bar: str = "#2f6db5"
+    bar_edge: str = "#1d4a80"
+    joint_face: str = "#ffffff"
+    root: str = "#1f2933"
+    effector: str = "#1e8a4c"
+    effector_edge: str = "#145c33"
+    target: str = "#d7263d"
+    target_edge: str = "#8a1526"
+    angle: str = "#7b2cbf"
+    frame: str = "#222222"
+    ghost: str = "#b8c0c8"
+    workspace: str = "#d7e8f7"
+    workspace_edge: str = "#3b7dbf"
+    reach: str = "#b8c4d6"
+    shadow: str = "rgba(31, 41, 51, 0.18)"
+    dial: str = "#fbf8ef"
+    hour_hand: str = "#1f2933"
+    minute_hand: str = "#2f6db5"
+    axis_u: str = "#c2185b"
+    error: str = "#b03a2e"
+    calm: str = "#2f5f8f"
+    text_size: float = 15.0
+    small_text: float = 12.0
+    bar_width: float = 5.0
+    joint_size: float = 13.0
+
+
+PALETTE = Palette()
+"""The palette of the course."""
+
+
+def scene_colours(palette: Palette = PALETTE) -> dict[str, str]:
+    """The colours of `palette` (not its sizes), by name, for the browser side of a scene.
+
+    Examples
+    --------
+    >>> scene_colours()["target"]
+    '#d7263d'
+    """
+    colours = {f.name for f in fields(palette) if f.type in ("str", str)}
+    return {name: value for name, value in asdict(palette).items() if name in colours}
