@@ -283,9 +283,11 @@ def _as_thetas(thetas, n: int) -> np.ndarray:
     try:
         array = np.asarray(thetas, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(f"thetas must be a sequence of {n} angles in radians, got {thetas!r}") from None
+        raise ValueError(
+            f"thetas must be a sequence of {n} angles in radians, got {thetas!r}") from None
     if array.shape != (n,):
         raise ValueError(f"thetas must hold one angle per bar ({n}), got shape {array.shape}")
     if not np.all(np.isfinite(array)):
-        raise ValueError(f"every angle θ_i must be a finite number of radians, got {array.tolist()}")
+        raise ValueError(
+            f"every angle θ_i must be a finite number of radians, got {array.tolist()}")
     return array
