@@ -13,11 +13,31 @@ import numpy as np
 
 from .geometry import (
     DIMENSIONS,
+    LARGEST,
+    GeometryError,
     as_angle,
     as_vector,
     rotation_matrix_2d,
     rotation_matrix_3d,
 )
+
+
+class ChainError(GeometryError):
+    """A chain used in a way it cannot be (a bad joint index, an axis in 2D …)."""
+
+    code = "chain_misuse"
+
+
+class JointIndexError(ChainError):
+    """A joint index out of range, or not an integer."""
+
+    code = "joint_index"
+
+
+class PastRootError(JointIndexError):
+    """A joint index below 0: the recursion went past the root q_0."""
+
+    code = "past_root"
 
 
 class Chain:
@@ -139,10 +159,11 @@ class Chain:
 
     @property
     def points(self) -> np.ndarray:
-        """The n + 1 points q_0, …, q_{n−1}, e as a read-only ``(n + 1, d)`` array."""
-        view = self._points.view()
-        view.flags.writeable = False
-        return view
+        """The n + 1 points q_0, …, q_{n−1}, e as a read-only ``(n + 1, d)`` array (a copy:
+        nothing written into it reaches the chain)."""
+        points = self._points.copy()
+        points.flags.writeable = False
+        return points
 
     @property
     def lengths(self) -> np.ndarray:
@@ -190,7 +211,7 @@ class Chain:
         array([0.5, 0.5])
         """
         if self.dim != 2:
-            raise ValueError("relative angles θ_i are defined for 2D chains only")
+            raise ChainError("relative angles θ_i are defined for 2D chains only")
         z = self._directions[:, 0] + 1j * self._directions[:, 1]
         previous = np.concatenate([[1.0 + 0j], z[:-1]])
         angles = np.angle(z / previous)
@@ -220,13 +241,13 @@ class Chain:
     def _rotation(self, angle: float, axis) -> np.ndarray:
         if self.dim == 2:
             if axis is not None:
-                raise ValueError(
+                raise ChainError(
                     "a 2D chain turns about Oz only: call rotate_around(i, angle) "
                     f"without an axis (got axis={axis!r})"
                 )
             return rotation_matrix_2d(angle)
         if axis is None:
-            raise ValueError("a 3D chain needs an axis: call rotate_around(i, angle, axis)")
+            raise ChainError("a 3D chain needs an axis: call rotate_around(i, angle, axis)")
         return rotation_matrix_3d(axis, angle)
 
     def _update_points(self, start: int) -> None:
@@ -236,11 +257,13 @@ class Chain:
     def _check_joint(self, i) -> int:
         n = self.n_joints
         if isinstance(i, bool) or not isinstance(i, (int, np.integer)):
-            raise ValueError(f"joint index must be an integer from 0 to {n - 1}, got {i!r}")
+            raise JointIndexError(
+                f"joint index must be an integer from 0 to {n - 1}, got {i!r}")
         if not 0 <= i < n:
             hint = (" — the effector is chain.effector, not a joint" if i == n else
                     " — did the recursion go past the root q_0?" if i < 0 else "")
-            raise ValueError(
+            error = PastRootError if i < 0 else JointIndexError
+            raise error(
                 f"joint index {i} out of range: this chain has joints q_0 … q_{n - 1}{hint}"
             )
         return int(i)
@@ -252,8 +275,11 @@ class Chain:
 
 def _as_points(points) -> np.ndarray:
     try:
-        array = np.asarray(points, dtype=float)
-    except (TypeError, ValueError):
+        array = np.asarray(points)
+        if array.dtype.kind == "c":
+            raise TypeError("complex")
+        array = array.astype(float)
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(
             f"points must be an (n + 1, 2) or (n + 1, 3) array, got {points!r}") from None
     if array.ndim != 2 or array.shape[1] not in DIMENSIONS or array.shape[0] < 2:
@@ -263,26 +289,34 @@ def _as_points(points) -> np.ndarray:
         )
     if not np.all(np.isfinite(array)):
         raise ValueError("points must be finite: found NaN or infinity")
+    if np.any(np.abs(array) > LARGEST):
+        raise ValueError(f"points must have coordinates of at most {LARGEST:g} in size")
     return array
 
 
 def _as_lengths(lengths) -> np.ndarray:
     try:
-        array = np.asarray(lengths, dtype=float)
-    except (TypeError, ValueError):
+        array = np.asarray(lengths)
+        if array.dtype.kind == "c":
+            raise TypeError("complex")
+        array = array.astype(float)
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(
             f"lengths must be a sequence of positive numbers, got {lengths!r}") from None
     if array.ndim != 1 or array.size == 0:
         raise ValueError(f"lengths must be a non-empty 1-D sequence, got shape {array.shape}")
-    if not np.all(np.isfinite(array)) or np.any(array <= 0):
+    if not np.all(np.isfinite(array)) or np.any(array <= 0) or np.any(array > LARGEST):
         raise ValueError(f"every bar length must be a positive finite number, got {array.tolist()}")
     return array
 
 
 def _as_thetas(thetas, n: int) -> np.ndarray:
     try:
-        array = np.asarray(thetas, dtype=float)
-    except (TypeError, ValueError):
+        array = np.asarray(thetas)
+        if array.dtype.kind == "c":
+            raise TypeError("complex")
+        array = array.astype(float)
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(
             f"thetas must be a sequence of {n} angles in radians, got {thetas!r}") from None
     if array.shape != (n,):

@@ -6,11 +6,40 @@ build on these few functions.
 
 from __future__ import annotations
 
-import numbers
-
 import numpy as np
 
 DIMENSIONS = (2, 3)
+LARGEST = 1e150
+"""The largest coordinate the course accepts: beyond it, lengths and products overflow."""
+ZERO_LENGTH = 1e-9
+"""A vector shorter than this is the zero vector (a target on a joint, an effector on its
+joint): the checks and the solutions share this one definition."""
+PARALLEL = 1e-9
+"""a and b are parallel (or opposite) when ‖a ∧ b‖ ≤ PARALLEL · ‖a‖ ‖b‖."""
+
+
+class GeometryError(ValueError):
+    """A value the geometry cannot use; `code` names the problem for the checks' hints."""
+
+    code = "bad_value"
+
+
+class AngleError(GeometryError):
+    """An angle that is not a finite real number of radians."""
+
+    code = "bad_angle"
+
+
+class NanAngleError(AngleError):
+    """An angle that is NaN (computed from arccos past ±1, or 0/0)."""
+
+    code = "nan_angle"
+
+
+class ZeroAxisError(GeometryError):
+    """A rotation axis that is the zero vector."""
+
+    code = "zero_axis"
 
 
 def as_vector(value, dim: int, name: str = "vector") -> np.ndarray:
@@ -37,20 +66,40 @@ def as_vector(value, dim: int, name: str = "vector") -> np.ndarray:
     >>> as_vector((1, 2), 3, "target")
     Traceback (most recent call last):
     ...
-    ValueError: target must be a finite 3-vector (x, y, z), got (1, 2) (shape (2,))
+    ccd.geometry.GeometryError: target must be a finite 3-vector (x, y, z), got (1, 2) (shape (2,))
     """
     coords = "(x, y)" if dim == 2 else "(x, y, z)"
-    try:
-        vector = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a finite {dim}-vector {coords}, got {value!r}") from None
+    expected = f"{name} must be a finite {dim}-vector {coords}"
+    vector = _real_array(value, f"{expected}, got {_short(value)}")
     if vector.shape != (dim,):
-        raise ValueError(
-            f"{name} must be a finite {dim}-vector {coords}, got {value!r} (shape {vector.shape})"
-        )
+        raise GeometryError(f"{expected}, got {_short(value)} (shape {vector.shape})")
     if not np.all(np.isfinite(vector)):
-        raise ValueError(f"{name} must be a finite {dim}-vector {coords}, got {value!r}")
+        raise GeometryError(f"{expected}, got {_short(value)}")
+    if np.any(np.abs(vector) > LARGEST):
+        raise GeometryError(f"{expected} with coordinates of at most {LARGEST:g} in size, "
+                            f"got {_short(value)}")
     return vector
+
+
+def _real_array(value, message: str) -> np.ndarray:
+    """`value` as a float array; complex numbers and overflowing integers are refused."""
+    try:
+        array = np.asarray(value)
+        if array.dtype.kind == "c":
+            raise GeometryError(f"{message}: complex numbers have an imaginary part")
+        return array.astype(float)
+    except (TypeError, ValueError, OverflowError) as error:
+        if isinstance(error, GeometryError):
+            raise
+        raise GeometryError(message) from None
+
+
+def _short(value, limit: int = 80) -> str:
+    try:
+        text = repr(value)
+    except Exception:  # an object with a broken __repr__
+        text = f"a {type(value).__name__}"
+    return text if len(text) <= limit else text[: limit - 1] + "…"
 
 
 def as_angle(value, name: str = "angle") -> float:
@@ -63,16 +112,27 @@ def as_angle(value, name: str = "angle") -> float:
     >>> as_angle(float("inf"))
     Traceback (most recent call last):
     ...
-    ValueError: angle must be a finite number of radians, got inf
+    ccd.geometry.AngleError: angle must be a finite number of radians, got inf
     """
-    is_number = isinstance(value, numbers.Real) or (
-        isinstance(value, np.ndarray) and value.shape == () and value.dtype.kind in "fiu"
-    )
-    if isinstance(value, bool) or not is_number or not np.isfinite(float(value)):
-        why = (": the angle was computed from a NaN, e.g. arccos of a value past ±1 (clip it),"
-               " or 0/0 for a zero vector") if is_number and np.isnan(float(value)) else ""
-        raise ValueError(f"{name} must be a finite number of radians, got {value!r}{why}")
-    return float(value)
+    is_number = (type(value) in (int, float) or isinstance(value, (np.floating, np.integer))
+                 or (isinstance(value, np.ndarray) and value.shape == ()
+                     and value.dtype.kind in "fiu"))
+    if isinstance(value, (bool, np.bool_)) or not is_number:
+        why = " (complex numbers have an imaginary part)" if isinstance(
+            value, (complex, np.complexfloating)) else ""
+        raise AngleError(f"{name} must be a finite number of radians, got {_short(value)}{why}")
+    try:
+        angle = float(value)
+    except OverflowError:
+        raise AngleError(f"{name} must be a finite number of radians, got {_short(value)}") \
+            from None
+    if np.isnan(angle):
+        raise NanAngleError(f"{name} must be a finite number of radians, got nan: the angle "
+                            "was computed from a NaN, e.g. arccos of a value past ±1 (clip it), "
+                            "or 0/0 for a zero vector")
+    if not np.isfinite(angle):
+        raise AngleError(f"{name} must be a finite number of radians, got {_short(value)}")
+    return angle
 
 
 def rotation_matrix_2d(angle: float) -> np.ndarray:
@@ -122,10 +182,11 @@ def unit_axis(axis) -> np.ndarray:
     array([0., 0., 1.])
     """
     vector = as_vector(axis, 3, "axis")
-    norm = float(np.linalg.norm(vector))
-    if norm < 1e-12:
-        raise ValueError(
-            f"axis must be a non-zero 3-vector, got {axis!r}: "
+    scale = float(np.max(np.abs(vector)))
+    if scale < 1e-12:
+        raise ZeroAxisError(
+            f"axis must be a non-zero 3-vector, got {_short(axis)}: "
             "a ∧ b is zero when a and b are parallel or one of them is zero"
         )
-    return vector / norm
+    scaled = vector / scale  # no overflow nor underflow in the norm, whatever the size
+    return scaled / float(np.linalg.norm(scaled))

@@ -2,19 +2,42 @@
 
 Checks, ``try_it``, replays, figures drawn with the student's function, the watch and
 teach panels and the frame loop of the live scenes all call the student's code through
-:func:`call_student`. Whatever that code does, the call returns an :class:`Outcome`:
-the value, or a :class:`StudentError` naming the mistake (with a stable ``code``) and
-the student's own line.
+:func:`call_student`. Whatever that code does, the call returns an :class:`Outcome`
+within its time limit: the value, or a :class:`StudentError` that names the mistake with
+a stable ``code`` (hints match on it, never on a message) and the student's own line.
+
+How it holds:
+
+- **Exceptions**: the call runs in a worker thread that catches every ``BaseException``
+  (``SystemExit``, ``KeyboardInterrupt`` raised by the student, ``GeneratorExit`` …). A
+  real Ctrl-C reaches the caller's thread, which stops waiting and lets it through.
+- **Time**: the caller waits at most `limit` seconds (and no longer than a
+  :class:`Budget` has left), then returns ``too_slow``. The worker is sent a
+  :class:`TimeLimit` (a ``BaseException``, so ``except Exception`` does not catch it)
+  again and again until it gives up; a worker that keeps running is left behind and the
+  next call gets a new one. No signal is used, so it works off the main thread and on
+  Windows, and leaves the caller's own timers alone.
+- **Output and warnings**: what the student's code prints is captured per call (other
+  threads still print as usual) and bounded; warnings are recorded, never shown.
+
+No in-process guard stops a long call into C that holds the interpreter (a huge
+``10**10**8``, a giant ``np.linalg`` call), nor ``os._exit``, which ends the process.
 """
 
 from __future__ import annotations
 
+import ctypes
+import io
 import linecache
 import os
+import queue
+import sys
+import threading
+import time
 import traceback
 import warnings
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -23,6 +46,47 @@ _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 
 CALL_LIMIT = 1.0
 """Seconds one call of the student's function may take before it is stopped."""
+TEXT_LIMIT = 300
+"""Characters kept of an exception's message or of one line of the student's code."""
+PRINTED_LIMIT = 2000
+"""Characters kept of what one call printed."""
+RESEND_EVERY = 0.01
+"""Seconds between two :class:`TimeLimit` sent to a worker that is past its limit."""
+
+
+class TimeLimit(BaseException):
+    """Raised inside the student's code when it runs past its time limit.
+
+    A ``BaseException``, like ``KeyboardInterrupt``: ``except Exception`` does not
+    catch it, and it is sent again until the student's code stops.
+    """
+
+    code = "too_slow"
+
+
+@dataclass
+class Budget:
+    """Seconds several guarded calls may take in all (e.g. every case of one check).
+
+    Examples
+    --------
+    >>> budget = Budget(2.0)
+    >>> 0 < budget.left() <= 2.0, budget.spent
+    (True, False)
+    """
+
+    seconds: float
+    started: float = field(default_factory=time.monotonic)
+
+    def left(self) -> float:
+        """Seconds still available (0 when spent)."""
+        return max(0.0, self.seconds - (time.monotonic() - self.started))
+
+    @property
+    def spent(self) -> bool:
+        """True when no time is left."""
+        return self.left() <= 0.0
+
 
 @dataclass(frozen=True)
 class StudentError:
@@ -34,12 +98,14 @@ class StudentError:
         The name of the student's function.
     code : str
         What kind of problem: ``"not_implemented"``, ``"too_slow"``, ``"endless_recursion"``,
-        ``"exit"`` (``sys.exit``), ``"raised"`` (any other exception), or the code an error
+        ``"exit"`` (``sys.exit``), ``"interrupted"`` (``KeyboardInterrupt`` raised by the
+        code), ``"zero_division"``, ``"raised"`` (any other exception), or the code an error
         of the course carries (e.g. ``"past_root"`` for a joint index below 0).
     exception : str
-        The exception's type and message, e.g. ``"ZeroDivisionError: division by zero"``.
+        The exception's type and message, e.g. ``"ZeroDivisionError: division by zero"``
+        (at most :data:`TEXT_LIMIT` characters).
     line_number : int or None
-        The line, in the student's cell, where it was raised.
+        The line, in the student's cell, where it was raised (or where it was stopped).
     line : str
         The text of that line ("" when unknown).
     """
@@ -63,31 +129,53 @@ class StudentError:
         --------
         >>> StudentError("clock_forward", "not_implemented", "NotImplementedError").summary
         'clock_forward is not implemented yet: write it in its cell, run the cell, then try again.'
+        >>> StudentError("f", "too_slow", "TimeLimit", 3, "while True:").summary
+        'f ran longer than its time limit and was stopped (an endless loop?) at line 3: while True:'
         """
+        where = f" at line {self.line_number}: {self.line}" if self.line_number else ""
         if self.not_implemented:
             return (f"{self.function} is not implemented yet: write it in its cell, "
                     "run the cell, then try again.")
-        where = f" at line {self.line_number}: {self.line}" if self.line_number else ""
+        if self.code == "too_slow":
+            return (f"{self.function} ran longer than its time limit and was stopped "
+                    f"(an endless loop?){where}")
         return f"{self.function} raised {self.exception}{where}"
 
 
 @dataclass(frozen=True)
 class Outcome:
-    """The result of :func:`call_student`: a `value`, or an `error`."""
+    """The result of :func:`call_student`: a `value`, or an `error`.
+
+    `printed` is what the call printed (bounded), `warnings` the messages of the
+    warnings it raised, `seconds` how long it took.
+    """
 
     value: Any = None
     error: StudentError | None = None
+    printed: str = ""
+    warnings: tuple[str, ...] = ()
+    seconds: float = 0.0
 
     @property
     def ok(self) -> bool:
+        """True when the call returned a value."""
         return self.error is None
 
 
-def call_student(function: Callable, *args, limit: float = CALL_LIMIT, **kwargs) -> Outcome:
-    """Call ``function(*args, **kwargs)``; never raise because of the student's code.
+def call_student(function: Callable, *args, limit: float = CALL_LIMIT,
+                 budget: Budget | None = None, **kwargs) -> Outcome:
+    """Call ``function(*args, **kwargs)`` in the guard; never raise because of the student's code.
 
-    Warnings (NumPy's "invalid value encountered in arccos", …) are silenced: a check
-    or a scene names the NaN they announce, instead of a red block under the cell.
+    Parameters
+    ----------
+    function : callable
+        The student's function.
+    *args, **kwargs
+        Its arguments.
+    limit : float
+        Seconds this call may take.
+    budget : Budget, optional
+        The time several calls share; the call gets at most what is left of it.
 
     Examples
     --------
@@ -95,39 +183,266 @@ def call_student(function: Callable, *args, limit: float = CALL_LIMIT, **kwargs)
     2
     >>> def unwritten(x):
     ...     raise NotImplementedError()
-    >>> call_student(unwritten, 1).error.not_implemented
-    True
+    >>> call_student(unwritten, 1).error.code
+    'not_implemented'
+    >>> def forever():
+    ...     while True:
+    ...         pass
+    >>> call_student(forever, limit=0.05).error.code
+    'too_slow'
     """
+    seconds = min(limit, budget.left()) if budget is not None else limit
+    if seconds <= 0:
+        return Outcome(error=_too_slow(function, None))
+    job = _Job(function, args, kwargs)
+    worker = _Worker.take()
+    worker.run(job)
     try:
-        with warnings.catch_warnings(), np.errstate(all="ignore"):
-            warnings.simplefilter("ignore")  # checks and scenes report NaNs; nothing printed
-            return Outcome(value=function(*args, **kwargs))
-    except Exception as exc:  # the student's code may raise anything
-        return Outcome(error=describe_error(function, exc))
+        finished = job.done.wait(seconds)
+    except BaseException:  # a real Ctrl-C: stop the student's code, let it through
+        worker.abandon()
+        raise
+    if not finished:
+        frame_line = worker.student_line()
+        worker.abandon()
+        return Outcome(error=_too_slow(function, frame_line), seconds=seconds)
+    _Worker.give_back(worker)
+    return job.outcome
 
 
+# ---------------------------------------------------------------------- the worker
+@dataclass
+class _Job:
+    function: Callable
+    args: tuple
+    kwargs: dict
+    done: threading.Event = field(default_factory=threading.Event)
+    outcome: Outcome = field(default_factory=Outcome)
+
+
+class _Worker:
+    """A thread that runs the student's calls one at a time."""
+
+    _idle: list[_Worker] = []
+    _lock = threading.Lock()
+
+    def __init__(self) -> None:
+        self._jobs: queue.SimpleQueue[_Job] = queue.SimpleQueue()
+        self._abandoned = False
+        self._thread = threading.Thread(target=self._serve, name="ccd-student", daemon=True)
+        self._thread.start()
+
+    @classmethod
+    def take(cls) -> _Worker:
+        """An idle worker, or a new one (a nested guarded call takes another)."""
+        with cls._lock:
+            return cls._idle.pop() if cls._idle else cls()
+
+    @classmethod
+    def give_back(cls, worker: _Worker) -> None:
+        with cls._lock:
+            if not worker._abandoned and len(cls._idle) < 4:
+                cls._idle.append(worker)
+
+    def run(self, job: _Job) -> None:
+        self._job = job
+        self._jobs.put(job)
+
+    def _serve(self) -> None:
+        try:
+            while not self._abandoned:
+                job = self._jobs.get()
+                job.outcome = _run(job)
+                job.done.set()
+        except BaseException:  # noqa: B036 — a TimeLimit that landed after the student's code
+            return  # an abandoned worker simply ends
+
+    def abandon(self) -> None:
+        """Stop waiting for this worker; keep sending it :class:`TimeLimit` until it stops."""
+        self._abandoned = True
+        threading.Thread(target=self._stop, args=(self._job,), name="ccd-student-stop",
+                         daemon=True).start()
+
+    def _stop(self, job: _Job) -> None:
+        while self._thread.is_alive() and not job.done.is_set():
+            _send_time_limit(self._thread.ident)
+            time.sleep(RESEND_EVERY)
+        self._jobs.put(_Job(_nothing, (), {}))  # wakes it if it waits for a job: it ends
+
+    def student_line(self) -> tuple[int | None, str]:
+        """The line of the student's code this worker is running now."""
+        frame = sys._current_frames().get(self._thread.ident)
+        frames = traceback.extract_stack(frame) if frame is not None else []
+        return _deepest_student_line(frames)
+
+
+def _nothing() -> None:
+    return None
+
+
+def _send_time_limit(ident: int | None) -> None:
+    if ident is not None and hasattr(ctypes, "pythonapi"):
+        ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(ident),
+                                                   ctypes.py_object(TimeLimit))
+
+
+def _run(job: _Job) -> Outcome:
+    """Run `job` in the worker thread: value or error, output and warnings captured."""
+    started = time.monotonic()
+    printed = io.StringIO()
+    with _captured(printed), warnings.catch_warnings(record=True) as caught, \
+            np.errstate(all="ignore"):
+        warnings.simplefilter("always")
+        try:
+            value, error = job.function(*job.args, **job.kwargs), None
+        except BaseException as exc:  # noqa: B036 — the student's code may raise anything
+            value, error = None, describe_error(job.function, exc)
+    return Outcome(value=value, error=error, printed=_bounded(printed.getvalue(), PRINTED_LIMIT),
+                   warnings=tuple(_bounded(str(w.message), TEXT_LIMIT) for w in caught[:5]),
+                   seconds=time.monotonic() - started)
+
+
+# ---------------------------------------------------------------------- output
+class _ThreadOutput(io.TextIOBase):
+    """Writes of the registered threads go to their buffer; other threads' go on as usual."""
+
+    def __init__(self, underlying) -> None:
+        self.underlying = underlying
+        self.buffers: dict[int, io.StringIO] = {}
+
+    def write(self, text) -> int:
+        buffer = self.buffers.get(threading.get_ident())
+        if buffer is None:
+            return self.underlying.write(text)
+        if buffer.tell() <= PRINTED_LIMIT:
+            buffer.write(str(text)[: PRINTED_LIMIT + 1])
+        return len(text)
+
+    def flush(self) -> None:
+        if threading.get_ident() not in self.buffers:
+            self.underlying.flush()
+
+    def __getattr__(self, name):  # encoding, isatty, fileno… of the real stream
+        return getattr(self.underlying, name)
+
+
+_output_lock = threading.Lock()
+
+
+class _captured:
+    """Capture what the current thread prints on stdout and stderr into `buffer`."""
+
+    def __init__(self, buffer: io.StringIO) -> None:
+        self.buffer = buffer
+
+    def __enter__(self):
+        with _output_lock:
+            for name in ("stdout", "stderr"):
+                stream = getattr(sys, name)
+                if not isinstance(stream, _ThreadOutput):
+                    stream = _ThreadOutput(stream)
+                    setattr(sys, name, stream)
+                stream.buffers[threading.get_ident()] = self.buffer
+        return self
+
+    def __exit__(self, *exc) -> None:
+        with _output_lock:
+            for name in ("stdout", "stderr"):
+                stream = getattr(sys, name)
+                if isinstance(stream, _ThreadOutput):
+                    stream.buffers.pop(threading.get_ident(), None)
+                    if not stream.buffers:
+                        setattr(sys, name, stream.underlying)
+
+
+# ---------------------------------------------------------------------- errors
 def describe_error(function: Callable, exc: BaseException) -> StudentError:
-    """Build the :class:`StudentError` for `exc`, raised while `function` ran."""
-    name = getattr(function, "__name__", repr(function))
+    """Build the :class:`StudentError` for `exc`, raised while `function` ran.
+
+    Examples
+    --------
+    >>> describe_error(abs, ZeroDivisionError("division by zero")).exception
+    'ZeroDivisionError: division by zero'
+    """
+    name = getattr(function, "__name__", None)
+    name = name if isinstance(name, str) else type(function).__name__
     if isinstance(exc, NotImplementedError):
         name = _raising_function(exc) or name
-    number, text = _student_line(exc)
-    return StudentError(
-        function=name,
-        code=error_code(exc),
-        exception="".join(traceback.format_exception_only(type(exc), exc)).strip(),
-        line_number=number,
-        line=text,
-    )
+    number, text = _deepest_student_line(traceback.extract_tb(exc.__traceback__))
+    return StudentError(function=name, code=error_code(exc), exception=_exception_text(exc),
+                        line_number=number, line=text)
 
 
-def _student_line(exc: BaseException) -> tuple[int | None, str]:
-    """The deepest frame of the traceback that is not in this package nor a library."""
+def error_code(exc: BaseException) -> str:
+    """The stable code of `exc`, which hints match on (never its message).
+
+    An error of the course (e.g. :class:`ccd.chain.JointIndexError`) carries its own
+    ``code``; Python's exceptions get one by their type.
+
+    Examples
+    --------
+    >>> error_code(NotImplementedError()), error_code(ZeroDivisionError())
+    ('not_implemented', 'zero_division')
+    """
+    code = getattr(type(exc), "code", None)
+    if isinstance(code, str) and code and type(exc).__module__.startswith("ccd."):
+        return code
+    for kind, name in _CODES:
+        if isinstance(exc, kind):
+            return name
+    return "raised"
+
+
+_CODES = ((NotImplementedError, "not_implemented"), (RecursionError, "endless_recursion"),
+          (ZeroDivisionError, "zero_division"), (SystemExit, "exit"),
+          (KeyboardInterrupt, "interrupted"), (TimeLimit, "too_slow"))
+
+
+def _too_slow(function: Callable, where: tuple[int | None, str] | None) -> StudentError:
+    number, text = where or (None, "")
+    name = getattr(function, "__name__", None)
+    return StudentError(function=name if isinstance(name, str) else "your function",
+                        code="too_slow", exception="TimeLimit: it ran past its time limit",
+                        line_number=number, line=text)
+
+
+def _exception_text(exc: BaseException) -> str:
+    """``"Type: message"``, bounded; a message that cannot be made is said so.
+
+    The course's own errors show as the ``ValueError`` they are, the name a student knows.
+    """
+    course_error = type(exc).__module__.startswith("ccd.") and isinstance(exc, ValueError)
+    kind = "ValueError" if course_error else type(exc).__name__
+    try:
+        message = str(exc) if type(exc).__str__ in _SAFE_STR else "<message not shown>"
+    except BaseException:  # noqa: B036 — a broken __str__ of the student's exception
+        message = "<message not shown>"
+    text = f"{kind}: {message}" if message else kind
+    return _bounded(text, TEXT_LIMIT)
+
+
+_SAFE_STR = (BaseException.__str__, OSError.__str__, KeyError.__str__,
+             UnicodeError.__str__, SyntaxError.__str__)
+
+
+def _bounded(text: str, limit: int) -> str:
+    """`text` cut to `limit` characters, saying how much was cut.
+
+    Examples
+    --------
+    >>> _bounded("abcdef", 3)
+    'abc… (3 more characters)'
+    """
+    return text if len(text) <= limit else f"{text[:limit]}… ({len(text) - limit} more characters)"
+
+
+def _deepest_student_line(frames) -> tuple[int | None, str]:
+    """The deepest frame that is not in this package nor in a library."""
     found: tuple[int | None, str] = (None, "")
-    for frame in traceback.extract_tb(exc.__traceback__):
+    for frame in frames:
         if _is_student_file(frame.filename):
             text = frame.line or linecache.getline(frame.filename, frame.lineno or 0)
-            found = (frame.lineno, text.strip())
+            found = (frame.lineno, _bounded(text.strip(), TEXT_LIMIT))
     return found
 
 
@@ -142,26 +457,3 @@ def _is_student_file(filename: str) -> bool:
     library = ("site-packages" in path or "dist-packages" in path
                or path.startswith(os.path.dirname(os.__file__)))
     return not path.startswith(_PACKAGE_DIR) and not library
-
-
-
-
-def error_code(exc: BaseException) -> str:
-    """The stable code of `exc`, which hints match on (never its message).
-
-    Examples
-    --------
-    >>> error_code(NotImplementedError()), error_code(ZeroDivisionError())
-    ('not_implemented', 'zero_division')
-    """
-    code = getattr(exc, "code", None)
-    if isinstance(code, str) and code:
-        return code
-    for kind, name in _CODES:
-        if isinstance(exc, kind):
-            return name
-    return "raised"
-
-
-_CODES = ((NotImplementedError, "not_implemented"), (RecursionError, "endless_recursion"),
-          (ZeroDivisionError, "zero_division"), (SystemExit, "exit"))

@@ -26,28 +26,21 @@ import traceback
 from collections.abc import Callable
 from typing import Any
 
-from . import chain2d, chain3d, clock
-from .report import (
-    INTERNAL_ERROR,
-    NOT_CALLABLE,
-    UNKNOWN_FUNCTION,
-    Case,
-    CaseResult,
-    CheckReport,
-    Hint,
-)
-from .runner import Check, run_check
+from . import angles, clock, kinematics, steps
+from .framework import Check, run_check
+from .report import Case, CaseResult, CheckReport, Hint
+from .statuses import INTERNAL_ERROR, NOT_CALLABLE, UNKNOWN_FUNCTION
 
 __all__ = ["check", "CHECKS", "CheckReport", "CaseResult", "Case", "Hint"]
 
 CHECKS: dict[str, Callable[[], Check]] = {
     "clock_forward": clock.forward_check,
     "clock_inverse": clock.inverse_check,
-    "forward_kinematics_2d": chain2d.forward_kinematics_check,
-    "compute_angle_2d": chain2d.angle_check,
-    "ccd_step_2d": chain2d.step_check,
-    "compute_rotation_3d": chain3d.rotation_check,
-    "ccd_step_3d": chain3d.step_check,
+    "forward_kinematics_2d": kinematics.forward_kinematics_check,
+    "compute_angle_2d": angles.angle_check,
+    "ccd_step_2d": steps.step_check_2d,
+    "compute_rotation_3d": angles.rotation_check,
+    "ccd_step_3d": steps.step_check_3d,
 }
 """The functions of the contract, by name, and how to build their check."""
 

@@ -1,4 +1,4 @@
-"""Checks of the clock hand (seed §1.1): ``clock_forward`` and ``clock_inverse``.
+"""Checks of the clock hand (the session's §1.1): ``clock_forward`` and ``clock_inverse``.
 
 The expected points come from the chain engine (a one-bar chain turned by θ),
 the expected angles from properties: f(f⁻¹(p)) = p, θ ∈ [−π, π], sgn(0) = 1.
@@ -9,11 +9,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..chain import Chain
+from ..values import as_array, as_number, describe_value
 from .formatting import fmt_angle, fmt_call_angle, fmt_number, fmt_vector
-from .properties import close, first_hint, hint_from, kind_hint, not_finite_hint
+from .framework import Check, Verdict, relabel
+from .judging import close, first_hint, hint_from, kind_hint, not_finite_hint
 from .report import Case, CaseResult
-from .runner import Check, Verdict, relabel
-from .running import as_array, as_number, describe_value
 
 SEED = 2013
 
@@ -40,7 +40,7 @@ INVERSE_HINTS = {
                         "circle. The course's f⁻¹ uses acos(x) and the sign of y.",
     "out_of_range": "Your angle points at the right place but is outside [-π, π]: the "
                     "contract asks for an angle in [-π, π].",
-    "sgn_zero": "For y = 0 the seed's convention is sgn(0) = 1 (np.sign(0) is 0): "
+    "sgn_zero": "For y = 0 the practical session's convention is sgn(0) = 1 (np.sign(0) is 0): "
                 "clock_inverse(-1, 0) must be π and clock_inverse(1, 0) must be 0.",
     "wrong_angle": "The hand at this angle does not point at (x, y).",
 }

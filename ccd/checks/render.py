@@ -8,8 +8,12 @@ from __future__ import annotations
 
 from collections import Counter
 from html import escape
+from typing import TYPE_CHECKING
 
-from .report import FAILED, NOT_IMPLEMENTED, PASSED, CaseResult, CheckReport, Hint
+from .statuses import FAILED, NOT_IMPLEMENTED, PASSED
+
+if TYPE_CHECKING:  # the report imports this module, never the other way round
+    from .report import CaseResult, CheckReport, Hint
 
 SHOWN_FAILURES = 5
 """At most this many failing cases are shown in full."""
@@ -24,6 +28,7 @@ def headline(report: CheckReport) -> str:
 
     Examples
     --------
+    >>> from ccd.checks.report import CheckReport
     >>> headline(CheckReport("clock_forward", "passed", ()))
     '✔ clock_forward passed all 0 checks.'
     """
@@ -120,6 +125,7 @@ def hint_text(hint: Hint, main: Hint | None) -> str:
 
     Examples
     --------
+    >>> from ccd.checks.report import Hint
     >>> main = Hint("unsigned", "Your angle is never negative.")
     >>> hint_text(main, main) == SAME_AS_MAIN
     True

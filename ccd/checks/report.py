@@ -9,14 +9,16 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass
 
-from ..student import StudentError
-
-PASSED = "passed"
-FAILED = "failed"
-NOT_IMPLEMENTED = "not_implemented"
-UNKNOWN_FUNCTION = "unknown_function"
-NOT_CALLABLE = "not_callable"
-INTERNAL_ERROR = "internal_error"
+from ..sandbox import StudentError
+from . import render
+from .statuses import (  # noqa: F401 — the statuses are read from here too
+    FAILED,
+    INTERNAL_ERROR,
+    NOT_CALLABLE,
+    NOT_IMPLEMENTED,
+    PASSED,
+    UNKNOWN_FUNCTION,
+)
 
 
 @dataclass(frozen=True)
@@ -138,21 +140,13 @@ class CheckReport:
     @property
     def headline(self) -> str:
         """One sentence saying how the check went."""
-        from .render import headline
-
-        return headline(self)
+        return render.headline(self)
 
     def __str__(self) -> str:
-        from .render import to_text
-
-        return to_text(self)
+        return render.to_text(self)
 
     def __repr__(self) -> str:
-        from .render import to_text
-
-        return to_text(self)
+        return render.to_text(self)
 
     def _repr_html_(self) -> str:
-        from .render import to_html
-
-        return to_html(self)
+        return render.to_html(self)

@@ -21,9 +21,12 @@ from ..chain import Chain
 from ..geometry import rotation_matrix_2d, rotation_matrix_3d
 from ..recording import RecordingChain, Rotation
 from .formatting import fmt_number, fmt_points, fmt_vector
-from .properties import TINY, aligned, close, first_hint
+from .framework import Check, Verdict
+from .judging import TINY, aligned, close, first_hint
 from .report import Case, CaseResult, Hint
-from .runner import Check, Verdict
+
+SEED_2D = 1115
+SEED_3D = 1312
 
 REACHED = 1e-6
 """An effector this close to the target needs no more turns."""
@@ -129,9 +132,9 @@ def _stopped_hint(turned, rotations, joint, name, reach, target) -> Hint:
                     "to the target: here a step always turns every joint down to q_0 (no ε "
                     "test is needed, see question 4).")
     if turned == list(range(joint, 0, -1)):
-        return Hint("root_skipped", "The root q_0 never turned: the seed's test 'if i > 1' stops "
-                    "one joint too early. The course turns q_0 too: go on while joint > 0, "
-                    "with joint − 1.")
+        return Hint("root_skipped", "The root q_0 never turned: the practical session's test "
+                    "'if i > 1' stops one joint too early. The course turns q_0 too: go on "
+                    "while joint > 0, with joint − 1.")
     if len(turned) == 1:
         return _no_recursion_hint(joint, name)
     return Hint("missing_joints", f"Your step turned only {_joint_list(turned)}; it must go on "
@@ -150,7 +153,7 @@ STOPPED = frozenset({"root_skipped", "stopped_early", "missing_joints", "no_recu
 def _refine(results: list[CaseResult], dim: int) -> list[CaseResult]:
     """Only the given joint ever turned: say "no recursion" on every case, joint = 1 too.
 
-    Per case, turning only q_1 for joint = 1 looks like the seed's 'if i > 1'
+    Per case, turning only q_1 for joint = 1 looks like the session's 'if i > 1'
     (root_skipped); the cases with joint ≥ 2 tell the two mistakes apart.
     """
     stopped = [r for r in results if STOPPED & set(r.codes)]
@@ -278,3 +281,81 @@ def _misaligned(r: Rotation, target) -> bool:
 
 def _direction(v) -> str:
     return fmt_vector(np.asarray(v) / np.linalg.norm(v), 3)
+
+
+# ------------------------------------------------------------------ ccd_step_2d
+def _random_chain_2d(rng: np.random.Generator, n: int, root) -> np.ndarray:
+    lengths, thetas = rng.uniform(0.4, 1.5, n), rng.uniform(-np.pi, np.pi, n)
+    return (Chain.from_angles(lengths, thetas).points + root).round(3)
+
+
+def step_cases_2d() -> list[Case]:
+    """Figure 9, a joint argument below n − 1, degenerate chains and targets, random chains."""
+    straight, four = [[0, 0], [1, 0], [2, 0], [3, 0]], Chain.from_angles(
+        [1.0, 0.8, 0.6, 0.4], [np.pi / 6, np.pi / 4, -np.pi / 3, np.pi / 2]).points.round(3)
+    folded = [[0, 0], [1, 0], [2, 0], [1, 0]]
+    course = [(straight, (1.5, 1.5), 2, "a straight chain of 3 bars (Figure 9)"),
+              (four, (-0.5, 1.8), 3, "the chain of Figure 4"),
+              (four, (-0.5, 1.8), 1, "joint = 1: only q_1 and q_0 turn"),
+              ([[0, 0], [1, 0]], (0, -1), 0, "one bar, the clock hand: set it to 2h30"),
+              (straight, (1.0, 0.0), 2, "the target on the joint q_1"),
+              (straight, (0.0, 0.0), 2, "the target on the root q_0"),
+              (folded, (0.5, 1.0), 2, "the effector on the joint q_1 (a folded chain)"),
+              (folded, (0.5, 1.0), 1, "joint = 1 with the effector on q_1"),
+              (straight, (5.0, 3.0), 2, "a target out of reach: the chain stretches toward it"),
+              (straight, (-4.0, 0.0), 2, "a target out of reach, behind the root"),
+              (straight, (3.0, 0.0), 2, "the target already reached"),
+              ([[0, 0], [1, 0], [0.2, 0], [1.2, 0]], (0.5, 1.0), 2, "a chain folded on itself")]
+    rng = np.random.default_rng(SEED_2D)
+    for k in range(24):
+        n = int(rng.integers(2, 6))
+        root = rng.uniform(-1, 1, 2).round(2) if k % 2 else np.zeros(2)
+        points = _random_chain_2d(rng, n, root)
+        target = (root + rng.uniform(-1.2, 1.2, 2) * Chain.from_points(points).reach).round(2)
+        joint = n - 1 if k % 4 else int(rng.integers(0, n - 1))
+        course.append((points, target, joint, "random"))
+    return [step_case(np.array(p, dtype=float), t, j, note, 2) for p, t, j, note in course]
+
+
+def step_check_2d() -> Check:
+    """The check of ``ccd_step_2d(chain, target, joint)``."""
+    return make_step_check(step_cases_2d(), 2)
+
+
+# ------------------------------------------------------------------ ccd_step_3d
+def _random_chain_3d(rng: np.random.Generator, n: int, root) -> np.ndarray:
+    directions = rng.normal(size=(n, 3))
+    directions /= np.linalg.norm(directions, axis=1)[:, None]
+    bars = directions * rng.uniform(0.4, 1.5, n)[:, None]
+    return (root + np.concatenate([np.zeros((1, 3)), np.cumsum(bars, axis=0)])).round(3)
+
+
+def step_cases_3d() -> list[Case]:
+    """A planar chain, targets along Oz, on a joint, on the chain's line, out of reach; random."""
+    straight = [[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]]
+    bent = [[0, 0, 0], [1, 0, 0], [1.5, 0.8, 0], [1.2, 1.5, 0.5]]
+    course = [([[0, 0, 0], [1, 0, 0], [2, 0, 0]], (1.2, 1.2, 0), 1, "a planar chain, as in 2D"),
+              (straight, (1.5, 1.0, 1.0), 2, "a straight chain, the target above"),
+              (bent, (0.0, 0.5, 1.8), 2, "the target moved along Oz (keys V and B)"),
+              (bent, (0.0, 0.5, 1.8), 1, "joint = 1: only q_1 and q_0 turn"),
+              (straight, (5.0, 0.0, 0.0), 2, "out of reach, on the chain's line: nothing to turn"),
+              (straight, (-4.0, 0.0, 0.0), 2, "out of reach, behind the root: opposite vectors"),
+              (straight, (1.0, 0.0, 0.0), 2, "the target on the joint q_1"),
+              ([[0, 0, 0], [1, 0, 0], [2, 0, 0], [1, 0, 0]], (0.5, 1.0, 0.5), 1,
+               "joint = 1 with the effector on q_1 (a folded chain)"),
+              (straight, (2.0, 2.0, 3.0), 2, "a target out of reach")]
+    rng = np.random.default_rng(SEED_3D)
+    for k in range(20):
+        n = int(rng.integers(2, 6))
+        root = rng.uniform(-1, 1, 3).round(2) if k % 2 else np.zeros(3)
+        points = _random_chain_3d(rng, n, root)
+        reach = Chain.from_points(points).reach
+        target = (root + rng.uniform(-0.8, 0.8, 3) * reach).round(2)
+        joint = n - 1 if k % 4 else int(rng.integers(0, n - 1))
+        course.append((points, target, joint, "random"))
+    return [step_case(np.array(p, dtype=float), t, j, note, 3) for p, t, j, note in course]
+
+
+def step_check_3d() -> Check:
+    """The check of ``ccd_step_3d(chain, target, joint)``."""
+    return make_step_check(step_cases_3d(), 3)

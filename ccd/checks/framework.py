@@ -1,4 +1,4 @@
-"""Running a check: every case through the student's function, then a report.
+"""The framework of the checks: every case through the student's function, then a report.
 
 A check is a list of :class:`~ccd.checks.report.Case` plus two functions:
 ``expected(case)`` says in words what the property asks for, and
@@ -12,9 +12,9 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
-from ..student import StudentError
+from ..sandbox import Budget, call_student
+from .errors import error_hints
 from .report import FAILED, NOT_IMPLEMENTED, PASSED, Case, CaseResult, CheckReport, Hint
-from .running import call_quietly
 
 Judge = Callable[[Case, tuple, Any], "Verdict"]
 
@@ -53,26 +53,53 @@ class Check:
     refine: Callable[[list[CaseResult]], list[CaseResult]] = lambda results: results
 
 
-def run_check(function: Callable, check: Check) -> CheckReport:
-    """Run `function` on every case of `check` and build the report."""
+CHECK_BUDGET = 1.8
+"""Seconds all the calls of one check may take together: a whole check ends within 2 s."""
+
+
+def run_check(function: Callable, check: Check, budget: float = CHECK_BUDGET) -> CheckReport:
+    """Run `function` on every case of `check`, through the guarded call, and build the report.
+
+    Each case gets fresh arguments from ``check.prepare``; the judge reads the case's own
+    inputs (never the arguments the function could have changed) and what came back.
+    """
     name = function.__name__
     printed: list[str] = []
     results: list[CaseResult] = []
+    time_left = Budget(budget)
     for case in check.cases:
         args = check.prepare(case)
-        outcome = call_quietly(function, args, printed)
+        outcome = call_student(function, *args, budget=time_left)
+        if outcome.printed:
+            printed.append(outcome.printed)
         if outcome.error is not None and outcome.error.not_implemented:
             return CheckReport(name, NOT_IMPLEMENTED, message=outcome.error.summary,
                                error=outcome.error)
-        verdict = (check.judge(case, args, outcome.value) if outcome.ok
-                   else Verdict(f"an error: {outcome.error.exception}", error_hints(outcome.error)))
-        results.append(CaseResult(case, verdict.passed, check.expected(case), verdict.got,
-                                  verdict.hints, outcome.error, verdict.detail))
-        if outcome.error is not None and "TooSlow" in outcome.error.exception:
+        results.append(_result(case, check, args, outcome))
+        if outcome.error is not None and outcome.error.code == "too_slow":
             break
     results = check.refine(results)
     status = PASSED if all(result.passed for result in results) else FAILED
     return CheckReport(name, status, tuple(results), notes=_notes(printed, results, check))
+
+
+def _result(case: Case, check: Check, args: tuple, outcome) -> CaseResult:
+    verdict = (_judged(check, case, args, outcome.value) if outcome.ok
+               else Verdict(f"an error: {outcome.error.exception}", error_hints(outcome.error)))
+    return CaseResult(case, verdict.passed, check.expected(case), verdict.got,
+                      verdict.hints, outcome.error, verdict.detail)
+
+
+def _judged(check: Check, case: Case, args: tuple, value) -> Verdict:
+    """The judge's verdict; what came back is judged in the guard too when it is a
+    student's object (its methods may loop, print or raise)."""
+    outcome = call_student(check.judge, case, args, value, limit=1.0)
+    if outcome.ok:
+        return outcome.value
+    if outcome.error.code == "too_slow":
+        return Verdict("a value the check could not read in time",
+                       (Hint("unreadable", "What your function returned could not be read."),))
+    raise RuntimeError(f"the judge failed: {outcome.error.exception}")
 
 
 def _notes(printed: list[str], results: list[CaseResult], check: Check) -> tuple[str, ...]:
@@ -85,45 +112,6 @@ def _notes(printed: list[str], results: list[CaseResult], check: Check) -> tuple
         notes.append(f"Your function printed text {len(printed)} times (hidden during the "
                      f"check), the first time: {first!r}.")
     return tuple(notes)
-
-
-ERROR_HINTS = (
-    ("did the recursion go past the root", "past_root",
-     "The recursion went past the root: after turning q_0 (joint 0), stop — there is no "
-     "joint -1."),
-    ("RecursionError", "endless_recursion",
-     "The recursion never stops: the call for joint 0 must not call the function again."),
-    ("TooSlow", "too_slow",
-     "Your function ran for more than a second and was stopped: is there a loop that never ends?"),
-    (("finite number of radians", "nan"), "nan_angle",
-     "Your step passed an angle NaN (not a number) to chain.rotate_around: check the angle "
-     "function first, on zero and parallel vectors."),
-    ("axis must be a non-zero", "zero_axis",
-     "Your step passed a zero axis to chain.rotate_around: a ∧ b is zero when the vectors are "
-     "parallel, so the rotation function must still return a unit axis then."),
-    ("math domain error", "acos_domain",
-     "math.acos got a number outside [-1, 1]: a cosine of 1.0000000000000002 from rounding? "
-     "Clip it into [-1, 1] first (np.clip)."),
-    ("ZeroDivisionError", "zero_division",
-     "Division by zero: test for a zero vector (or x = 0) before you divide."),
-)
-
-
-def error_hints(error: StudentError) -> tuple[Hint, ...]:
-    """The hint for an exception raised by the student's function.
-
-    Examples
-    --------
-    >>> error = StudentError("f", "zero_division", "ZeroDivisionError: division by zero")
-    >>> [hint.code for hint in error_hints(error)]
-    ['zero_division']
-    """
-    for marker, code, message in ERROR_HINTS:
-        markers = (marker,) if isinstance(marker, str) else marker
-        if all(m in error.exception for m in markers):
-            return (Hint(code, message),)
-    where = f" (line {error.line_number}: {error.line})" if error.line_number else ""
-    return (Hint("raised", f"Your function raised {error.exception}{where}."),)
 
 
 def relabel(results: list[CaseResult], old: str, new: Hint) -> list[CaseResult]:

@@ -1,4 +1,4 @@
-"""Small tests of properties shared by the checks (closeness, alignment, kinds of value)."""
+"""Judging helpers shared by the checks: closeness, alignment, the first matching hint."""
 
 from __future__ import annotations
 
@@ -7,14 +7,15 @@ from typing import Any
 
 import numpy as np
 
+from ..geometry import ZERO_LENGTH
+from ..values import NOTHING_RETURNED, describe_value
 from .report import Hint
-from .running import describe_value
 
 TOLERANCE = 1e-6
 """How far a result may be from what the property asks (rounding errors)."""
 
-TINY = 1e-9
-"""Vectors shorter than this count as zero (a target on a joint, …)."""
+TINY = ZERO_LENGTH
+"""Vectors shorter than this count as zero (a target on a joint, …): see ccd.geometry."""
 
 
 def close(a, b, tolerance: float = TOLERANCE) -> bool:
@@ -86,8 +87,7 @@ def kind_hint(value: Any, wanted: str) -> tuple[Hint, ...]:
     'returned_none'
     """
     if value is None:
-        return (Hint("returned_none", "Your function returned None: did you forget the "
-                     "`return` statement?"),)
+        return (Hint("returned_none", f"Your function returned {NOTHING_RETURNED}."),)
     return (Hint("wrong_type", f"Return {wanted}; yours returned {describe_value(value)}."),)
 
 
