@@ -70,7 +70,7 @@ def ccd_step_3d(chain, target, joint):
     a = chain.effector - chain.joint(joint)
     b = np.asarray(target) - chain.joint(joint)
     axis = np.cross(a, b)
-    if np.linalg.norm(axis) > 1e-12:
+    if np.linalg.norm(axis) > 1e-9 * np.linalg.norm(a) * np.linalg.norm(b):
         chain.rotate_around(joint, np.arctan2(np.linalg.norm(axis), a @ b), axis)
     if joint > 0:
         ccd_step_3d(chain, target, joint - 1)

@@ -30,9 +30,12 @@ from matplotlib.figure import Figure
 from .chain import Chain
 from .drawing import PALETTE, draw_chain, draw_distance, draw_rotation, tidy_axes
 from .geometry import as_vector
+from .offline import OfflineNotice
 from .recording import RecordingChain, Rotation
-from .scenes.offline import OfflineNotice
 from .student import call_student
+
+STEP_LIMIT = 0.5
+"""Seconds one call of the student's step may take in a replay before it is stopped."""
 
 _SUBSCRIPTS = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 
@@ -138,7 +141,8 @@ def replay_step(step: Callable, chain: Chain, target, sweeps: int = 2) -> widget
     target = as_vector(target, 2, "target")
     recording = RecordingChain.recording(chain)
     for _ in range(sweeps):
-        outcome = call_student(step, recording, target.copy(), recording.n_joints - 1)
+        outcome = call_student(step, recording, target.copy(), recording.n_joints - 1,
+                               limit=STEP_LIMIT)
         if not outcome.ok:
             return message_widget(outcome.error.summary)
     if not recording.rotations:

@@ -1,5 +1,8 @@
 """Tests of ccd.replay: the rotation-by-rotation replay widget."""
 
+import subprocess
+import sys
+
 import ipywidgets as widgets
 import numpy as np
 import pytest
@@ -101,3 +104,11 @@ def test_replay_step_wants_a_positive_number_of_sweeps(sweeps):
 
 def test_message_widget_escapes_html():
     assert "&lt;b&gt;" in message_widget("<b>").value
+
+
+def test_importing_the_replay_loads_no_scene_and_no_anywidget():
+    code = ("import sys, ccd.replay; print(sorted(m for m in sys.modules "
+            "if m == 'anywidget' or m.startswith('ccd.scenes')))")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            check=True)
+    assert result.stdout.strip() == "[]"

@@ -2,19 +2,25 @@
 
 from __future__ import annotations
 
+import asyncio
 import math
+import time
 
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from ccd.geometry import PARALLEL
+from ccd.palette import scene_colours
 from ccd.scenes import ChainScene2D, ChainScene3D, TeachPanel, WatchScene
+from ccd.scenes import canvas as canvas_module
 from ccd.scenes.base import latest_definition
 from ccd.scenes.canvas import SceneCanvas
-from ccd.scenes.chain_scenes import COUNTER_EVERY, SLIDER_QUIET
-from ccd.scenes.teach import check_points
-from ccd.scenes.watch import WatchTime, angle_for_time, minute_hand_tip, watch_time
+from ccd.scenes.chain_scenes import COUNTER_EVERY
+from ccd.scenes.returns import as_points
+from ccd.scenes.target_sliders import SLIDER_PERIOD, SLIDER_QUIET, TargetSliders
+from ccd.watch import WatchTime, angle_for_time, minute_hand_tip, watch_time
 
 
 def reference_step_2d(chain, target, joint):
@@ -29,7 +35,7 @@ def reference_step_3d(chain, target, joint):
     a = chain.effector - chain.joint(joint)
     b = np.asarray(target) - chain.joint(joint)
     axis = np.cross(a, b)
-    if np.linalg.norm(axis) > 1e-12:
+    if np.linalg.norm(axis) > PARALLEL * np.linalg.norm(a) * np.linalg.norm(b):
         chain.rotate_around(joint, math.atan2(np.linalg.norm(axis), float(a @ b)), axis)
     if joint > 0:
         reference_step_3d(chain, target, joint - 1)
@@ -59,7 +65,7 @@ def test_frames_converge_on_a_reachable_target(scene_class, step, target):
     scene = scene_class(step, target=target, play=False)
     start = scene.distance
     for _ in range(2 * COUNTER_EVERY):
-        scene.step_once()
+        scene.step()
     assert scene.frame_count == 2 * COUNTER_EVERY
     assert scene.distance < 1e-3 < start
     # still, the chain is not sent again, but the frame counter is, every COUNTER_EVERY frames
@@ -73,7 +79,7 @@ def test_any_reachable_2d_target_is_approached(radius, angle, side):
     target = (radius * math.cos(angle), side * radius * math.sin(angle))
     scene = ChainScene2D(reference_step_2d, target=target, play=False)
     for _ in range(60):
-        scene.step_once()
+        scene.step()
     assert scene.distance < 0.05
     np.testing.assert_allclose(np.linalg.norm(np.diff(scene.chain.points, axis=0), axis=1),
                                [1.0, 0.8, 0.6, 0.4], atol=1e-9)
@@ -81,7 +87,7 @@ def test_any_reachable_2d_target_is_approached(radius, angle, side):
 
 def test_frame_sent_to_the_canvas_follows_the_chain():
     scene = ChainScene2D(reference_step_2d, play=False)
-    scene.step_once()
+    scene.step()
     frame = scene.canvas.frame
     np.testing.assert_allclose(frame["points"], scene.chain.points)
     assert frame["target"] == [1.2, 1.0] and frame["error"] == ""
@@ -100,8 +106,8 @@ def test_target_is_validated(bad):
 def test_an_exception_in_the_step_shows_the_students_line_and_pauses():
     scene = ChainScene2D(broken_step, play=True)
     assert scene.playing
-    scene.step_once()
-    assert not scene.playing
+    scene.press("up")  # while playing, a key runs a frame at once
+    assert not scene.playing and scene.frame_count == 1
     assert scene.error.line == "return 1 / 0  # the line the banner must show"
     assert "ZeroDivisionError" in scene.canvas.frame["error"]
     assert scene.canvas.frame["playing"] is False
@@ -109,7 +115,7 @@ def test_an_exception_in_the_step_shows_the_students_line_and_pauses():
 
 def test_not_implemented_gives_the_calm_message():
     scene = ChainScene2D(unwritten_step, play=False)
-    scene.step_once()
+    scene.step()
     assert scene.error.not_implemented
     assert scene.canvas.frame["error"].startswith("unwritten_step is not implemented yet")
     assert scene.canvas.frame["calm"] is True
@@ -117,55 +123,80 @@ def test_not_implemented_gives_the_calm_message():
 
 def test_play_clears_the_error():
     scene = ChainScene2D(unwritten_step, play=False)
-    scene.step_once()
+    scene.step()
     scene.play()
     assert scene.error is None and scene.playing and scene.canvas.frame["error"] == ""
 
 
 def test_keys_and_sliders_move_the_target():
     scene = ChainScene3D(reference_step_3d, play=False)
-    scene._on_key("right")
-    scene._on_key("up")
-    scene._on_key("v")
+    for key in ("right", "up", "v"):
+        scene.press(key)
     np.testing.assert_allclose(scene.target, [1.05, 0.85, 0.65])
-    assert [s.value for s in scene._sliders] == pytest.approx([1.05, 0.85, 0.65])
-    scene._sliders[0].value = -0.5
+    assert [s.value for s in scene.sliders] == pytest.approx([1.05, 0.85, 0.65])
+    scene.sliders[0].value = -0.5
     np.testing.assert_allclose(scene.target, [-0.5, 0.85, 0.65])
     assert scene.canvas.frame["target"] == pytest.approx([-0.5, 0.85, 0.65])
 
 
-def test_the_sliders_echoing_an_old_value_do_not_move_the_target_back():
-    scene = ChainScene2D(reference_step_2d, play=True)  # no event loop: nothing ticks
-    scene._on_key("up")
-    scene._sync_sliders()  # as the frame loop does, once the keys are still: y = 1.05
-    for _ in range(3):
-        scene._on_key("up")  # while the browser still shows y = 1.05
-    scene._sliders[1].value = 1.05 - 1e-15  # 1.05 coming back, rounded by the browser
-    np.testing.assert_allclose(scene.target, [1.2, 1.2])
-    scene._sliders[1].value = 0.5  # the student drags the slider
-    np.testing.assert_allclose(scene.target, [1.2, 0.5])
+class Clock:
+    """A clock the tests move by hand."""
+
+    def __init__(self) -> None:
+        self.now = 0.0
+
+    def __call__(self) -> float:
+        return self.now
+
+
+def test_the_sliders_echoing_an_old_value_are_not_the_students_move():
+    moves = []
+    sliders = TargetSliders([1.2, 1.0], 3.3, lambda axis, value: moves.append((axis, value)))
+    sliders.follow([1.2, 1.05])  # the scene sets y = 1.05, then the keys move on
+    sliders.widgets[1].value = 1.05 - 1e-15  # 1.05 coming back, rounded by the browser
+    assert moves == []
+    sliders.widgets[1].value = 0.5  # the student drags the slider
+    assert moves == [(1, 0.5)]
 
 
 def test_while_keys_move_the_target_the_sliders_wait_for_the_keys_to_stop():
-    scene = ChainScene2D(reference_step_2d, play=True)  # no event loop: nothing ticks
-    scene._on_key("right")
-    scene._sync_stale_sliders()  # the tick just after the key: too soon
-    assert scene._sliders[0].value == pytest.approx(1.2)
-    scene._key_moved_at -= SLIDER_QUIET  # the keys have been still long enough
-    scene._sync_stale_sliders()
-    assert scene._sliders[0].value == pytest.approx(1.25)
+    clock = Clock()
+    sliders = TargetSliders([1.2, 1.0], 3.3, lambda axis, value: None, clock=clock)
+    assert not sliders.due()
+    sliders.keys_moved()
+    assert sliders.behind and not sliders.due()  # just after the key: too soon
+    clock.now += SLIDER_QUIET
+    assert sliders.due()
+    sliders.follow([1.25, 1.0])
+    assert not sliders.behind and sliders.widgets[0].value == pytest.approx(1.25)
+
+
+def test_a_held_key_still_brings_the_sliders_along_every_period():
+    clock = Clock()
+    sliders = TargetSliders([0.0, 0.0], 3.3, lambda axis, value: None, clock=clock)
+    sliders.keys_moved()
+    for _ in range(int(SLIDER_PERIOD / 0.1) + 1):  # a key every 0.1 s, never quiet
+        clock.now += 0.1
+        sliders.keys_moved()
+    assert sliders.due()
+
+
+def test_while_paused_a_key_brings_the_sliders_along_without_an_event_loop():
+    scene = ChainScene2D(reference_step_2d, play=False)
+    scene.press("right")
+    assert scene.sliders[0].value == pytest.approx(1.25)
 
 
 def test_keys_along_oz_do_nothing_in_2d():
     scene = ChainScene2D(reference_step_2d, play=False)
-    scene._on_key("v")
-    scene._on_key("b")
+    scene.press("v")
+    scene.press("b")
     np.testing.assert_allclose(scene.target, [1.2, 1.0])
 
 
 def test_a_key_steps_at_once_while_playing():
     scene = ChainScene2D(reference_step_2d, play=True)  # no event loop: nothing ticks
-    scene._on_key("left")
+    scene.press("left")
     assert scene.frame_count == 1
     np.testing.assert_allclose(scene.target, [1.15, 1.0])
 
@@ -173,19 +204,25 @@ def test_a_key_steps_at_once_while_playing():
 def test_reset_restores_the_straight_chain():
     scene = ChainScene2D(reference_step_2d, play=False)
     for _ in range(5):
-        scene.step_once()
+        scene.step()
     scene.reset()
     assert scene.frame_count == 0 and scene.error is None
     np.testing.assert_allclose(scene.chain.points[:, 0], [0.0, 1.0, 1.8, 2.4, 2.8])
     assert scene.canvas.frame["frame"] == 0
 
 
+def buttons(scene) -> dict:
+    """The scene's buttons by description."""
+    found = [w for box in scene.children if hasattr(box, "children") for w in box.children]
+    return {w.description: w for w in found if hasattr(w, "description")}
+
+
 def test_the_buttons_drive_the_loop():
     scene = ChainScene2D(reference_step_2d, play=False)
-    scene._play_button.value = True
-    assert scene.playing and scene._play_button.description == "Pause"
+    buttons(scene)["Play"].value = True
+    assert scene.playing and "Pause" in buttons(scene)
     scene.pause()
-    assert not scene._play_button.value and scene._play_button.description == "Play"
+    assert not buttons(scene)["Play"].value
 
 
 def test_latest_definition_leaves_library_functions_alone():
@@ -200,41 +237,64 @@ def test_frames_go_to_open_views_as_messages_and_wait_in_first_frame_otherwise()
     canvas.send = lambda content, buffers=None: sent.append(content)
     canvas.show({"points": [[0, 0], [1, 0]]})
     assert sent == [] and canvas.first_frame == {"points": [[0, 0], [1, 0]], "keys": 0}
-    canvas._receive(canvas, {"type": "view", "open": True}, [])
+    canvas.receive({"type": "view", "open": True, "id": "a"})
     assert sent == [{"type": "frame", "frame": canvas.first_frame}]  # the new view's frame
-    canvas._receive(canvas, {"type": "key", "key": "up", "seq": 7}, [])
+    canvas.receive({"type": "key", "key": "up", "seq": 7, "id": "a"})
     canvas.show({"points": [[0, 0], [0, 1]]})
     assert keys == ["up"]
     assert sent[-1] == {"type": "frame", "frame": {"points": [[0, 0], [0, 1]], "keys": 7}}
     assert canvas.first_frame["points"] == [[0, 0], [1, 0]]  # no trait sync per frame
-    canvas._receive(canvas, {"type": "view", "open": False}, [])
+    canvas.receive({"type": "view", "open": False, "id": "a"})
     assert canvas.first_frame == canvas.frame and canvas.views == 0
+
+
+def test_a_view_silent_for_a_while_counts_as_gone_until_it_beats_again():
+    clock, counts = Clock(), []
+    canvas = SceneCanvas("chain2d", {}, on_views=counts.append, clock=clock)
+    canvas.send = lambda content, buffers=None: None
+    canvas.receive({"type": "view", "open": True, "id": "a"})
+    clock.now += 2.0
+    canvas.receive({"type": "beat", "id": "a"})
+    clock.now += 2.0
+    assert canvas.views == 1  # it beat 2 s ago
+    clock.now += 1.5
+    assert canvas.views == 0  # a closed tab: no goodbye, no beat
+    canvas.receive({"type": "beat", "id": "a"})
+    assert canvas.views == 1 and counts == [1, 1]  # it came back: the scene is told
 
 
 def test_a_key_that_changes_nothing_is_still_answered_by_a_frame():
     scene = ChainScene2D(reference_step_2d, target=(0.0, 3.3), play=False)  # at the bound
-    scene.canvas._receive(scene.canvas, {"type": "key", "key": "up", "seq": 3}, [])
+    scene.canvas.receive({"type": "key", "key": "up", "seq": 3, "id": "a"})
     assert scene.canvas.frame["keys"] == 3
+
+
+def test_the_canvas_is_given_the_palette():
+    scene = ChainScene2D(reference_step_2d, play=False)
+    assert scene.canvas.config["colours"] == scene_colours()
 
 
 # ------------------------------------------------------------------ watch
 @pytest.mark.parametrize("theta, reads", [(0.0, "2h15"), (-math.pi / 2, "2h30"),
-                                          (math.pi / 2, "2h00"), (-2 * math.pi, "3h15")])
-def test_watch_time(theta, reads):
-    assert str(watch_time(theta)) == reads
+                                          (math.pi, "1h45"), (-2 * math.pi, "3h15")])
+def test_the_watch_scene_reads_the_watch_models_time(theta, reads):
+    watch = WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]))
+    watch.theta = theta
+    assert watch.reading == watch_time(theta) and str(watch.reading) == reads
 
 
-@given(st.floats(-2 * math.pi, 2 * math.pi - 1e-9))
-def test_theta_and_theta_minus_two_pi_read_one_hour_apart(theta):
-    here, there = watch_time(theta), watch_time(theta - 2 * math.pi)
-    assert here.minutes == there.minutes
-    assert (there.hours - here.hours) % 12 == 1
+def test_the_watch_scene_has_no_copy_of_the_watch_model():
+    import ccd.scenes.watch as scene_watch
+    import ccd.watch as model
+
+    assert scene_watch.watch_time is model.watch_time
+    assert scene_watch.WatchTime is model.WatchTime
 
 
 def test_watch_scene_reads_the_time_from_the_slider():
     watch = WatchScene(lambda theta: np.array([np.cos(theta), np.sin(theta)]))
     assert str(watch.reading) == "2h15"
-    watch._slider.value = -math.pi / 2
+    watch.slider.value = -math.pi / 2
     assert str(watch.reading) == "2h30"
     np.testing.assert_allclose(watch.canvas.frame["points"][1], [0.0, -1.0], atol=1e-12)
 
@@ -248,7 +308,7 @@ def test_set_the_watch_uses_clock_inverse():
     assert str(watch.reading) == "2h30"
     watch.set_time(2, 50)  # f⁻¹ gives 5π/6: the right minute hand, one hour early
     assert str(watch.reading) == "1h50"
-    assert "reads 2h50" in watch._message.value
+    assert "reads 2h50" in watch.message
     assert round(angle_for_time(math.pi, WatchTime(2, 45)), 6) == round(-math.pi, 6)
     np.testing.assert_allclose(minute_hand_tip(15), [1.0, 0.0], atol=1e-12)
 
@@ -261,33 +321,36 @@ def test_watch_says_when_the_students_functions_fail():
     assert watch.error.not_implemented and watch.canvas.frame["points"] == []
     assert "clock_forward is not implemented yet" in watch.canvas.frame["error"]
     bad = WatchScene(lambda t: [1, 2, 3], lambda x, y: None)
-    assert "must return an array (x, y)" in bad.banner
+    assert bad.banner == ("<lambda> must return the point (x, y), an array of 2 numbers; "
+                          "it returned a list of shape (3,), expected shape (2,)")
     good = WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]), lambda x, y: None)
     assert good.set_time(2, 30) is None
-    assert "did you forget return" in good.banner
+    assert good.banner.endswith("(did you forget the `return` statement?)")
 
 
 # ------------------------------------------------------------------ teach panel
 def test_teach_panel_draws_the_students_chain():
     panel = TeachPanel(fk, [1.0, 0.5], thetas=[math.pi / 2, 0.0])
     np.testing.assert_allclose(panel.effector, [0.0, 1.5], atol=1e-12)
-    panel._sliders[1].value = -math.pi / 2
+    panel.sliders[1].value = -math.pi / 2
     np.testing.assert_allclose(panel.effector, [0.5, 1.0], atol=1e-12)
     assert panel.banner == "" and "e = (0.500, 1.000)" in panel.canvas.frame["lines"]
 
 
 @pytest.mark.parametrize("function, message", [
-    (lambda lengths, thetas: None, "returned None: did you forget `return`?"),
-    (lambda lengths, thetas: np.zeros((2, 2)), r"returned shape \(2, 2\); expected \(3, 2\)"),
-    (lambda lengths, thetas: fk(lengths, thetas) + 1.0, r"q_0 \(row 0\) is at \(1, 1\)"),
-    (lambda lengths, thetas: np.full((3, 2), np.nan), "row 0 holds NaN"),
+    (lambda lengths, thetas: None, r"did you forget the `return` statement\?"),
+    (lambda lengths, thetas: np.zeros((2, 2)), r"shape \(2, 2\), expected shape \(3, 2\)"),
+    (lambda lengths, thetas: fk(lengths, thetas) + 1.0, r"q_0 \(row 0\) at \(1, 1\)"),
+    (lambda lengths, thetas: np.full((3, 2), np.nan), "NaN"),
+    (lambda lengths, thetas: fk(lengths, thetas) + 0j, "imaginary part"),
 ])
 def test_teach_panel_says_what_is_wrong(function, message):
     panel = TeachPanel(function, [1.0, 1.0])
     assert panel.points is None
     with pytest.raises(ValueError, match=message):
-        check_points(function([1.0, 1.0], np.zeros(2)), np.array([1.0, 1.0]))
-    assert panel.error is not None and panel.canvas.frame["error"]
+        as_points(function([1.0, 1.0], np.zeros(2)), np.array([1.0, 1.0]))
+    assert panel.banner.startswith("<lambda> must return the 3 points q_0 … e")
+    assert panel.canvas.frame["error"] == panel.banner
 
 
 def test_teach_panel_names_a_bar_of_the_wrong_length():
@@ -301,27 +364,29 @@ def test_teach_panel_validates_thetas():
 
 
 # ------------------------------------------------------------------ added behaviours
-def press(scene, description):
-    buttons = [w for box in scene.children if hasattr(box, "children") for w in box.children]
-    next(b for b in buttons if getattr(b, "description", "") == description).click()
-
-
 def test_the_step_button_pauses_and_runs_exactly_one_frame():
-    scene = ChainScene2D(reference_step_2d, play=False)
-    scene._playing = True  # as if playing, without an event loop
-    press(scene, "Step")
+    scene = ChainScene2D(reference_step_2d, play=True)  # playing, without an event loop
+    buttons(scene)["Step"].click()
     assert not scene.playing and scene.frame_count == 1
-    press(scene, "Step")
+    buttons(scene)["Step"].click()
     assert scene.frame_count == 2
 
 
-def test_the_step_button_takes_the_fixed_step_and_clears_the_banner():
-    scene = ChainScene2D(broken_step, play=False)
-    scene.step_once()
+def test_the_step_button_takes_the_fixed_step_and_clears_the_banner(monkeypatch):
+    import __main__
+
+    def ccd_step_2d(chain, target, joint):  # the student's cell, first version
+        return 1 / 0
+
+    ccd_step_2d.__module__ = "__main__"
+    monkeypatch.setattr(__main__, "ccd_step_2d", ccd_step_2d, raising=False)
+    scene = ChainScene2D(ccd_step_2d, play=False)
+    scene.step()
     assert scene.error is not None
-    scene._step = reference_step_2d  # as if the student had fixed the function
-    press(scene, "Step")
-    assert scene.error is None and scene.banner == ""
+    fixed = reference_step_2d  # the student re-runs the cell with the fixed step
+    monkeypatch.setattr(__main__, "ccd_step_2d", fixed)
+    buttons(scene)["Step"].click()
+    assert scene.error is None and scene.banner == "" and scene.distance < 0.5
 
 
 @pytest.mark.parametrize("scene", [
@@ -342,18 +407,18 @@ def test_the_watch_slider_echo_keeps_the_students_angle_and_message():
 
     watch = WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]), clock_inverse)
     watch.set_time(2, 30)
-    message = watch._message.value
-    watch._slider.value = -1.57  # the browser's rounded copy of −π/2
-    assert watch.theta == pytest.approx(-math.pi / 2) and watch._message.value == message
-    assert watch._slider.min <= 0.0 <= watch._slider.max
-    assert round((0.0 - watch._slider.min) / watch._slider.step, 9) % 1 == 0
+    message = watch.message
+    watch.slider.value = -1.57  # the browser's rounded copy of −π/2
+    assert watch.theta == pytest.approx(-math.pi / 2) and watch.message == message
+    assert watch.slider.min <= 0.0 <= watch.slider.max
+    assert round((0.0 - watch.slider.min) / watch.slider.step, 9) % 1 == 0
 
 
 def test_a_wrong_clock_inverse_is_told_the_minute_hand_is_wrong():
     watch = WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]), lambda x, y: math.acos(x))
     watch.set_time(2, 30)  # acos(0) = π/2 without sgn: the hand points to 12, not 6
-    assert "minute hand is not at" in watch._message.value
-    assert "check(clock_inverse)" in watch._message.value
+    assert "minute hand is not at" in watch.message
+    assert "check(clock_inverse)" in watch.message
 
 
 def test_the_frame_loop_does_not_start_without_an_event_loop():
@@ -369,11 +434,179 @@ def test_the_frame_loop_does_not_start_without_an_event_loop():
 
 
 def test_a_slider_moved_after_keys_catches_the_other_sliders_up_at_once():
-    scene = ChainScene2D(reference_step_2d, target=(1.0, 1.0), play=False)
-    scene._playing = True  # frames are sent at once; no timer syncs the sliders
-    scene._on_key("up")
-    x, y = scene._sliders
+    scene = ChainScene2D(reference_step_2d, target=(1.0, 1.0), play=True)  # no event loop
+    scene.press("up")
+    x, y = scene.sliders
     assert y.value == pytest.approx(1.0)  # behind the keys' target, for now
     x.value = 0.5
-    assert y.value == pytest.approx(1.05) and scene._stale_since is None
+    assert y.value == pytest.approx(1.05)
     np.testing.assert_allclose(scene.target, [0.5, 1.05])
+
+
+# ------------------------------------------------------------------ the frame loop, live
+def watched(scene):
+    """The scene as if one view showed it (frames go nowhere)."""
+    scene.canvas.send = lambda content, buffers=None: None
+    scene.canvas.receive({"type": "view", "open": True, "id": "test"})
+    return scene
+
+
+async def alive_for(scene, seconds: float) -> None:
+    """Let the event loop run `seconds`, the view beating twice a second."""
+    for _ in range(max(1, round(seconds / 0.5))):
+        scene.canvas.receive({"type": "beat", "id": "test"})
+        await asyncio.sleep(0.5)
+
+
+def test_a_converged_scene_rests_and_wakes_at_once_on_a_key():
+    async def main():
+        scene = watched(ChainScene2D(reference_step_2d, play=True))
+        await alive_for(scene, 1.5)
+        resting, frames = scene.resting, scene.frame_count
+        await alive_for(scene, 1.0)
+        still = scene.frame_count
+        scene.press("up")
+        woken = scene.ticking
+        await alive_for(scene, 0.5)
+        scene.pause()
+        return resting, frames, still, woken, scene.frame_count
+
+    resting, frames, still, woken, after = asyncio.run(main())
+    assert resting and frames == still  # no step while resting
+    assert woken and after > still + 5
+
+
+def test_the_loop_stops_when_no_view_is_alive_and_starts_again_when_one_is(monkeypatch):
+    monkeypatch.setattr(canvas_module, "VIEW_SILENCE", 0.3)
+
+    async def main():
+        scene = watched(ChainScene2D(reference_step_2d, target=(-1.0, 1.0), play=True))
+        await asyncio.sleep(0.6)  # the tab was closed: no beat, no goodbye
+        gone = (scene.playing, scene.ticking, scene.resting, scene.frame_count)
+        await asyncio.sleep(0.3)
+        frames = scene.frame_count
+        scene.canvas.receive({"type": "beat", "id": "test"})  # the tab is shown again
+        back = scene.ticking
+        await asyncio.sleep(0.1)
+        scene.pause()
+        return gone, frames, back
+
+    (playing, ticking, resting, frames_gone), frames, back = asyncio.run(main())
+    assert playing and not ticking and not resting and frames == frames_gone
+    assert back
+
+
+def test_a_new_definition_of_the_step_wakes_a_resting_scene(monkeypatch):
+    import __main__
+
+    def ccd_step_2d(chain, target, joint):
+        pass  # the student's first try: nothing moves, the scene rests
+
+    ccd_step_2d.__module__ = "__main__"
+    monkeypatch.setattr(__main__, "ccd_step_2d", ccd_step_2d, raising=False)
+
+    async def main():
+        scene = watched(ChainScene2D(ccd_step_2d, play=True))
+        await alive_for(scene, 1.0)
+        resting = scene.resting
+        monkeypatch.setattr(__main__, "ccd_step_2d", reference_step_2d)  # cell re-run
+        await alive_for(scene, 1.0)
+        scene.pause()
+        return resting, scene.distance
+
+    resting, distance = asyncio.run(main())
+    assert resting and distance < 1e-3
+
+
+# ------------------------------------------------------------------ hostile steps
+def endless(chain, target, joint):
+    while True:
+        pass
+
+
+def sleeps(chain, target, joint):
+    time.sleep(3)
+
+
+def exits(chain, target, joint):
+    raise SystemExit(1)
+
+
+def interrupts(chain, target, joint):
+    raise KeyboardInterrupt
+
+
+class Unusual(BaseException):
+    pass
+
+
+def raises_base_exception(chain, target, joint):
+    raise Unusual("not an Exception")
+
+
+def writes_nan(chain, target, joint):
+    chain._points[:] = np.nan
+
+
+def scales_lengths(chain, target, joint):
+    chain._lengths *= 2
+    chain.rotate_around(joint, 0.1)
+
+
+def moves_the_root(chain, target, joint):
+    chain._points += 1.0
+
+
+def writes_garbage(chain, target, joint):
+    chain._points = "garbage"
+
+
+@pytest.mark.parametrize("step, code, says", [
+    (endless, "too_slow", "ran longer than its time limit"),
+    (sleeps, "too_slow", "ran longer than its time limit"),
+    (exits, "exit", "SystemExit"),
+    (interrupts, "interrupted", "KeyboardInterrupt"),
+    (raises_base_exception, "raised", "Unusual: not an Exception"),
+])
+def test_a_step_that_never_returns_or_raises_anything_pauses_the_scene(step, code, says):
+    scene = ChainScene2D(step, play=True)
+    started = time.monotonic()
+    scene.press("up")  # one frame, now
+    assert time.monotonic() - started < 1.0
+    assert not scene.playing and scene.error.code == code
+    assert says in scene.banner and scene.error.line_number is not None
+    assert scene.canvas.frame["error"] == scene.banner
+    np.testing.assert_allclose(scene.chain.points[:, 0], [0.0, 1.0, 1.8, 2.4, 2.8])
+
+
+@pytest.mark.parametrize("step, says", [
+    (writes_nan, "the root q_0 is NaN or infinite"),
+    (scales_lengths, "bar c_3 has length 0.800 instead of 0.400"),
+    (moves_the_root, "the root q_0 moved to [1.0, 1.0, 1.0]"),
+    (writes_garbage, "the chain's points are no longer numbers"),
+])
+def test_a_step_that_breaks_the_chain_pauses_with_the_chain_as_before(step, says):
+    scene = ChainScene3D(step, play=True) if step is moves_the_root else ChainScene2D(step)
+    scene.press("up")
+    assert not scene.playing and scene.error.code == "broken_chain"
+    assert scene.banner.startswith(f"{step.__name__} broke the chain: ")
+    assert says in scene.banner
+    np.testing.assert_allclose(scene.chain.points[:, 0], [0.0, 1.0, 1.8, 2.4, 2.8])
+    assert np.all(np.isfinite(scene.canvas.frame["points"]))
+
+
+def test_after_a_broken_frame_the_fixed_step_plays_on_the_sound_chain():
+    broken = [True]
+
+    def step(chain, target, joint):
+        (writes_nan if broken[0] else reference_step_2d)(chain, target, joint)
+
+    scene = ChainScene2D(step, play=False)
+    scene.step()
+    assert scene.error.code == "broken_chain"
+    broken[0] = False  # the student fixes the step
+    scene.play()
+    for _ in range(40):
+        scene.press("up")
+        scene.press("down")
+    assert scene.error is None and scene.distance < 1e-3

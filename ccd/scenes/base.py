@@ -2,7 +2,9 @@
 
 A widget callback that raises sends its traceback to a log students never
 open; so every callback of a scene goes through :func:`guarded`, and the
-student's mistakes are shown *in* the scene, on its banner.
+student's mistakes are shown *in* the scene, on its banner. A scene keeps one
+error, :attr:`Scene.error`: what went wrong in the student's function (or, for
+the codes of :data:`SCENE_CODES`, what the scene found wrong with its result).
 """
 
 from __future__ import annotations
@@ -10,12 +12,17 @@ from __future__ import annotations
 import functools
 import sys
 from collections.abc import Callable
+from typing import Any
 
 import ipywidgets
 
-from ..student import StudentError
+from ..offline import OfflineNotice
+from ..palette import scene_colours
+from ..sandbox import Outcome, StudentError
 from .canvas import SceneCanvas
-from .offline import OfflineNotice
+
+SCENE_CODES = ("broken_chain", "wrong_value", "wrong_length", "scene")
+"""Codes of the errors a scene finds itself (its banner shows their sentence as is)."""
 
 
 def latest_definition(function: Callable) -> Callable:
@@ -40,18 +47,86 @@ def latest_definition(function: Callable) -> Callable:
     return current if callable(current) else function
 
 
+def scene_error(function: Callable | str, code: str, sentence: str) -> StudentError:
+    """An error the scene found in what the student's `function` did (no traceback).
+
+    Examples
+    --------
+    >>> scene_error("ccd_step_2d", "broken_chain", "q_1 is NaN").line_number is None
+    True
+    """
+    name = function if isinstance(function, str) else function_name(function)
+    return StudentError(function=name, code=code, exception=sentence)
+
+
+def banner_text(error: StudentError | None) -> str:
+    """The sentence on a scene's banner for `error` ("" for none).
+
+    Examples
+    --------
+    >>> banner_text(scene_error("fk", "wrong_length", "bar c_0 has length 2"))
+    'bar c_0 has length 2'
+    >>> banner_text(None)
+    ''
+    """
+    if error is None:
+        return ""
+    return error.exception if error.code in SCENE_CODES else error.summary
+
+
+def function_name(function: Callable) -> str:
+    """The name a banner gives the student's `function`.
+
+    Examples
+    --------
+    >>> function_name(abs)
+    'abs'
+    """
+    return getattr(function, "__name__", "the function")
+
+
+def checked(outcome: Outcome, validate: Callable[[Any, str], Any],
+            function: Callable) -> tuple[Any, StudentError | None]:
+    """The value the student's `function` returned, made usable by `validate`, or the
+    error saying why not: ``(value, None)`` or ``(None, error)``.
+
+    `validate(value, name)` is one of :mod:`ccd.scenes.returns`; its ValueError becomes
+    the banner's sentence.
+
+    Examples
+    --------
+    >>> from ccd.sandbox import call_student
+    >>> from ccd.scenes.returns import as_theta
+    >>> def clock_inverse(x, y):
+    ...     return None
+    >>> value, error = checked(call_student(clock_inverse, 1.0, 0.0), as_theta, clock_inverse)
+    >>> value, banner_text(error).endswith("(did you forget the `return` statement?)")
+    (None, True)
+    """
+    if not outcome.ok:
+        return None, outcome.error
+    try:
+        return validate(outcome.value, function_name(function)), None
+    except Exception as exc:  # a value of the student's may raise anything
+        sentence = str(exc) if isinstance(exc, ValueError) else (
+            f"{function_name(function)} returned a value that is not numbers: "
+            f"{type(exc).__name__}: {exc}")
+        return None, scene_error(function, "wrong_value", sentence)
+
+
 def guarded(method: Callable) -> Callable:
     """Wrap a scene's callback so that nothing it raises escapes to the widget log.
 
-    An unexpected exception is shown on the scene's banner instead (and the
-    frame loop, if any, is paused).
+    An unexpected exception (any ``BaseException``: a callback of the frame loop
+    must not stop the kernel's event loop) is shown on the scene's banner instead,
+    and the frame loop, if any, is paused.
     """
 
     @functools.wraps(method)
     def wrapper(self, *args, **kwargs):
         try:
             return method(self, *args, **kwargs)
-        except Exception as exc:  # a callback must never fail silently
+        except BaseException as exc:  # a callback must never fail silently
             self._internal_error(exc)
             return None
 
@@ -61,29 +136,35 @@ def guarded(method: Callable) -> Callable:
 class Scene(OfflineNotice, ipywidgets.VBox):
     """Base of the scenes: a :class:`SceneCanvas` above a row of controls.
 
-    Subclasses call :meth:`_build` with their controls, and :meth:`_draw`
-    with the points, target and readout lines of the current frame.
+    Parameters
+    ----------
+    kind : str
+        The canvas's drawing mode (see :class:`~ccd.scenes.canvas.SceneCanvas`).
+    config : dict
+        The canvas's static settings; the palette's colours are added to them.
+    controls : list of widgets
+        What goes under the canvas.
+    on_key : callable, optional
+        Called with each key pressed on the canvas.
+
+    Subclasses call :meth:`_draw` with the points, target and readout lines of
+    the current frame, and set :attr:`error` when the student's function fails.
     """
 
     offline_notice = "A live scene"
 
-    def _build(self, kind: str, config: dict, controls: list, on_key=None) -> None:
-        self._error: StudentError | None = None
-        self._note = ""
-        self.canvas = SceneCanvas(kind, config, on_key=on_key, on_views=self._views_changed)
+    def __init__(self, kind: str, config: dict, controls: list,
+                 on_key: Callable[[str], None] | None = None) -> None:
+        self.error: StudentError | None = None
+        self.canvas = SceneCanvas(kind, dict(config, colours=scene_colours()),
+                                  on_key=on_key, on_views=self._views_changed)
         super().__init__(children=[self.canvas, *controls])
         self.add_class("ccd-scene-box")
 
     @property
-    def error(self) -> StudentError | None:
-        """What went wrong the last time the student's function ran, or None."""
-        return self._error
-
-    @property
     def banner(self) -> str:
         """The text on the scene's banner ("" when there is none)."""
-        error = self.error
-        return error.summary if error is not None else self._note
+        return banner_text(self.error)
 
     def _draw(self, frame: dict) -> None:
         error = self.error
@@ -91,16 +172,17 @@ class Scene(OfflineNotice, ipywidgets.VBox):
                      calm=bool(error is not None and error.not_implemented))
         self.canvas.show(frame)
 
-    def _internal_error(self, exc: Exception) -> None:
-        self._note = f"the scene hit an unexpected problem: {type(exc).__name__}: {exc}"
+    def _internal_error(self, exc: BaseException) -> None:
+        self.error = scene_error("the scene", "scene", "the scene hit an unexpected problem: "
+                                 f"{type(exc).__name__}: {exc}")
         try:
             self._redraw()
-        except Exception:  # drawing itself failed: keep the note only
-            self.canvas.show(dict(self.canvas.frame, error=self._note))
+        except Exception:  # drawing itself failed: keep the banner only
+            self.canvas.show(dict(self.canvas.frame, error=self.banner))
 
     def _redraw(self) -> None:
         """Send the current state to the canvas (subclasses)."""
         raise NotImplementedError
 
     def _views_changed(self, views: int) -> None:
-        """Called when the number of open views changes (subclasses may pause)."""
+        """Called when a view opens or closes (subclasses may stop computing)."""

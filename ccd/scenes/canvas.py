@@ -1,18 +1,24 @@
 """The browser-drawn canvas shared by every live scene (an ``anywidget`` widget).
 
-The kernel syncs ``config`` (what does not change: sizes, extent of the view) and
-``first_frame`` (what a view draws when it opens). Every later frame (the points
-q_0 … e, the target t, the readouts, the banner) travels as a custom message
-``{"type": "frame", "frame": {...}}``: one message, no trait bookkeeping on either
-side, drawn by ``static/scene.js`` as soon as it arrives. Key presses come back as
+The kernel syncs ``config`` (what does not change: sizes, extent of the view, the
+palette's colours) and ``first_frame`` (what a view draws when it opens). Every
+later frame (the points q_0 … e, the target t, the readouts, the banner) travels as
+a custom message ``{"type": "frame", "frame": {...}}``, drawn by ``static/scene.js``
+at the next animation frame (the latest frame wins). Key presses come back as
 custom messages ``{"type": "key", "key": ..., "seq": n}``; each frame carries
-``keys``, the sequence number of the last key it answers. Nothing here knows
+``keys``, the sequence number of the last key it answers.
+
+Each view says ``{"type": "view", "open": true, "id": ...}`` when it opens,
+``{"type": "beat", "id": ...}`` every second while it lives, and ``open: false``
+when it is removed. A view silent for :data:`VIEW_SILENCE` seconds (a closed tab, a
+notebook closed in JupyterLab, a browser gone) counts as gone. Nothing here knows
 about CCD: the scenes of :mod:`ccd.scenes` drive it.
 """
 
 from __future__ import annotations
 
 import pathlib
+import time
 from collections.abc import Callable
 
 import anywidget
@@ -20,6 +26,9 @@ import traitlets
 
 STATIC = pathlib.Path(__file__).parent / "static"
 KINDS = ("chain2d", "chain3d", "watch", "teach")
+VIEW_SILENCE = 3.0
+"""Seconds without a heartbeat after which a view counts as gone (views beat every
+second; a background tab's timers may slow down to once a second)."""
 
 
 class SceneCanvas(anywidget.AnyWidget):
@@ -30,12 +39,15 @@ class SceneCanvas(anywidget.AnyWidget):
     kind : str
         The drawing mode: ``"chain2d"``, ``"chain3d"``, ``"watch"`` or ``"teach"``.
     config : dict
-        Static settings (``width``, ``height``, ``extent``, ``reach``, ``center``).
+        Static settings (``width``, ``height``, ``extent``, ``reach``, ``center``,
+        ``colours``).
     on_key : callable, optional
         Called with ``"left"``, ``"right"``, ``"up"``, ``"down"``, ``"v"`` or ``"b"``
         at each key press on the canvas (auto-repeats included).
     on_views : callable, optional
-        Called with the number of views open in front ends, when it changes.
+        Called with the number of live views when a view opens, comes back or closes.
+    clock : callable, optional
+        Seconds, monotonic (tests give their own).
 
     Examples
     --------
@@ -43,8 +55,11 @@ class SceneCanvas(anywidget.AnyWidget):
     >>> canvas.show({"points": [[0, 0], [1, 0]]})
     >>> canvas.frame["points"]
     [[0, 0], [1, 0]]
-    >>> canvas.key_seq     # no key pressed yet
-    0
+    >>> canvas.key_seq, canvas.views     # no key pressed yet, no view open
+    (0, 0)
+    >>> canvas.receive({"type": "view", "open": True, "id": "a"})
+    >>> canvas.views
+    1
     """
 
     _esm = STATIC / "scene.js"
@@ -54,26 +69,34 @@ class SceneCanvas(anywidget.AnyWidget):
     first_frame = traitlets.Dict().tag(sync=True)
 
     def __init__(self, kind: str, config: dict, on_key: Callable[[str], None] | None = None,
-                 on_views: Callable[[int], None] | None = None) -> None:
+                 on_views: Callable[[int], None] | None = None,
+                 clock: Callable[[], float] = time.monotonic) -> None:
         if kind not in KINDS:
             raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
         super().__init__(kind=kind, config=dict(config))
         self._on_key = on_key
         self._on_views = on_views
+        self._clock = clock
         self._frame: dict = {}
-        self.views = 0
+        self._seen: dict[str, float] = {}  # view id → when it last said it lives
         self.key_seq = 0
-        self.on_msg(self._receive)
+        self.on_msg(lambda _widget, content, _buffers: self.receive(content))
 
     @property
     def frame(self) -> dict:
         """The frame drawn now (the last one given to :meth:`show`)."""
         return self._frame
 
-    def show(self, frame: dict) -> None:
-        """Draw `frame` in every open view, at once.
+    @property
+    def views(self) -> int:
+        """How many views are alive (heard from in the last :data:`VIEW_SILENCE` s)."""
+        now = self._clock()
+        return sum(now - seen < VIEW_SILENCE for seen in self._seen.values())
 
-        While no view is open, it is kept in `first_frame` instead: the frame a
+    def show(self, frame: dict) -> None:
+        """Draw `frame` in every live view.
+
+        While no view lives, it is kept in `first_frame` instead: the frame a
         view draws when it opens (an opening view then asks for the latest).
         """
         self._frame = dict(frame, keys=self.key_seq)
@@ -82,22 +105,32 @@ class SceneCanvas(anywidget.AnyWidget):
         else:
             self.first_frame = self._frame
 
-    def _receive(self, _widget, content, _buffers) -> None:
-        kind = content.get("type") if isinstance(content, dict) else None
+    def receive(self, content) -> None:
+        """Handle a message a view sent: a key, a heartbeat, a view opened or closed.
+
+        Every message carries the view's ``id``: any of them says the view lives.
+        """
+        if not isinstance(content, dict):
+            return
+        kind, view = content.get("type"), str(content.get("id", ""))
+        if kind == "view" and not content.get("open"):
+            self._view_closed(view)
+            return
+        self._alive(view, opened=kind == "view")
         if kind == "key" and self._on_key is not None:
             self.key_seq = int(content.get("seq", self.key_seq + 1))
             self._on_key(str(content.get("key", "")))
-        elif kind == "view":
-            self._view_opened() if content.get("open") else self._view_closed()
 
-    def _view_opened(self) -> None:
-        self.views += 1
-        self.send({"type": "frame", "frame": self._frame})
-        if self._on_views is not None:
-            self._on_views(self.views)
+    def _alive(self, view: str, opened: bool) -> None:
+        returning = self.views == 0  # a silent view speaks again (a tab shown again)
+        self._seen[view] = self._clock()
+        if opened or returning:
+            self.send({"type": "frame", "frame": self._frame})
+            if self._on_views is not None:
+                self._on_views(self.views)
 
-    def _view_closed(self) -> None:
-        self.views = max(0, self.views - 1)
+    def _view_closed(self, view: str) -> None:
+        self._seen.pop(view, None)
         if not self.views:
             self.first_frame = self._frame
         if self._on_views is not None:

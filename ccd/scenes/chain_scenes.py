@@ -5,12 +5,20 @@ A chain drawn as bars and joints, a target t moved by sliders or the keyboard
 (← ↑ → ↓ in x and y, V and B along Oz in 3D), and a frame loop that calls the
 student's step ``step(chain, target, chain.n_joints - 1)`` once per frame, so the
 effector e visibly converges on t over the frames.
+
+Each frame runs the step on a copy of the chain through
+:func:`ccd.sandbox.call_student` with a limit of :data:`STEP_LIMIT` seconds, then checks
+that copy (:mod:`ccd.scenes.verify`): a step that raises, runs too long or breaks the
+chain pauses the scene with a banner saying so, the chain shown as it was before that
+frame. Once nothing moves any more
+(the chain converged, the target still), the frame loop rests until a key, a
+slider, a button or a new definition of the step wakes it; it stops while no view
+of the scene is alive.
 """
 
 from __future__ import annotations
 
 import asyncio
-import time
 from collections.abc import Callable
 
 import ipywidgets
@@ -18,22 +26,14 @@ import numpy as np
 
 from ..chain import Chain
 from ..geometry import as_vector
-from ..student import call_student
-from .base import Scene, guarded, latest_definition
+from ..sandbox import StudentError, call_student
+from .base import Scene, function_name, guarded, latest_definition, scene_error
 from .loop import FrameLoop
+from .target_sliders import SLIDER_QUIET, TargetSliders
+from .verify import chain_problem
 
 KEY_STEP = 0.05
 """How far one key press moves the target."""
-SLIDER_QUIET = 0.6
-"""The sliders follow the keys' target once no key has moved it for this long (seconds):
-the canvas shows t at once, and a slider update landing next to a key's frame would
-cost the browser more than drawing that frame (measured: with 0.2 s the key → redraw p90
-went from 23 to 55 ms, benchmarks/scene_speed.py)."""
-SLIDER_PERIOD = 3.0
-"""While a key is held, the sliders still follow at least this often (seconds)."""
-SLIDER_STEP = 0.01
-"""The sliders' step; a slider value within half a step of the one the scene last set is
-that value coming back from the browser (rounded to the step), not the student's move."""
 KEY_MOVES = {"left": (0, -1), "right": (0, 1), "down": (1, -1), "up": (1, 1),
              "b": (2, -1), "v": (2, 1)}
 """Key → (axis, sign); V moves the target up Oz, B down (as TargetController.cs)."""
@@ -41,6 +41,10 @@ STILL = 1e-6
 """Points that moved less than this are not sent again."""
 COUNTER_EVERY = 30
 """While nothing moves, the frame counter is still sent every that many frames."""
+REST_AFTER = 30
+"""After that many frames in a row in which nothing moved, the frame loop rests."""
+STEP_LIMIT = 0.3
+"""Seconds one call of the student's step may take, in one frame."""
 
 
 class ChainScene(Scene):
@@ -56,18 +60,15 @@ class ChainScene(Scene):
             raise ValueError(f"step must be the CCD step function, e.g. ccd_step_{self.dim}d, "
                              f"got {step!r}")
         self.chain = Chain.straight(lengths, dim=self.dim)
-        self._lengths = self.chain.lengths
+        self._lengths, self._root = self.chain.lengths, self.chain.root
         self._step = step
         self._target = as_vector(target, self.dim, "target")
-        self._frame_count = 0
-        self._playing = False
-        self._syncing = False
-        self._stale_since: float | None = None  # sliders behind the target since then
-        self._key_moved_at = 0.0
+        self._frame_count = self._still = self._unsent = 0
+        self._playing = self._syncing = False
         self._sent: tuple | None = None
-        self._unsent = 0
         self._loop = FrameLoop(self._tick)
-        self._build(self.kind, self._config(), self._controls(), on_key=self._on_key)
+        self._sliders = TargetSliders(self._target, self._bound(), self._slider_moved)
+        super().__init__(self.kind, self._config(), self._controls(), on_key=self.press)
         self._redraw(force=True)
         if play:
             self.play()
@@ -82,12 +83,28 @@ class ChainScene(Scene):
     def target(self, value) -> None:
         self._target = as_vector(value, self.dim, "target")
         self._target_moved()  # the frame first, the sliders after: the chain answers sooner
-        self._sync_sliders()
+        self._sliders.follow(self._target)
+
+    @property
+    def sliders(self) -> list[ipywidgets.FloatSlider]:
+        """The sliders "target x", "target y" (and "target z" in 3D)."""
+        return list(self._sliders.widgets)
 
     @property
     def playing(self) -> bool:
-        """True while the frame loop is meant to run."""
+        """True while the scene plays (the Play button shows Pause)."""
         return self._playing
+
+    @property
+    def ticking(self) -> bool:
+        """True while the frame loop steps the chain at the frame rate (playing, a view
+        alive, something moving)."""
+        return self._loop.running and not self._loop.resting
+
+    @property
+    def resting(self) -> bool:
+        """True while the loop, playing, rests because nothing moves."""
+        return self._loop.running and self._loop.resting
 
     @property
     def frame_count(self) -> int:
@@ -103,9 +120,9 @@ class ChainScene(Scene):
         """Start the frame loop, with the latest definition of the step (see
         :func:`~ccd.scenes.base.latest_definition`) and the banner cleared."""
         self._step = latest_definition(self._step)
-        self._error, self._note = None, ""
+        self.error = None
         self._playing = True
-        self._loop.start()
+        self._wake()
         self._sync_button()
         self._redraw(force=True)
 
@@ -116,50 +133,92 @@ class ChainScene(Scene):
         self._sync_button()
         self._redraw(force=True)
 
+    def step(self) -> float:
+        """What the Step button does: pause, then run one frame (one call of the latest
+        definition of the step) with the banner cleared; return |p_e p_t|."""
+        if self._playing:
+            self.pause()
+        self.error = None
+        self._advance()
+        return self.distance
+
     def reset(self) -> None:
         """Straighten the chain along Ox, set the frame count to 0, clear the banner."""
         self.chain = Chain.straight(self._lengths, dim=self.dim)
         self._frame_count = 0
-        self._error, self._note = None, ""
+        self.error = None
+        self._wake()
         self._redraw(force=True)
 
-    def step_once(self) -> float:
-        """Run one frame now (one call of the step) and return |p_e p_t|.
-
-        This is what the frame loop does at each tick; tests, and Python
-        without a front end, call it directly.
-        """
-        self._advance()
-        return self.distance
+    @guarded
+    def press(self, key: str) -> None:
+        """A key pressed on the canvas: ``"left"``, ``"right"``, ``"up"``, ``"down"`` (and
+        ``"v"``, ``"b"`` along Oz in 3D) move the target by :data:`KEY_STEP`."""
+        if key not in KEY_MOVES or KEY_MOVES[key][0] >= self.dim:
+            return
+        self._target = self._moved(self._target, key)
+        self._target_moved()  # the frame is sent now; the sliders follow later
+        self._sliders.keys_moved()
+        if not self._playing:  # no frame loop to bring the sliders along: a timer does
+            self._follow_later()
 
     # ------------------------------------------------------------ one frame
     def _advance(self) -> None:
-        joint = self.chain.n_joints - 1
-        outcome = call_student(self._step, self.chain, self._target.copy(), joint)
+        """One frame: the step turns a copy of the chain, which replaces the chain only if
+        the step returned in time and left it sound (a step stopped by its limit may still
+        be running, in its own thread: it never touches the scene's chain)."""
+        self._step = latest_definition(self._step)
+        work = self.chain.copy()
+        outcome = call_student(self._step, work, self._target.copy(), work.n_joints - 1,
+                               limit=STEP_LIMIT)
         self._frame_count += 1
-        if outcome.error is not None:
-            self._error = outcome.error
+        error = outcome.error or self._broken(work)
+        if error is not None:
+            self.error = error
             self.pause()
-        else:
-            self._redraw()
+            return
+        moved = float(np.max(np.abs(work.points - self.chain.points))) > STILL
+        self.chain = work
+        self._still = 0 if moved else self._still + 1
+        self._redraw()
+
+    def _broken(self, chain: Chain) -> StudentError | None:
+        """The error of a step that broke `chain` (the scene keeps its own), or None."""
+        problem = chain_problem(chain, self._lengths, self._root)
+        if not problem:
+            return None
+        return scene_error(self._step, "broken_chain",
+                           f"{function_name(self._step)} broke the chain: {problem}. The scene "
+                           "shows the chain as it was before this frame.")
 
     @guarded
     def _tick(self) -> None:
-        if not self._playing:
-            return
-        self._advance()
-        self._sync_stale_sliders()
+        if not (self._playing and self.canvas.views):
+            self._loop.stop()  # a view coming back starts it again
+        elif self._loop.resting:
+            if latest_definition(self._step) is not self._step:
+                self._wake()
+        else:
+            self._advance()
+            if self._still >= REST_AFTER:
+                self._loop.rest()
+                self._redraw(force=True)  # the frame count as it rests
+        self._follow_if_due()
 
-    def _moved(self, target: np.ndarray, keys, distance: float) -> np.ndarray:
+    def _wake(self) -> None:
+        self._still = 0
+        if self._playing and self.canvas.views:
+            self._loop.start()
+
+    def _moved(self, target: np.ndarray, key: str) -> np.ndarray:
         target, bound = target.copy(), self._bound()
-        for key in keys:
-            axis, sign = KEY_MOVES[key]
-            if axis < self.dim:
-                target[axis] = float(np.clip(target[axis] + sign * distance, -bound, bound))
+        axis, sign = KEY_MOVES[key]
+        target[axis] = float(np.clip(target[axis] + sign * KEY_STEP, -bound, bound))
         return target
 
     def _target_moved(self) -> None:
         if self._playing:
+            self._wake()
             self._advance()
         else:
             self._redraw()
@@ -200,28 +259,21 @@ class ChainScene(Scene):
     def _bound(self) -> float:
         return round(self.chain.reach + 0.5, 1)
 
-    def _internal_error(self, exc: Exception) -> None:
+    def _internal_error(self, exc: BaseException) -> None:
         self._playing = False
         self._loop.stop()
         super()._internal_error(exc)
         self._sync_button()
 
     def _views_changed(self, views: int) -> None:
-        if views == 0 and self._playing:
-            self.pause()  # the output was cleared or the cell re-run: stop computing
+        if views:
+            self._wake()  # a view opened or came back: play on, if playing
+            self._redraw(force=True)
+        else:
+            self._loop.stop()  # no one looks: stop computing (still playing)
 
     # ------------------------------------------------------------ controls
     def _controls(self) -> list:
-        bound = self._bound()
-        self._sliders = [
-            ipywidgets.FloatSlider(value=float(np.clip(v, -bound, bound)), min=-bound,
-                                   max=bound, step=SLIDER_STEP, description=f"target {axis}",
-                                   continuous_update=True, readout_format=".2f")
-            for axis, v in zip("xyz"[:self.dim], self._target, strict=True)
-        ]
-        self._slider_values = [slider.value for slider in self._sliders]
-        for slider in self._sliders:
-            slider.observe(self._on_slider, names="value")
         self._play_button = ipywidgets.ToggleButton(value=False, description="Play",
                                                     icon="play", tooltip="Play / Pause")
         self._play_button.observe(self._on_play_button, names="value")
@@ -231,35 +283,31 @@ class ChainScene(Scene):
         reset = ipywidgets.Button(description="Reset", icon="undo",
                                   tooltip="straight chain, frame count 0")
         reset.on_click(self._on_reset)
-        return [ipywidgets.HBox([self._play_button, step, reset]), *self._sliders]
-
-    def _sync_sliders(self, skip: int | None = None) -> None:
-        """Set the sliders to the target (all but the slider `skip`, which the student holds)."""
-        self._stale_since = None
-        values = [float(np.clip(v, s.min, s.max))
-                  for s, v in zip(self._sliders, self._target, strict=True)]
-        self._syncing = True
-        try:
-            for axis, (slider, value) in enumerate(zip(self._sliders, values, strict=True)):
-                if axis != skip:
-                    slider.value = self._slider_values[axis] = value
-        finally:
-            self._syncing = False
+        return [ipywidgets.HBox([self._play_button, step, reset]), *self._sliders.widgets]
 
     @guarded
-    def _sync_stale_sliders(self) -> None:
-        now = time.monotonic()
-        if self._stale_since is not None and (now - self._key_moved_at >= SLIDER_QUIET
-                                              or now - self._stale_since >= SLIDER_PERIOD):
-            self._sync_sliders()
+    def _slider_moved(self, axis: int, value: float) -> None:
+        target = self._target.copy()
+        target[axis] = value
+        self._target = target
+        if self._sliders.behind:
+            # The keys moved t since the sliders last followed: catch the others up now,
+            # rather than later, in the middle of the student's use of the sliders.
+            self._sliders.follow(self._target, skip=axis)
+        self._target_moved()
 
-    def _sync_sliders_later(self) -> None:
+    @guarded
+    def _follow_if_due(self) -> None:
+        if self._sliders.due():
+            self._sliders.follow(self._target)
+
+    def _follow_later(self) -> None:
         try:
             loop = asyncio.get_running_loop()
         except RuntimeError:  # plain Python, tests: nothing to wait for
-            self._sync_sliders()
+            self._sliders.follow(self._target)
             return
-        loop.call_later(SLIDER_QUIET, self._sync_stale_sliders)
+        loop.call_later(SLIDER_QUIET, self._follow_if_due)
 
     def _sync_button(self) -> None:
         self._syncing = True
@@ -271,45 +319,13 @@ class ChainScene(Scene):
             self._syncing = False
 
     @guarded
-    def _on_slider(self, change) -> None:
-        axis = self._sliders.index(change["owner"])
-        if self._syncing or abs(change["new"] - self._slider_values[axis]) < SLIDER_STEP / 2:
-            return  # the scene's own value, echoed: the keys may have moved t since
-        self._slider_values[axis] = change["new"]
-        target = self._target.copy()
-        target[axis] = change["new"]
-        self._target = target
-        if self._stale_since is not None:
-            # The keys moved t since the sliders last followed: catch the others up now,
-            # rather than later, in the middle of the student's use of the sliders.
-            self._sync_sliders(skip=axis)
-        self._target_moved()
-
-    @guarded
-    def _on_key(self, key: str) -> None:
-        """A key pressed on the canvas: ← → ↑ ↓ (and V B in 3D) move the target."""
-        if key not in KEY_MOVES or KEY_MOVES[key][0] >= self.dim:
-            return
-        self._target = self._moved(self._target, [key], KEY_STEP)
-        self._target_moved()  # the frame is sent now; the sliders follow later
-        self._key_moved_at = time.monotonic()
-        if self._stale_since is None:
-            self._stale_since = self._key_moved_at
-        if not self._playing:  # no frame loop to sync them: a timer does
-            self._sync_sliders_later()
-
-    @guarded
     def _on_play_button(self, change) -> None:
         if not self._syncing:
             self.play() if change["new"] else self.pause()
 
     @guarded
     def _on_step(self, _button) -> None:
-        if self._playing:
-            self.pause()
-        self._step = latest_definition(self._step)
-        self._error, self._note = None, ""
-        self.step_once()
+        self.step()
 
     @guarded
     def _on_reset(self, _button) -> None:
@@ -335,10 +351,13 @@ class ChainScene2D(ChainScene):
     >>> def still(chain, target, joint):
     ...     pass
     >>> scene = ChainScene2D(still, lengths=(1.0, 1.0), target=(1.0, 1.0), play=False)
-    >>> scene.step_once()
+    >>> scene.step()
     1.4142135623730951
     >>> scene.frame_count
     1
+    >>> scene.press("up")
+    >>> scene.target, scene.sliders[1].value
+    (array([1.  , 1.05]), 1.05)
     """
 
     offline_notice = "The live 2D scene"

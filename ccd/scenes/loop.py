@@ -3,7 +3,12 @@
 It runs as an asyncio task on the kernel's own event loop, so frames are pushed
 from the kernel while it is idle: no browser → kernel message is needed per
 frame. Without a running event loop (plain Python, tests) it does not start and
-the scene is driven by ``step_once()`` instead.
+the scene is driven by its ``step()`` instead.
+
+A scene whose picture no longer changes lets its loop *rest*: it then ticks
+:data:`REST_RATE` times a second only (enough to notice a new definition of the
+student's step or a view gone), until :meth:`FrameLoop.wake` brings it back to
+:data:`FRAME_RATE` at once.
 """
 
 from __future__ import annotations
@@ -12,10 +17,14 @@ import asyncio
 from collections.abc import Callable
 
 FRAME_RATE = 60.0
+"""Frames per second while something moves."""
+REST_RATE = 4.0
+"""Ticks per second while resting."""
 
 
 class FrameLoop:
-    """Call `tick` about `rate` times a second on the running asyncio loop.
+    """Call `tick` about `rate` times a second (`rest_rate` while resting) on the running
+    asyncio loop.
 
     Examples
     --------
@@ -24,39 +33,64 @@ class FrameLoop:
     >>> async def main():
     ...     loop.start()
     ...     await asyncio.sleep(0.1)
+    ...     loop.rest()
+    ...     resting = loop.resting
     ...     loop.stop()
-    >>> asyncio.run(main())
-    >>> len(ticks) > 0
-    True
+    ...     return resting
+    >>> asyncio.run(main()), len(ticks) > 0, loop.running
+    (True, True, False)
     """
 
-    def __init__(self, tick: Callable[[], None], rate: float = FRAME_RATE) -> None:
-        if not rate > 0:
-            raise ValueError(f"rate must be a positive number of frames per second, got {rate!r}")
+    def __init__(self, tick: Callable[[], None], rate: float = FRAME_RATE,
+                 rest_rate: float = REST_RATE) -> None:
+        for name, value in (("rate", rate), ("rest_rate", rest_rate)):
+            if not value > 0:
+                raise ValueError(f"{name} must be a positive number of ticks per second, "
+                                 f"got {value!r}")
         self._tick = tick
         self._period = 1.0 / rate
+        self._rest_period = 1.0 / rest_rate
+        self._resting = False
         self._task: asyncio.Task | None = None
 
     @property
     def rate(self) -> float:
-        """Frames per second asked for."""
+        """Frames per second asked for while something moves."""
         return 1.0 / self._period
 
     @property
     def running(self) -> bool:
-        """True while the task is scheduled."""
+        """True while the task is scheduled (resting or not)."""
         return self._task is not None and not self._task.done()
 
+    @property
+    def resting(self) -> bool:
+        """True while the loop ticks at the rest rate."""
+        return self._resting
+
     def start(self) -> bool:
-        """Start ticking; return False when there is no running event loop."""
+        """Start ticking at the frame rate; return False when there is no running event loop."""
         if self.running:
+            self.wake()
             return True
         try:
             loop = asyncio.get_running_loop()
         except RuntimeError:
             return False
+        self._resting = False
         self._task = loop.create_task(self._run(loop))
         return True
+
+    def rest(self) -> None:
+        """Tick at the rest rate from the next tick on."""
+        self._resting = True
+
+    def wake(self) -> None:
+        """Back to the frame rate at once (a resting loop ticks now)."""
+        if self._resting and self.running:
+            self.stop()
+            self.start()
+        self._resting = False
 
     def stop(self) -> None:
         """Stop ticking (the current tick, if any, finishes)."""
@@ -68,7 +102,7 @@ class FrameLoop:
         due = loop.time()
         while True:
             self._tick()
-            due += self._period
+            due += self._rest_period if self._resting else self._period
             delay = due - loop.time()
             if delay < -self._period:  # fell behind: do not try to catch up
                 due, delay = loop.time(), 0.0

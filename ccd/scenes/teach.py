@@ -1,5 +1,5 @@
 """The panel of notebook 02: one slider per θ_i, the chain drawn by the student's
-own ``forward_kinematics_2d(lengths, thetas)``.
+own ``forward_kinematics_2d(lengths, thetas)``, checked by :mod:`ccd.scenes.returns`.
 """
 
 from __future__ import annotations
@@ -11,61 +11,12 @@ import ipywidgets
 import numpy as np
 
 from ..chain import Chain
-from ..student import StudentError, call_student
-from .base import Scene, guarded, latest_definition
+from ..sandbox import call_student
+from .base import Scene, checked, guarded, latest_definition, scene_error
+from .returns import as_points, bar_length_problem
 
-
-def check_points(points, lengths: np.ndarray,
-                 function: str = "forward_kinematics_2d") -> np.ndarray:
-    """`points` as an ``(n + 1, 2)`` array, or a ValueError saying what is wrong with it.
-
-    Checks what the chain needs to be drawn: the shape (q_0 … q_{n−1}, e), finite
-    coordinates, and the root q_0 at the origin.
-
-    Examples
-    --------
-    >>> check_points([[0, 0], [1, 0]], np.array([1.0]))
-    array([[0., 0.],
-           [1., 0.]])
-    >>> check_points([[1, 0], [2, 0]], np.array([1.0]))
-    Traceback (most recent call last):
-    ...
-    ValueError: forward_kinematics_2d: q_0 (row 0) is at (1, 0); the root must be at the ...
-    """
-    n = len(lengths)
-    if points is None:
-        raise ValueError(f"{function} returned None: did you forget `return`?")
-    try:
-        array = np.asarray(points, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{function} must return an array of shape ({n + 1}, 2), "
-                         f"got {points!r}") from None
-    if array.shape != (n + 1, 2):
-        raise ValueError(f"{function} returned shape {array.shape}; expected ({n + 1}, 2): "
-                         f"the root q_0, the joints q_1 … q_{n - 1}, then the effector e")
-    bad = np.flatnonzero(~np.all(np.isfinite(array), axis=1))
-    if bad.size:
-        raise ValueError(f"{function}: row {bad[0]} holds NaN or infinity")
-    if not np.allclose(array[0], 0.0, atol=1e-9):
-        raise ValueError(f"{function}: q_0 (row 0) is at ({array[0, 0]:g}, {array[0, 1]:g}); "
-                         "the root must be at the origin (0, 0)")
-    return array
-
-
-def bar_length_problem(points: np.ndarray, lengths: np.ndarray) -> str:
-    """A sentence naming the first bar whose length differs from `lengths`, or "".
-
-    Examples
-    --------
-    >>> bar_length_problem(np.array([[0, 0], [2, 0]]), np.array([1.0]))
-    'bar c_0 has length 2.000 but lengths[0] = 1.000'
-    """
-    drawn = np.linalg.norm(np.diff(points, axis=0), axis=1)
-    wrong = np.flatnonzero(np.abs(drawn - lengths) > 1e-6)
-    if not wrong.size:
-        return ""
-    i = int(wrong[0])
-    return f"bar c_{i} has length {drawn[i]:.3f} but lengths[{i}] = {lengths[i]:.3f}"
+CALL_LIMIT = 0.5
+"""Seconds one call of forward_kinematics_2d may take."""
 
 
 class TeachPanel(Scene):
@@ -95,13 +46,13 @@ class TeachPanel(Scene):
 
     def __init__(self, forward_kinematics_2d: Callable, lengths, thetas=None) -> None:
         self._function = forward_kinematics_2d
-        self._lengths = Chain.straight(lengths).lengths
+        straight = Chain.straight(lengths)
+        self._lengths = straight.lengths
         self._thetas = self._as_thetas(np.zeros(len(self._lengths)) if thetas is None else thetas)
         self._points: np.ndarray | None = None
-        self._student_error: StudentError | None = None
-        reach = float(self._lengths.sum())
+        reach = straight.reach
         config = {"width": 560, "height": 480, "extent": reach + 0.3, "reach": reach}
-        self._build("teach", config, self._controls())
+        super().__init__("teach", config, self._controls())
         self._redraw()
 
     @property
@@ -127,8 +78,9 @@ class TeachPanel(Scene):
         return None if self._points is None else self._points[-1].copy()
 
     @property
-    def error(self) -> StudentError | None:
-        return self._student_error
+    def sliders(self) -> list[ipywidgets.FloatSlider]:
+        """The sliders θ_0 … θ_{n−1}."""
+        return list(self._sliders)
 
     def _as_thetas(self, value) -> np.ndarray:
         thetas = np.asarray(value, dtype=float)
@@ -141,14 +93,13 @@ class TeachPanel(Scene):
 
     def _run(self) -> None:
         self._function = latest_definition(self._function)
-        name = getattr(self._function, "__name__", "forward_kinematics_2d")
-        outcome = call_student(self._function, self._lengths.copy(), self._thetas.copy())
-        if outcome.ok:
-            outcome = call_student(check_points, outcome.value, self._lengths, name)
-        self._student_error = outcome.error
-        self._points = outcome.value if outcome.ok else None
-        self._note = "" if self._points is None else bar_length_problem(self._points,
-                                                                          self._lengths)
+        outcome = call_student(self._function, self._lengths.copy(), self._thetas.copy(),
+                               limit=CALL_LIMIT)
+        self._points, self.error = checked(
+            outcome, lambda value, name: as_points(value, self._lengths, name), self._function)
+        wrong = "" if self._points is None else bar_length_problem(self._points, self._lengths)
+        if wrong:
+            self.error = scene_error(self._function, "wrong_length", wrong)
 
     def _redraw(self) -> None:
         self._run()

@@ -1,108 +1,37 @@
-"""The watch of notebook 01 (seed §1.1): the minute hand is a chain of one bar.
+"""The watch of notebook 01 (the practical session, §1.1): the minute hand is a chain
+of one bar.
 
 The student's ``clock_forward(θ)`` places the tip e of the minute hand; the
-student's ``clock_inverse(x, y)`` finds θ to set the watch to a given time. At
-θ = 0 the watch reads 2h15 (Figure 1), at θ = −π/2 it reads 2h30 (Figure 2).
+student's ``clock_inverse(x, y)`` finds θ to set the watch to a given time. Which
+time the watch reads is the watch model's, :mod:`ccd.watch` (θ = 0 reads 2h15,
+Figure 1; θ = −π/2 reads 2h30, Figure 2).
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
 
 import ipywidgets
 import numpy as np
 
-from ..student import StudentError, call_student
-from .base import Scene, guarded, latest_definition
+from ..sandbox import call_student
+from ..watch import (
+    THETA_MAX,
+    THETA_MIN,
+    WatchTime,
+    angle_for_time,
+    hour_hand_tip,
+    minute_hand_tip,
+    watch_time,
+)
+from .base import Scene, checked, guarded, latest_definition
+from .returns import as_theta, as_tip
 
-THETA_MIN, THETA_MAX = -2 * math.pi, 2 * math.pi
-"""The seed's domain θ ∈ [−2π, 2π[."""
-MINUTES_AT_ZERO = 135.0
-"""θ = 0 reads 2h15, i.e. 135 minutes after 12h00."""
-HOUR_HAND = 0.6
+CALL_LIMIT = 0.5
+"""Seconds one call of clock_forward or clock_inverse may take."""
 SLIDER_STEP = 0.01
 """The θ slider moves by 0.01 rad from −6.28 to 6.28: 0 is on its grid."""
-
-
-@dataclass(frozen=True)
-class WatchTime:
-    """A time on the watch: `hours` (1 … 12) and `minutes` (0 … 59).
-
-    Examples
-    --------
-    >>> str(WatchTime(2, 5))
-    '2h05'
-    """
-
-    hours: int
-    minutes: int
-
-    def __str__(self) -> str:
-        return f"{self.hours}h{self.minutes:02d}"
-
-
-def watch_time(theta: float) -> WatchTime:
-    """The time the watch reads when the minute hand is at angle θ.
-
-    The minute hand turns clockwise while θ turns counter-clockwise:
-    minutes = 15 − 60·θ/(2π) after 2h00, so θ and θ − 2π put the minute hand at
-    the same place but read times one hour apart.
-
-    Examples
-    --------
-    >>> str(watch_time(0.0)), str(watch_time(-math.pi / 2))
-    ('2h15', '2h30')
-    >>> str(watch_time(math.pi)), str(watch_time(math.pi - 2 * math.pi))
-    ('1h45', '2h45')
-    """
-    total = int(round(MINUTES_AT_ZERO - 60.0 * theta / (2 * math.pi))) % 720
-    hours, minutes = divmod(total, 60)
-    return WatchTime(hours if hours else 12, minutes)
-
-
-def minute_hand_tip(minutes: float) -> np.ndarray:
-    """(x, y) of the tip of the minute hand (length 1) at `minutes` past the hour.
-
-    Examples
-    --------
-    >>> np.round(minute_hand_tip(30), 12)
-    array([ 0., -1.])
-    """
-    angle = math.pi / 2 - 2 * math.pi * minutes / 60.0
-    return np.array([math.cos(angle), math.sin(angle)])
-
-
-def hour_hand_tip(theta: float) -> np.ndarray:
-    """(x, y) of the tip of the hour hand when the minute hand is at θ (it follows it)."""
-    total = MINUTES_AT_ZERO - 60.0 * theta / (2 * math.pi)
-    angle = math.pi / 2 - 2 * math.pi * total / 720.0
-    return HOUR_HAND * np.array([math.cos(angle), math.sin(angle)])
-
-
-def angle_for_time(theta: float, time: WatchTime) -> float | None:
-    """The angle θ + 2kπ of the domain [−2π, 2π[ that reads `time`, or None.
-
-    Examples
-    --------
-    >>> round(angle_for_time(math.pi, WatchTime(2, 45)), 6)
-    -3.141593
-    """
-    for k in (0, -1, 1, -2, 2):
-        candidate = theta + 2 * math.pi * k
-        if THETA_MIN <= candidate < THETA_MAX and watch_time(candidate) == time:
-            return candidate
-    return None
-
-
-def _as_tip(value, function: str) -> np.ndarray:
-    tip = np.asarray(value, dtype=float) if value is not None else None
-    if tip is None or tip.shape != (2,) or not np.all(np.isfinite(tip)):
-        shape = "None (did you forget return?)" if value is None else repr(value)
-        raise ValueError(f"{function} must return an array (x, y) of 2 finite numbers, "
-                         f"got {shape}")
-    return tip
 
 
 class WatchScene(Scene):
@@ -130,10 +59,8 @@ class WatchScene(Scene):
         self._inverse = clock_inverse
         self._theta = 0.0
         self._tip: np.ndarray | None = None
-        self._forward_error: StudentError | None = None
-        self._inverse_error: StudentError | None = None
         self._said = ""
-        self._build("watch", {"width": 460, "height": 460}, self._controls())
+        super().__init__("watch", {"width": 460, "height": 460}, self._controls())
         self._redraw()
 
     @property
@@ -148,12 +75,18 @@ class WatchScene(Scene):
             raise ValueError(f"θ must be in [−2π, 2π[, got {value!r}")
         self._theta = value
         self._slider.value = value
+        self.error, self._said = None, ""
         self._redraw()
 
     @property
-    def error(self) -> StudentError | None:
-        """What went wrong in `clock_forward` (first) or `clock_inverse`, or None."""
-        return self._forward_error or self._inverse_error
+    def slider(self) -> ipywidgets.FloatSlider:
+        """The θ slider."""
+        return self._slider
+
+    @property
+    def message(self) -> str:
+        """What the watch said after "Set the watch" ("" when nothing)."""
+        return self._said
 
     @property
     def reading(self) -> WatchTime:
@@ -174,6 +107,7 @@ class WatchScene(Scene):
         if not (1 <= wanted.hours <= 12 and 0 <= wanted.minutes <= 59):
             raise ValueError(f"a time is 1 … 12 hours and 0 … 59 minutes, got {hours}h{minutes}")
         self._hours.value, self._minutes.value = wanted.hours, wanted.minutes
+        self.error, self._said = None, ""
         x, y = minute_hand_tip(wanted.minutes)
         theta = self._run_inverse(x, y)
         if theta is not None:
@@ -185,23 +119,21 @@ class WatchScene(Scene):
 
     # ------------------------------------------------------------ student code
     def _run_forward(self, theta: float) -> np.ndarray | None:
+        """The tip f(θ); on failure the error goes on the banner (before any other)."""
         self._forward = latest_definition(self._forward)
-        outcome = call_student(self._forward, theta)
-        if outcome.ok:
-            outcome = call_student(_as_tip, outcome.value, _name(self._forward))
-        self._forward_error = outcome.error
-        return outcome.value if outcome.ok else None
+        outcome = call_student(self._forward, theta, limit=CALL_LIMIT)
+        tip, error = checked(outcome, as_tip, self._forward)
+        self.error = error or self.error
+        return tip
 
     def _run_inverse(self, x: float, y: float) -> float | None:
         if self._inverse is None:
             self._said = "give WatchScene your clock_inverse to set the watch to a time"
             return None
         self._inverse = latest_definition(self._inverse)
-        outcome = call_student(self._inverse, x, y)
-        if outcome.ok:
-            outcome = call_student(_as_theta, outcome.value, _name(self._inverse))
-        self._inverse_error = outcome.error
-        return outcome.value if outcome.ok else None
+        outcome = call_student(self._inverse, x, y, limit=CALL_LIMIT)
+        theta, self.error = checked(outcome, as_theta, self._inverse)
+        return theta
 
     # ------------------------------------------------------------ drawing
     def _redraw(self) -> None:
@@ -240,27 +172,12 @@ class WatchScene(Scene):
         # back: only a move of half a step or more is the student's.
         if abs(change["new"] - self._theta) >= SLIDER_STEP / 2:
             self._theta = float(change["new"])
-            self._said, self._inverse_error = "", None
+            self.error, self._said = None, ""
             self._redraw()
 
     @guarded
     def _on_set(self, _button) -> None:
         self.set_time(self._hours.value, self._minutes.value)
-
-
-def _name(function: Callable) -> str:
-    return getattr(function, "__name__", "the function")
-
-
-def _as_theta(value, function: str) -> float:
-    try:
-        theta = float(value)
-    except (TypeError, ValueError):
-        theta = math.nan
-    if not math.isfinite(theta) or not THETA_MIN <= theta < THETA_MAX:
-        got = "None (did you forget return?)" if value is None else repr(value)
-        raise ValueError(f"{function} must return a finite angle θ in radians, got {got}")
-    return theta
 
 
 def _set_message(wanted: WatchTime, x: float, y: float, theta: float) -> str:

@@ -1,25 +1,19 @@
 // The one canvas component of the course's live scenes (ccd.scenes).
-// Drawing modes: "chain2d", "teach" (2D chain), "chain3d" (orbit view), "watch" (dial).
-// The kernel sends frames (points, target, readouts) as custom messages; keys go back
-// the same way, numbered, and each frame says which key it answers (data-keys).
-// Orbiting the 3D view is done here only: it never waits for the kernel.
+// One entry of MODES per drawing mode: its backdrop (drawn once, cached), its frame
+// drawing and its hint. The colours are the course's palette, sent by the kernel in
+// config.colours (ccd.palette.scene_colours): this file holds none of its own.
+// Frames arrive as custom messages and are drawn at the next animation frame, at most
+// once per frame, the latest winning. Keys go back numbered; each frame says which
+// key it answers (data-keys). Each view beats every second so the kernel knows it
+// lives. Orbiting the 3D view is done here only: it never waits for the kernel.
 
-const COLOURS = {
-  paper: "#ffffff", grid: "#e8ecf2", axis: "#5b6675", text: "#1f2933",
-  bar: "#2f6db5", barEdge: "#1d4a80", joint: "#ffffff", jointEdge: "#1d4a80",
-  root: "#1f2933", effector: "#f28c28", target: "#d7263d", reach: "#b8c4d6",
-  shadow: "rgba(31, 41, 51, 0.18)", hour: "#1f2933", minute: "#2f6db5",
-};
 const KEYS = {
   ArrowLeft: "left", ArrowRight: "right", ArrowUp: "up", ArrowDown: "down",
   v: "v", V: "v", b: "b", B: "b",
 };
-const HINTS = {
-  chain2d: "click the scene, then use ← ↑ → ↓ to move the target",
-  chain3d: "click the scene, then use ← ↑ → ↓ (and V / B for Oz) to move the target · drag to orbit",
-  watch: "move θ with the slider, or set the watch to a time",
-  teach: "move the sliders θ_i",
-};
+const BEAT_MS = 1000; // the kernel counts a view silent for 3 s as gone (canvas.py)
+const READOUT_HZ = 12; // readout text changes per second, at most (the last one always shown)
+const FONT = '"DejaVu Sans", "Helvetica Neue", Arial, sans-serif';
 
 // ------------------------------------------------------------------ helpers
 function makeElement(tag, className, parent) {
@@ -30,14 +24,14 @@ function makeElement(tag, className, parent) {
 }
 
 function label(ctx, base, sub, x, y, colour, size = 16) {
-  ctx.fillStyle = colour || COLOURS.text;
-  ctx.font = `italic ${size}px "DejaVu Sans", "Helvetica Neue", Arial, sans-serif`;
+  ctx.fillStyle = colour;
+  ctx.font = `italic ${size}px ${FONT}`;
   ctx.textAlign = "left";
   ctx.textBaseline = "middle";
   ctx.fillText(base, x, y);
   if (sub === undefined || sub === null || sub === "") return;
   const width = ctx.measureText(base).width;
-  ctx.font = `${Math.round(size * 0.7)}px "DejaVu Sans", Arial, sans-serif`;
+  ctx.font = `${Math.round(size * 0.7)}px ${FONT}`;
   ctx.fillText(String(sub), x + width + 1, y + size * 0.3);
 }
 
@@ -75,86 +69,88 @@ function arrow(ctx, a, b, colour, width = 1.5) {
   ctx.fill();
 }
 
+// Draw with `alpha` (a tint of a palette colour), then back to opaque.
+function faint(ctx, alpha, draw) {
+  ctx.globalAlpha = alpha;
+  draw();
+  ctx.globalAlpha = 1;
+}
+
 // ---------------------------------------------------------------- 2D view
-function plane(width, height, extent) {
-  const scale = Math.min(width, height) / (2 * extent);
+function plane(pen, extent) {
+  const scale = Math.min(pen.width, pen.height) / (2 * extent);
   return {
     scale,
-    toScreen: (p) => [width / 2 + p[0] * scale, height / 2 - p[1] * scale],
+    toScreen: (p) => [pen.width / 2 + p[0] * scale, pen.height / 2 - p[1] * scale],
   };
 }
 
-function drawGrid2d(ctx, view, width, height, extent) {
+function drawGrid2d(pen, view, extent) {
+  const { ctx, c, width, height } = pen;
   const step = extent > 3 ? 1 : 0.5;
-  ctx.lineWidth = 1;
-  ctx.strokeStyle = COLOURS.grid;
   for (let v = -Math.ceil(extent * 2) * step; v <= extent * 2; v += step) {
     const [sx] = view.toScreen([v, 0]);
     const [, sy] = view.toScreen([0, v]);
-    segment(ctx, [sx, 0], [sx, height], COLOURS.grid, 1, "butt");
-    segment(ctx, [0, sy], [width, sy], COLOURS.grid, 1, "butt");
+    segment(ctx, [sx, 0], [sx, height], c.grid, 1, "butt");
+    segment(ctx, [0, sy], [width, sy], c.grid, 1, "butt");
   }
   const o = view.toScreen([0, 0]);
-  arrow(ctx, [12, o[1]], [width - 12, o[1]], COLOURS.axis);
-  arrow(ctx, [o[0], height - 12], [o[0], 12], COLOURS.axis);
-  label(ctx, "x", "", width - 24, o[1] + 16, COLOURS.axis, 15);
-  label(ctx, "y", "", o[0] + 10, 20, COLOURS.axis, 15);
-  label(ctx, "O", "", o[0] - 20, o[1] + 16, COLOURS.axis, 15);
+  arrow(ctx, [12, o[1]], [width - 12, o[1]], c.axis);
+  arrow(ctx, [o[0], height - 12], [o[0], 12], c.axis);
+  label(ctx, "x", "", width - 24, o[1] + 16, c.axis, 15);
+  label(ctx, "y", "", o[0] + 10, 20, c.axis, 15);
+  label(ctx, "O", "", o[0] - 20, o[1] + 16, c.axis, 15);
 }
 
-function drawTarget2d(ctx, s) {
+function planeBackdrop(pen) {
+  const { ctx, c, config } = pen;
+  const extent = config.extent || 3;
+  const view = plane(pen, extent);
+  drawGrid2d(pen, view, extent);
+  if (!config.reach) return;
+  const o = view.toScreen([0, 0]);
+  ctx.setLineDash([6, 6]);
+  ctx.beginPath();
+  ctx.arc(o[0], o[1], config.reach * view.scale, 0, 2 * Math.PI);
+  ctx.strokeStyle = c.reach;
+  ctx.lineWidth = 1.5;
+  ctx.stroke();
+  ctx.setLineDash([]);
+}
+
+function drawTarget2d(pen, s) {
+  const { ctx, c } = pen;
   const h = 11;
-  ctx.fillStyle = "rgba(215, 38, 61, 0.15)";
-  ctx.fillRect(s[0] - h, s[1] - h, 2 * h, 2 * h);
+  ctx.fillStyle = c.target;
+  faint(ctx, 0.15, () => ctx.fillRect(s[0] - h, s[1] - h, 2 * h, 2 * h));
   ctx.lineWidth = 2.5;
-  ctx.strokeStyle = COLOURS.target;
+  ctx.strokeStyle = c.target;
   ctx.strokeRect(s[0] - h, s[1] - h, 2 * h, 2 * h);
-  label(ctx, "t", "", s[0] + h + 5, s[1] - h, COLOURS.target, 17);
+  label(ctx, "t", "", s[0] + h + 5, s[1] - h, c.target, 17);
 }
 
-function drawChain2d(ctx, screen) {
+function drawChain2d(pen, screen) {
+  const { ctx, c } = pen;
   const n = screen.length - 1;
-  for (let i = 0; i < n; i++) segment(ctx, screen[i], screen[i + 1], COLOURS.barEdge, 13);
-  for (let i = 0; i < n; i++) segment(ctx, screen[i], screen[i + 1], COLOURS.bar, 9);
-  for (let i = 1; i < n; i++) disc(ctx, screen[i][0], screen[i][1], 7, COLOURS.joint, COLOURS.jointEdge, 2.5);
+  for (let i = 0; i < n; i++) segment(ctx, screen[i], screen[i + 1], c.bar_edge, 13);
+  for (let i = 0; i < n; i++) segment(ctx, screen[i], screen[i + 1], c.bar, 9);
+  for (let i = 1; i < n; i++) disc(ctx, screen[i][0], screen[i][1], 7, c.joint_face, c.bar_edge, 2.5);
   const r = screen[0];
-  ctx.fillStyle = COLOURS.root;
+  ctx.fillStyle = c.root;
   ctx.fillRect(r[0] - 9, r[1] - 9, 18, 18);
-  disc(ctx, r[0], r[1], 5, COLOURS.joint);
-  disc(ctx, screen[n][0], screen[n][1], 8, COLOURS.effector, COLOURS.barEdge, 2);
-}
-
-function drawPointLabels(ctx, screen) {
-  const n = screen.length - 1;
+  disc(ctx, r[0], r[1], 5, c.joint_face);
+  disc(ctx, screen[n][0], screen[n][1], 8, c.effector, c.effector_edge, 2);
   screen.forEach((s, i) => {
     const [base, sub] = pointName(i, n);
-    const colour = i === n ? "#b85c00" : COLOURS.text;
-    label(ctx, base, sub, s[0] + 10, s[1] + 18, colour, 16);
+    label(ctx, base, sub, s[0] + 10, s[1] + 18, i === n ? c.effector_edge : c.text, 16);
   });
 }
 
-function planeBackdrop(ctx, width, height, config) {
-  const extent = config.extent || 3;
-  const view = plane(width, height, extent);
-  drawGrid2d(ctx, view, width, height, extent);
-  if (config.reach) {
-    const o = view.toScreen([0, 0]);
-    ctx.setLineDash([6, 6]);
-    ctx.beginPath();
-    ctx.arc(o[0], o[1], config.reach * view.scale, 0, 2 * Math.PI);
-    ctx.strokeStyle = COLOURS.reach;
-    ctx.lineWidth = 1.5;
-    ctx.stroke();
-    ctx.setLineDash([]);
-  }
-}
-
-function drawPlane(ctx, width, height, config, frame) {
-  const view = plane(width, height, config.extent || 3);
-  const points = frame.points || [];
-  const screen = points.map(view.toScreen);
-  if (frame.target) drawTarget2d(ctx, view.toScreen(frame.target));
-  if (screen.length > 1) { drawChain2d(ctx, screen); drawPointLabels(ctx, screen); }
+function drawPlane(pen, frame) {
+  const view = plane(pen, pen.config.extent || 3);
+  const screen = (frame.points || []).map(view.toScreen);
+  if (frame.target) drawTarget2d(pen, view.toScreen(frame.target));
+  if (screen.length > 1) drawChain2d(pen, screen);
 }
 
 // ---------------------------------------------------------------- 3D view
@@ -162,7 +158,14 @@ function drawPlane(ctx, width, height, config, frame) {
 // can reach fills most of the canvas, the ground and the axes just around it.
 const CAMERA_FIT = 2.6;
 
-function camera(view, width, height, config) {
+function dot(a, b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+function cross(a, b) {
+  return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+}
+function normalise(a) { const n = Math.hypot(a[0], a[1], a[2]) || 1; return [a[0] / n, a[1] / n, a[2] / n]; }
+
+function camera(pen) {
+  const { view, width, height, config } = pen;
   const c = config.center || [0, 0, 0];
   const distance = (config.reach || config.extent || 3) * CAMERA_FIT;
   const cp = Math.cos(view.pitch), sp = Math.sin(view.pitch);
@@ -180,25 +183,22 @@ function camera(view, width, height, config) {
   return { project, focal };
 }
 
-function dot(a, b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-function cross(a, b) {
-  return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-}
-function normalise(a) { const n = Math.hypot(a[0], a[1], a[2]) || 1; return [a[0] / n, a[1] / n, a[2] / n]; }
-
-function drawGround(ctx, cam, radius) {
+function groundBackdrop(pen) {
+  const { ctx, c, config } = pen;
+  const cam = camera(pen);
+  const radius = config.reach || config.extent || 3;
   const size = Math.ceil(radius), step = 0.5;
   for (let v = -size; v <= size + 1e-9; v += step) {
-    segment(ctx, cam.project([v, -size, 0]), cam.project([v, size, 0]), COLOURS.grid, 1, "butt");
-    segment(ctx, cam.project([-size, v, 0]), cam.project([size, v, 0]), COLOURS.grid, 1, "butt");
+    segment(ctx, cam.project([v, -size, 0]), cam.project([v, size, 0]), c.grid, 1, "butt");
+    segment(ctx, cam.project([-size, v, 0]), cam.project([size, v, 0]), c.grid, 1, "butt");
   }
   const names = ["x", "y", "z"];
   for (let k = 0; k < 3; k++) {
     const tip = [0, 0, 0];
     tip[k] = k === 2 ? radius + 0.3 : size + 0.3;
     const s = cam.project(tip);
-    arrow(ctx, cam.project([0, 0, 0]), s, COLOURS.axis, 1.8);
-    label(ctx, "O" + names[k], "", s[0] + 8, s[1] + (k === 2 ? 6 : -8), COLOURS.axis, 15);
+    arrow(ctx, cam.project([0, 0, 0]), s, c.axis, 1.8);
+    label(ctx, "O" + names[k], "", s[0] + 8, s[1] + (k === 2 ? 6 : -8), c.axis, 15);
   }
 }
 
@@ -211,90 +211,95 @@ function cubeFaces(centre, h) {
     .map((face) => face.map((i) => v[i]));
 }
 
-function sceneItems3d(cam, points, target, size) {
+function sceneItems3d(pen, cam, points, target, size) {
+  const { c } = pen;
   const items = [];
   const p = points.map(cam.project);
   const n = points.length - 1;
   for (let i = 0; i < n; i++) {
-    items.push({ depth: (p[i][2] + p[i + 1][2]) / 2, draw: (ctx) => {
-      const w = Math.max(4, (cam.focal * 0.07) / ((p[i][2] + p[i + 1][2]) / 2));
-      segment(ctx, p[i], p[i + 1], COLOURS.barEdge, w + 4);
-      segment(ctx, p[i], p[i + 1], COLOURS.bar, w);
+    const depth = (p[i][2] + p[i + 1][2]) / 2;
+    items.push({ depth, draw: (ctx) => {
+      const w = Math.max(4, (cam.focal * 0.07) / depth);
+      segment(ctx, p[i], p[i + 1], c.bar_edge, w + 4);
+      segment(ctx, p[i], p[i + 1], c.bar, w);
     } });
   }
-  p.forEach((s, i) => items.push({ depth: s[2] - 1e-3, draw: (ctx) => sphere(ctx, s, cam, i, n) }));
+  p.forEach((s, i) => items.push({ depth: s[2] - 1e-3, draw: (ctx) => sphere(ctx, c, s, cam, i, n) }));
   if (target) {
     for (const face of cubeFaces(target, size)) {
       const q = face.map(cam.project);
       const depth = q.reduce((a, s) => a + s[2], 0) / 4;
-      items.push({ depth, draw: (ctx) => polygon(ctx, q) });
+      items.push({ depth, draw: (ctx) => polygon(ctx, c, q) });
     }
   }
   return items.sort((a, b) => b.depth - a.depth);
 }
 
-function sphere(ctx, s, cam, i, n) {
+function sphere(ctx, c, s, cam, i, n) {
   const radius = Math.max(4, (cam.focal * (i === 0 || i === n ? 0.075 : 0.06)) / s[2]);
-  const fill = i === n ? COLOURS.effector : i === 0 ? COLOURS.root : COLOURS.joint;
+  const fill = i === n ? c.effector : i === 0 ? c.root : c.joint_face;
   const g = ctx.createRadialGradient(s[0] - radius / 3, s[1] - radius / 3, radius / 5, s[0], s[1], radius);
-  g.addColorStop(0, "#ffffff");
+  g.addColorStop(0, c.joint_face);
   g.addColorStop(1, fill);
-  disc(ctx, s[0], s[1], radius, i === 0 ? COLOURS.root : g, COLOURS.jointEdge, 2);
+  disc(ctx, s[0], s[1], radius, i === 0 ? c.root : g, i === n ? c.effector_edge : c.bar_edge, 2);
 }
 
-function polygon(ctx, q) {
+function polygon(ctx, c, q) {
   ctx.beginPath();
   q.forEach((s, k) => (k ? ctx.lineTo(s[0], s[1]) : ctx.moveTo(s[0], s[1])));
   ctx.closePath();
-  ctx.fillStyle = "rgba(215, 38, 61, 0.55)";
-  ctx.fill();
+  ctx.fillStyle = c.target;
+  faint(ctx, 0.55, () => ctx.fill());
   ctx.lineWidth = 1.5;
-  ctx.strokeStyle = COLOURS.target;
+  ctx.strokeStyle = c.target_edge;
   ctx.stroke();
 }
 
-function drawShadows(ctx, cam, points, target) {
+function drawShadows(pen, cam, points, target) {
+  const { ctx, c } = pen;
   const ground = points.map((p) => cam.project([p[0], p[1], 0]));
-  for (let i = 0; i + 1 < ground.length; i++) segment(ctx, ground[i], ground[i + 1], COLOURS.shadow, 6);
-  if (target) {
-    ctx.setLineDash([4, 4]);
-    segment(ctx, cam.project(target), cam.project([target[0], target[1], 0]), COLOURS.target, 1, "butt");
-    ctx.setLineDash([]);
-    const g = cam.project([target[0], target[1], 0]);
-    disc(ctx, g[0], g[1], 3, COLOURS.target);
-  }
+  for (let i = 0; i + 1 < ground.length; i++) segment(ctx, ground[i], ground[i + 1], c.shadow, 6);
+  if (!target) return;
+  ctx.setLineDash([4, 4]);
+  segment(ctx, cam.project(target), cam.project([target[0], target[1], 0]), c.target, 1, "butt");
+  ctx.setLineDash([]);
+  const g = cam.project([target[0], target[1], 0]);
+  disc(ctx, g[0], g[1], 3, c.target);
 }
 
-function drawSpace(ctx, width, height, config, frame, view) {
-  const cam = camera(view, width, height, config);
+function drawSpace(pen, frame) {
+  const { ctx, c } = pen;
+  const cam = camera(pen);
   const points = frame.points || [];
   const target = frame.target;
-  drawShadows(ctx, cam, points, target);
-  for (const item of sceneItems3d(cam, points, target, 0.09)) item.draw(ctx);
+  drawShadows(pen, cam, points, target);
+  for (const item of sceneItems3d(pen, cam, points, target, 0.09)) item.draw(ctx);
   const n = points.length - 1;
   points.map(cam.project).forEach((s, i) => {
     const [base, sub] = pointName(i, n);
-    label(ctx, base, sub, s[0] + 12, s[1] + 14, i === n ? "#b85c00" : COLOURS.text, 16);
+    label(ctx, base, sub, s[0] + 12, s[1] + 14, i === n ? c.effector_edge : c.text, 16);
   });
-  if (target) { const s = cam.project(target); label(ctx, "t", "", s[0] + 14, s[1] - 14, COLOURS.target, 17); }
+  if (target) { const s = cam.project(target); label(ctx, "t", "", s[0] + 14, s[1] - 14, c.target, 17); }
 }
 
 // ---------------------------------------------------------------- watch
-function drawDial(ctx, view) {
+const WATCH_EXTENT = 1.55;
+
+function drawDial(pen, view) {
+  const { ctx, c } = pen;
   const o = view.toScreen([0, 0]);
-  const r = 1.42 * view.scale;
-  disc(ctx, o[0], o[1], r, "#fbfaf6", "#3d4651", 6);
+  disc(ctx, o[0], o[1], 1.42 * view.scale, c.dial, c.text, 6);
   for (let k = 0; k < 60; k++) {
     const a = Math.PI / 2 - (2 * Math.PI * k) / 60;
     const inner = k % 5 === 0 ? 1.08 : 1.14;
     const p = view.toScreen([inner * Math.cos(a), inner * Math.sin(a)]);
     const q = view.toScreen([1.2 * Math.cos(a), 1.2 * Math.sin(a)]);
-    segment(ctx, p, q, "#3d4651", k % 5 === 0 ? 4 : 1.5, "butt");
+    segment(ctx, p, q, c.text, k % 5 === 0 ? 4 : 1.5, "butt");
   }
-  ctx.font = `bold ${Math.round(view.scale * 0.17)}px "DejaVu Sans", Arial, sans-serif`;
+  ctx.font = `bold ${Math.round(view.scale * 0.17)}px ${FONT}`;
   ctx.textAlign = "center";
   ctx.textBaseline = "middle";
-  ctx.fillStyle = "#3d4651";
+  ctx.fillStyle = c.text;
   for (let h = 1; h <= 12; h++) {
     const a = Math.PI / 2 - (2 * Math.PI * h) / 12;
     const p = view.toScreen([1.31 * Math.cos(a), 1.31 * Math.sin(a)]);
@@ -302,77 +307,105 @@ function drawDial(ctx, view) {
   }
 }
 
-function drawWatchAxes(ctx, view) {
+function drawWatchAxes(pen, view) {
+  const { ctx, c } = pen;
   const o = view.toScreen([0, 0]);
-  arrow(ctx, o, view.toScreen([1.0, 0]), "rgba(91, 102, 117, 0.7)", 1.5);
-  arrow(ctx, o, view.toScreen([0, 1.0]), "rgba(91, 102, 117, 0.7)", 1.5);
+  faint(ctx, 0.7, () => {
+    arrow(ctx, o, view.toScreen([1.0, 0]), c.axis, 1.5);
+    arrow(ctx, o, view.toScreen([0, 1.0]), c.axis, 1.5);
+  });
   const x = view.toScreen([0.9, -0.1]), y = view.toScreen([-0.13, 0.88]);
-  label(ctx, "x", "", x[0], x[1], COLOURS.axis, 14);
-  label(ctx, "y", "", y[0], y[1], COLOURS.axis, 14);
+  label(ctx, "x", "", x[0], x[1], c.axis, 14);
+  label(ctx, "y", "", y[0], y[1], c.axis, 14);
 }
 
-function watchBackdrop(ctx, width, height) {
-  const view = plane(width, height, 1.55);
-  drawDial(ctx, view);
-  drawWatchAxes(ctx, view);
+function watchBackdrop(pen) {
+  const view = plane(pen, WATCH_EXTENT);
+  drawDial(pen, view);
+  drawWatchAxes(pen, view);
 }
 
-function drawWatch(ctx, width, height, config, frame) {
-  const view = plane(width, height, 1.55);
+function drawWatch(pen, frame) {
+  const { ctx, c } = pen;
+  const view = plane(pen, WATCH_EXTENT);
   const o = view.toScreen([0, 0]);
-  if (frame.hour) segment(ctx, o, view.toScreen(frame.hour), COLOURS.hour, 9);
+  if (frame.hour) segment(ctx, o, view.toScreen(frame.hour), c.hour_hand, 9);
   const points = frame.points || [];
   if (points.length === 2) {
     const tip = view.toScreen(points[1]);
-    segment(ctx, o, tip, COLOURS.minute, 6);
-    disc(ctx, tip[0], tip[1], 7, COLOURS.effector, COLOURS.barEdge, 2);
-    label(ctx, "e", "", tip[0] + 10, tip[1] + 14, "#b85c00", 16);
+    segment(ctx, o, tip, c.minute_hand, 6);
+    disc(ctx, tip[0], tip[1], 7, c.effector, c.effector_edge, 2);
+    label(ctx, "e", "", tip[0] + 10, tip[1] + 14, c.effector_edge, 16);
   }
-  disc(ctx, o[0], o[1], 8, COLOURS.root);
-  label(ctx, "O", "", o[0] - 22, o[1] + 16, COLOURS.axis, 15);
+  disc(ctx, o[0], o[1], 8, c.root);
+  label(ctx, "O", "", o[0] - 22, o[1] + 16, c.axis, 15);
 }
+
+// ---------------------------------------------------------------- the modes
+const MODES = {
+  chain2d: {
+    backdrop: planeBackdrop, draw: drawPlane, orbits: false,
+    hint: "click the scene, then use ← ↑ → ↓ to move the target",
+  },
+  teach: { backdrop: planeBackdrop, draw: drawPlane, orbits: false, hint: "move the sliders θ_i" },
+  chain3d: {
+    backdrop: groundBackdrop, draw: drawSpace, orbits: true,
+    hint: "click the scene, then use ← ↑ → ↓ (and V / B for Oz) to move the target · drag to orbit",
+  },
+  watch: {
+    backdrop: watchBackdrop, draw: drawWatch, orbits: false,
+    hint: "move θ with the slider, or set the watch to a time",
+  },
+};
 
 // ---------------------------------------------------------------- the view
-function setAttributes(root, kind, frame) {
-  const points = frame.points || [];
-  root.dataset.kind = kind;
-  root.dataset.frame = String(frame.frame || 0);
-  root.dataset.effector = JSON.stringify(points.length ? points[points.length - 1] : null);
-  root.dataset.target = JSON.stringify(frame.target || null);
-  root.dataset.distance = String(Number.isFinite(frame.distance) ? frame.distance : 0);
-  root.dataset.playing = frame.playing ? "true" : "false";
-  root.dataset.error = frame.error || "";
-  root.dataset.keys = String(frame.keys || 0);
+// The data-* attributes the browser tests and the benchmark read, written only when
+// they change.
+function attributeWriter(root) {
+  const shown = {};
+  const set = (name, value) => {
+    if (shown[name] !== value) { shown[name] = value; root.dataset[name] = value; }
+  };
+  const point = (p) => (p ? `[${p.join(",")}]` : "null");
+  return (frame) => {
+    const points = frame.points || [];
+    set("frame", String(frame.frame || 0));
+    set("effector", point(points[points.length - 1]));
+    set("target", point(frame.target));
+    set("distance", String(Number.isFinite(frame.distance) ? frame.distance : 0));
+    set("playing", frame.playing ? "true" : "false");
+    set("error", frame.error || "");
+    set("keys", String(frame.keys || 0));
+  };
 }
 
-// What does not move between frames (grid, axes, dial; the 3D ground for one
-// orbit position) is drawn once into an offscreen canvas, then copied each frame.
-function drawBackdrop(ctx, kind, width, height, config, view) {
-  if (kind === "chain3d") {
-    drawGround(ctx, camera(view, width, height, config), config.reach || config.extent || 3);
+// The palette as CSS variables (--ccd-bar, --ccd-error, ...) for scene.css.
+function applyColours(root, colours) {
+  for (const [name, value] of Object.entries(colours)) {
+    root.style.setProperty(`--ccd-${name.replace(/_/g, "-")}`, value);
   }
-  else if (kind === "watch") watchBackdrop(ctx, width, height);
-  else planeBackdrop(ctx, width, height, config);
 }
 
-function backdrop(cache, kind, width, height, ratio, config, view) {
-  const key = JSON.stringify([kind, width, height, ratio, config,
-    kind === "chain3d" ? [view.yaw, view.pitch] : null]);
+// What does not move between frames (grid, axes, dial; the 3D ground for one orbit
+// position) is drawn once into an offscreen canvas, then copied at each draw.
+function backdrop(cache, mode, pen, ratio) {
+  const key = JSON.stringify([pen.width, pen.height, ratio, pen.config,
+    mode.orbits ? [pen.view.yaw, pen.view.pitch] : null]);
   if (cache.key !== key) {
     cache.canvas = cache.canvas || document.createElement("canvas");
-    cache.canvas.width = Math.round(width * ratio);
-    cache.canvas.height = Math.round(height * ratio);
+    cache.canvas.width = Math.round(pen.width * ratio);
+    cache.canvas.height = Math.round(pen.height * ratio);
     const ctx = cache.canvas.getContext("2d");
     ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
-    ctx.fillStyle = COLOURS.paper;
-    ctx.fillRect(0, 0, width, height);
-    drawBackdrop(ctx, kind, width, height, config, view);
+    ctx.fillStyle = pen.c.paper;
+    ctx.fillRect(0, 0, pen.width, pen.height);
+    mode.backdrop({ ...pen, ctx });
     cache.key = key;
   }
   return cache.canvas;
 }
 
-function paint(canvas, kind, config, frame, view, cache) {
+function paint(canvas, mode, config, frame, view, cache) {
   const ratio = window.devicePixelRatio || 1;
   const width = config.width || 640, height = config.height || 480;
   if (canvas.width !== Math.round(width * ratio)) {
@@ -382,35 +415,39 @@ function paint(canvas, kind, config, frame, view, cache) {
     canvas.style.height = `${height}px`;
   }
   const ctx = canvas.getContext("2d");
+  const pen = { ctx, c: config.colours || {}, width, height, config, view };
   ctx.setTransform(1, 0, 0, 1, 0, 0);
-  ctx.drawImage(backdrop(cache, kind, width, height, ratio, config, view), 0, 0);
+  ctx.drawImage(backdrop(cache, mode, pen, ratio), 0, 0);
   ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
-  if (kind === "chain3d") drawSpace(ctx, width, height, config, frame, view);
-  else if (kind === "watch") drawWatch(ctx, width, height, config, frame);
-  else drawPlane(ctx, width, height, config, frame);
+  mode.draw(pen, frame);
 }
 
-function orbit(canvas, view, redraw) {
+// One pointerdown handler: take the focus (JupyterLab focuses the notebook on mousedown;
+// the click handler takes it back once the click is over) and, in 3D, start orbiting.
+function pointer(canvas, mode, view, redraw, signal) {
   let last = null;
   canvas.addEventListener("pointerdown", (event) => {
+    canvas.focus();
+    if (!mode.orbits) return;
     last = [event.clientX, event.clientY];
     canvas.setPointerCapture(event.pointerId);
-    canvas.focus();
-  });
+  }, { signal });
+  canvas.addEventListener("click", () => canvas.focus(), { signal });
+  if (!mode.orbits) return;
   canvas.addEventListener("pointermove", (event) => {
     if (!last) return;
     view.yaw -= (event.clientX - last[0]) * 0.01;
     view.pitch = Math.max(-0.2, Math.min(1.5, view.pitch + (event.clientY - last[1]) * 0.01));
     last = [event.clientX, event.clientY];
     redraw();
-  });
+  }, { signal });
   const release = () => { last = null; };
-  canvas.addEventListener("pointerup", release);
-  canvas.addEventListener("pointercancel", release);
+  canvas.addEventListener("pointerup", release, { signal });
+  canvas.addEventListener("pointercancel", release, { signal });
 }
 
 // Each key press (auto-repeats included) moves the target by one step in the kernel.
-function keyboard(canvas, model) {
+function keyboard(canvas, send, signal) {
   let seq = 0;
   canvas.addEventListener("keydown", (event) => {
     const key = KEYS[event.key];
@@ -418,24 +455,29 @@ function keyboard(canvas, model) {
     event.preventDefault();
     event.stopPropagation();
     seq += 1;
-    model.send({ type: "key", key, seq });
-  });
-  // JupyterLab focuses the notebook on mousedown: take the focus back once the click is over.
-  canvas.addEventListener("pointerdown", () => canvas.focus());
-  canvas.addEventListener("click", () => canvas.focus());
+    send({ type: "key", key, seq });
+  }, { signal });
 }
 
-// The readout is for eyes: at most READOUT_HZ text changes a second (the last one
-// always shown), so that a 60 Hz loop does not re-lay out the page every frame.
-const READOUT_HZ = 12;
+// Beat every second, and at once when the page is shown again.
+function heartbeat(send, signal) {
+  const beat = () => send({ type: "beat" });
+  const timer = setInterval(beat, BEAT_MS);
+  document.addEventListener("visibilitychange", () => {
+    if (document.visibilityState === "visible") beat();
+  }, { signal });
+  signal.addEventListener("abort", () => clearInterval(timer));
+}
 
-function readoutWriter(readout) {
+// The readout is for eyes: at most READOUT_HZ text changes a second.
+function readoutWriter(readout, signal) {
   let due = 0, timer = null, text = null;
   const write = () => {
     timer = null;
     if (readout.textContent !== text) readout.textContent = text;
     due = performance.now() + 1000 / READOUT_HZ;
   };
+  signal.addEventListener("abort", () => clearTimeout(timer));
   return (lines) => {
     text = (lines || []).join("   ·   ");
     if (timer !== null || text === readout.textContent) return;
@@ -457,43 +499,59 @@ function bannerWriter(banner) {
   };
 }
 
-// Frames arrive as custom messages and are drawn at once, one paint per message.
-function render({ model, el }) {
+function elements(el, mode, kind) {
   const root = makeElement("div", "ccd-scene", el);
   root.setAttribute("data-lm-suppress-shortcuts", "true");
   root.setAttribute("data-p-suppress-shortcuts", "true");
+  root.dataset.kind = kind;
   const banner = makeElement("div", "ccd-banner", root);
   const canvas = makeElement("canvas", "ccd-canvas", root);
   canvas.tabIndex = 0;
   const readout = makeElement("div", "ccd-readout", root);
-  const hint = makeElement("div", "ccd-hint", root);
+  makeElement("div", "ccd-hint", root).textContent = mode.hint;
+  return { root, banner, canvas, readout };
+}
+
+function render({ model, el }) {
   const kind = model.get("kind");
-  hint.textContent = HINTS[kind] || "";
+  const mode = MODES[kind] || MODES.chain2d;
+  const { root, banner, canvas, readout } = elements(el, mode, kind);
+  const id = Math.random().toString(36).slice(2);
+  const send = (content) => { try { model.send({ ...content, id }); } catch (e) { /* closed */ } };
+  const stop = new AbortController();
   const view = { yaw: -2.2, pitch: 0.42 }, cache = {};
-  const showReadout = readoutWriter(readout), showBanner = bannerWriter(banner);
-  let frame = model.get("first_frame") || {};
-  const redraw = () => {
-    setAttributes(root, kind, frame);
+  const writeAttributes = attributeWriter(root), showBanner = bannerWriter(banner);
+  const showReadout = readoutWriter(readout, stop.signal);
+  let frame = model.get("first_frame") || {}, pending = 0, coloured = null;
+  const draw = () => {
+    pending = 0;
+    const config = model.get("config") || {};
+    if (config !== coloured) { applyColours(root, config.colours || {}); coloured = config; }
+    writeAttributes(frame);
     showBanner(frame.error || "", Boolean(frame.calm));
     showReadout(frame.lines);
-    paint(canvas, kind, model.get("config") || {}, frame, view, cache);
+    paint(canvas, mode, config, frame, view, cache);
   };
+  const schedule = () => { if (!pending) pending = requestAnimationFrame(draw); };
   const onMessage = (msg) => {
-    if (msg && msg.type === "frame" && msg.frame) { frame = msg.frame; redraw(); }
+    if (msg && msg.type === "frame" && msg.frame) { frame = msg.frame; schedule(); }
   };
-  const onFirstFrame = () => { frame = model.get("first_frame") || {}; redraw(); };
-  keyboard(canvas, model);
-  if (kind === "chain3d") orbit(canvas, view, redraw);
+  const onFirstFrame = () => { frame = model.get("first_frame") || {}; schedule(); };
+  keyboard(canvas, send, stop.signal);
+  pointer(canvas, mode, view, schedule, stop.signal);
+  heartbeat(send, stop.signal);
   model.on("msg:custom", onMessage);
   model.on("change:first_frame", onFirstFrame);
-  model.on("change:config", redraw);
-  redraw();
-  model.send({ type: "view", open: true });
+  model.on("change:config", schedule);
+  schedule();
+  send({ type: "view", open: true });
   return () => {
+    stop.abort();
+    cancelAnimationFrame(pending);
     model.off("msg:custom", onMessage);
     model.off("change:first_frame", onFirstFrame);
-    model.off("change:config", redraw);
-    model.send({ type: "view", open: false });
+    model.off("change:config", schedule);
+    send({ type: "view", open: false });
   };
 }
 

@@ -5,6 +5,9 @@ holds it; elsewhere (a teacher reading ``solutions/`` before running it, a stati
 viewer) it falls back on the output's other representations. By default that is
 the widget's ``repr``, a wall of ``VBox(children=(...))``; :class:`OfflineNotice`
 replaces it by one friendly sentence.
+
+It imports neither ipywidgets nor anywidget: the replay (:mod:`ccd.replay`) and the
+live scenes (:mod:`ccd.scenes`) both use it without loading each other.
 """
 
 from __future__ import annotations

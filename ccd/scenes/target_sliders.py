@@ -1,0 +1,110 @@
+"""The target sliders of a chain scene, kept in step with a target the keys move.
+
+The keys move the target t at once (the canvas shows it in the next frame); the
+sliders "target x/y/z" follow *later*, once no key has moved t for
+:data:`SLIDER_QUIET` seconds (or at least every :data:`SLIDER_PERIOD` seconds while a
+key is held): a slider update landing next to a key's frame costs the browser more
+than drawing that frame. A value the browser sends back (the one set here, rounded
+to the slider's step) is not taken for the student's move.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+
+import ipywidgets
+import numpy as np
+
+SLIDER_QUIET = 0.6
+"""The sliders follow the keys' target once no key has moved it for this long (seconds):
+with 0.2 s the key → redraw p90 went from 23 to 55 ms (benchmarks/scene_speed.py)."""
+SLIDER_PERIOD = 3.0
+"""While a key is held, the sliders still follow at least this often (seconds)."""
+SLIDER_STEP = 0.01
+"""The sliders' step; a slider value within half a step of the one last set here is
+that value coming back from the browser (rounded to the step), not the student's move."""
+
+
+class TargetSliders:
+    """One slider per coordinate of the target, and when they must follow the keys.
+
+    Parameters
+    ----------
+    target : sequence of float
+        Where the target starts (2 or 3 coordinates).
+    bound : float
+        The sliders go from −bound to bound.
+    on_move : callable
+        Called with ``(axis, value)`` when the student moves a slider.
+    clock : callable, optional
+        Seconds, monotonic (tests give their own).
+
+    Examples
+    --------
+    >>> moves = []
+    >>> sliders = TargetSliders([1.0, 0.5], 3.0, lambda axis, value: moves.append((axis, value)))
+    >>> sliders.widgets[1].value = -0.5          # the student drags "target y"
+    >>> moves
+    [(1, -0.5)]
+    >>> sliders.follow([1.2, 0.0])               # the scene sets them to its target
+    >>> [s.value for s in sliders.widgets], moves
+    ([1.2, 0.0], [(1, -0.5)])
+    """
+
+    def __init__(self, target: Sequence[float], bound: float,
+                 on_move: Callable[[int, float], None],
+                 clock: Callable[[], float] = time.monotonic) -> None:
+        self.widgets = [
+            ipywidgets.FloatSlider(value=float(np.clip(v, -bound, bound)), min=-bound,
+                                   max=bound, step=SLIDER_STEP, description=f"target {axis}",
+                                   continuous_update=True, readout_format=".2f")
+            for axis, v in zip("xyz", target, strict=False)
+        ]
+        self._set = [slider.value for slider in self.widgets]  # the values set from here
+        self._on_move = on_move
+        self._clock = clock
+        self._setting = False
+        self._behind_since: float | None = None  # behind the keys' target since then
+        self._key_moved_at = 0.0
+        for axis, slider in enumerate(self.widgets):
+            slider.observe(lambda change, axis=axis: self._changed(axis, change["new"]),
+                           names="value")
+
+    @property
+    def behind(self) -> bool:
+        """True while the keys have moved the target since the sliders last followed it."""
+        return self._behind_since is not None
+
+    def keys_moved(self) -> None:
+        """A key has just moved the target: the sliders are behind it from now on."""
+        self._key_moved_at = self._clock()
+        if self._behind_since is None:
+            self._behind_since = self._key_moved_at
+
+    def due(self) -> bool:
+        """True when the sliders, behind, should follow now (the keys are quiet, or the
+        sliders have waited :data:`SLIDER_PERIOD`)."""
+        if self._behind_since is None:
+            return False
+        now = self._clock()
+        return (now - self._key_moved_at >= SLIDER_QUIET
+                or now - self._behind_since >= SLIDER_PERIOD)
+
+    def follow(self, target: Sequence[float], skip: int | None = None) -> None:
+        """Set the sliders to `target` (all but the slider `skip`, which the student holds)."""
+        self._behind_since = None
+        self._setting = True
+        try:
+            for axis, (slider, value) in enumerate(zip(self.widgets, target, strict=True)):
+                if axis != skip:
+                    slider.value = self._set[axis] = float(np.clip(value, slider.min,
+                                                                   slider.max))
+        finally:
+            self._setting = False
+
+    def _changed(self, axis: int, value: float) -> None:
+        if self._setting or abs(value - self._set[axis]) < SLIDER_STEP / 2:
+            return  # the value set from here, echoed: the keys may have moved t since
+        self._set[axis] = value
+        self._on_move(axis, value)

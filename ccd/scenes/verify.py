@@ -1,0 +1,84 @@
+"""After each frame, the chain scene checks the chain itself: the step may break it.
+
+A step can only turn joints, but Python lets it write anything into the chain
+(``chain._points[:] = np.nan``, scaled bar lengths, a moved root). The scene checks
+what every CCD step keeps — finite points, each bar c_i of its length l_i, the root
+q_0 in place — against the lengths and the root it built the chain with, never
+against what the chain says about itself. What the step wrote is read by
+:func:`ccd.values.read_array`, which calls none of its methods.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..values import read_array
+
+TOLERANCE = 1e-6
+"""How far a length or the root may drift (rotations keep them to about 1e-12)."""
+
+
+def chain_problem(chain, lengths: np.ndarray, root: np.ndarray) -> str:
+    """A sentence saying how `chain` is broken, or "" when it is sound.
+
+    Parameters
+    ----------
+    chain : Chain
+        The chain after the student's step.
+    lengths : (n,) array
+        l_0 … l_{n−1}, the lengths the scene built the chain with.
+    root : (d,) array
+        p_0, where the root q_0 was built.
+
+    Examples
+    --------
+    >>> from ccd.chain import Chain
+    >>> chain = Chain.straight([1.0, 1.0])
+    >>> chain_problem(chain, np.array([1.0, 1.0]), np.zeros(2))
+    ''
+    >>> chain._points[2] = np.nan  # as a hostile step could
+    >>> chain_problem(chain, np.array([1.0, 1.0]), np.zeros(2))
+    'the effector e is NaN or infinite'
+    """
+    points, said, directions = (read_array(vars(chain).get(name)).array
+                                for name in ("_points", "_lengths", "_directions"))
+    if points is None or said is None or directions is None:
+        return "the chain's points are no longer numbers"
+    n, dim = len(lengths), len(root)
+    if points.shape != (n + 1, dim) or said.shape != (n,) or directions.shape != (n, dim):
+        return f"the chain no longer has {n} bars in {dim}D"
+    bars = np.diff(points, axis=0)
+    return (_not_finite(points) or _root_moved(points[0], root)
+            or _wrong_length(np.linalg.norm(bars, axis=1), lengths)
+            or _wrong_length(said, lengths, "its bar lengths say ")
+            or _inner_state(bars, directions * said[:, None]))
+
+
+def _name(i: int, n: int) -> str:
+    return "the effector e" if i == n else "the root q_0" if i == 0 else f"the joint q_{i}"
+
+
+def _not_finite(points: np.ndarray) -> str:
+    bad = np.flatnonzero(~np.all(np.isfinite(points), axis=1))
+    return f"{_name(int(bad[0]), len(points) - 1)} is NaN or infinite" if bad.size else ""
+
+
+def _root_moved(point: np.ndarray, root: np.ndarray) -> str:
+    if np.max(np.abs(point - root)) <= TOLERANCE:
+        return ""
+    return f"the root q_0 moved to {np.round(point, 3).tolist()}: it must stay fixed"
+
+
+def _inner_state(bars: np.ndarray, rebuilt: np.ndarray) -> str:
+    if np.all(np.abs(bars - rebuilt) <= TOLERANCE):
+        return ""
+    return "its bar directions no longer match its points"
+
+
+def _wrong_length(found: np.ndarray, lengths: np.ndarray, prefix: str = "") -> str:
+    wrong = np.flatnonzero(np.abs(found - lengths) > TOLERANCE)
+    if not wrong.size:
+        return ""
+    i = int(wrong[0])
+    return (f"{prefix}bar c_{i} has length {found[i]:.3f} instead of {lengths[i]:.3f}: "
+            "a rotation keeps every bar's length")
