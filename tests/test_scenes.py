@@ -610,3 +610,74 @@ def test_after_a_broken_frame_the_fixed_step_plays_on_the_sound_chain():
         scene.press("up")
         scene.press("down")
     assert scene.error is None and scene.distance < 1e-3
+
+
+# ------------------------------------------------------------------ a real kernel survives
+KERNEL_SETUP = '''
+import numpy as np
+from ccd.scenes import ChainScene2D
+
+def play(step):
+    """A scene playing `step`, seen by one (simulated) view, so its frame loop ticks."""
+    scene = ChainScene2D(step, play=False)
+    scene.canvas.receive({"type": "view", "open": True, "id": "kernel-test"})
+    scene.play()
+    return scene
+'''
+HOSTILE_STEPS = {
+    "endless": "while True:\n        pass",
+    "sleeps": "import time\n    time.sleep(30)",
+    "exits": "raise SystemExit(3)",
+    "interrupts": "raise KeyboardInterrupt",
+    "writes_nan": "chain._points[:] = np.nan",
+}
+
+
+@pytest.fixture(scope="module")
+def kernel():
+    """A real ipykernel, driven through jupyter_client as a notebook would drive it."""
+    from jupyter_client.manager import start_new_kernel
+
+    manager, client = start_new_kernel(kernel_name="python3")
+    try:
+        run_cell(client, KERNEL_SETUP)
+        yield manager, client
+    finally:
+        client.stop_channels()
+        manager.shutdown_kernel(now=True)
+
+
+def run_cell(client, code: str, timeout: float = 30.0) -> dict:
+    """Execute `code` as a cell; its reply's content (raises TimeoutError if none)."""
+    return client.execute_interactive(code, timeout=timeout,
+                                      output_hook=lambda message: None)["content"]
+
+
+def evaluate(client, expression: str, timeout: float) -> object:
+    """The value of `expression` in the kernel (a Python literal)."""
+    import ast
+
+    reply = client.execute_interactive("", user_expressions={"value": f"repr({expression})"},
+                                       timeout=timeout, output_hook=lambda message: None)
+    return ast.literal_eval(ast.literal_eval(reply["content"]["user_expressions"]["value"]
+                                             ["data"]["text/plain"]))
+
+
+@pytest.mark.parametrize("name", HOSTILE_STEPS)
+def test_a_hostile_step_leaves_the_kernel_answering_within_5_s(kernel, name):
+    manager, client = kernel
+    body = HOSTILE_STEPS[name]
+    reply = run_cell(client, f"def {name}(chain, target, joint):\n    {body}\n\n"
+                             f"scene_{name} = play({name})")
+    assert reply["status"] == "ok"
+    time.sleep(0.5)  # the frame loop runs the step between cells
+    started = time.monotonic()
+    code, playing, banner = evaluate(
+        client, f"(scene_{name}.error and scene_{name}.error.code, scene_{name}.playing, "
+                f"scene_{name}.banner)", timeout=5.0)
+    assert time.monotonic() - started < 5.0
+    assert manager.is_alive()
+    expected = {"endless": "too_slow", "sleeps": "too_slow", "exits": "exit",
+                "interrupts": "interrupted", "writes_nan": "broken_chain"}[name]
+    assert (code, playing) == (expected, False), banner
+    assert banner.startswith(name)

@@ -78,6 +78,11 @@ class LabServer:
         """
         return f"{self.base_url}/lab/tree/{name}?reset&token={self.token}"
 
+    @property
+    def runtime_dir(self) -> Path:
+        """Where the server writes its kernels' connection files (``kernel-<id>.json``)."""
+        return self.log_path.parent / "runtime"
+
     def log_tail(self, n_chars: int = 3000) -> str:
         """The end of the server's log, for failure messages."""
         try:
@@ -188,6 +193,63 @@ def shutdown_kernels(server: LabServer) -> None:
             pass
 
 
+def kernel_ids(server: LabServer) -> list[str]:
+    """The ids of the server's running kernels."""
+    return [kernel["id"] for kernel in api_get(server, "kernels")]
+
+
+def kernel_client(server: LabServer, kernel_id: str | None = None) -> Any:
+    """A started ``jupyter_client`` blocking client of a kernel of the server (the only
+    one by default), beside JupyterLab's own connection: stop it with ``stop_channels``."""
+    from jupyter_client import BlockingKernelClient
+
+    ids = kernel_ids(server)
+    if kernel_id is None:
+        if len(ids) != 1:
+            raise RuntimeError(f"expected one running kernel, found {len(ids)}")
+        kernel_id = ids[0]
+    client = BlockingKernelClient(connection_file=str(server.runtime_dir
+                                                      / f"kernel-{kernel_id}.json"))
+    client.load_connection_file()
+    client.start_channels()
+    client.wait_for_ready(timeout=30)
+    return client
+
+
+def kernel_eval(client: Any, expression: str, timeout: float = 10.0) -> Any:
+    """Evaluate ``expression`` in the kernel (a Python literal answer: numbers, strings,
+    tuples, lists, dicts); raise ``TimeoutError`` if the kernel does not answer in time."""
+    import ast
+
+    reply = client.execute_interactive(
+        "", user_expressions={"value": f"repr({expression})"}, timeout=timeout,
+        store_history=False,
+        output_hook=lambda message: None)
+    value = reply["content"]["user_expressions"]["value"]
+    if value.get("status") != "ok":
+        raise RuntimeError(f"{expression!r} failed in the kernel: {value}")
+    return ast.literal_eval(ast.literal_eval(value["data"]["text/plain"]))
+
+
+def kernel_process(server: LabServer) -> Any:
+    """The ``psutil.Process`` of the server's only kernel (to read its CPU time)."""
+    import psutil
+
+    kernels = [child for child in psutil.Process(server.process.pid).children(recursive=True)
+               if "ipykernel" in " ".join(child.cmdline())]
+    if len(kernels) != 1:
+        raise RuntimeError(f"expected one kernel process, found {len(kernels)}")
+    return kernels[0]
+
+
+def cpu_percent(process: Any, seconds: float) -> float:
+    """The share of one core `process` used over the next `seconds` (100 = one core)."""
+    start = process.cpu_times()
+    time.sleep(seconds)
+    end = process.cpu_times()
+    return 100.0 * ((end.user - start.user) + (end.system - start.system)) / seconds
+
+
 def stop_lab(server: LabServer, timeout: float = 15.0) -> None:
     """Stop the server: terminate, wait up to ``timeout``, then kill."""
     if server.process.poll() is not None:
@@ -198,6 +260,22 @@ def stop_lab(server: LabServer, timeout: float = 15.0) -> None:
     except subprocess.TimeoutExpired:
         server.process.kill()
         server.process.wait(timeout=timeout)
+
+
+def write_notebook(root: Path, name: str, sources: list[str]) -> str:
+    """Write a notebook of code cells (after a title) as ``root/harness/name``; return
+    its name relative to ``root``."""
+    import nbformat
+    from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+
+    cells = [new_markdown_cell("# harness check"), *map(new_code_cell, sources)]
+    notebook = new_notebook(cells=cells)
+    notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                       "language": "python"}
+    path = root / "harness" / name
+    path.parent.mkdir(parents=True, exist_ok=True)
+    nbformat.write(notebook, path)
+    return f"harness/{name}"
 
 
 def copy_notebook(source: Path, root_dir: Path, name: str) -> str:

@@ -1,17 +1,14 @@
 """The browser harness itself: it must see errors and cells that did not run.
 
-Notebooks are generated with nbformat straight into the server's root dir, so these
+Notebooks are generated (``lab.write_notebook``) straight into the server's root dir, so these
 tests do not depend on the course's notebooks.
 """
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any
 
-import nbformat
 import pytest
-from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
 
 from . import jupyterlab as lab
 
@@ -30,22 +27,10 @@ JS_ERROR = """from IPython.display import Javascript
 Javascript("console.error('deliberate console error')")"""
 
 
-def write_notebook(root: Path, name: str, sources: list[str]) -> str:
-    """Write a notebook of code cells (after a title) under ``root``; return its name."""
-    cells = [new_markdown_cell("# harness check"), *map(new_code_cell, sources)]
-    notebook = new_notebook(cells=cells)
-    notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
-                                       "language": "python"}
-    path = root / "harness" / name
-    path.parent.mkdir(parents=True, exist_ok=True)
-    nbformat.write(notebook, path)
-    return f"harness/{name}"
-
-
 def test_errors_are_reported(page: Any, lab_server: lab.LabServer,
                              console_log: lab.ConsoleLog) -> None:
     """stderr, broken or missing widgets, console errors and tracebacks are reported."""
-    name = write_notebook(lab_server.root_dir, "errors.ipynb", [
+    name = lab.write_notebook(lab_server.root_dir, "errors.ipynb", [
         "import sys; print('deliberate stderr', file=sys.stderr)",
         MISSING_WIDGET,
         BROKEN_VIEW,
@@ -66,7 +51,7 @@ def test_errors_are_reported(page: Any, lab_server: lab.LabServer,
 def test_unexecuted_cells_are_detected(page: Any, lab_server: lab.LabServer,
                                        console_log: lab.ConsoleLog) -> None:
     """Before Run All every code cell counts as unexecuted; after it, none does."""
-    name = write_notebook(lab_server.root_dir, "clean.ipynb",
+    name = lab.write_notebook(lab_server.root_dir, "clean.ipynb",
                           ["import ipywidgets as w", "w.FloatSlider(description='target x')",
                            "print('ok')"])
     lab.open_notebook(page, lab_server, name)
@@ -79,7 +64,7 @@ def test_unexecuted_cells_are_detected(page: Any, lab_server: lab.LabServer,
 
 def test_dropped_run_all_is_retried(page: Any, lab_server: lab.LabServer) -> None:
     """A Run All that runs nothing (seen after a fresh start) is detected and reissued."""
-    name = write_notebook(lab_server.root_dir, "dropped.ipynb", ["a = 1", "b = a + 1"])
+    name = lab.write_notebook(lab_server.root_dir, "dropped.ipynb", ["a = 1", "b = a + 1"])
     lab.open_notebook(page, lab_server, name)
     issued: list[int] = []
 
