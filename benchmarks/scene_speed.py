@@ -18,40 +18,47 @@ Measured for each:
   the page reads, once per frame, what the canvas shows: for ours and the floor, the
   key sequence number that the drawn frame answers (``data-keys``, written by the draw
   itself: cheap, and exact even while the loop keeps drawing); for ipympl, whose
-  drawing we do not own, a hash of the canvas pixels. ``--cross-check`` also measures
-  ChainScene2D with the pixel detector, to show the detectors agree;
+  drawing we do not own, a hash of the canvas pixels. A scene that draws in an
+  animation frame callback (ours) draws after that loop's read of the same frame: a
+  MutationObserver on ``data-keys`` dates such a draw to the frame it is painted in.
+  ``--cross-check`` also measures ChainScene2D with the pixel detector (which sees such
+  a draw one frame late);
 - redraws/s: animation frames whose canvas changed, per second, while held keys
-  (auto-repeat at 30 Hz) keep the target moving; and the kernel's frame loop rate.
+  (auto-repeat at 30 Hz) keep the target moving; and the kernel's frame loop rate;
+- the kernel's CPU (% of one core) while the scene rests (the chain converged, the
+  target still, the page open), then once the page is closed (no view any more).
 
-Run: ``/work/venv/bin/python benchmarks/scene_speed.py [--presses N] [--only NAME ...]``
-(about 2 minutes; the server and the browser are stopped at the end).
+JupyterLab and Chromium are driven by the browser tests' harness,
+``tests/browser/jupyterlab.py``. Run from the repository's root:
+``python -m benchmarks.scene_speed [--presses N] [--only NAME ...]`` (about 3 minutes;
+the server and the browser are stopped at the end).
 """
 
 from __future__ import annotations
 
 import argparse
-import contextlib
-import json
 import os
-import secrets
-import socket
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
-import urllib.request
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import nbformat
 
-CHROMIUM = "/usr/bin/chromium"
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync", "--no-first-run"]
+from tests.browser import jupyterlab as lab
+
 PRESSES = 40
 ROUNDS = 2
-GOAL = {"median_ms": 25.0, "p90_ms": 45.0, "fps": 50.0}
+GOAL = {"median_ms": 25.0, "p90_ms": 45.0, "fps": 50.0, "rest_cpu": 1.0}
+STILL_WAIT = 3.0
+"""Seconds left to the scene to converge and rest before its CPU is read."""
+GONE_WAIT = 4.5
+"""Seconds after the page is closed before the kernel's CPU is read (a view silent for
+3 s is gone)."""
+CPU_SECONDS = 5.0
+"""Seconds over which the kernel's CPU is read."""
 
 STEPS = '''\
 import numpy as np
@@ -212,105 +219,15 @@ def notebook(subject: Subject) -> nbformat.NotebookNode:
     return nb
 
 
-# --------------------------------------------------------------------- JupyterLab
-@dataclass
-class Lab:
-    """A running JupyterLab server."""
-
-    process: subprocess.Popen
-    url: str
-    token: str
-    root: Path
-
-    def notebook_url(self, name: str) -> str:
-        return f"{self.url}/lab/tree/{name}?token={self.token}&reset"
-
-    def api(self, path: str, method: str = "GET"):
-        request = urllib.request.Request(f"{self.url}/api/{path}?token={self.token}",
-                                         method=method)
-        with urllib.request.urlopen(request, timeout=10) as response:
-            body = response.read()
-        return json.loads(body) if body else None
-
-    def shutdown_kernels(self) -> None:
-        for kernel in self.api("kernels"):
-            with contextlib.suppress(OSError):
-                self.api(f"kernels/{kernel['id']}", method="DELETE")
-
-
-def free_port() -> int:
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        return sock.getsockname()[1]
-
-
-@contextlib.contextmanager
-def jupyter_lab(root: Path):
-    """Run JupyterLab on a free port of 127.0.0.1 in `root`; stop it on exit."""
-    port, token = free_port(), secrets.token_hex(16)
-    command = [str(Path(sys.executable).parent / "jupyter-lab"), "--no-browser", "--allow-root",
-               "--ServerApp.ip=127.0.0.1", f"--ServerApp.port={port}",
-               f"--ServerApp.token={token}", f"--ServerApp.root_dir={root}",
-               "--LabApp.expose_app_in_browser=True", "--LabApp.news_url=",
-               "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate"]
-    log = open(root / "lab.log", "w")
-    process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, cwd=root)
-    lab = Lab(process, f"http://127.0.0.1:{port}", token, root)
-    try:
-        wait_for_server(lab)
-        yield lab
-    finally:
-        process.terminate()
-        with contextlib.suppress(subprocess.TimeoutExpired):
-            process.wait(timeout=10)
-        if process.poll() is None:
-            process.kill()
-        log.close()
-
-
-def wait_for_server(lab: Lab, timeout: float = 60.0) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        with contextlib.suppress(OSError):
-            with urllib.request.urlopen(f"{lab.url}/api/status?token={lab.token}", timeout=2):
-                return
-        if lab.process.poll() is not None:
-            raise RuntimeError(f"JupyterLab exited: see {lab.root / 'lab.log'}")
-        time.sleep(0.3)
-    raise RuntimeError("JupyterLab did not start in time")
-
-
 # --------------------------------------------------------------------- the page
-KERNEL_IDLE = """() => {
-  const status = [...document.querySelectorAll('.jp-StatusBar-TextItem, .jp-KernelStatus')]
-    .map(e => e.textContent).join(' ');
-  return status.includes('Idle');
-}"""
-CELLS_RAN = """() => {
-  const prompts = [...document.querySelectorAll('.jp-CodeCell .jp-InputArea-prompt')];
-  return prompts.length > 0 && prompts.every(p => /\\[\\d+\\]/.test(p.textContent));
-}"""
-
-
-def run_all(page, timeout: float = 60.0) -> None:
-    """Run every cell, again if a fresh JupyterLab left them unexecuted."""
-    page.wait_for_selector(".jp-Notebook .jp-CodeCell", timeout=60000)
-    page.wait_for_function(KERNEL_IDLE, timeout=60000)
-    for _attempt in range(3):
-        page.evaluate("() => window.jupyterapp.commands.execute('runmenu:run-all')")
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            page.wait_for_timeout(500)
-            if page.evaluate(CELLS_RAN) and page.evaluate(KERNEL_IDLE):
-                return
-        page.wait_for_timeout(1000)
-    raise RuntimeError("the notebook's cells did not run")
-
-
-def open_notebook(browser, lab: Lab, name: str, width: int = 1300, height: int = 1000):
+def open_notebook(browser, server: lab.LabServer, name: str, width: int = 1300,
+                  height: int = 1000):
+    """A new page showing notebook `name`, all its cells run (the harness's Run All)."""
     page = browser.new_page(viewport={"width": width, "height": height})
-    page.goto(lab.notebook_url(name))
-    run_all(page)
+    lab.open_notebook(page, server, name)
+    result = lab.run_all(page)
+    if result.unexecuted:
+        raise RuntimeError(f"cells {result.unexecuted} of {name} did not run")
     return page
 
 
@@ -340,15 +257,24 @@ WATCHER = """([canvas, root]) => {
   if (window.__watch) window.__watch.stop = true;
   const [key, shown] = read();
   const w = { key, shown, t0: null, latencies: [], changes: 0, changedAt: performance.now(),
-              record: true, stop: false, d0: null, drawn: [] };
+              record: true, stop: false, d0: null, drawn: [], pressedAt: null,
+              frameAt: 0, inFrame: false, read };
   window.__watch = w;
   if (root) {
     // The moment the draw itself runs: it writes data-keys right after drawing the
-    // canvas, and a MutationObserver sees it before the browser paints the frame.
+    // canvas, and a MutationObserver sees it before the browser paints the frame. A
+    // draw run by an animation frame callback (after this loop's own, in the same frame)
+    // is painted in that frame: it is on screen at that frame's time.
     if (window.__drawObserver) window.__drawObserver.disconnect();
     window.__drawObserver = new MutationObserver(() => {
-      const v = window.__watch;
-      if (v.d0 !== null) { v.drawn.push(performance.now() - v.d0); v.d0 = null; }
+      const v = window.__watch, k = root.dataset.keys;
+      if (v.d0 !== null && k !== v.pressedAt) {
+        v.drawn.push(performance.now() - v.d0); v.d0 = null;
+      }
+      if (v.inFrame && k !== v.key) {
+        v.key = k;
+        if (v.t0 !== null) { v.latencies.push(v.frameAt - v.t0); v.t0 = null; }
+      }
     });
     window.__drawObserver.observe(root, { attributes: true, attributeFilter: ['data-keys'] });
   }
@@ -356,12 +282,18 @@ WATCHER = """([canvas, root]) => {
     window.__keyListener = true;
     window.addEventListener('keydown', () => {
       const v = window.__watch;
-      if (v.record && v.t0 === null) { v.t0 = performance.now(); v.d0 = v.t0; }
+      if (v.record && v.t0 === null) {
+        v.t0 = performance.now(); v.d0 = v.t0; v.pressedAt = v.read()[0];
+      }
     }, true);
   }
+  // inFrame: from this loop's callback to the first task after the frame's rendering.
+  const after = new MessageChannel();
+  after.port1.onmessage = () => { w.inFrame = false; };
   const loop = () => {
     if (w.stop) return;
     const now = performance.now(), [k, s] = read();
+    w.frameAt = now; w.inFrame = true; after.port2.postMessage(0);
     if (s !== w.shown) { w.shown = s; w.changes += 1; w.changedAt = now; }
     if (k !== w.key) {
       w.key = k;
@@ -458,6 +390,8 @@ class Row:
     fps: list[float]
     loop_fps: list[float] | None
     drawn: list[float] = field(default_factory=list)
+    rest_cpu: list[float] = field(default_factory=list)
+    closed_cpu: list[float] = field(default_factory=list)
 
     @property
     def median(self) -> float:
@@ -483,33 +417,53 @@ class Row:
     def loop(self) -> float | None:
         return statistics.mean(self.loop_fps) if self.loop_fps else None
 
+    @property
+    def resting(self) -> float | None:
+        return statistics.mean(self.rest_cpu) if self.rest_cpu else None
 
-def measure(browser, lab: Lab, subject: Subject, presses: int, cross_check: bool) -> list[Row]:
+    @property
+    def closed(self) -> float | None:
+        return statistics.mean(self.closed_cpu) if self.closed_cpu else None
+
+
+def kernel_cpu(server: lab.LabServer, wait: float) -> float:
+    """The kernel's CPU (% of one core) over :data:`CPU_SECONDS`, after `wait` seconds."""
+    time.sleep(wait)
+    return lab.cpu_percent(lab.kernel_process(server), CPU_SECONDS)
+
+
+def measure(browser, server: lab.LabServer, subject: Subject, presses: int,
+            cross_check: bool) -> list[Row]:
     """Open `subject` alone in a fresh page and kernel, measure it, close both."""
     name = subject.name.replace(" ", "_") + ".ipynb"
-    nbformat.write(notebook(subject), lab.root / name)
+    nbformat.write(notebook(subject), server.root_dir / name)
     started = time.monotonic()
-    page = open_notebook(browser, lab, name)
+    page = open_notebook(browser, server, name)
     try:
         page.wait_for_selector(subject.canvas, timeout=30000)
         page.wait_for_timeout(500)
         opened = time.monotonic()
         latencies, drawn = measure_latency(page, subject, presses)
         fps = measure_fps(page, subject)
-        rows = [Row(subject.name, subject.detector, latencies, [fps["redraws"]],
-                    [fps["loop"]] if subject.root else None, drawn)]
+        row = Row(subject.name, subject.detector, latencies, [fps["redraws"]],
+                  [fps["loop"]] if subject.root else None, drawn)
+        rows = [row]
         if cross_check and subject.root:
             pixels = Subject(subject.name + " (px)", subject.cell, subject.canvas,
                              subject.focus, None, subject.ours)
             settle(page, timeout_ms=3000)
             rows.append(Row(pixels.name, pixels.detector,
                             measure_latency(page, pixels, presses)[0], [], None))
+        row.rest_cpu.append(kernel_cpu(server, STILL_WAIT))
+        page.close()
+        row.closed_cpu.append(kernel_cpu(server, GONE_WAIT))
         print(f"  {subject.name}: opened in {opened - started:.0f} s, measured in "
               f"{time.monotonic() - opened:.0f} s", file=sys.stderr)
         return rows
     finally:
-        page.close()
-        lab.shutdown_kernels()
+        if not page.is_closed():
+            page.close()
+        lab.shutdown_kernels(server)
 
 
 def merge(rows: list[Row]) -> list[Row]:
@@ -522,6 +476,8 @@ def merge(rows: list[Row]) -> list[Row]:
         into.latencies += row.latencies
         into.drawn += row.drawn
         into.fps += row.fps
+        into.rest_cpu += row.rest_cpu
+        into.closed_cpu += row.closed_cpu
         if row.loop_fps is not None:
             into.loop_fps = (into.loop_fps or []) + row.loop_fps
     return list(merged.values())
@@ -532,9 +488,9 @@ def print_table(rows: list[Row]) -> None:
     floor = next((r for r in rows if r.name == "minimal floor"), None)
     print(f"\n{'subject':<20}{'presses':>8}{'drawn':>7}{'p90':>6}{'screen':>8}{'p90':>6}"
           f"{'redraws/s':>10}{'loop fps':>9}{'- floor':>9}{'base/ours':>10}{'ours/base':>10}"
-          "  detected by")
+          f"{'rest':>7}{'closed':>7}  detected by")
     print(f"{'':<20}{'':>8}{'ms':>7}{'ms':>6}{'ms':>8}{'ms':>6}{'':>10}{'':>9}{'ms':>9}"
-          f"{'latency':>10}{'redraws':>10}")
+          f"{'latency':>10}{'redraws':>10}{'CPU %':>7}{'CPU %':>7}")
     for row in rows:
         redraws, loop = row.redraws, row.loop
         cells = [f"{redraws:.1f}" if redraws is not None else "—",
@@ -544,15 +500,20 @@ def print_table(rows: list[Row]) -> None:
                  f"{redraws / base.redraws:.1f}" if base and redraws is not None else "—"]
         drawn = (f"{row.drawn_median:>7.1f}{row.drawn_p90:>6.1f}" if row.drawn
                  else f"{'—':>7}{'—':>6}")
+        cpu = "".join(f"{value:>7.1f}" if value is not None else f"{'—':>7}"
+                      for value in (row.resting, row.closed))
         print(f"{row.name:<20}{len(row.latencies):>8}{drawn}{row.median:>8.1f}{row.p90:>6.1f}"
-              f"{cells[0]:>10}{cells[1]:>9}{cells[2]:>9}{cells[3]:>10}{cells[4]:>10}"
+              f"{cells[0]:>10}{cells[1]:>9}{cells[2]:>9}{cells[3]:>10}{cells[4]:>10}{cpu}"
               f"  {row.detector}")
     print(f"goal: median <= {GOAL['median_ms']:.0f} ms, p90 <= {GOAL['p90_ms']:.0f} ms, "
-          f"frame loop >= {GOAL['fps']:.0f} frames/s.\n"
+          f"frame loop >= {GOAL['fps']:.0f} frames/s, resting kernel < {GOAL['rest_cpu']:.0f} %"
+          " of a core.\n"
           "drawn: real key press -> the scene's draw of the answer has run (a MutationObserver "
           "on data-keys);\nscreen: key press -> first animation frame showing it; '- floor': "
           "screen median minus the floor's;\nredraws/s: animation frames whose canvas changed "
-          "while keys are held (auto-repeat 30 Hz); loop fps: steps of the kernel's frame loop.")
+          "while keys are held (auto-repeat 30 Hz); loop fps: steps of the kernel's frame loop;\n"
+          "rest / closed CPU %: the kernel's share of one core, the scene still and its page "
+          "open / the page closed.")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -575,16 +536,22 @@ def main(argv: list[str] | None = None) -> int:
     per_round = max(1, -(-args.presses // args.rounds))
     started, load = time.monotonic(), os.getloadavg()[0]
     rows: list[Row] = []
-    with tempfile.TemporaryDirectory() as tmp, jupyter_lab(Path(tmp)) as lab:
-        with sync_playwright() as p:
-            browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-            try:
-                for _round in range(args.rounds):
-                    for subject in subjects:
-                        rows += measure(browser, lab, subject, per_round,
-                                        args.cross_check and subject.name == "ChainScene2D")
-            finally:
-                browser.close()
+    with tempfile.TemporaryDirectory() as tmp:
+        root = Path(tmp) / "root"
+        root.mkdir()
+        server = lab.start_lab(root, Path(tmp) / "state")
+        try:
+            with sync_playwright() as p:
+                browser = lab.launch_chromium(p)
+                try:
+                    for _round in range(args.rounds):
+                        for subject in subjects:
+                            rows += measure(browser, server, subject, per_round,
+                                            args.cross_check and subject.name == "ChainScene2D")
+                finally:
+                    browser.close()
+        finally:
+            lab.stop_lab(server)
     print_table(merge(rows))
     print(f"(measured in {time.monotonic() - started:.0f} s: {args.rounds} rounds, each "
           f"subject alone in a fresh page and kernel; load average {load:.1f} -> "
