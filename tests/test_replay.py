@@ -112,3 +112,12 @@ def test_importing_the_replay_loads_no_scene_and_no_anywidget():
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                             check=True)
     assert result.stdout.strip() == "[]"
+
+
+def test_replay_step_stops_an_endless_step():
+    def endless(chain, target, joint):
+        while True:
+            pass
+
+    widget = replay_step(endless, Chain.straight([1.0, 1.0]), (1.0, 1.0))
+    assert isinstance(widget, widgets.HTML) and "ran longer than its time limit" in widget.value

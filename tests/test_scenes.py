@@ -561,6 +561,10 @@ def writes_garbage(chain, target, joint):
     chain._points = "garbage"
 
 
+def zeroes_directions(chain, target, joint):
+    chain._directions[:] = 0.0
+
+
 @pytest.mark.parametrize("step, code, says", [
     (endless, "too_slow", "ran longer than its time limit"),
     (sleeps, "too_slow", "ran longer than its time limit"),
@@ -584,6 +588,7 @@ def test_a_step_that_never_returns_or_raises_anything_pauses_the_scene(step, cod
     (scales_lengths, "bar c_3 has length 0.800 instead of 0.400"),
     (moves_the_root, "the root q_0 moved to [1.0, 1.0, 1.0]"),
     (writes_garbage, "the chain's points are no longer numbers"),
+    (zeroes_directions, "its bar directions no longer match its points"),
 ])
 def test_a_step_that_breaks_the_chain_pauses_with_the_chain_as_before(step, says):
     scene = ChainScene3D(step, play=True) if step is moves_the_root else ChainScene2D(step)
@@ -681,3 +686,39 @@ def test_a_hostile_step_leaves_the_kernel_answering_within_5_s(kernel, name):
                 "interrupts": "interrupted", "writes_nan": "broken_chain"}[name]
     assert (code, playing) == (expected, False), banner
     assert banner.startswith(name)
+
+
+def forever(*args):
+    while True:
+        pass
+
+
+@pytest.mark.parametrize("make", [
+    lambda: WatchScene(forever),
+    lambda: WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]), forever).set_time(2, 30),
+    lambda: TeachPanel(forever, [1.0, 1.0]),
+])
+def test_the_watch_and_the_teach_panel_stop_an_endless_function(make):
+    started = time.monotonic()
+    make()
+    assert time.monotonic() - started < 2.0
+
+
+def test_an_endless_function_is_named_on_the_panels_banner():
+    panel = TeachPanel(forever, [1.0, 1.0])
+    assert panel.error.code == "too_slow" and panel.banner.startswith("forever ran longer")
+    watch = WatchScene(forever)
+    assert watch.error.code == "too_slow" and watch.tip is None
+
+
+def test_a_callback_that_fails_pauses_the_scene_with_a_banner_and_raises_nothing():
+    scene = watched(ChainScene2D(reference_step_2d, play=True))
+
+    def broken_send(content, buffers=None):
+        raise RuntimeError("the comm is gone")
+
+    scene.canvas.send = broken_send
+    scene.press("up")  # the frame cannot be sent: the scene stops, nothing escapes
+    assert not scene.playing and scene.error.code == "scene"
+    assert scene.banner == ("the scene hit an unexpected problem: "
+                            "RuntimeError: the comm is gone")

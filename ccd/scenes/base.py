@@ -127,7 +127,10 @@ def guarded(method: Callable) -> Callable:
         try:
             return method(self, *args, **kwargs)
         except BaseException as exc:  # a callback must never fail silently
-            self._internal_error(exc)
+            try:
+                self._internal_error(exc)
+            except BaseException:  # not even the banner can be shown: keep the kernel going
+                pass
             return None
 
     return wrapper
@@ -173,12 +176,14 @@ class Scene(OfflineNotice, ipywidgets.VBox):
         self.canvas.show(frame)
 
     def _internal_error(self, exc: BaseException) -> None:
-        self.error = scene_error("the scene", "scene", "the scene hit an unexpected problem: "
-                                 f"{type(exc).__name__}: {exc}")
+        error = scene_error("the scene", "scene", "the scene hit an unexpected problem: "
+                            f"{type(exc).__name__}: {exc}")
         try:
             self._redraw()
-        except Exception:  # drawing itself failed: keep the banner only
-            self.canvas.show(dict(self.canvas.frame, error=self.banner))
+        except Exception:  # drawing itself failed: the banner alone will say it
+            pass
+        self.error = error
+        self.canvas.show(dict(self.canvas.frame, error=self.banner, calm=False))
 
     def _redraw(self) -> None:
         """Send the current state to the canvas (subclasses)."""

@@ -114,7 +114,7 @@ class ChainScene(Scene):
     @property
     def distance(self) -> float:
         """|p_e p_t|, the distance from the effector to the target."""
-        return float(np.linalg.norm(self._target - self.chain.points[-1]))
+        return self.chain.distance_to(self._target)
 
     def play(self) -> None:
         """Start the frame loop, with the latest definition of the step (see

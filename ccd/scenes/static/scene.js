@@ -387,11 +387,12 @@ function applyColours(root, colours) {
 }
 
 // What does not move between frames (grid, axes, dial; the 3D ground for one orbit
-// position) is drawn once into an offscreen canvas, then copied at each draw.
+// position) is drawn once into an offscreen canvas, then copied at each draw. It is
+// drawn again when the config, the size, the pixel ratio or (3D) the orbit changes.
 function backdrop(cache, mode, pen, ratio) {
-  const key = JSON.stringify([pen.width, pen.height, ratio, pen.config,
-    mode.orbits ? [pen.view.yaw, pen.view.pitch] : null]);
-  if (cache.key !== key) {
+  const key = [pen.config, pen.width, pen.height, ratio,
+    mode.orbits ? pen.view.yaw : 0, mode.orbits ? pen.view.pitch : 0];
+  if (!cache.key || key.some((value, i) => value !== cache.key[i])) {
     cache.canvas = cache.canvas || document.createElement("canvas");
     cache.canvas.width = Math.round(pen.width * ratio);
     cache.canvas.height = Math.round(pen.height * ratio);
