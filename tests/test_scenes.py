@@ -545,24 +545,24 @@ def raises_base_exception(chain, target, joint):
 
 
 def writes_nan(chain, target, joint):
-    chain._points[:] = np.nan
+    chain._points[:] = np.nan  # breaks the chain
 
 
 def scales_lengths(chain, target, joint):
-    chain._lengths *= 2
+    chain._lengths *= 2  # breaks the chain
     chain.rotate_around(joint, 0.1)
 
 
 def moves_the_root(chain, target, joint):
-    chain._points += 1.0
+    chain._points += 1.0  # breaks the chain
 
 
 def writes_garbage(chain, target, joint):
-    chain._points = "garbage"
+    chain._points = "garbage"  # breaks the chain
 
 
 def zeroes_directions(chain, target, joint):
-    chain._directions[:] = 0.0
+    chain._directions[:] = 0.0  # breaks the chain
 
 
 @pytest.mark.parametrize("step, code, says", [
@@ -596,6 +596,8 @@ def test_a_step_that_breaks_the_chain_pauses_with_the_chain_as_before(step, says
     assert not scene.playing and scene.error.code == "broken_chain"
     assert scene.banner.startswith(f"{step.__name__} broke the chain: ")
     assert says in scene.banner
+    assert scene.error.line.endswith("# breaks the chain")
+    assert scene.banner.endswith(f"At line {scene.error.line_number}: {scene.error.line}")
     np.testing.assert_allclose(scene.chain.points[:, 0], [0.0, 1.0, 1.8, 2.4, 2.8])
     assert np.all(np.isfinite(scene.canvas.frame["points"]))
 

@@ -47,8 +47,10 @@ def latest_definition(function: Callable) -> Callable:
     return current if callable(current) else function
 
 
-def scene_error(function: Callable | str, code: str, sentence: str) -> StudentError:
-    """An error the scene found in what the student's `function` did (no traceback).
+def scene_error(function: Callable | str, code: str, sentence: str,
+                line_number: int | None = None, line: str = "") -> StudentError:
+    """An error the scene found in what the student's `function` did (no traceback),
+    with the student's line when the scene could find it.
 
     Examples
     --------
@@ -56,7 +58,8 @@ def scene_error(function: Callable | str, code: str, sentence: str) -> StudentEr
     True
     """
     name = function if isinstance(function, str) else function_name(function)
-    return StudentError(function=name, code=code, exception=sentence)
+    return StudentError(function=name, code=code, exception=sentence,
+                        line_number=line_number, line=line)
 
 
 def banner_text(error: StudentError | None) -> str:
@@ -66,12 +69,17 @@ def banner_text(error: StudentError | None) -> str:
     --------
     >>> banner_text(scene_error("fk", "wrong_length", "bar c_0 has length 2"))
     'bar c_0 has length 2'
+    >>> banner_text(scene_error("step", "broken_chain", "q_1 is NaN.", 3, "chain._points[1] = 0"))
+    'q_1 is NaN. At line 3: chain._points[1] = 0'
     >>> banner_text(None)
     ''
     """
     if error is None:
         return ""
-    return error.exception if error.code in SCENE_CODES else error.summary
+    if error.code not in SCENE_CODES:
+        return error.summary
+    where = f" At line {error.line_number}: {error.line}" if error.line_number else ""
+    return error.exception + where
 
 
 def function_name(function: Callable) -> str:

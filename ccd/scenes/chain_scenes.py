@@ -30,7 +30,7 @@ from ..sandbox import StudentError, call_student
 from .base import Scene, function_name, guarded, latest_definition, scene_error
 from .loop import FrameLoop
 from .target_sliders import SLIDER_QUIET, TargetSliders
-from .verify import chain_problem
+from .verify import LockedChain, chain_problem
 
 KEY_STEP = 0.05
 """How far one key press moves the target."""
@@ -183,13 +183,19 @@ class ChainScene(Scene):
         self._redraw()
 
     def _broken(self, chain: Chain) -> StudentError | None:
-        """The error of a step that broke `chain` (the scene keeps its own), or None."""
+        """The error of a step that broke `chain` (the scene keeps its own), or None.
+
+        The step is run once more on a locked copy of the scene's chain, where writing
+        into the chain raises: its error names the student's line that did it."""
         problem = chain_problem(chain, self._lengths, self._root)
         if not problem:
             return None
+        again = call_student(self._step, LockedChain.of(self.chain), self._target.copy(),
+                             chain.n_joints - 1, limit=STEP_LIMIT)
+        number, line = (again.error.line_number, again.error.line) if again.error else (None, "")
         return scene_error(self._step, "broken_chain",
                            f"{function_name(self._step)} broke the chain: {problem}. The scene "
-                           "shows the chain as it was before this frame.")
+                           "shows the chain as it was before this frame.", number, line)
 
     @guarded
     def _tick(self) -> None:

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..chain import Chain
 from ..values import read_array
 
 TOLERANCE = 1e-6
@@ -82,3 +83,54 @@ def _wrong_length(found: np.ndarray, lengths: np.ndarray, prefix: str = "") -> s
     i = int(wrong[0])
     return (f"{prefix}bar c_{i} has length {found[i]:.3f} instead of {lengths[i]:.3f}: "
             "a rotation keeps every bar's length")
+
+
+
+class LockedChain(Chain):
+    """A copy of a chain that only its own rotations may change.
+
+    Its arrays are read-only and its attributes cannot be replaced, except inside
+    :meth:`rotate_around`: a step that writes into the chain raises there, at its own
+    line. The chain scene runs a step that broke its chain once more on such a copy, to
+    name that line.
+
+    Examples
+    --------
+    >>> chain = LockedChain.of(Chain.straight([1.0, 1.0]))
+    >>> chain.rotate_around(0, np.pi / 2)
+    >>> np.round(chain.effector, 12)
+    array([0., 2.])
+    >>> chain._points[:] = np.nan
+    Traceback (most recent call last):
+    ...
+    ValueError: assignment destination is read-only
+    """
+
+    _ARRAYS = ("_root", "_lengths", "_directions", "_points")
+
+    @classmethod
+    def of(cls, chain: Chain) -> LockedChain:
+        """A locked copy of `chain`."""
+        twin = chain.copy()
+        twin.__class__ = cls
+        twin._writeable(False)
+        return twin
+
+    def rotate_around(self, i: int, angle: float, axis=None) -> None:
+        """As :meth:`Chain.rotate_around`."""
+        self._writeable(True)
+        try:
+            super().rotate_around(i, angle, axis)
+        finally:
+            self._writeable(False)
+
+    def __setattr__(self, name: str, value) -> None:
+        if name in self._ARRAYS and not self.__dict__.get("_open", False):
+            raise AttributeError(f"chain.{name} belongs to the chain: a CCD step only turns "
+                                 "joints, with chain.rotate_around")
+        object.__setattr__(self, name, value)
+
+    def _writeable(self, open_: bool) -> None:
+        object.__setattr__(self, "_open", open_)
+        for name in self._ARRAYS:
+            self.__dict__[name].flags.writeable = open_
