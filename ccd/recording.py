@@ -61,3 +61,33 @@ class RecordingChain(Chain):
         twin = super().copy()
         twin.rotations = list(self.rotations)
         return twin
+
+
+def replayed(start, rotations) -> list[Rotation] | None:
+    """The rotations `rotations` made again from the points `start`, geometry recomputed.
+
+    Only the joint, angle and axis of each record are read; the points before and after
+    each turn are computed here, on a chain of our own. None when a record cannot be
+    replayed (it was not made by :meth:`RecordingChain.rotate_around`).
+
+    Examples
+    --------
+    >>> chain = RecordingChain.straight([1.0, 1.0])
+    >>> chain.rotate_around(0, np.pi / 2)
+    >>> np.round(replayed([[0, 0], [1, 0], [2, 0]], chain.rotations)[-1].after, 12)
+    array([[0., 0.],
+           [0., 1.],
+           [0., 2.]])
+    >>> replayed([[0, 0], [1, 0]], ["not a rotation"]) is None
+    True
+    """
+    chain, made = RecordingChain(np.array(start, dtype=float)), []
+    try:
+        for record in list(rotations)[:1000]:
+            if type(record) is not Rotation:
+                return None
+            chain.rotate_around(record.joint, record.angle, record.axis)
+            made.append(chain.rotations[-1])
+    except (ValueError, TypeError):  # a record with a bad joint, angle or axis
+        return None
+    return made

@@ -203,9 +203,11 @@ def call_student(function: Callable, *args, limit: float = CALL_LIMIT,
         worker.abandon()
         raise
     if not finished:
-        frame_line = worker.student_line()
+        where = worker.student_line()
         worker.abandon()
-        return Outcome(error=_too_slow(function, frame_line), seconds=seconds)
+        if where[0] is not None and not where[1]:  # the worker is being stopped: read it now
+            where = (where[0], _line_of(function, where[0]))
+        return Outcome(error=_too_slow(function, where), seconds=seconds)
     _Worker.give_back(worker)
     return job.outcome
 
@@ -270,10 +272,15 @@ class _Worker:
         self._jobs.put(_Job(_nothing, (), {}))  # wakes it if it waits for a job: it ends
 
     def student_line(self) -> tuple[int | None, str]:
-        """The line of the student's code this worker is running now."""
+        """The line of the student's code this worker is running now.
+
+        Read from memory only (no source file is opened while the student's code runs:
+        each read would hand it the interpreter for a while).
+        """
         frame = sys._current_frames().get(self._thread.ident)
-        frames = traceback.extract_stack(frame) if frame is not None else []
-        return _deepest_student_line(frames)
+        walked = traceback.walk_stack(frame) if frame is not None else iter(())
+        frames = traceback.StackSummary.extract(walked, lookup_lines=False)
+        return _deepest_student_line(reversed(frames), read=False)
 
 
 def _nothing() -> None:
@@ -406,6 +413,12 @@ def _too_slow(function: Callable, where: tuple[int | None, str] | None) -> Stude
                         line_number=number, line=text)
 
 
+def _line_of(function: Callable, number: int) -> str:
+    code = getattr(function, "__code__", None)
+    filename = getattr(code, "co_filename", "")
+    return _bounded(linecache.getline(filename, number).strip(), TEXT_LIMIT) if filename else ""
+
+
 def _exception_text(exc: BaseException) -> str:
     """``"Type: message"``, bounded; a message that cannot be made is said so.
 
@@ -436,14 +449,21 @@ def _bounded(text: str, limit: int) -> str:
     return text if len(text) <= limit else f"{text[:limit]}… ({len(text) - limit} more characters)"
 
 
-def _deepest_student_line(frames) -> tuple[int | None, str]:
-    """The deepest frame that is not in this package nor in a library."""
-    found: tuple[int | None, str] = (None, "")
+def _deepest_student_line(frames, read: bool = True) -> tuple[int | None, str]:
+    """The deepest frame that is not in this package nor in a library.
+
+    With `read` False, only lines already in memory (a notebook's cells) are shown.
+    """
+    found = None
     for frame in frames:
         if _is_student_file(frame.filename):
-            text = frame.line or linecache.getline(frame.filename, frame.lineno or 0)
-            found = (frame.lineno, _bounded(text.strip(), TEXT_LIMIT))
-    return found
+            found = frame
+    if found is None:
+        return None, ""
+    text = (found.line or "") if read else ""
+    if not text and (read or found.filename in linecache.cache):
+        text = linecache.getline(found.filename, found.lineno or 0)
+    return found.lineno, _bounded(text.strip(), TEXT_LIMIT)
 
 
 def _raising_function(exc: BaseException) -> str | None:

@@ -5,14 +5,15 @@ Both run the student's code through the one guarded call of :mod:`ccd.sandbox`.
 
 from __future__ import annotations
 
-import json
 import linecache
 import os
 import re
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+import nbformat
 import numpy as np
 
 from .sandbox import Outcome, StudentError, call_student, describe_error  # noqa: F401
@@ -57,6 +58,8 @@ def try_it(function: Callable, *args):
     ✎ unwritten is not implemented yet: write it in its cell, run the cell, then try again.
     """
     outcome = call_student(function, *args)
+    if outcome.printed:  # what the student printed to debug, shown as they expect
+        print(outcome.printed, end="" if outcome.printed.endswith("\n") else "\n")
     if outcome.ok:
         value = outcome.value
         return value.item() if isinstance(value, np.generic) else value
@@ -82,19 +85,32 @@ def functions_from(notebook: str, *names: str) -> dict[str, Callable]:
     FileNotFoundError, LookupError
         When the notebook is missing, or does not define one of `names`.
     """
-    with open(notebook, encoding="utf-8") as file:
-        cells = [c for c in json.load(file)["cells"] if c["cell_type"] == "code"]
-    sources = ["".join(c["source"]) for c in cells]
-    wanted = [s for s in sources if any(re.search(rf"^def {n}\(", s, re.M) for n in names)]
-    imports = [s for s in sources if s.strip() and all(
-        line.startswith(("import ", "from ")) or not line.strip() for line in s.splitlines())]
+    with warnings.catch_warnings():  # an older notebook's missing cell ids: not the student's
+        warnings.simplefilter("ignore")
+        cells = nbformat.read(notebook, as_version=4).cells
+    sources = [cell.source for cell in cells if cell.cell_type == "code"]
+    wanted = [(k, text) for k, text in enumerate(sources)
+              if any(re.search(rf"^def {n}\(", text, re.M) for n in names)]
+    imports = [(k, text) for k, text in enumerate(sources) if text.strip() and all(
+        line.startswith(("import ", "from ")) or not line.strip() for line in text.splitlines())]
     namespace: dict[str, Any] = {}
-    for source in imports + wanted:
-        exec(_compiled(source, f"{notebook}, cell {sources.index(source) + 1}"), namespace)
+    for k, text in imports + wanted:
+        _run_cell(text, f"{os.path.basename(notebook)}, cell {k + 1}", namespace)
     missing = [n for n in names if not callable(namespace.get(n))]
     if missing:
         raise LookupError(f"{notebook} does not define {', '.join(missing)}")
     return {n: namespace[n] for n in names}
+
+
+CELL_LIMIT = 10.0
+"""Seconds one cell of another notebook may take (imports included)."""
+
+
+def _run_cell(source: str, name: str, namespace: dict) -> None:
+    """Run a cell of another notebook in the guard; its error is raised as a LookupError."""
+    outcome = call_student(exec, _compiled(source, name), namespace, limit=CELL_LIMIT)
+    if not outcome.ok:
+        raise LookupError(f"{name} could not run: {outcome.error.summary}")
 
 
 def _compiled(source: str, name: str):

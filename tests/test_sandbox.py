@@ -1,0 +1,174 @@
+"""The one guarded call: every exception, time, output and warnings of the student's code."""
+
+from __future__ import annotations
+
+import signal
+import threading
+import time
+import warnings
+
+import numpy as np
+import pytest
+
+from ccd.sandbox import Budget, TimeLimit, call_student
+
+
+def forever():
+    while True:
+        pass
+
+
+def catches_everything():
+    while True:
+        try:
+            while True:
+                pass
+        except BaseException:  # noqa: B036 — the hostile student's bare except
+            pass
+
+
+def catches_exception():
+    while True:
+        try:
+            sum(range(100))
+        except Exception:  # TimeLimit is not an Exception
+            pass
+
+
+def sleeps():
+    time.sleep(30)
+
+
+def deep(n=0):
+    return deep(n + 1)
+
+
+class Weird(BaseException):
+    pass
+
+
+def raising(kind):
+    def function():
+        raise kind
+    return function
+
+
+@pytest.mark.parametrize("function", [forever, catches_exception, sleeps],
+                         ids=["loop", "except Exception", "sleep"])
+def test_a_call_past_its_limit_returns_too_slow_in_time(function):
+    started = time.monotonic()
+    outcome = call_student(function, limit=0.2)
+    assert outcome.error.code == "too_slow"
+    assert time.monotonic() - started < 0.6
+
+
+def test_code_that_catches_the_limit_itself_still_returns_in_time():
+    started = time.monotonic()
+    assert call_student(catches_everything, limit=0.2).error.code == "too_slow"
+    assert time.monotonic() - started < 0.6
+
+
+def test_the_line_where_an_endless_loop_was_stopped_is_named():
+    error = call_student(forever, limit=0.1).error
+    assert error.line_number is not None and "pass" in error.line or "while" in error.line
+    assert "ran longer than its time limit" in error.summary
+
+
+@pytest.mark.parametrize("kind, code", [
+    (SystemExit(3), "exit"), (KeyboardInterrupt(), "interrupted"), (GeneratorExit(), "raised"),
+    (Weird("odd"), "raised"), (NotImplementedError(), "not_implemented"),
+    (ZeroDivisionError(), "zero_division"), (TimeLimit(), "too_slow")])
+def test_every_exception_kind_is_contained(kind, code):
+    outcome = call_student(raising(kind))
+    assert not outcome.ok and outcome.error.code == code
+
+
+def test_an_endless_recursion_is_contained():
+    assert call_student(deep).error.code == "endless_recursion"
+
+
+def test_a_budget_bounds_many_slow_calls():
+    budget, started = Budget(0.5), time.monotonic()
+    codes = [call_student(time.sleep, 0.2, budget=budget).ok for _ in range(10)]
+    assert time.monotonic() - started < 0.9
+    assert codes.count(True) <= 3 and not codes[-1]
+
+
+def test_a_spent_budget_does_not_call_at_all():
+    called = []
+    outcome = call_student(called.append, 1, budget=Budget(0.0))
+    assert outcome.error.code == "too_slow" and called == []
+
+
+def test_the_limit_works_off_the_main_thread():
+    found = []
+    thread = threading.Thread(target=lambda: found.append(call_student(forever, limit=0.1)))
+    thread.start()
+    thread.join(2)
+    assert not thread.is_alive() and found[0].error.code == "too_slow"
+
+
+def test_the_limit_needs_no_alarm_signal(monkeypatch):
+    monkeypatch.delattr(signal, "SIGALRM", raising=False)
+    monkeypatch.delattr(signal, "setitimer", raising=False)
+    assert call_student(forever, limit=0.1).error.code == "too_slow"
+
+
+def test_the_callers_own_timer_is_left_alone():
+    if not hasattr(signal, "setitimer"):
+        pytest.skip("no interval timers on this platform")
+    previous = signal.signal(signal.SIGALRM, lambda *args: None)
+    try:
+        signal.setitimer(signal.ITIMER_REAL, 5.0)
+        call_student(forever, limit=0.1)
+        assert signal.getitimer(signal.ITIMER_REAL)[0] > 4.0
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def test_output_is_captured_per_call_and_bounded(capsys):
+    outcome = call_student(lambda: print("x" * 100_000) or 1)
+    assert outcome.value == 1 and len(outcome.printed) < 3000
+    assert "more characters" in outcome.printed
+    assert capsys.readouterr().out == ""
+
+
+def test_other_threads_still_print_during_a_call(capsys):
+    def talk():
+        time.sleep(0.05)
+        print("from another thread")
+    thread = threading.Thread(target=talk)
+    thread.start()
+    call_student(time.sleep, 0.2)
+    thread.join()
+    assert "from another thread" in capsys.readouterr().out
+
+
+def test_warnings_are_recorded_not_shown():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        outcome = call_student(lambda: np.arccos(np.array(2.0)))
+    assert outcome.ok and np.isnan(outcome.value)
+
+
+def test_a_huge_exception_message_is_cut():
+    outcome = call_student(raising(ValueError("m" * 10_000_000)))
+    assert len(outcome.error.exception) < 400
+
+
+def test_an_exception_whose_message_cannot_be_made_is_still_reported():
+    class Broken(Exception):
+        def __str__(self):
+            raise RuntimeError("no")
+    outcome = call_student(raising(Broken()))
+    assert outcome.error.code == "raised" and "Broken" in outcome.error.exception
+
+
+def test_a_real_interrupt_of_the_caller_goes_through():
+    if threading.current_thread() is not threading.main_thread():
+        pytest.skip("signals reach the main thread only")
+    timer = threading.Timer(0.1, lambda: signal.raise_signal(signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        call_student(forever, limit=5.0)
