@@ -96,9 +96,10 @@ def compute_angle_2d(a, b):
     ### BEGIN SOLUTION
     ax, ay = a
     bx, by = b
-    if np.hypot(ax, ay) == 0 or np.hypot(bx, by) == 0:
+    if np.hypot(ax, ay) < 1e-9 or np.hypot(bx, by) < 1e-9:  # a zero vector: no direction
         return 0.0
-    return float(np.arctan2(ax * by - ay * bx, ax * bx + ay * by))
+    angle = float(np.arctan2(ax * by - ay * bx, ax * bx + ay * by))
+    return angle if angle > -np.pi else np.pi  # opposite vectors: π, never -π
     ### END SOLUTION
 
 

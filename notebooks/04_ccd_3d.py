@@ -71,14 +71,14 @@ def compute_rotation_3d(a, b):
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)
     norm_a, norm_b = np.linalg.norm(a), np.linalg.norm(b)
-    if norm_a == 0 or norm_b == 0:
+    if norm_a < 1e-9 or norm_b < 1e-9:  # a zero vector: nothing to align
         return np.array([0.0, 0.0, 1.0]), 0.0
-    cosine = np.clip(np.dot(a, b) / (norm_a * norm_b), -1.0, 1.0)
     axis = np.cross(a, b)
-    if np.linalg.norm(axis) < 1e-12 * norm_a * norm_b:
-        helper = np.array([1.0, 0.0, 0.0]) if abs(a[0]) < 0.9 * norm_a else np.array([0.0, 1.0, 0.0])
-        axis = np.cross(a, helper)
-    return axis / np.linalg.norm(axis), float(np.arccos(cosine))
+    sine, cosine = np.linalg.norm(axis), np.dot(a, b)  # |a||b| sin α and |a||b| cos α
+    if sine <= 1e-9 * norm_a * norm_b:  # parallel or opposite: a ∧ b is (nearly) zero
+        shortest = np.eye(3)[np.argmin(np.abs(a))]  # the axis a has least of
+        axis = np.cross(a, shortest)  # perpendicular to a
+    return axis / np.linalg.norm(axis), float(np.arctan2(sine, cosine))
     ### END SOLUTION
 
 
