@@ -1,4 +1,4 @@
-"""``python -m ccd build`` and ``python -m ccd handout DEST``: see :mod:`ccd.course`."""
+"""``python -m ccd build`` and ``python -m ccd handout DEST``: see :mod:`ccd.course.__main__`."""
 
 import sys
 

@@ -76,7 +76,8 @@ def compute_rotation_3d(a, b):
     cosine = np.clip(np.dot(a, b) / (norm_a * norm_b), -1.0, 1.0)
     axis = np.cross(a, b)
     if np.linalg.norm(axis) < 1e-12 * norm_a * norm_b:
-        helper = np.array([1.0, 0.0, 0.0]) if abs(a[0]) < 0.9 * norm_a else np.array([0.0, 1.0, 0.0])
+        helper = (np.array([1.0, 0.0, 0.0]) if abs(a[0]) < 0.9 * norm_a
+                  else np.array([0.0, 1.0, 0.0]))
         axis = np.cross(a, helper)
     return axis / np.linalg.norm(axis), float(np.arccos(cosine))
     ### END SOLUTION

@@ -1,12 +1,14 @@
 """No solution reaches a student: not in exercises/, not in the handout."""
 
 import re
+import shutil
 from pathlib import Path
 
 import pytest
 
-from ccd.course.build import sources
+import ccd
 from ccd.course.handout import write_handout
+from ccd.course.layout import CourseError, sources
 from ccd.course.notebooks import read_source, solution_regions
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -66,7 +68,70 @@ def test_no_solution_line_anywhere_in_the_handout(handout):
     assert leaks(handout.folder) == []
 
 
-def test_handout_refuses_a_folder_in_use(tmp_path):
+def test_handout_refuses_a_folder_in_use_and_leaves_it_as_it_was(tmp_path):
     (tmp_path / "x").write_text("mine")
-    with pytest.raises(ValueError, match="not empty"):
+    with pytest.raises(CourseError, match="not empty"):
         write_handout(ROOT, tmp_path)
+    assert [p.name for p in tmp_path.iterdir()] == ["x"]
+    assert (tmp_path / "x").read_text() == "mine"
+
+
+def test_handout_goes_into_an_empty_folder(tmp_path):
+    (tmp_path / "course").mkdir()
+    handout = write_handout(ROOT, tmp_path / "course")
+    assert (tmp_path / "course" / "README.md").is_file() and "README.md" in handout.files
+    assert [p.name for p in tmp_path.iterdir()] == ["course"]  # no staging folder left
+
+
+def test_handout_never_replaces_an_existing_zip(tmp_path):
+    (tmp_path / "course.zip").write_text("last year's")
+    with pytest.raises(CourseError, match="course.zip exists already"):
+        write_handout(ROOT, tmp_path / "course", archive=True)
+    assert (tmp_path / "course.zip").read_text() == "last year's"
+    assert [p.name for p in tmp_path.iterdir()] == ["course.zip"]
+
+
+def test_handout_refuses_a_file_as_its_folder(tmp_path):
+    (tmp_path / "course").write_text("mine")
+    with pytest.raises(CourseError, match="is a file"):
+        write_handout(ROOT, tmp_path / "course")
+    assert (tmp_path / "course").read_text() == "mine"
+
+
+@pytest.mark.parametrize("inside", [".", "handout", "ccd/handout", "exercises"])
+def test_handout_refuses_a_folder_inside_the_repository(inside):
+    before = sorted(p.name for p in ROOT.iterdir())
+    with pytest.raises(CourseError, match="inside the (course repository|ccd package)"):
+        write_handout(ROOT, ROOT / inside, archive=True)
+    assert sorted(p.name for p in ROOT.iterdir()) == before
+    assert not (ROOT / "ccd" / "handout").exists()
+
+
+def test_handout_refuses_a_folder_inside_the_installed_package(tmp_path):
+    copy = tmp_path / "clone"
+    for name in ("exercises", "ccd"):
+        shutil.copytree(ROOT / name, copy / name)
+    shutil.copy2(ROOT / "pyproject.toml", copy / "pyproject.toml")
+    with pytest.raises(CourseError, match="inside the ccd package"):
+        write_handout(copy, Path(ccd.__file__).parent / "handout")
+
+
+def test_handout_needs_an_existing_parent_folder(tmp_path):
+    with pytest.raises(CourseError, match="is not a folder"):
+        write_handout(ROOT, tmp_path / "no" / "such" / "course")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_handout_outside_a_clone_of_the_course_is_an_error(tmp_path):
+    with pytest.raises(CourseError, match="not a clone of the course"):
+        write_handout(tmp_path, tmp_path / "course")
+
+
+def test_handout_that_fails_midway_leaves_nothing_behind(tmp_path, monkeypatch):
+    def full_disk(*args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr("ccd.course.handout.shutil.copytree", full_disk)
+    with pytest.raises(CourseError, match="No space left"):
+        write_handout(ROOT, tmp_path / "course", archive=True)
+    assert list(tmp_path.iterdir()) == []

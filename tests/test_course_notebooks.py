@@ -1,17 +1,19 @@
 """The one-source build: student and teacher versions, nbgrader metadata, stale files."""
 
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import nbformat
 import pytest
+from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_output
 
-from ccd.course.build import build, sources
+from ccd.course.build import NBVAL_CHECK, build, generated_notebooks, reference_version
+from ccd.course.layout import CourseError, sources
 from ccd.course.notebooks import (
     read_source,
-    replace_solutions,
     solution_regions,
-    strip_hidden_tests,
     student_version,
     teacher_version,
 )
@@ -20,25 +22,79 @@ ROOT = Path(__file__).resolve().parents[1]
 SOURCES = sources(ROOT)
 
 
+KERNEL = {"name": "python3", "display_name": "Python 3", "language": "python"}
+
+
+def notebook(*cells):
+    return new_notebook(cells=list(cells), metadata={"kernelspec": KERNEL})
+
+
 def test_solution_region_becomes_nbgraders_stub_with_its_indentation():
     code = "def f(x):\n    y = 1\n    ### BEGIN SOLUTION\n    return x\n    ### END SOLUTION\n"
-    assert replace_solutions(code, code=True) == (
-        "def f(x):\n    y = 1\n    # YOUR CODE HERE\n    raise NotImplementedError()")
+    cell = student_version(notebook(new_code_cell(code))).cells[0]
+    assert cell.source == (
+        "def f(x):\n    y = 1\n    # YOUR CODE HERE\n    raise NotImplementedError()\n")
+    assert cell.metadata["nbgrader"]["solution"] and cell.metadata["nbgrader"]["grade_id"] == "f"
 
 
-def test_written_answer_becomes_your_answer_here():
+def test_written_answer_becomes_your_answer_here_and_keeps_its_prompt():
     text = "**Answer:**\n### BEGIN SOLUTION\nBecause.\n### END SOLUTION"
-    assert replace_solutions(text, code=False) == "**Answer:**\nYOUR ANSWER HERE"
+    source = notebook(new_markdown_cell(text))
+    assert student_version(source).cells[0].source == "**Answer:**\nYOUR ANSWER HERE"
+    assert teacher_version(source).cells[0].source == "**Answer:**\nBecause."
 
 
-def test_unclosed_solution_region_is_an_error():
-    with pytest.raises(ValueError, match="without ### END SOLUTION"):
-        replace_solutions("### BEGIN SOLUTION\nx = 1", code=True)
+def test_unclosed_solution_region_stops_the_build():
+    with pytest.raises(RuntimeError, match="no end solution"):
+        student_version(notebook(new_code_cell("def f():\n    ### BEGIN SOLUTION\n    x = 1")))
 
 
-def test_hidden_tests_are_dropped():
-    text = "a\n### BEGIN HIDDEN TESTS\nassert b\n### END HIDDEN TESTS\nc"
-    assert strip_hidden_tests(text) == "a\nc"
+def test_hidden_tests_are_dropped_and_the_check_cell_is_graded():
+    text = "check(f)\n### BEGIN HIDDEN TESTS\nassert check(f).passed\n### END HIDDEN TESTS"
+    cell = student_version(notebook(new_code_cell(text))).cells[0]
+    assert cell.source == "check(f)"
+    assert cell.metadata["nbgrader"]["grade_id"] == "check_f"
+    assert cell.metadata["nbgrader"]["locked"] and cell.metadata["nbgrader"]["points"] == 1
+
+
+def test_outputs_are_cleared_in_the_student_version():
+    cell = new_code_cell("1 + 1", execution_count=3,
+                         outputs=[{"output_type": "execute_result", "execution_count": 3,
+                                   "data": {"text/plain": "2"}, "metadata": {}}])
+    cleared = student_version(notebook(cell)).cells[0]
+    assert cleared.outputs == [] and cleared.execution_count is None
+
+
+def test_solutions_are_tagged_for_nbval_and_exercises_are_not():
+    for path, generated in generated_notebooks(ROOT, SOURCES[1]).items():
+        code = [cell for cell in generated.cells if cell.cell_type == "code"]
+        tagged = [NBVAL_CHECK in cell.metadata.get("tags", []) for cell in code]
+        assert tagged == [path.parent.name == "solutions"] * len(code)
+
+
+def test_nbval_lax_compares_the_outputs_of_a_reference_notebook_only(tmp_path):
+    wrong = notebook(new_code_cell("print(1 + 1)", execution_count=1,
+                                   outputs=[new_output("stream", name="stdout", text="3\n")]))
+    nbformat.write(reference_version(wrong), tmp_path / "solution.ipynb")
+    nbformat.write(wrong, tmp_path / "exercise.ipynb")
+    result = subprocess.run(
+        [sys.executable, "-m", "pytest", "--nbval-lax", "--nbval-current-env", "-p",
+         "no:cacheprovider", "-rf", "-q", "solution.ipynb", "exercise.ipynb"],
+        cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    assert "1 failed, 1 passed" in result.stdout, result.stdout
+    assert "FAILED solution.ipynb::Cell 0" in result.stdout
+
+
+def test_only_a_pattern_that_matches_nothing_is_an_error():
+    with pytest.raises(CourseError, match="'no such notebook'"):
+        build(ROOT, check=True, only="no such notebook")
+
+
+def test_only_builds_the_matching_notebooks(tmp_path):
+    for folder in ("notebooks", "exercises", "solutions"):
+        shutil.copytree(ROOT / folder, tmp_path / folder)
+    report = build(tmp_path, execute=False, only="01_")
+    assert [path.name for path in report.written] == ["01_clock_hand.ipynb"] * 2
 
 
 @pytest.mark.parametrize("source", SOURCES, ids=lambda p: p.stem)

@@ -1,4 +1,8 @@
-"""Command line of the course tooling: ``python -m ccd build|handout``."""
+"""The course's command line: ``python -m ccd build`` and ``python -m ccd handout DEST``.
+
+Every error is one line on stderr: exit status 2 for a command the tooling cannot carry
+out as asked (bad option, bad folder), 1 for ``build --check`` finding stale notebooks.
+"""
 
 from __future__ import annotations
 
@@ -6,22 +10,50 @@ import argparse
 import sys
 from pathlib import Path
 
-from .build import build
 from .handout import write_handout
+from .layout import CourseError
+
+PROG = "python -m ccd"
+USAGE_ERROR = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, with its errors on one line (no usage block) and exit status 2."""
+
+    def error(self, message: str):
+        self.exit(USAGE_ERROR, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run ``build`` or ``handout``; return the exit status."""
-    args = _parser().parse_args(argv)
-    if args.command == "build":
-        report = build(args.root, check=args.check, execute=not args.no_execute, only=args.only)
-        for path in report.written:
-            print(f"wrote {path}")
-        for problem in report.stale:
-            print(problem, file=sys.stderr)
-        if report.stale:
-            print("run `python -m ccd build` to regenerate them", file=sys.stderr)
-        return 0 if report.ok else 1
+    """Run the command line `argv` (default: ``sys.argv[1:]``); return the exit status."""
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit as stop:  # argparse's --help (0) or its one-line usage error (2)
+        return stop.code
+    try:
+        return args.run(args)
+    except CourseError as error:
+        print(f"{PROG} {args.command}: error: {error}", file=sys.stderr)
+        return USAGE_ERROR
+
+
+def _build(args: argparse.Namespace) -> int:
+    try:
+        from .build import build  # here, not above: only building needs nbgrader
+    except ModuleNotFoundError as missing:
+        raise CourseError(f"building needs {missing.name} (the teacher extra): "
+                          "python -m pip install -e '.[teacher]'") from None
+    report = build(args.root, check=args.check, execute=not args.no_execute, only=args.only)
+    for path in report.written:
+        print(f"wrote {path}")
+    for problem in report.stale:
+        print(problem, file=sys.stderr)
+    if report.stale:
+        print(f"run `{PROG} build` to regenerate them", file=sys.stderr)
+    return 0 if report.ok else 1
+
+
+def _handout(args: argparse.Namespace) -> int:
     handout = write_handout(args.root, args.dest, archive=args.zip)
     print(f"wrote the student handout in {handout.folder} ({len(handout.files)} files)")
     if handout.archive:
@@ -30,19 +62,25 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="python -m ccd", description=__doc__)
-    parser.add_argument("--root", type=Path, default=Path.cwd(),
-                        help="the course repository (default: the current folder)")
-    commands = parser.add_subparsers(dest="command", required=True)
-    make = commands.add_parser("build", help="generate exercises/ and solutions/ from notebooks/")
+    parser = _Parser(prog=PROG, description="The course's tooling, for teachers and maintainers.")
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    make = commands.add_parser("build", help="generate exercises/ and solutions/ from notebooks/",
+                               description="Generate exercises/ and solutions/ from notebooks/.")
     make.add_argument("--check", action="store_true",
                       help="write nothing; fail when a generated notebook is stale")
     make.add_argument("--no-execute", action="store_true",
                       help="do not execute the solution notebooks")
-    make.add_argument("--only", help="build only the notebooks whose name contains this text")
-    give = commands.add_parser("handout", help="write the student handout (no solutions)")
-    give.add_argument("dest", type=Path, help="a new folder for the handout")
-    give.add_argument("--zip", action="store_true", help="also write DEST.zip")
+    make.add_argument("--only", metavar="PATTERN",
+                      help="build only the notebooks whose name contains PATTERN (one at least)")
+    give = commands.add_parser("handout", help="write the student handout (no solutions)",
+                               description="Write the student handout: no solution in it.")
+    give.add_argument("dest", type=Path, metavar="DEST",
+                      help="a new (or empty) folder outside the repository")
+    give.add_argument("--zip", action="store_true", help="also write DEST.zip (a new file)")
+    for command, run in ((make, _build), (give, _handout)):
+        command.add_argument("--root", type=Path, default=Path.cwd(),
+                             help="the clone of the course (default: the current folder)")
+        command.set_defaults(run=run)
     return parser
 
 

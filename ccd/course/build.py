@@ -13,13 +13,15 @@ from pathlib import Path
 
 import nbformat
 from nbclient import NotebookClient
+from nbconvert.preprocessors import ClearOutputPreprocessor
 
+from .layout import EXERCISES, SOLUTIONS, SOURCES, CourseError, sources
 from .notebooks import read_source, student_version, teacher_version
 
-SOURCES = "notebooks"
-EXERCISES = "exercises"
-SOLUTIONS = "solutions"
 CELL_TIMEOUT = 300
+# nbval's own tag: under --nbval-lax, compare this cell's outputs. The solutions are the
+# reference outputs, so every code cell of them carries it; the exercises have none.
+NBVAL_CHECK = "nbval-check-output"
 
 
 @dataclass
@@ -32,14 +34,6 @@ class BuildReport:
     @property
     def ok(self) -> bool:
         return not self.stale
-
-
-def sources(root: Path) -> list[Path]:
-    """The source notebooks of the course, in order (``notebooks/NN_name.py``)."""
-    found = sorted((Path(root) / SOURCES).glob("[0-9][0-9]_*.py"))
-    if not found:
-        raise FileNotFoundError(f"no source notebooks (NN_name.py) in {Path(root) / SOURCES}")
-    return found
 
 
 def build(root: Path, check: bool = False, execute: bool = True,
@@ -55,19 +49,17 @@ def build(root: Path, check: bool = False, execute: bool = True,
     execute : bool
         Execute the teacher notebooks so that they carry their outputs.
     only : str, optional
-        Build only the sources whose name contains this text.
+        Build only the sources whose name contains this text (at least one must).
+
+    Raises
+    ------
+    CourseError
+        When `root` holds no source notebook, or none matches `only`.
     """
-    root = Path(root)
+    root = Path(root).resolve()
     report = BuildReport()
-    for source in sources(root):
-        if only and only not in source.stem:
-            continue
-        notebook = read_source(source)
-        targets = {
-            root / EXERCISES / f"{source.stem}.ipynb": student_version(notebook),
-            root / SOLUTIONS / f"{source.stem}.ipynb": teacher_version(notebook),
-        }
-        for path, generated in targets.items():
+    for source in chosen_sources(root, only):
+        for path, generated in generated_notebooks(root, source).items():
             if check:
                 report.stale.extend(_problems(path, generated, root))
             else:
@@ -78,10 +70,38 @@ def build(root: Path, check: bool = False, execute: bool = True,
     return report
 
 
+def chosen_sources(root: Path, only: str | None) -> list[Path]:
+    """The sources of `root` whose name contains `only` (all of them without it)."""
+    found = [source for source in sources(root) if not only or only in source.stem]
+    if not found:
+        raise CourseError(f"no source notebook in {SOURCES}/ has {only!r} in its name")
+    return found
+
+
+def generated_notebooks(root: Path, source: Path) -> dict[Path, nbformat.NotebookNode]:
+    """The student and the teacher notebook made from `source`, by where they go."""
+    notebook = read_source(source)
+    return {
+        root / EXERCISES / f"{source.stem}.ipynb": student_version(notebook),
+        root / SOLUTIONS / f"{source.stem}.ipynb": reference_version(teacher_version(notebook)),
+    }
+
+
+def reference_version(notebook: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    """A copy of `notebook` whose code cells nbval compares even in lax mode."""
+    tagged = copy.deepcopy(notebook)
+    for cell in tagged.cells:
+        tags = cell.metadata.get("tags", [])
+        if cell.cell_type == "code" and NBVAL_CHECK not in tags:
+            cell.metadata["tags"] = [*tags, NBVAL_CHECK]
+    return tagged
+
+
 def execute_notebook(notebook: nbformat.NotebookNode, cwd: Path) -> nbformat.NotebookNode:
-    """Run every cell of `notebook` in a fresh kernel, in the folder `cwd`."""
+    """Run every cell of `notebook` in a fresh kernel, in the folder `cwd` (no timings kept:
+    they would change every cell at every build)."""
     client = NotebookClient(copy.deepcopy(notebook), timeout=CELL_TIMEOUT, kernel_name="python3",
-                            resources={"metadata": {"path": str(cwd)}})
+                            record_timing=False, resources={"metadata": {"path": str(cwd)}})
     executed = client.execute()
     executed.metadata.pop("widgets", None)
     executed.metadata["language_info"] = notebook.metadata.get("language_info", {})
@@ -89,15 +109,11 @@ def execute_notebook(notebook: nbformat.NotebookNode, cwd: Path) -> nbformat.Not
 
 
 def without_outputs(notebook: nbformat.NotebookNode) -> nbformat.NotebookNode:
-    """A copy of `notebook` with no outputs, execution counts nor widget state."""
+    """A copy of `notebook` with no outputs, execution counts, timings nor widget state."""
     bare = copy.deepcopy(notebook)
     bare.metadata.pop("widgets", None)
-    for cell in bare.cells:
-        if cell.cell_type == "code":
-            cell.outputs = []
-            cell.execution_count = None
-        cell.metadata.pop("execution", None)
-    return bare
+    clear = ClearOutputPreprocessor(remove_metadata_fields={"collapsed", "scrolled", "execution"})
+    return clear.preprocess(bare, {})[0]
 
 
 def _problems(path: Path, generated: nbformat.NotebookNode, root: Path) -> list[str]:

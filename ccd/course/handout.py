@@ -2,15 +2,22 @@
 
 ``python -m ccd handout DEST`` writes the student notebooks (from ``exercises/``),
 the ``ccd`` package, a student README and the install file (``pyproject.toml``).
+It never overwrites nor deletes a file: DEST must be new (or an empty folder) and
+outside the repository and the package, ``DEST.zip`` must not exist. The handout is
+written in a hidden folder beside DEST and renamed DEST once whole.
 """
 
 from __future__ import annotations
 
 import shutil
+import tempfile
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from .build import EXERCISES
+import ccd
+
+from .layout import EXERCISES, INSTALL_FILE, PACKAGE, CourseError, course_root
 
 STUDENT_README = Path(__file__).with_name("STUDENT_README.md")
 _SKIP = shutil.ignore_patterns("__pycache__", "*.pyc", ".ipynb_checkpoints")
@@ -33,23 +40,88 @@ def write_handout(root: Path, dest: Path, archive: bool = False) -> Handout:
     root : Path
         The repository's root (with ``exercises/``, ``ccd/``, ``pyproject.toml``).
     dest : Path
-        An empty or missing folder.
+        A new folder (or an empty one) outside the repository and the package.
     archive : bool
-        Also write ``dest.zip``.
+        Also write ``dest.zip``, which must not exist.
+
+    Raises
+    ------
+    CourseError
+        When `root` is not a clone of the course or `dest` is refused; nothing is written.
     """
-    root, dest = Path(root), Path(dest)
-    if dest.exists() and any(dest.iterdir()):
-        raise ValueError(f"the handout folder {dest} is not empty: choose a new one")
-    exercises = sorted((root / EXERCISES).glob("*.ipynb"))
-    if not exercises:
-        raise FileNotFoundError(
-            f"no student notebooks in {root / EXERCISES}: run `python -m ccd build`")
-    (dest / "notebooks").mkdir(parents=True, exist_ok=True)
-    for notebook in exercises:
-        shutil.copy2(notebook, dest / "notebooks" / notebook.name)
-    shutil.copytree(root / "ccd", dest / "ccd", ignore=_SKIP)
-    shutil.copy2(root / "pyproject.toml", dest / "pyproject.toml")
-    shutil.copy2(STUDENT_README, dest / "README.md")
-    files = tuple(sorted(str(p.relative_to(dest)) for p in dest.rglob("*") if p.is_file()))
-    zipped = Path(shutil.make_archive(str(dest), "zip", dest)) if archive else None
+    root = course_root(root, (EXERCISES, PACKAGE, INSTALL_FILE))
+    dest = Path(dest).expanduser().resolve()
+    zipped = dest.with_name(dest.name + ".zip") if archive else None
+    notebooks = _student_notebooks(root)
+    _refuse(dest, zipped, root)
+    made: list[Path] = []  # what this call created, and only that, is removed on failure
+    try:
+        files = _write_whole(dest, zipped, root, notebooks, made)
+    except OSError as error:
+        _remove(made)
+        raise CourseError(f"could not write the handout in {dest}: {error}") from error
     return Handout(dest, files, zipped)
+
+
+def _write_whole(dest: Path, zipped: Path | None, root: Path, notebooks: list[Path],
+                 made: list[Path]) -> tuple[str, ...]:
+    """Write the handout in a hidden folder beside `dest`, zip it, then rename it `dest`."""
+    staging = Path(tempfile.mkdtemp(prefix=f".{dest.name}.partial-", dir=dest.parent))
+    made.append(staging)
+    _fill(staging, root, notebooks)
+    files = tuple(sorted(str(p.relative_to(staging)) for p in staging.rglob("*") if p.is_file()))
+    if zipped:
+        _zip(staging, files, zipped, made)
+    if dest.exists():
+        dest.rmdir()  # an empty folder (checked): rmdir cannot delete a file
+    staging.rename(dest)
+    made.remove(staging)
+    return files
+
+
+def _remove(made: list[Path]) -> None:
+    for path in reversed(made):
+        if path.is_dir():
+            shutil.rmtree(path, ignore_errors=True)
+        else:
+            path.unlink(missing_ok=True)
+
+
+def _student_notebooks(root: Path) -> list[Path]:
+    found = sorted((root / EXERCISES).glob("*.ipynb"))
+    if not found:
+        raise CourseError(f"no student notebooks in {root / EXERCISES}: run `python -m ccd build`")
+    return found
+
+
+def _refuse(dest: Path, zipped: Path | None, root: Path) -> None:
+    """Raise a `CourseError` saying why `dest` (or `zipped`) cannot take the handout."""
+    package = Path(ccd.__file__).resolve().parent
+    for home, what in ((package, "the ccd package"), (root, "the course repository")):
+        if dest == home or home in dest.parents:
+            raise CourseError(f"{dest} is inside {what} ({home}): choose a folder outside it")
+    if dest.is_file():
+        raise CourseError(f"{dest} is a file: choose a new folder")
+    if dest.is_dir() and any(dest.iterdir()):
+        raise CourseError(f"the handout folder {dest} is not empty: choose a new one")
+    if not dest.parent.is_dir():
+        raise CourseError(f"{dest.parent} is not a folder: create it first, or choose another")
+    if zipped and zipped.exists():
+        raise CourseError(f"{zipped} exists already: move it away, or choose another DEST")
+
+
+def _fill(folder: Path, root: Path, notebooks: list[Path]) -> None:
+    (folder / "notebooks").mkdir()
+    for notebook in notebooks:
+        shutil.copy2(notebook, folder / "notebooks" / notebook.name)
+    shutil.copytree(root / PACKAGE, folder / PACKAGE, ignore=_SKIP)
+    shutil.copy2(root / INSTALL_FILE, folder / INSTALL_FILE)
+    shutil.copy2(STUDENT_README, folder / "README.md")
+
+
+def _zip(folder: Path, files: tuple[str, ...], archive: Path, made: list[Path]) -> None:
+    """Write `files` of `folder` into `archive`; mode "x" fails rather than replace a file."""
+    with zipfile.ZipFile(archive, "x", compression=zipfile.ZIP_DEFLATED) as bundle:
+        made.append(archive)
+        for name in files:
+            bundle.write(folder / name, name)

@@ -12,10 +12,11 @@ and check cells may end with hidden tests (``### BEGIN HIDDEN TESTS`` …
 ``### END HIDDEN TESTS``), kept for the teacher and for nbgrader's autograder.
 In a Markdown cell, the markers enclose a written answer.
 
-The student version replaces each solution region by nbgrader's stub
-(``# YOUR CODE HERE`` then ``raise NotImplementedError()``, or
-``YOUR ANSWER HERE`` in Markdown) and drops hidden tests and outputs. Both
-versions carry nbgrader's cell metadata (schema 3), derived from the markers.
+Both versions carry nbgrader's cell metadata (schema 3), derived from the
+markers. The student version is what nbgrader's own preprocessors make of the
+source (``ClearSolutions``, ``ClearHiddenTests``, ``ClearOutput``): each solution
+region becomes ``# YOUR CODE HERE`` then ``raise NotImplementedError()`` (or
+``YOUR ANSWER HERE`` in Markdown), hidden tests and outputs are gone.
 """
 
 from __future__ import annotations
@@ -27,12 +28,13 @@ from pathlib import Path
 
 import jupytext
 import nbformat
+from nbgrader.preprocessors import ClearHiddenTests, ClearOutput, ClearSolutions
 
 BEGIN_SOLUTION = "### BEGIN SOLUTION"
 END_SOLUTION = "### END SOLUTION"
 BEGIN_HIDDEN = "### BEGIN HIDDEN TESTS"
 END_HIDDEN = "### END HIDDEN TESTS"
-CODE_STUB = ("# YOUR CODE HERE", "raise NotImplementedError()")
+CODE_STUB = "# YOUR CODE HERE\nraise NotImplementedError()"
 ANSWER_STUB = "YOUR ANSWER HERE"
 POINTS = 1
 
@@ -68,75 +70,61 @@ def teacher_version(source: nbformat.NotebookNode) -> nbformat.NotebookNode:
     Code cells keep their markers, as nbgrader expects; a written answer loses them (it
     reads as the model answer, and nbgrader replaces a whole Markdown solution cell).
     """
-    notebook = _copy(source)
+    notebook = with_nbgrader_metadata(source)
+    for cell in notebook.cells:
+        if cell.cell_type == "markdown" and has_solution(cell):
+            cell.source = "\n".join(line for line in cell.source.splitlines()
+                                    if not _is_marker(line, BEGIN_SOLUTION, END_SOLUTION))
+    return notebook
+
+
+def student_version(source: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    """The source as nbgrader's ``generate_assignment`` clears it: stubs, no hidden tests,
+    no outputs.
+
+    Examples
+    --------
+    >>> source = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(
+    ...     "def f():\\n    ### BEGIN SOLUTION\\n    return 1\\n    ### END SOLUTION")])
+    >>> print(student_version(source).cells[0].source)
+    def f():
+        # YOUR CODE HERE
+        raise NotImplementedError()
+    """
+    notebook = with_nbgrader_metadata(source)
+    for preprocessor in _clearing_preprocessors():
+        notebook, _ = preprocessor.preprocess(notebook, {})
+    return notebook
+
+
+def _clearing_preprocessors():
+    """nbgrader's preprocessors that make the student version, configured for the course.
+
+    They run in the order of nbgrader's ``generate_assignment`` (less ``LockCells``,
+    ``ComputeChecksums``, ``SaveCells`` and ``CheckCellMetadata``, which serve its
+    gradebook database). ``enforce_metadata`` stays on: a region outside a cell the
+    build marked as a solution or a test is a bug of the build, and stops it.
+    """
+    return (
+        ClearSolutions(code_stub={"python": CODE_STUB}, text_stub=ANSWER_STUB,
+                       begin_solution_delimeter=BEGIN_SOLUTION,
+                       end_solution_delimeter=END_SOLUTION),
+        ClearOutput(),
+        ClearHiddenTests(begin_test_delimeter=BEGIN_HIDDEN, end_test_delimeter=END_HIDDEN),
+    )
+
+
+def with_nbgrader_metadata(source: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    """A copy of `source` whose solution, check and written-answer cells carry nbgrader's
+    metadata (schema 3), markers untouched."""
+    notebook = copy.deepcopy(source)
     answers = 0
     for cell in notebook.cells:
         metadata = _nbgrader_metadata(cell, answers)
         if metadata:
             answers += metadata["grade_id"].startswith("answer")
             cell.metadata["nbgrader"] = metadata
-        if cell.cell_type == "markdown" and has_solution(cell):
-            cell.source = "\n".join(line for line in cell.source.splitlines()
-                                    if line.strip() not in (BEGIN_SOLUTION, END_SOLUTION))
     return notebook
-
-
-def student_version(source: nbformat.NotebookNode) -> nbformat.NotebookNode:
-    """The teacher version with every solution replaced by a stub, hidden tests dropped,
-    no outputs."""
-    notebook = teacher_version(source)
-    for cell, original in zip(notebook.cells, source.cells, strict=True):
-        if cell.cell_type == "code":
-            cell.source = strip_hidden_tests(replace_solutions(cell.source, code=True))
-            cell.outputs = []
-            cell.execution_count = None
-        elif cell.cell_type == "markdown":
-            cell.source = replace_solutions(original.source, code=False)
-    return notebook
-
-
-def replace_solutions(text: str, code: bool) -> str:
-    """Replace each region between the solution markers by the student stub.
-
-    Examples
-    --------
-    >>> print(replace_solutions("def f():\\n    ### BEGIN SOLUTION\\n    return 1\\n"
-    ...                         "    ### END SOLUTION", code=True))
-    def f():
-        # YOUR CODE HERE
-        raise NotImplementedError()
-    """
-    out: list[str] = []
-    inside = False
-    for line in text.splitlines():
-        if line.strip() == BEGIN_SOLUTION:
-            inside = True
-            indent = line[: len(line) - len(line.lstrip())]
-            out.extend(indent + stub for stub in (CODE_STUB if code else (ANSWER_STUB,)))
-        elif line.strip() == END_SOLUTION:
-            inside = False
-        elif not inside:
-            out.append(line)
-    if inside:
-        raise ValueError(f"{BEGIN_SOLUTION} without {END_SOLUTION} in:\n{text}")
-    return "\n".join(out)
-
-
-def strip_hidden_tests(text: str) -> str:
-    """Drop the regions between the hidden-test markers.
-
-    Examples
-    --------
-    >>> strip_hidden_tests("### BEGIN HIDDEN TESTS\\nassert ok\\n### END HIDDEN TESTS\\ncheck(f)")
-    'check(f)'
-    """
-    out, inside = [], False
-    for line in text.splitlines():
-        if line.strip() in (BEGIN_HIDDEN, END_HIDDEN):
-            inside = line.strip() == BEGIN_HIDDEN
-        elif not inside:
-            out.append(line)
-    return "\n".join(out)
 
 
 def solution_regions(notebook: nbformat.NotebookNode, name: str) -> list[Region]:
@@ -145,11 +133,11 @@ def solution_regions(notebook: nbformat.NotebookNode, name: str) -> list[Region]
     for index, cell in enumerate(notebook.cells):
         lines, inside = [], False
         for line in cell.source.splitlines():
-            if line.strip() in (BEGIN_SOLUTION, END_SOLUTION):
+            if _is_marker(line, BEGIN_SOLUTION, END_SOLUTION):
                 if inside:
                     regions.append(Region(name, index, tuple(lines)))
                     lines = []
-                inside = line.strip() == BEGIN_SOLUTION
+                inside = BEGIN_SOLUTION in line
             elif inside:
                 lines.append(line)
     return regions
@@ -157,7 +145,12 @@ def solution_regions(notebook: nbformat.NotebookNode, name: str) -> list[Region]
 
 def has_solution(cell) -> bool:
     """True when the cell holds a solution region."""
-    return any(line.strip() == BEGIN_SOLUTION for line in cell.source.splitlines())
+    return BEGIN_SOLUTION in cell.source
+
+
+def _is_marker(line: str, *markers: str) -> bool:
+    """True when `line` holds one of `markers` (nbgrader's rule: the marker anywhere in it)."""
+    return any(marker in line for marker in markers)
 
 
 def _nbgrader_metadata(cell, answers: int) -> dict | None:
@@ -176,7 +169,3 @@ def _nbgrader_metadata(cell, answers: int) -> dict | None:
         return {**base, "grade": True, "grade_id": f"answer_{answers + 1}", "locked": False,
                 "points": POINTS, "solution": True}
     return None
-
-
-def _copy(notebook: nbformat.NotebookNode) -> nbformat.NotebookNode:
-    return copy.deepcopy(notebook)

@@ -1,0 +1,112 @@
+"""The command line, through ``main(argv)``: options per subcommand, one-line errors."""
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from ccd.course.__main__ import main
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def run(capsys, *argv):
+    status = main(list(argv))
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+def one_line_error(err, *words):
+    assert err.count("\n") == 1 and "Traceback" not in err, err
+    assert err.startswith("python -m ccd") and ": error: " in err
+    for word in words:
+        assert word in err
+
+
+def test_build_check_takes_its_own_root_and_passes_on_the_repository(capsys):
+    assert run(capsys, "build", "--check", "--root", str(ROOT)) == (0, "", "")
+
+
+def test_build_check_fails_on_a_stale_notebook(capsys, tmp_path):
+    for folder in ("notebooks", "exercises", "solutions"):
+        shutil.copytree(ROOT / folder, tmp_path / folder)
+    (tmp_path / "exercises" / "01_clock_hand.ipynb").unlink()
+    status, out, err = run(capsys, "build", "--check", "--root", str(tmp_path))
+    assert status == 1 and out == ""
+    assert "exercises/01_clock_hand.ipynb: missing" in err and "python -m ccd build" in err
+
+
+def test_build_only_a_pattern_that_matches_nothing_is_a_usage_error(capsys):
+    status, out, err = run(capsys, "build", "--check", "--only", "nomatch", "--root", str(ROOT))
+    assert status == 2 and out == ""
+    one_line_error(err, "'nomatch'")
+
+
+def test_build_only_writes_the_matching_notebooks(capsys, tmp_path):
+    for folder in ("notebooks", "exercises", "solutions"):
+        shutil.copytree(ROOT / folder, tmp_path / folder)
+    status, out, err = run(capsys, "build", "--no-execute", "--only", "02_",
+                           "--root", str(tmp_path))
+    assert status == 0 and err == ""
+    assert sorted(Path(line.removeprefix("wrote ")).parent.name
+                  for line in out.splitlines()) == ["exercises", "solutions"]
+
+
+def test_build_outside_a_clone_is_a_one_line_error(capsys, tmp_path):
+    status, out, err = run(capsys, "build", "--check", "--root", str(tmp_path))
+    assert status == 2 and out == ""
+    one_line_error(err, "not a clone of the course")
+
+
+def test_handout_writes_the_folder_and_the_zip(capsys, tmp_path):
+    status, out, err = run(capsys, "handout", str(tmp_path / "course"), "--zip",
+                           "--root", str(ROOT))
+    assert status == 0 and err == ""
+    assert "wrote the student handout in" in out and (tmp_path / "course.zip").is_file()
+
+
+@pytest.mark.parametrize("dest", [".", "ccd/handout"])
+def test_handout_inside_the_repository_is_a_one_line_error(capsys, monkeypatch, dest):
+    monkeypatch.chdir(ROOT)
+    status, out, err = run(capsys, "handout", dest, "--zip")
+    assert status == 2 and out == ""
+    one_line_error(err, "inside the")
+    assert not (ROOT / "ccd" / "handout").exists()
+    assert not ROOT.with_name(ROOT.name + ".zip").exists()
+
+
+def test_handout_outside_a_clone_is_a_one_line_error(capsys, monkeypatch, tmp_path):
+    monkeypatch.chdir(tmp_path)
+    status, out, err = run(capsys, "handout", "course")
+    assert status == 2 and out == ""
+    one_line_error(err, "not a clone of the course", "--root")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_handout_over_an_existing_zip_is_a_one_line_error(capsys, tmp_path):
+    (tmp_path / "course.zip").write_bytes(b"keep me")
+    status, _, err = run(capsys, "handout", str(tmp_path / "course"), "--zip",
+                         "--root", str(ROOT))
+    assert status == 2
+    one_line_error(err, "exists already")
+    assert (tmp_path / "course.zip").read_bytes() == b"keep me"
+
+
+@pytest.mark.parametrize("argv", [[], ["teach"], ["build", "--bogus"], ["handout"],
+                                  ["handout", "a", "b"]])
+def test_bad_usage_is_a_one_line_error_with_status_2(capsys, argv):
+    status, out, err = run(capsys, *argv)
+    assert status == 2 and out == ""
+    one_line_error(err, "--help")
+
+
+def test_help_names_both_commands(capsys):
+    status, out, _ = run(capsys, "--help")
+    assert status == 0
+    assert out.startswith("usage: python -m ccd") and "build" in out and "handout" in out
+
+
+def test_python_dash_m_ccd_is_the_same_command_line():
+    import ccd.__main__
+
+    assert ccd.__main__.main is main
