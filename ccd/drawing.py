@@ -1,9 +1,10 @@
-"""Drawing the course's pictures on matplotlib Axes (nothing interactive here).
+"""Drawing the course's pictures of chains on matplotlib Axes (nothing interactive here).
 
 Every function draws on an Axes it is given and keeps no state, like three.js'
 ``CCDIKHelper`` beside its solver: the chain model (:mod:`ccd.chain`) computes,
-this module only draws. The colours and sizes of the course are in
-:data:`PALETTE`; labels use the seed's notation (q_i, e, t, θ_i, α, p_e, p_t).
+this module only draws. Every colour and size comes from :data:`ccd.palette.PALETTE`
+(the scenes use the same); labels use the session's notation (q_i, e, t, θ_i, α, p_e, p_t).
+The watch is drawn by :mod:`ccd.drawing_watch`, chains in 3D by :mod:`ccd.drawing_3d`.
 
 Examples
 --------
@@ -26,49 +27,32 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Annulus, Circle
+from matplotlib.text import Annotation, Text
 from matplotlib.transforms import offset_copy
 
+from .chain import Chain
 from .geometry import as_vector
+from .palette import PALETTE
 
+#: Colours the figures need that :data:`ccd.palette.PALETTE` does not hold yet (to move there).
+EXTRA_COLOURS = {
+    "message_paper": "#fff4ec",  # the paper of a message shown instead of a figure
+    "dial_edge": "#3d4651",  # the rim, marks and numbers of the watch (as in the scene)
+    "pose_2": "#9c6b30",  # Figure 6: the second, third and fourth poses (the first is `bar`)
+    "pose_3": "#6a4c93",
+    "pose_4": "#5b6675",
+    "axis_x": "#c62828",  # Figure 7: the axes Ox, Oy, Oz and the rotations about them
+    "axis_y": "#2e7d32",
+    "axis_z": "#1565c0",
+}
 
-@dataclass(frozen=True)
-class Palette:
-    """Colours and sizes shared by every figure of the course (readable on a projector)."""
-
-    bar: str = "#2f3e4e"
-    joint_face: str = "#ffffff"
-    root: str = "#2f3e4e"
-    effector: str = "#1e8a4c"
-    target: str = "#d9480f"
-    angle: str = "#7b2cbf"
-    frame: str = "#222222"
-    ghost: str = "#b8c0c8"
-    workspace: str = "#d7e8f7"
-    workspace_edge: str = "#3b7dbf"
-    dial: str = "#fbf8ef"
-    axis_u: str = "#c2185b"
-    text_size: float = 15.0
-    small_text: float = 12.0
-    bar_width: float = 5.0
-    joint_size: float = 13.0
-
-
-PALETTE = Palette()
-
-
-@dataclass(frozen=True)
-class WatchReading:
-    """What :func:`draw_watch` drew: the tips of the hands and the time read."""
-
-    minute_tip: np.ndarray
-    hour_tip: np.ndarray
-    hour: int
-    minute: int
-
-    @property
-    def text(self) -> str:
-        """The time as the seed writes it, e.g. ``"2h15"``."""
-        return f"{self.hour}h{self.minute:02d}"
+__all__ = [
+    "EXTRA_COLOURS", "LABEL_GAP", "PALETTE", "CourseFigure", "Workspace", "any_perpendicular",
+    "arc_directions", "as_chain_points", "default_labels", "distance_between", "draw_angle",
+    "draw_chain", "draw_distance", "draw_frame", "draw_rotation", "draw_target", "draw_vector",
+    "draw_workspace", "label_centre", "perpendicular", "spread_labels", "tidy_axes", "to_png",
+    "unit", "workspace_radii",
+]
 
 
 @dataclass(frozen=True)
@@ -77,6 +61,20 @@ class Workspace:
 
     inner: float
     outer: float
+
+
+# ---------------------------------------------------------------- PNG export
+def to_png(figure: Figure, dpi: float = 100) -> bytes:
+    """The PNG image of a matplotlib `figure`, whatever the backend (no pyplot needed).
+
+    Examples
+    --------
+    >>> to_png(Figure(figsize=(1, 1)))[:4]
+    b'\\x89PNG'
+    """
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=dpi)
+    return buffer.getvalue()
 
 
 class CourseFigure(Figure):
@@ -92,9 +90,7 @@ class CourseFigure(Figure):
     """
 
     def _repr_png_(self) -> bytes:
-        buffer = io.BytesIO()
-        self.savefig(buffer, format="png", dpi=100)
-        return buffer.getvalue()
+        return to_png(self)
 
 
 # --------------------------------------------------------------------- axes
@@ -144,74 +140,6 @@ def draw_frame(ax: Axes, origin=(0.0, 0.0), length: float = 1.3,
                 zorder=zorder)
 
 
-# -------------------------------------------------------------------- watch
-def watch_time(theta: float, hour: int = 2) -> tuple[int, float]:
-    """The hour and minutes shown when the minute hand is at θ from Ox.
-
-    θ = π/2 points to 12 (minute 0), θ = 0 to 3 (minute 15), θ = −π/2 to 6
-    (minute 30): the hand turns clockwise, θ decreases.
-
-    Examples
-    --------
-    >>> watch_time(0.0)
-    (2, 15.0)
-    >>> watch_time(-np.pi / 2)
-    (2, 30.0)
-    """
-    minutes = ((np.pi / 2 - float(theta)) / (2 * np.pi) * 60.0) % 60.0
-    return hour, float(np.round(minutes, 9) % 60.0)
-
-
-def draw_watch(ax: Axes, theta: float, center=(0.0, 0.0), hour: int = 2,
-               hands: bool = True, numbers: bool = True) -> WatchReading:
-    """Draw a watch whose minute hand, of length 1, makes the angle θ with Ox.
-
-    The dial has 12 marks and numbers; the hour hand agrees with the minute
-    hand (at 2h30 it is half-way between 2 and 3).
-
-    Returns
-    -------
-    WatchReading
-        The tips of both hands and the time shown.
-
-    Examples
-    --------
-    >>> from matplotlib.figure import Figure
-    >>> reading = draw_watch(Figure().subplots(), -np.pi / 2)
-    >>> reading.text, np.round(reading.minute_tip, 12)
-    ('2h30', array([ 0., -1.]))
-    """
-    center = as_vector(center, 2, "center")
-    _draw_dial(ax, center, numbers)
-    hour, minutes = watch_time(theta, hour)
-    hour_angle = np.pi / 2 - 2 * np.pi * ((hour % 12) + minutes / 60.0) / 12.0
-    minute_tip = center + np.array([np.cos(theta), np.sin(theta)])
-    hour_tip = center + 0.58 * np.array([np.cos(hour_angle), np.sin(hour_angle)])
-    if hands:
-        ax.plot(*np.transpose([center, hour_tip]), color=PALETTE.bar, lw=7,
-                solid_capstyle="round", zorder=4)
-        ax.plot(*np.transpose([center, minute_tip]), color=PALETTE.bar, lw=4,
-                solid_capstyle="round", zorder=5)
-        ax.plot(*center, "o", color=PALETTE.bar, ms=9, zorder=6)
-    tidy_axes(ax, [center - 1.6, center + 1.6], margin=0.0)
-    return WatchReading(minute_tip, hour_tip, hour, int(round(minutes)) % 60)
-
-
-def _draw_dial(ax: Axes, center: np.ndarray, numbers: bool) -> None:
-    ax.add_patch(Circle(center, 1.45, facecolor=PALETTE.dial, edgecolor=PALETTE.bar,
-                        lw=3, zorder=1))
-    for mark in range(12):
-        angle = np.pi / 2 - 2 * np.pi * mark / 12
-        u = np.array([np.cos(angle), np.sin(angle)])
-        inner = 1.27 if mark % 3 == 0 else 1.32
-        ax.plot(*np.transpose([center + inner * u, center + 1.42 * u]),
-                color=PALETTE.bar, lw=3 if mark % 3 == 0 else 1.6, zorder=2)
-        if numbers:
-            ax.text(*(center + 1.13 * u), str(mark or 12), ha="center", va="center",
-                    fontsize=PALETTE.small_text, color=PALETTE.bar, zorder=3.5,
-                    bbox=dict(boxstyle="round,pad=0.12", facecolor=PALETTE.dial, lw=0))
-
-
 # -------------------------------------------------------------------- chain
 def default_labels(n_points: int) -> list[str]:
     """The names of a chain's points: q_0 … q_{n−1}, then e.
@@ -248,14 +176,15 @@ def draw_chain(ax: Axes, points, target=None, labels: Sequence[str] | bool = Tru
     root_mount : bool
         Draw the mount under the root q_0.
     """
-    points = _as_chain_points(points)
+    points = as_chain_points(points)
+    edge = PALETTE.ghost if ghost else (color or PALETTE.bar_edge)
     color = PALETTE.ghost if ghost else (color or PALETTE.bar)
     zorder = 3 if ghost else 6
     ax.plot(points[:, 0], points[:, 1], color=color, lw=PALETTE.bar_width,
             solid_capstyle="round", zorder=zorder, label=legend)
     if root_mount and not ghost:
         _draw_mount(ax, points)
-    _draw_joints(ax, points, color, ghost, zorder)
+    _draw_joints(ax, points, edge, ghost, zorder)
     if labels is not False and not ghost:
         names = default_labels(len(points)) if labels is True else list(labels)
         _label_points(ax, points, names, target)
@@ -263,12 +192,13 @@ def draw_chain(ax: Axes, points, target=None, labels: Sequence[str] | bool = Tru
         draw_target(ax, target, effector=points[-1], ghost=ghost)
 
 
-def _draw_joints(ax: Axes, points: np.ndarray, color: str, ghost: bool, zorder: int) -> None:
+def _draw_joints(ax: Axes, points: np.ndarray, edge: str, ghost: bool, zorder: int) -> None:
     size = PALETTE.joint_size * (0.8 if ghost else 1.0)
     ax.plot(points[:-1, 0], points[:-1, 1], "o", ms=size, mfc=PALETTE.joint_face,
-            mec=color, mew=2.5, zorder=zorder + 1)
-    effector = PALETTE.ghost if ghost else PALETTE.effector
-    ax.plot(*points[-1], "o", ms=size * 0.8, color=effector, zorder=zorder + 1)
+            mec=edge, mew=2.5, zorder=zorder + 1)
+    face, rim = (PALETTE.ghost, PALETTE.ghost) if ghost else (PALETTE.effector,
+                                                             PALETTE.effector_edge)
+    ax.plot(*points[-1], "o", ms=size * 0.8, mfc=face, mec=rim, mew=1.5, zorder=zorder + 1)
 
 
 def _draw_mount(ax: Axes, points: np.ndarray) -> None:
@@ -290,7 +220,7 @@ def _label_points(ax: Axes, points: np.ndarray, names: Sequence[str], target=Non
         if name:
             ax.annotate(name, point, xytext=22 * away, textcoords="offset points",
                         ha="center", va="center", fontsize=PALETTE.text_size,
-                        color=PALETTE.effector if name == "$e$" else PALETTE.bar, zorder=9)
+                        color=PALETTE.effector if name == "$e$" else PALETTE.text, zorder=9)
 
 
 def _label_directions(points: np.ndarray) -> np.ndarray:
@@ -298,11 +228,11 @@ def _label_directions(points: np.ndarray) -> np.ndarray:
     bars = np.diff(points, axis=0)
     bars = bars / np.linalg.norm(bars, axis=1)[:, None]
     away = np.empty_like(points)
-    away[0] = _unit(-bars[0] + 0.6 * _perpendicular(bars[0]))
+    away[0] = unit(-bars[0] + 0.6 * perpendicular(bars[0]))
     away[-1] = bars[-1]
     for i in range(1, len(points) - 1):
         bend = bars[i - 1] - bars[i]
-        away[i] = _unit(bend) if np.linalg.norm(bend) > 1e-3 else -_perpendicular(bars[i])
+        away[i] = unit(bend) if np.linalg.norm(bend) > 1e-3 else -perpendicular(bars[i])
     return away
 
 
@@ -310,7 +240,7 @@ def _dodge(away: np.ndarray, to_target: np.ndarray) -> np.ndarray:
     """Turn the effector's label away from a target that sits where the label would."""
     distance = float(np.linalg.norm(to_target))
     if distance < 1e-9 or (distance < 1.0 and away @ to_target > 0.5 * distance):
-        return -_perpendicular(away) if distance < 1e-9 else -_perpendicular(_unit(to_target))
+        return -perpendicular(away) if distance < 1e-9 else -perpendicular(unit(to_target))
     return away
 
 
@@ -318,13 +248,13 @@ def draw_target(ax: Axes, target, effector=None, ghost: bool = False,
                 label: str = "$t$") -> None:
     """Draw the target t as a square, labelled away from the effector if it is close."""
     target = as_vector(target, 2, "target")
-    ax.plot(*target, "s", ms=PALETTE.joint_size, mfc=PALETTE.target, mec="#8a2a06",
-            mew=1.5, alpha=0.35 if ghost else 1.0, zorder=8)
+    ax.plot(*target, "s", ms=PALETTE.joint_size, mfc=PALETTE.target,
+            mec=PALETTE.target_edge, mew=1.5, alpha=0.35 if ghost else 1.0, zorder=8)
     if ghost or not label:
         return
     shift = np.array([0.7, 0.7])
-    if effector is not None and np.linalg.norm(target - effector) > 1e-9:
-        shift = _unit(target - np.asarray(effector, dtype=float))
+    if effector is not None and distance_between(effector, target) > 1e-9:
+        shift = unit(target - np.asarray(effector, dtype=float))
     ax.annotate(label, target, xytext=22 * shift, textcoords="offset points", ha="center",
                 va="center", fontsize=PALETTE.text_size, color=PALETTE.target, zorder=9)
 
@@ -332,12 +262,12 @@ def draw_target(ax: Axes, target, effector=None, ghost: bool = False,
 def draw_distance(ax: Axes, effector, target, where=(0.98, 0.98)) -> float:
     """Draw the segment p_e p_t (dotted) and write |p_e p_t| in a corner; return it."""
     effector, target = as_vector(effector, 2, "effector"), as_vector(target, 2, "target")
-    distance = float(np.linalg.norm(target - effector))
+    distance = distance_between(effector, target)
     ax.plot(*np.transpose([effector, target]), ":", color=PALETTE.target, lw=2, zorder=4)
     shown = f"{distance:.3f}" if distance >= 0.01 else f"{distance:.1e}"
     ax.text(*where, rf"$|p_e p_t| = {shown}$", transform=ax.transAxes,
-            fontsize=PALETTE.small_text + 1, color=PALETTE.bar, ha="right", va="top",
-            bbox=dict(boxstyle="round", facecolor="white", edgecolor=PALETTE.ghost))
+            fontsize=PALETTE.small_text + 1, color=PALETTE.text, ha="right", va="top",
+            bbox=dict(boxstyle="round", facecolor=PALETTE.paper, edgecolor=PALETTE.ghost))
     return distance
 
 
@@ -355,11 +285,11 @@ def arc_directions(a, b, samples: int = 48) -> np.ndarray:
            [ 0.707107, -0.707107],
            [ 0.      , -1.      ]])
     """
-    a, b = _unit(np.asarray(a, dtype=float)), _unit(np.asarray(b, dtype=float))
+    a, b = unit(np.asarray(a, dtype=float)), unit(np.asarray(b, dtype=float))
     middle = a + b
     if np.linalg.norm(middle) < 1e-9:
-        middle = _perpendicular(a) if a.size == 2 else _any_perpendicular(a)
-    middle = _unit(middle)
+        middle = perpendicular(a) if a.size == 2 else any_perpendicular(a)
+    middle = unit(middle)
     s = np.linspace(0.0, 1.0, samples)[:, None]
     t, u = np.minimum(2 * s, 1.0), np.maximum(2 * s - 1.0, 0.0)
     path = np.where(s <= 0.5, (1 - t) * a + t * middle, (1 - u) * middle + u * b)
@@ -404,7 +334,7 @@ def draw_vector(ax: Axes, start, end, label: str = "", color: str | None = None,
     color = color or PALETTE.frame
     _arrow(ax, start, end, color, width=2.2, style=style)
     if label and np.linalg.norm(end - start) > 1e-12:
-        normal = side * _perpendicular(_unit(end - start))
+        normal = side * perpendicular(unit(end - start))
         ax.annotate(label, start + where * (end - start), xytext=16 * normal,
                     textcoords="offset points", ha="center", va="center", color=color,
                     fontsize=PALETTE.text_size, zorder=9)
@@ -424,13 +354,9 @@ def workspace_radii(lengths) -> Workspace:
     >>> workspace_radii([1.0, 1.0])
     Workspace(inner=0.0, outer=2.0)
     """
-    lengths = np.asarray(lengths, dtype=float)
-    if lengths.ndim != 1 or lengths.size == 0 or not np.all(np.isfinite(lengths)) \
-            or np.any(lengths <= 0):
-        raise ValueError(f"lengths must be a non-empty sequence of positive numbers, "
-                         f"got {np.asarray(lengths).tolist()}")
-    total = float(lengths.sum())
-    return Workspace(inner=max(0.0, 2.0 * float(lengths.max()) - total), outer=total)
+    chain = Chain.straight(lengths)
+    longest = float(chain.lengths.max())
+    return Workspace(inner=max(0.0, 2.0 * longest - chain.reach), outer=chain.reach)
 
 
 def draw_workspace(ax: Axes, lengths, root=(0.0, 0.0), label: str | None = None) -> Workspace:
@@ -457,7 +383,7 @@ def draw_rotation(ax: Axes, before, after, joint: int, target,
     float
         |p_e p_t| after the rotation.
     """
-    before, after = _as_chain_points(before), _as_chain_points(after)
+    before, after = as_chain_points(before), as_chain_points(after)
     target = as_vector(target, 2, "target")
     if not 0 <= joint < len(before) - 1:
         raise ValueError(f"joint must be from 0 to {len(before) - 2}, got {joint}")
@@ -468,108 +394,101 @@ def draw_rotation(ax: Axes, before, after, joint: int, target,
     names = (f"$q_{{{joint}}} p_e$", f"$q_{{{joint}}} p_t$") if vector_labels else ("", "")
     draw_vector(ax, q, before[-1], names[0], PALETTE.effector, side=-1.0, style="--")
     draw_vector(ax, q, target, names[1], PALETTE.target)
-    radius = 0.3 * min(np.linalg.norm(before[-1] - q), np.linalg.norm(target - q), 1.5)
+    radius = 0.3 * min(distance_between(q, before[-1]), distance_between(q, target), 1.5)
     draw_angle(ax, q, before[-1] - q, target - q, r"$\alpha$", radius=max(radius, 0.12))
     if title:
         ax.set_title(title, fontsize=PALETTE.small_text + 1)
     return draw_distance(ax, after[-1], target)
 
 
-# ----------------------------------------------------------------------- 3D
-def tidy_axes_3d(ax3d, half_width: float = 1.5, center=(0.0, 0.0, 0.0),
-                 elev: float = 22.0, azim: float = 35.0, zoom: float = 1.2) -> None:
-    """A cube of view of the given half width, equal scales, no panes, a chosen view."""
-    center = as_vector(center, 3, "center")
-    setters = (ax3d.set_xlim, ax3d.set_ylim, ax3d.set_zlim)
-    for setter, c in zip(setters, center, strict=True):
-        setter(c - half_width, c + half_width)
-    ax3d.set_box_aspect((1, 1, 1), zoom=zoom)
-    ax3d.set_axis_off()
-    ax3d.view_init(elev=elev, azim=azim)
+# ------------------------------------------------------------------- labels
+LABEL_GAP = 18.0
+"""The least distance, in points, between the centres of two labels (about a line of text)."""
 
 
-def draw_frame_3d(ax3d, origin=(0.0, 0.0, 0.0), length: float = 1.2,
-                  colors: Sequence[str] | None = None, width: float = 1.5) -> None:
-    """Draw the frame Ox, Oy, Oz as three arrows from `origin` (`colors`: one per axis)."""
-    origin = as_vector(origin, 3, "origin")
-    names = (r"$\overrightarrow{Ox}$", r"$\overrightarrow{Oy}$", r"$\overrightarrow{Oz}$")
-    colors = colors or (PALETTE.frame,) * 3
-    for axis, name, color in zip(np.eye(3), names, colors, strict=True):
-        draw_vector_3d(ax3d, origin, origin + length * axis, name, color, width=width)
+def spread_labels(figure: Figure, gap: float = LABEL_GAP, rounds: int = 40) -> None:
+    """Nudge apart the labels of every 2D Axes of `figure` that sit on one another.
 
+    Labels whose centres are closer than `gap` points push each other apart, and a
+    label on a joint, an effector or a target moves off it (a few rounds of this, on
+    the screen). Labels in Axes coordinates (such as the |p_e p_t| box) stay. Call it
+    when the figure is complete: it lays the figure out first.
 
-def draw_vector_3d(ax3d, start, end, label: str = "", color: str | None = None,
-                   width: float = 2.5) -> None:
-    """Draw the vector from `start` to `end` in 3D, labelled just past its tip."""
-    start, end = as_vector(start, 3, "start"), as_vector(end, 3, "end")
-    color = color or PALETTE.frame
-    ax3d.quiver(*start, *(end - start), color=color, lw=width, arrow_length_ratio=0.12)
-    if label:
-        tip = start + 1.12 * (end - start)
-        ax3d.text(*tip, label, color=color, fontsize=PALETTE.text_size, ha="center",
-                  va="center")
-
-
-def draw_arc_3d(ax3d, center, a, b, label: str, radius: float = 0.4,
-                color: str | None = None) -> None:
-    """Draw the arc of the angle turning a onto b, about `center`, in 3D."""
-    center = as_vector(center, 3, "center")
-    color = color or PALETTE.angle
-    arc = center + radius * arc_directions(as_vector(a, 3, "a"), as_vector(b, 3, "b"))
-    ax3d.plot(*arc.T, color=color, lw=2.5)
-    ax3d.quiver(*arc[-3], *(arc[-1] - arc[-3]), color=color, lw=2.5, arrow_length_ratio=1.5)
-    ax3d.text(*(center + 1.35 * (arc[len(arc) // 2] - center)), label, color=color,
-              fontsize=PALETTE.text_size, ha="center", va="center")
-
-
-def draw_turn_3d(ax3d, center, axis, radius: float, label: str = "",
-                 color: str | None = None) -> None:
-    """Draw a circular arrow (¾ of a turn, right-hand rule) about `axis` through `center`."""
-    center = as_vector(center, 3, "center")
-    axis = _unit(as_vector(axis, 3, "axis"))
-    e1 = _any_perpendicular(axis)
-    e2 = np.cross(axis, e1)
-    s = np.linspace(0.0, 1.5 * np.pi, 60)[:, None]
-    ring = center + radius * (np.cos(s) * e1 + np.sin(s) * e2)
-    color = color or PALETTE.angle
-    ax3d.plot(*ring.T, color=color, lw=2.2)
-    ax3d.quiver(*ring[-3], *(ring[-1] - ring[-3]), color=color, lw=2.2, arrow_length_ratio=2.0)
-    if label:
-        ax3d.text(*(center + 1.3 * radius * e1 - 0.3 * radius * e2), label, color=color,
-                  fontsize=PALETTE.text_size, ha="center", va="center")
-
-
-def draw_chain_3d(ax3d, points, target=None, labels: Sequence[str] | bool = True,
-                  color: str | None = None) -> None:
-    """Draw a 3D chain: bars, joint spheres q_i, effector e, and the target t (square).
-
-    Parameters
-    ----------
-    points : array_like, shape (n + 1, 3)
-        q_0, …, q_{n−1}, e.
-    target : array_like, optional
-        p_t.
-    labels : bool or sequence of str
-        As in :func:`draw_chain`.
+    Examples
+    --------
+    >>> figure = Figure(figsize=(2, 2))
+    >>> ax = figure.subplots()
+    >>> labels = [ax.text(0.5, 0.5, "a"), ax.text(0.5, 0.5, "b")]
+    >>> spread_labels(figure)
+    >>> labels[0].get_position() != labels[1].get_position()
+    True
     """
-    points = _as_chain_points(points, dim=3)
-    color = color or PALETTE.bar
-    ax3d.plot(*points.T, color=color, lw=PALETTE.bar_width, solid_capstyle="round")
-    ax3d.plot(*points[:-1].T, "o", ms=PALETTE.joint_size, mfc=PALETTE.joint_face, mec=color,
-              mew=2.5)
-    ax3d.plot(*points[-1], "o", ms=PALETTE.joint_size * 0.8, color=PALETTE.effector)
-    if labels is not False:
-        names = default_labels(len(points)) if labels is True else list(labels)
-        reach = float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
-        for point, name in zip(points, names, strict=True):
-            if name:
-                ax3d.text(*(point + 0.07 * reach * np.array([0.6, -0.6, 1.0])), name,
-                          fontsize=PALETTE.text_size, ha="center", color=PALETTE.bar)
-    if target is not None:
-        target = as_vector(target, 3, "target")
-        ax3d.plot(*target, "s", ms=PALETTE.joint_size, mfc=PALETTE.target, mec="#8a2a06")
-        ax3d.text(*(target + np.array([0.0, 0.0, 0.15])), "$t$", color=PALETTE.target,
-                  fontsize=PALETTE.text_size, ha="center")
+    figure.draw_without_rendering()
+    for ax in figure.axes:
+        if ax.name == "rectilinear":
+            _spread_axes_labels(ax, gap * figure.dpi / 72.0, rounds)
+
+
+def _spread_axes_labels(ax: Axes, gap: float, rounds: int) -> None:
+    labels = [t for t in ax.texts if t.get_text() and _is_movable(t)]
+    markers = _marker_centres(ax)
+    for _ in range(rounds):
+        centres = np.array([label_centre(ax, label) for label in labels]).reshape(-1, 2)
+        push = _repulsion(centres, markers, gap)
+        if not push.size or np.abs(push).max() < 0.25:
+            return
+        for label, centre, move in zip(labels, centres, push, strict=True):
+            _move_label(ax, label, centre + move)
+
+
+def label_centre(ax: Axes, label: Text) -> np.ndarray:
+    """Where the centre of a label in data coordinates (or offset from a data point) is
+    on the screen, in pixels."""
+    if isinstance(label, Annotation):
+        offset = np.asarray(label.xyann, dtype=float) * ax.figure.dpi / 72.0
+        return ax.transData.transform(label.xy) + offset
+    return ax.transData.transform(label.get_position())
+
+
+def _is_movable(label: Text) -> bool:
+    if isinstance(label, Annotation):
+        return label.xycoords == "data" and label.anncoords == "offset points"
+    return label.get_transform() == label.axes.transData
+
+
+def _move_label(ax: Axes, label: Text, centre: np.ndarray) -> None:
+    if isinstance(label, Annotation):
+        offset = centre - ax.transData.transform(label.xy)
+        label.xyann = tuple(offset * 72.0 / ax.figure.dpi)
+    else:
+        label.set_position(tuple(ax.transData.inverted().transform(centre)))
+
+
+def _marker_centres(ax: Axes) -> np.ndarray:
+    """On the screen, the joints, effectors and targets drawn as markers ("o", "s")."""
+    found = [line.get_xydata() for line in ax.lines
+             if line.get_marker() in ("o", "s") and line.get_transform() == ax.transData]
+    points = np.vstack(found) if found else np.empty((0, 2))
+    return ax.transData.transform(points).reshape(-1, 2)
+
+
+def _repulsion(centres: np.ndarray, markers: np.ndarray, gap: float) -> np.ndarray:
+    """Half of each overlap between labels, and a third of each overlap with a marker
+    (closer than gap/2), as moves of the labels' centres."""
+    jitter = 1e-3 * np.arange(len(centres))[:, None] * np.array([1.0, 0.6])
+    push = _pushes(centres + jitter, centres + jitter, gap, 0.5, same=True)
+    return push + _pushes(centres + jitter, markers, 0.6 * gap, 0.35, same=False)
+
+
+def _pushes(movers: np.ndarray, others: np.ndarray, gap: float, share: float,
+            same: bool) -> np.ndarray:
+    away = movers[:, None, :] - others[None, :, :]
+    distance = np.linalg.norm(away, axis=2)
+    if same:
+        np.fill_diagonal(distance, np.inf)
+    overlap = np.clip(gap - distance, 0.0, None)
+    directions = away / np.maximum(distance, 1e-9)[..., None]
+    return share * (overlap[..., None] * directions).sum(axis=1)
 
 
 # ------------------------------------------------------------------ helpers
@@ -580,7 +499,8 @@ def _arrow(ax: Axes, start, end, color: str, width: float = 2.0, head: float = 1
                                 shrinkB=0, mutation_scale=head, linestyle=style))
 
 
-def _as_chain_points(points, dim: int = 2) -> np.ndarray:
+def as_chain_points(points, dim: int = 2) -> np.ndarray:
+    """`points` as a finite ``(n + 1, dim)`` float array, n ≥ 1, or a ValueError."""
     array = np.asarray(points, dtype=float)
     if array.ndim != 2 or array.shape[1] != dim or array.shape[0] < 2 \
             or not np.all(np.isfinite(array)):
@@ -589,17 +509,29 @@ def _as_chain_points(points, dim: int = 2) -> np.ndarray:
     return array
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
+def distance_between(a, b) -> float:
+    """|ab|, the distance between two points given as arrays (e.g. p_e and p_t).
+
+    Examples
+    --------
+    >>> distance_between((0, 0), (3, 4))
+    5.0
+    """
+    return float(np.linalg.norm(np.asarray(b, dtype=float) - np.asarray(a, dtype=float)))
+
+
+def unit(v: np.ndarray) -> np.ndarray:
+    """v scaled to length 1 (v itself if it is zero)."""
     norm = float(np.linalg.norm(v))
     return v / norm if norm > 1e-12 else v
 
 
-def _perpendicular(v: np.ndarray) -> np.ndarray:
+def perpendicular(v: np.ndarray) -> np.ndarray:
     """v turned by +90° (2D)."""
     return np.array([-v[1], v[0]])
 
 
-def _any_perpendicular(v: np.ndarray) -> np.ndarray:
+def any_perpendicular(v: np.ndarray) -> np.ndarray:
     """A unit vector ⟂ v (3D)."""
     helper = np.eye(3)[int(np.argmin(np.abs(v)))]
-    return _unit(np.cross(v, helper))
+    return unit(np.cross(v, helper))

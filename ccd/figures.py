@@ -23,24 +23,30 @@ from matplotlib.figure import Figure
 
 from .chain import Chain
 from .drawing import (
-    PALETTE,
+    EXTRA_COLOURS,
     CourseFigure,
+    distance_between,
     draw_angle,
-    draw_arc_3d,
     draw_chain,
-    draw_chain_3d,
     draw_distance,
     draw_frame,
-    draw_frame_3d,
     draw_rotation,
-    draw_turn_3d,
-    draw_vector_3d,
-    draw_watch,
     draw_workspace,
+    perpendicular,
     tidy_axes,
-    tidy_axes_3d,
+    unit,
     workspace_radii,
 )
+from .drawing_3d import (
+    draw_arc_3d,
+    draw_chain_3d,
+    draw_frame_3d,
+    draw_turn_3d,
+    draw_vector_3d,
+    tidy_axes_3d,
+)
+from .drawing_watch import draw_watch
+from .palette import PALETTE
 from .recording import RecordingChain
 from .student import call_student
 
@@ -80,7 +86,8 @@ def figure_2() -> Figure:
     draw_frame(ax, length=1.75, zorder=3)
     draw_angle(ax, (0, 0), (1, 0), (0, -1), r"$\theta = -\pi/2$", radius=0.4,
                label_distance=1.75)
-    ax.plot(*reading.minute_tip, "o", color=PALETTE.effector, ms=11, zorder=8)
+    ax.plot(*reading.minute_tip, "o", mfc=PALETTE.effector, mec=PALETTE.effector_edge,
+            mew=1.5, ms=11, zorder=8)
     ax.annotate(r"$e = (0, -1)$", reading.minute_tip, xytext=(1.05, -1.72),
                 textcoords="data", color=PALETTE.effector, fontsize=PALETTE.text_size,
                 ha="center", va="center", zorder=9,
@@ -96,17 +103,16 @@ def figure_3(theta: float = np.pi / 5) -> Figure:
     """Figure 3 — the minute hand as a chain of one bar: the root q_0 and the effector e."""
     fig = CourseFigure(figsize=(5.5, 5.5), layout="constrained")
     ax = fig.subplots()
-    draw_watch(ax, theta, hands=False, numbers=False)
-    effector = np.array([np.cos(theta), np.sin(theta)])
+    effector = draw_watch(ax, theta, hands=False, numbers=False).minute_tip
     draw_chain(ax, [(0.0, 0.0), effector], labels=["", "$e$"], root_mount=False)
     ax.annotate("root $q_0$", (0, 0), xytext=(-28, -26), textcoords="offset points",
-                ha="center", fontsize=PALETTE.text_size, color=PALETTE.bar, zorder=9)
+                ha="center", fontsize=PALETTE.text_size, color=PALETTE.text, zorder=9)
     ax.annotate("effector", effector, xytext=(-10, 30), textcoords="offset points",
                 ha="center", fontsize=PALETTE.small_text, color=PALETTE.effector, zorder=9)
     ax.plot([0, 1.0], [0, 0], "--", color=PALETTE.ghost, lw=1.5, zorder=2)
     draw_angle(ax, (0, 0), (1, 0), effector, r"$\theta$", radius=0.45)
     ax.text(*(0.5 * effector + 0.16 * np.array([-effector[1], effector[0]])), "$c_0$",
-            fontsize=PALETTE.text_size, ha="center", va="center", color=PALETTE.bar)
+            fontsize=PALETTE.text_size, ha="center", va="center", color=PALETTE.text)
     ax.set_title("The minute hand: a chain of one bar", fontsize=PALETTE.text_size)
     return fig
 
@@ -114,7 +120,7 @@ def figure_3(theta: float = np.pi / 5) -> Figure:
 def figure_4(lengths: Sequence[float] = (1.3, 1.1, 0.9, 0.7),
              thetas: Sequence[float] = (np.pi / 6, np.pi / 4, -np.pi / 3, -np.pi / 4)) -> Figure:
     """Figure 4 — a chain of four bars: bars c_i, joints q_i, relative angles θ_i."""
-    points = _pose(lengths, thetas)
+    points = np.array(Chain.from_angles(lengths, thetas).points)
     fig = CourseFigure(figsize=(8, 6), layout="constrained")
     ax = fig.subplots()
     draw_chain(ax, points)
@@ -130,7 +136,7 @@ def figure_4(lengths: Sequence[float] = (1.3, 1.1, 0.9, 0.7),
 
 def _annotate_relative_angle(ax, joint, previous, bar, i: int) -> None:
     """Dashed prolongation of the previous bar (Ox for q_0) and the arc of θ_i."""
-    previous = previous / np.linalg.norm(previous)
+    previous = unit(previous)
     ax.plot(*np.transpose([joint, joint + 0.55 * previous]), "--", color=PALETTE.ghost,
             lw=1.6, zorder=2)
     draw_angle(ax, joint, previous, bar, rf"$\theta_{{{i}}}$", radius=0.3,
@@ -139,11 +145,10 @@ def _annotate_relative_angle(ax, joint, previous, bar, i: int) -> None:
 
 def _annotate_bar(ax, start, end, i: int, side: float) -> None:
     """Name the bar c_i beside its middle, on the side away from the arc of θ_i."""
-    direction = (end - start) / np.linalg.norm(end - start)
-    normal = side * np.array([-direction[1], direction[0]])
+    normal = side * perpendicular(unit(end - start))
     ax.annotate(rf"$c_{{{i}}}$", (start + end) / 2, xytext=18 * normal,
                 textcoords="offset points", ha="center", va="center",
-                fontsize=PALETTE.text_size, color=PALETTE.bar, zorder=9)
+                fontsize=PALETTE.text_size, color=PALETTE.text, zorder=9)
 
 
 def figure_5(lengths: Sequence[float] = (1.0, 0.8, 0.6),
@@ -156,7 +161,7 @@ def figure_5(lengths: Sequence[float] = (1.0, 0.8, 0.6),
     ax = fig.subplots()
     draw_workspace(ax, lengths, label="reachable workspace")
     draw_chain(ax, points, target)
-    distance = float(np.linalg.norm(target))
+    distance = distance_between(points[0], target)
     reachable = radii.inner <= distance <= radii.outer
     verdict = "can be reached" if reachable else "cannot be reached by e"
     ax.set_title(f"The target t {verdict}", fontsize=PALETTE.text_size)
@@ -164,7 +169,7 @@ def figure_5(lengths: Sequence[float] = (1.0, 0.8, 0.6),
     if radii.inner > 0:
         reach += f",  hole radius {radii.inner:.2f}"
     ax.text(0.02, 0.02, rf"$|q_0 t| = {distance:.2f}$,  {reach}",
-            transform=ax.transAxes, fontsize=PALETTE.small_text + 1, color=PALETTE.bar)
+            transform=ax.transAxes, fontsize=PALETTE.small_text + 1, color=PALETTE.text)
     ax.legend(loc="upper left", fontsize=PALETTE.small_text, frameon=False)
     extent = max(radii.outer, distance) + 0.3
     tidy_axes(ax, [(-extent, -extent), (extent, extent)], margin=0.0)
@@ -187,7 +192,7 @@ def figure_6(forward_kinematics_2d: Callable, lengths: Sequence[float] = (1.0, 1
     if problem:
         _show_message(ax, problem)
         return fig
-    colors = (PALETTE.bar, "#3b7dbf", "#9c6b30", "#6a4c93")
+    colors = (PALETTE.bar, *(EXTRA_COLOURS[f"pose_{k}"] for k in (2, 3, 4)))
     for k, (points, thetas) in enumerate(zip(poses, thetas_list, strict=True)):
         joints = ["" if k and i == 0 else f"$q_{{{i}}}$" for i in range(len(points) - 1)]
         degrees = ", ".join(f"{np.degrees(t):.0f}°" for t in thetas)
@@ -229,8 +234,9 @@ def _student_poses(function: Callable, lengths, thetas_list) -> tuple[list, str]
 def _show_message(ax, message: str) -> None:
     ax.set_axis_off()
     ax.text(0.5, 0.5, textwrap.fill(message, 48), transform=ax.transAxes, ha="center",
-            va="center", fontsize=PALETTE.small_text + 1, color=PALETTE.target,
-            bbox=dict(boxstyle="round", facecolor="#fff4ec", edgecolor=PALETTE.target))
+            va="center", fontsize=PALETTE.small_text + 1, color=PALETTE.error,
+            bbox=dict(boxstyle="round", facecolor=EXTRA_COLOURS["message_paper"],
+                      edgecolor=PALETTE.error))
 
 
 # ------------------------------------------------------------------ 1.3 3D
@@ -240,8 +246,8 @@ def figure_7() -> Figure:
     ax = fig.add_subplot(projection="3d")
     draw_chain_3d(ax, [(0.08, 0.41, -0.74), (0.0, 0.0, 0.0), (0.16, -0.62, 0.56)],
                   labels=False)
-    ax.text(-0.2, 0.2, 0.1, "$q_i$", fontsize=PALETTE.text_size, color=PALETTE.bar)
-    colors = ("#c62828", "#2e7d32", "#1565c0")
+    ax.text(-0.2, 0.2, 0.1, "$q_i$", fontsize=PALETTE.text_size, color=PALETTE.text)
+    colors = tuple(EXTRA_COLOURS[f"axis_{name}"] for name in "xyz")
     draw_frame_3d(ax, length=1.25, colors=colors, width=1.8)
     names = (r"$\theta_x$", r"$\theta_y$", r"$\theta_z$")
     for axis, name, color in zip(np.eye(3), names, colors, strict=True):
@@ -305,7 +311,7 @@ def figure_9() -> Figure:
         tidy_axes(ax, view, margin=0.3)
     fig.delaxes(axes[7])
     _figure_9_legend(fig)
-    final = float(np.linalg.norm(rotations[-1].after[-1] - target))
+    final = Chain.from_points(rotations[-1].after).distance_to(target)
     fig.suptitle(figure_9_caption(final), fontsize=PALETTE.text_size)
     return fig
 
@@ -321,7 +327,8 @@ def _figure_9_legend(fig: Figure) -> None:
         Line2D([], [], color=PALETTE.target, lw=2.2, label=r"$q_i p_t$"),
         Line2D([], [], color=PALETTE.angle, lw=2.2,
                label=r"$\alpha$: turns $q_i p_e$ onto $q_i p_t$"),
-        Line2D([], [], color=PALETTE.target, marker="s", ls="", ms=12, label="target t"),
+        Line2D([], [], marker="s", ls="", ms=12, mfc=PALETTE.target, mec=PALETTE.target_edge,
+               label="target t"),
     ]
     fig.legend(handles=key, loc="lower right", bbox_to_anchor=(0.99, 0.08),
                fontsize=PALETTE.small_text + 1, frameon=False)
@@ -344,26 +351,15 @@ def _rotation_title(k: int, rotation) -> str:
 def _closest_pose(lengths: Sequence[float], target: np.ndarray) -> np.ndarray:
     """The chain as close to `target` as it gets: stretched toward it, or, for a target
     in the hole of the workspace, the longest bar toward it and the others folded back."""
-    toward = target if np.linalg.norm(target) > 1e-9 else np.array([1.0, 0.0])
-    chain = Chain.straight(lengths, direction=toward)
+    from_root = distance_between((0.0, 0.0), target)
+    chain = Chain.straight(lengths, direction=target if from_root > 1e-9 else (1.0, 0.0))
     longest = int(np.argmax(lengths))
-    if np.linalg.norm(target) < workspace_radii(lengths).inner:
+    if from_root < workspace_radii(lengths).inner:
         if longest > 0:
             chain.rotate_around(0, np.pi)
             chain.rotate_around(longest, np.pi)
         if longest + 1 < len(lengths):
             chain.rotate_around(longest + 1, np.pi)
-    return np.array(chain.points)
-
-
-def _pose(lengths: Sequence[float], thetas: Sequence[float]) -> np.ndarray:
-    """The points of the chain of bars `lengths` posed with relative angles θ_i."""
-    if len(thetas) != len(lengths):
-        raise ValueError(f"need one angle θ_i per bar: {len(lengths)} bars, "
-                         f"{len(thetas)} angles")
-    chain = Chain.straight(lengths)
-    for i, theta in enumerate(thetas):
-        chain.rotate_around(i, float(theta))
     return np.array(chain.points)
 
 

@@ -17,10 +17,13 @@ turns = st.lists(st.floats(-np.pi, np.pi), min_size=5, max_size=5)
 
 
 def posed(lengths, turns, dim):
-    chain = Chain.straight(lengths, dim=dim)
+    """A chain of bars `lengths` turned at every joint: in 2D the pose of the relative
+    angles `turns`, in 3D about axes that vary with the angles."""
+    if dim == 2:
+        return Chain.from_angles(lengths, turns[:len(lengths)])
+    chain = Chain.straight(lengths, dim=3)
     for i in range(chain.n_joints):
-        axis = None if dim == 2 else [np.cos(3 * turns[i]), np.sin(2 * turns[i]), 0.5]
-        chain.rotate_around(i, turns[i], axis)
+        chain.rotate_around(i, turns[i], [np.cos(3 * turns[i]), np.sin(2 * turns[i]), 0.5])
     return chain
 
 

@@ -7,7 +7,11 @@ from hypothesis import strategies as st
 from matplotlib.figure import Figure
 from matplotlib.patches import Annulus, Circle
 
-from ccd import drawing
+from ccd import drawing, watch
+from ccd.drawing_3d import draw_arc_3d, draw_chain_3d, draw_frame_3d, draw_turn_3d, tidy_axes_3d
+from ccd.drawing_watch import draw_watch
+
+coords = st.floats(-5, 5)
 
 
 def new_axes():
@@ -19,33 +23,57 @@ def texts(ax):
 
 
 # ------------------------------------------------------------------ watch
-@pytest.mark.parametrize("theta, reading, minute_tip, hour_degrees", [
-    (0.0, "2h15", (1.0, 0.0), 90 - 360 * 2.25 / 12),
-    (-np.pi / 2, "2h30", (0.0, -1.0), 90 - 360 * 2.5 / 12),
-    (np.pi / 2, "2h00", (0.0, 1.0), 90 - 360 * 2.0 / 12),
+def hour_hand_at(hours, minutes):
+    """Where the hour hand (length HOUR_HAND) points at hours:minutes, drawn from 12 clockwise."""
+    angle = np.pi / 2 - 2 * np.pi * (hours % 12 + minutes / 60) / 12
+    return watch.HOUR_HAND * np.array([np.cos(angle), np.sin(angle)])
+
+
+@pytest.mark.parametrize("theta, reading, minute_tip", [
+    (0.0, "2h15", (1.0, 0.0)),
+    (-np.pi / 2, "2h30", (0.0, -1.0)),
+    (np.pi / 2, "2h00", (0.0, 1.0)),
 ])
-def test_draw_watch_puts_the_hands_where_the_time_says(theta, reading, minute_tip, hour_degrees):
-    watch = drawing.draw_watch(new_axes(), theta)
-    assert watch.text == reading
-    np.testing.assert_allclose(watch.minute_tip, minute_tip, atol=1e-12)
-    hour = np.radians(hour_degrees)
-    np.testing.assert_allclose(watch.hour_tip, 0.58 * np.array([np.cos(hour), np.sin(hour)]),
+def test_draw_watch_puts_the_hands_where_the_time_says(theta, reading, minute_tip):
+    shown = draw_watch(new_axes(), theta)
+    assert shown.text == reading
+    np.testing.assert_allclose(shown.minute_tip, minute_tip, atol=1e-12)
+    np.testing.assert_allclose(shown.hour_tip, hour_hand_at(shown.time.hours, shown.time.minutes),
                                atol=1e-12)
+
+
+@pytest.mark.parametrize("theta, reading", [
+    (np.pi, "1h45"), (-np.pi, "2h45"), (-2 * np.pi, "3h15"),
+    (np.nextafter(2 * np.pi, 0.0), "1h15"),
+])
+def test_the_figure_reads_the_time_of_the_watch_model_past_one_turn(theta, reading):
+    shown = draw_watch(new_axes(), theta)
+    assert shown.time == watch.watch_time(theta)
+    assert shown.text == reading
+    np.testing.assert_allclose(shown.hour_tip, hour_hand_at(shown.time.hours, shown.time.minutes),
+                               atol=1e-9)
+
+
+@given(st.floats(-2 * np.pi, 2 * np.pi, exclude_max=True), st.tuples(coords, coords))
+def test_the_figure_agrees_with_the_watch_model_everywhere(theta, center):
+    shown = draw_watch(new_axes(), theta, center=center)
+    assert shown.time == watch.watch_time(theta)
+    np.testing.assert_allclose(shown.hour_tip, center + watch.hour_hand_tip(theta), atol=1e-9)
+    assert np.linalg.norm(shown.hour_tip - center) == pytest.approx(watch.HOUR_HAND)
+    assert np.linalg.norm(shown.minute_tip - center) == pytest.approx(watch.MINUTE_HAND)
 
 
 def test_draw_watch_has_twelve_numbers_and_no_hands_when_asked():
     ax = new_axes()
-    drawing.draw_watch(ax, 0.0, hands=False)
+    draw_watch(ax, 0.0, hands=False)
     assert sorted(texts(ax), key=int) == [str(i) for i in range(1, 13)]
     assert len(ax.lines) == 12  # the marks only
 
 
-@given(st.floats(-2 * np.pi, 2 * np.pi, exclude_max=True))
-def test_watch_minutes_follow_theta_clockwise(theta):
-    hour, minutes = drawing.watch_time(theta)
-    assert hour == 2 and 0 <= minutes < 60
-    turned = drawing.watch_time(theta - np.pi / 30)[1]  # 6° clockwise = one more minute
-    assert np.isclose((turned - minutes) % 60, 1.0, atol=1e-6)
+@pytest.mark.parametrize("theta", [np.nan, np.inf, "0", None])
+def test_draw_watch_rejects_an_angle_that_is_not_a_number(theta):
+    with pytest.raises(ValueError, match="theta must be a finite number"):
+        draw_watch(new_axes(), theta)
 
 
 # ------------------------------------------------------------------ chain
@@ -136,9 +164,9 @@ def test_draw_workspace_has_a_hole_only_when_one_bar_is_too_long(lengths, patch)
     assert [type(p) for p in ax.patches] == [patch]
 
 
-@pytest.mark.parametrize("lengths", [(), (1.0, -1.0), (0.0,), (np.inf,)])
+@pytest.mark.parametrize("lengths", [(), (1.0, -1.0), (0.0,), (np.inf,), ("a",)])
 def test_workspace_radii_rejects_bad_lengths(lengths):
-    with pytest.raises(ValueError, match="positive"):
+    with pytest.raises(ValueError, match="lengths must be|bar length must be"):
         drawing.workspace_radii(lengths)
 
 
@@ -163,16 +191,18 @@ def test_draw_rotation_rejects_a_joint_out_of_range():
 # ---------------------------------------------------------------------- 3D
 def test_3d_primitives_draw_labels():
     ax = Figure().add_subplot(projection="3d")
-    drawing.draw_chain_3d(ax, [[0, 0, 0], [1, 0, 0], [1, 1, 1]], target=(0, 1, 1))
-    drawing.draw_frame_3d(ax)
-    drawing.draw_arc_3d(ax, (0, 0, 0), (1, 0, 0), (0, 1, 0), r"$\alpha$")
-    drawing.draw_turn_3d(ax, (0, 0, 0), (0, 0, 1), 0.3, r"$\theta_z$")
-    drawing.tidy_axes_3d(ax)
+    draw_chain_3d(ax, [[0, 0, 0], [1, 0, 0], [1, 1, 1]], target=(0, 1, 1))
+    draw_frame_3d(ax)
+    draw_arc_3d(ax, (0, 0, 0), (1, 0, 0), (0, 1, 0), r"$\alpha$")
+    draw_turn_3d(ax, (0, 0, 0), (0, 0, 1), 0.3, r"$\theta_z$")
+    tidy_axes_3d(ax)
     assert {"$q_{0}$", "$q_{1}$", "$e$", "$t$", r"$\overrightarrow{Oz}$", r"$\alpha$",
             r"$\theta_z$"} <= set(texts(ax))
 
 
-def test_course_figure_shows_itself_as_png():
+def test_course_figure_shows_itself_as_the_png_of_to_png():
     fig = drawing.CourseFigure(figsize=(2, 2))
-    drawing.draw_watch(fig.subplots(), 0.0)
-    assert fig._repr_png_().startswith(b"\x89PNG")
+    draw_watch(fig.subplots(), 0.0)
+    png = fig._repr_png_()
+    assert png.startswith(b"\x89PNG") and png == drawing.to_png(fig)
+    assert drawing.to_png(fig, dpi=50) != png

@@ -27,10 +27,7 @@ def joined(fig):
 
 def posed(lengths, thetas):
     """A test-side stand-in for the student's forward_kinematics_2d."""
-    chain = Chain.straight(lengths)
-    for i, theta in enumerate(thetas):
-        chain.rotate_around(i, float(theta))
-    return np.array(chain.points)
+    return np.array(Chain.from_angles(lengths, thetas).points)
 
 
 def test_figure_1_two_watches_at_2h15_the_second_with_the_frame():
