@@ -406,13 +406,15 @@ LABEL_GAP = 18.0
 """The least distance, in points, between the centres of two labels (about a line of text)."""
 
 
-def spread_labels(figure: Figure, gap: float = LABEL_GAP, rounds: int = 40) -> None:
-    """Nudge apart the labels of every 2D Axes of `figure` that sit on one another.
+def spread_labels(figure: Figure, gap: float = LABEL_GAP, passes: int = 2) -> None:
+    """Move the labels of every 2D Axes of `figure` off one another, off the joints,
+    effectors and targets, and off the bars and vectors, where they can.
 
-    Labels whose centres are closer than `gap` points push each other apart, and a
-    label on a joint, an effector or a target moves off it (a few rounds of this, on
-    the screen). Labels in Axes coordinates (such as the |p_e p_t| box) stay. Call it
-    when the figure is complete: it lays the figure out first.
+    Each label tries a few places around its point (at the distance it was put) and
+    takes the least crowded, on the screen: two labels want their centres `gap` points
+    apart, a label wants 0.7 `gap` from a marker or a line. Labels in Axes coordinates
+    (such as the |p_e p_t| box) stay. Call it when the figure is complete: it lays the
+    figure out first.
 
     Examples
     --------
@@ -423,26 +425,50 @@ def spread_labels(figure: Figure, gap: float = LABEL_GAP, rounds: int = 40) -> N
     >>> labels[0].get_position() != labels[1].get_position()
     True
     """
-    figure.draw_without_rendering()
+    if figure.get_layout_engine() is not None:
+        figure.get_layout_engine().execute(figure)
     for ax in figure.axes:
         if ax.name == "rectilinear":
-            _spread_axes_labels(ax, gap * figure.dpi / 72.0, rounds)
+            _spread_axes_labels(ax, gap * figure.dpi / 72.0, passes)
 
 
-def _spread_axes_labels(ax: Axes, gap: float, rounds: int) -> None:
+def _spread_axes_labels(ax: Axes, gap: float, passes: int) -> None:
     labels = [t for t in ax.texts if t.get_text() and _is_movable(t)]
-    markers = _marker_centres(ax)
-    for _ in range(rounds):
-        centres = np.array([label_centre(ax, label) for label in labels]).reshape(-1, 2)
-        push = _repulsion(centres, markers, gap)
-        if not push.size or np.abs(push).max() < 0.25:
-            return
-        for label, centre, move in zip(labels, centres, push, strict=True):
-            _move_label(ax, label, centre + move)
+    obstacles = np.vstack([_marker_centres(ax), *_line_samples(ax, gap / 4)])
+    centres = np.array([label_centre(ax, label) for label in labels]).reshape(-1, 2)
+    for _ in range(passes):
+        for k, label in enumerate(labels):
+            others = np.delete(centres, k, axis=0)
+            options = _candidates(ax, label, centres[k], gap)
+            cost = (_crowding(options, others, gap) + _crowding(options, obstacles, 0.7 * gap)
+                    + 0.002 * np.sum((options - centres[k]) ** 2, axis=1))
+            centres[k] = options[int(np.argmin(cost))]
+    for label, centre in zip(labels, centres, strict=True):
+        _move_label(ax, label, centre)
+
+
+def _candidates(ax: Axes, label: Text, centre: np.ndarray, gap: float) -> np.ndarray:
+    """Places a label may take: around its point at the same distance (an annotation),
+    or near where it is (a text); where it is comes first."""
+    turns = np.linspace(0.0, 2 * np.pi, 16, endpoint=False)
+    around = np.column_stack([np.cos(turns), np.sin(turns)])
+    if isinstance(label, Annotation):
+        point = ax.transData.transform(label.xy)
+        radius = max(float(np.linalg.norm(centre - point)), gap)
+        return np.vstack([centre, point + radius * around])
+    return np.vstack([centre, centre + 0.5 * gap * around, centre + gap * around])
+
+
+def _crowding(options: np.ndarray, others: np.ndarray, gap: float) -> np.ndarray:
+    """For each option, the sum of the squared overlaps (distances short of `gap`)."""
+    if not len(others):
+        return np.zeros(len(options))
+    distance = np.linalg.norm(options[:, None, :] - others[None, :, :], axis=2)
+    return np.sum(np.clip(gap - distance, 0.0, None) ** 2, axis=1)
 
 
 def label_centre(ax: Axes, label: Text) -> np.ndarray:
-    """Where the centre of a label in data coordinates (or offset from a data point) is
+    """Where a label placed in data coordinates (or offset from a data point) is centred
     on the screen, in pixels."""
     if isinstance(label, Annotation):
         offset = np.asarray(label.xyann, dtype=float) * ax.figure.dpi / 72.0
@@ -465,30 +491,27 @@ def _move_label(ax: Axes, label: Text, centre: np.ndarray) -> None:
 
 
 def _marker_centres(ax: Axes) -> np.ndarray:
-    """On the screen, the joints, effectors and targets drawn as markers ("o", "s")."""
-    found = [line.get_xydata() for line in ax.lines
-             if line.get_marker() in ("o", "s") and line.get_transform() == ax.transData]
-    points = np.vstack(found) if found else np.empty((0, 2))
-    return ax.transData.transform(points).reshape(-1, 2)
+    """On the screen, the joints, effectors, targets and mounts drawn as markers."""
+    found = [line.get_transform().transform(line.get_xydata()) for line in ax.lines
+             if line.get_marker() in ("o", "s", "^", "_")]
+    return np.vstack(found) if found else np.empty((0, 2))
 
 
-def _repulsion(centres: np.ndarray, markers: np.ndarray, gap: float) -> np.ndarray:
-    """Half of each overlap between labels, and a third of each overlap with a marker
-    (closer than gap/2), as moves of the labels' centres."""
-    jitter = 1e-3 * np.arange(len(centres))[:, None] * np.array([1.0, 0.6])
-    push = _pushes(centres + jitter, centres + jitter, gap, 0.5, same=True)
-    return push + _pushes(centres + jitter, markers, 0.6 * gap, 0.35, same=False)
+def _line_samples(ax: Axes, step: float) -> list[np.ndarray]:
+    """On the screen, points every `step` pixels along each bar, arc and arrow."""
+    paths = [line.get_xydata() for line in ax.lines
+             if line.get_linestyle() not in ("None", "") and line.get_transform() == ax.transData]
+    paths += [np.array([t.xyann, t.xy], dtype=float) for t in ax.texts
+              if isinstance(t, Annotation) and not t.get_text() and t.anncoords == "data"]
+    return [_sample_path(ax.transData.transform(path), step) for path in paths if len(path)]
 
 
-def _pushes(movers: np.ndarray, others: np.ndarray, gap: float, share: float,
-            same: bool) -> np.ndarray:
-    away = movers[:, None, :] - others[None, :, :]
-    distance = np.linalg.norm(away, axis=2)
-    if same:
-        np.fill_diagonal(distance, np.inf)
-    overlap = np.clip(gap - distance, 0.0, None)
-    directions = away / np.maximum(distance, 1e-9)[..., None]
-    return share * (overlap[..., None] * directions).sum(axis=1)
+def _sample_path(path: np.ndarray, step: float) -> np.ndarray:
+    pieces = [path[:1]]
+    for a, b in zip(path[:-1], path[1:], strict=True):
+        count = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
+        pieces.append(a + np.linspace(0.0, 1.0, count + 1)[1:, None] * (b - a))
+    return np.vstack(pieces)
 
 
 # ------------------------------------------------------------------ helpers

@@ -33,6 +33,7 @@ from .drawing import (
     draw_rotation,
     draw_workspace,
     perpendicular,
+    spread_labels,
     tidy_axes,
     unit,
     workspace_radii,
@@ -313,6 +314,7 @@ def figure_9() -> Figure:
     _figure_9_legend(fig)
     final = Chain.from_points(rotations[-1].after).distance_to(target)
     fig.suptitle(figure_9_caption(final), fontsize=PALETTE.text_size)
+    spread_labels(fig)
     return fig
 
 

@@ -206,3 +206,54 @@ def test_course_figure_shows_itself_as_the_png_of_to_png():
     png = fig._repr_png_()
     assert png.startswith(b"\x89PNG") and png == drawing.to_png(fig)
     assert drawing.to_png(fig, dpi=50) != png
+
+
+# ------------------------------------------------------------------ labels
+def label_centres(ax):
+    labels = [t for t in ax.texts if t.get_text() and t.get_transform() != ax.transAxes]
+    return {t.get_text(): drawing.label_centre(ax, t) for t in labels}
+
+
+def closest_pair(centres, figure):
+    points = np.array(list(centres.values()))
+    gaps = np.linalg.norm(points[:, None] - points[None], axis=2) + np.diag([np.inf] * len(points))
+    return gaps.min() * 72.0 / figure.dpi  # in points
+
+
+def bunched_chain_figure():
+    figure = Figure(figsize=(4, 4), layout="constrained")
+    ax = figure.subplots()
+    points = [[0, 0], [0.06, 0.0], [0.1, 0.03], [0.12, 0.07]]
+    drawing.draw_chain(ax, points, target=(0.15, 0.05))
+    drawing.draw_distance(ax, points[-1], (0.15, 0.05))
+    drawing.tidy_axes(ax, [(-1, -1), (1, 1)], margin=0.0)
+    return figure, ax
+
+
+def test_spread_labels_moves_the_labels_of_bunched_joints_apart():
+    figure, ax = bunched_chain_figure()
+    figure.get_layout_engine().execute(figure)
+    assert closest_pair(label_centres(ax), figure) < 0.6 * drawing.LABEL_GAP  # they overlap
+    corner = [t for t in ax.texts if t.get_transform() == ax.transAxes][0].get_position()
+    drawing.spread_labels(figure)
+    assert closest_pair(label_centres(ax), figure) >= 0.9 * drawing.LABEL_GAP
+    assert [t for t in ax.texts if t.get_transform() == ax.transAxes][0].get_position() == corner
+
+
+def test_spread_labels_keeps_each_label_near_its_point():
+    figure, ax = bunched_chain_figure()
+    drawing.spread_labels(figure)
+    for label in ax.texts:
+        if label.get_text() and hasattr(label, "xyann"):
+            assert np.linalg.norm(label.xyann) < 2 * drawing.LABEL_GAP
+
+
+def test_spread_labels_leaves_labels_alone_when_nothing_overlaps():
+    figure = Figure(figsize=(4, 4))
+    ax = figure.subplots()
+    drawing.draw_chain(ax, [[0, 0], [1, 0]], root_mount=False)
+    drawing.tidy_axes(ax, [(-1, -1), (2, 1)])
+    before = label_centres(ax)
+    drawing.spread_labels(figure)
+    after = label_centres(ax)
+    assert all(np.allclose(before[name], after[name]) for name in before)

@@ -183,3 +183,23 @@ def test_the_drawing_layer_holds_no_answer_to_the_exercises(module):
 def test_every_figure_displays_as_png():
     for fig in (figures.figure_1(), figures.figure_9()):
         assert fig._repr_png_().startswith(b"\x89PNG")
+
+
+def panel_labels_and_markers(ax):
+    labels = [t for t in ax.texts if t.get_text() and t.get_transform() != ax.transAxes]
+    centres = np.array([ccd.drawing.label_centre(ax, t) for t in labels])
+    markers = [ax.transData.transform(line.get_xydata()) for line in ax.lines
+               if line.get_marker() in ("o", "s")]
+    return centres, np.vstack(markers)
+
+
+def test_figure_9_labels_stay_off_one_another_and_off_the_joints():
+    fig = figures.figure_9()
+    points = 72.0 / fig.dpi
+    for ax in fig.axes:
+        centres, markers = panel_labels_and_markers(ax)
+        between = np.linalg.norm(centres[:, None] - centres[None], axis=2) * points
+        np.fill_diagonal(between, np.inf)
+        assert between.min() >= 0.9 * ccd.drawing.LABEL_GAP, ax.get_title()
+        to_markers = np.linalg.norm(centres[:, None] - markers[None], axis=2) * points
+        assert to_markers.min() >= 0.5 * ccd.drawing.LABEL_GAP, ax.get_title()
