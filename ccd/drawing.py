@@ -498,12 +498,17 @@ def _marker_centres(ax: Axes) -> np.ndarray:
 
 
 def _line_samples(ax: Axes, step: float) -> list[np.ndarray]:
-    """On the screen, points every `step` pixels along each bar, arc and arrow."""
+    """On the screen, points every `step` pixels along each bar, arc, arrow and edge
+    of a patch (the workspace's circles)."""
     paths = [line.get_xydata() for line in ax.lines
              if line.get_linestyle() not in ("None", "") and line.get_transform() == ax.transData]
     paths += [np.array([t.xyann, t.xy], dtype=float) for t in ax.texts
               if isinstance(t, Annotation) and not t.get_text() and t.anncoords == "data"]
-    return [_sample_path(ax.transData.transform(path), step) for path in paths if len(path)]
+    screen = [ax.transData.transform(path) for path in paths if len(path)]
+    for patch in ax.patches:
+        if patch.get_linewidth() > 0:
+            screen += patch.get_transform().transform_path(patch.get_path()).to_polygons()
+    return [_sample_path(path, step) for path in screen]
 
 
 def _sample_path(path: np.ndarray, step: float) -> np.ndarray:

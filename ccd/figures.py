@@ -132,6 +132,7 @@ def figure_4(lengths: Sequence[float] = (1.3, 1.1, 0.9, 0.7),
     ax.set_title(r"A chain of four bars $c_i$, joints $q_i$, relative angles $\theta_i$",
                  fontsize=PALETTE.text_size)
     tidy_axes(ax, [points, (-0.3, -0.3)], margin=0.4)
+    spread_labels(fig)
     return fig
 
 
@@ -174,6 +175,7 @@ def figure_5(lengths: Sequence[float] = (1.0, 0.8, 0.6),
     ax.legend(loc="upper left", fontsize=PALETTE.small_text, frameon=False)
     extent = max(radii.outer, distance) + 0.3
     tidy_axes(ax, [(-extent, -extent), (extent, extent)], margin=0.0)
+    spread_labels(fig)
     return fig
 
 
@@ -206,6 +208,7 @@ def figure_6(forward_kinematics_2d: Callable, lengths: Sequence[float] = (1.0, 1
              "Your forward_kinematics_2d puts e at different places for these angles")
     ax.set_title(title, fontsize=PALETTE.text_size)
     tidy_axes(ax, poses, margin=0.5)
+    spread_labels(fig)
     return fig
 
 

@@ -193,8 +193,13 @@ def panel_labels_and_markers(ax):
     return centres, np.vstack(markers)
 
 
-def test_figure_9_labels_stay_off_one_another_and_off_the_joints():
-    fig = figures.figure_9()
+@pytest.mark.parametrize("make", [
+    figures.figure_4, figures.figure_5, lambda: figures.figure_5(lengths=(2.0, 0.5, 0.4),
+                                                                 target=(0.3, 0.4)),
+    lambda: figures.figure_6(posed), figures.figure_9,
+])
+def test_labels_stay_off_one_another_and_off_the_joints(make):
+    fig = make()
     points = 72.0 / fig.dpi
     for ax in fig.axes:
         centres, markers = panel_labels_and_markers(ax)
