@@ -33,7 +33,6 @@ from .drawing import (
     draw_rotation,
     draw_workspace,
     perpendicular,
-    spread_labels,
     tidy_axes,
     unit,
     workspace_radii,
@@ -46,6 +45,7 @@ from .drawing_3d import (
     draw_vector_3d,
     tidy_axes_3d,
 )
+from .drawing_labels import spread_labels
 from .drawing_watch import draw_watch
 from .palette import PALETTE
 from .recording import RecordingChain

@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 from matplotlib.figure import Figure
 from matplotlib.patches import Annulus, Circle
 
-from ccd import drawing, watch
+from ccd import drawing, drawing_labels, watch
 from ccd.drawing_3d import draw_arc_3d, draw_chain_3d, draw_frame_3d, draw_turn_3d, tidy_axes_3d
 from ccd.drawing_watch import draw_watch
 
@@ -211,7 +211,7 @@ def test_course_figure_shows_itself_as_the_png_of_to_png():
 # ------------------------------------------------------------------ labels
 def label_centres(ax):
     labels = [t for t in ax.texts if t.get_text() and t.get_transform() != ax.transAxes]
-    return {t.get_text(): drawing.label_centre(ax, t) for t in labels}
+    return {t.get_text(): drawing_labels.label_centre(ax, t) for t in labels}
 
 
 def closest_pair(centres, figure):
@@ -233,19 +233,19 @@ def bunched_chain_figure():
 def test_spread_labels_moves_the_labels_of_bunched_joints_apart():
     figure, ax = bunched_chain_figure()
     figure.get_layout_engine().execute(figure)
-    assert closest_pair(label_centres(ax), figure) < 0.6 * drawing.LABEL_GAP  # they overlap
+    assert closest_pair(label_centres(ax), figure) < 0.6 * drawing_labels.LABEL_GAP  # they overlap
     corner = [t for t in ax.texts if t.get_transform() == ax.transAxes][0].get_position()
-    drawing.spread_labels(figure)
-    assert closest_pair(label_centres(ax), figure) >= 0.9 * drawing.LABEL_GAP
+    drawing_labels.spread_labels(figure)
+    assert closest_pair(label_centres(ax), figure) >= 0.9 * drawing_labels.LABEL_GAP
     assert [t for t in ax.texts if t.get_transform() == ax.transAxes][0].get_position() == corner
 
 
 def test_spread_labels_keeps_each_label_near_its_point():
     figure, ax = bunched_chain_figure()
-    drawing.spread_labels(figure)
+    drawing_labels.spread_labels(figure)
     for label in ax.texts:
         if label.get_text() and hasattr(label, "xyann"):
-            assert np.linalg.norm(label.xyann) < 2 * drawing.LABEL_GAP
+            assert np.linalg.norm(label.xyann) < 2 * drawing_labels.LABEL_GAP
 
 
 def test_spread_labels_leaves_labels_alone_when_nothing_overlaps():
@@ -254,6 +254,6 @@ def test_spread_labels_leaves_labels_alone_when_nothing_overlaps():
     drawing.draw_chain(ax, [[0, 0], [1, 0]], root_mount=False)
     drawing.tidy_axes(ax, [(-1, -1), (2, 1)])
     before = label_centres(ax)
-    drawing.spread_labels(figure)
+    drawing_labels.spread_labels(figure)
     after = label_centres(ax)
     assert all(np.allclose(before[name], after[name]) for name in before)

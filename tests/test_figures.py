@@ -5,9 +5,12 @@ import pytest
 from matplotlib.figure import Figure
 
 import ccd.drawing
+import ccd.drawing_3d
+import ccd.drawing_labels
+import ccd.drawing_watch
 import ccd.figures
 import ccd.replay
-from ccd import figures
+from ccd import drawing_labels, figures
 from ccd.chain import Chain
 
 
@@ -175,7 +178,8 @@ STUDENT_FUNCTIONS = ("clock_forward", "clock_inverse", "forward_kinematics_2d",
                      "compute_angle_2d", "ccd_step_2d", "compute_rotation_3d", "ccd_step_3d")
 
 
-@pytest.mark.parametrize("module", [ccd.drawing, ccd.figures, ccd.replay])
+@pytest.mark.parametrize("module", [ccd.drawing, ccd.drawing_3d, ccd.drawing_labels,
+                                    ccd.drawing_watch, ccd.figures, ccd.replay])
 def test_the_drawing_layer_holds_no_answer_to_the_exercises(module):
     assert not [name for name in STUDENT_FUNCTIONS if hasattr(module, name)]
 
@@ -187,7 +191,7 @@ def test_every_figure_displays_as_png():
 
 def panel_labels_and_markers(ax):
     labels = [t for t in ax.texts if t.get_text() and t.get_transform() != ax.transAxes]
-    centres = np.array([ccd.drawing.label_centre(ax, t) for t in labels])
+    centres = np.array([drawing_labels.label_centre(ax, t) for t in labels])
     markers = [ax.transData.transform(line.get_xydata()) for line in ax.lines
                if line.get_marker() in ("o", "s")]
     return centres, np.vstack(markers)
@@ -205,6 +209,6 @@ def test_labels_stay_off_one_another_and_off_the_joints(make):
         centres, markers = panel_labels_and_markers(ax)
         between = np.linalg.norm(centres[:, None] - centres[None], axis=2) * points
         np.fill_diagonal(between, np.inf)
-        assert between.min() >= 0.9 * ccd.drawing.LABEL_GAP, ax.get_title()
+        assert between.min() >= 0.9 * drawing_labels.LABEL_GAP, ax.get_title()
         to_markers = np.linalg.norm(centres[:, None] - markers[None], axis=2) * points
-        assert to_markers.min() >= 0.5 * ccd.drawing.LABEL_GAP, ax.get_title()
+        assert to_markers.min() >= 0.5 * drawing_labels.LABEL_GAP, ax.get_title()
