@@ -1,15 +1,20 @@
 """Tests of ccd.drawing: primitives drawn on plain matplotlib Figures (no pyplot)."""
 
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
+from matplotlib.colors import to_hex
 from matplotlib.figure import Figure
 from matplotlib.patches import Annulus, Circle
 
 from ccd import drawing, drawing_labels, watch
 from ccd.drawing_3d import draw_arc_3d, draw_chain_3d, draw_frame_3d, draw_turn_3d, tidy_axes_3d
 from ccd.drawing_watch import draw_watch
+from ccd.palette import PALETTE
 
 coords = st.floats(-5, 5)
 
@@ -257,3 +262,38 @@ def test_spread_labels_leaves_labels_alone_when_nothing_overlaps():
     drawing_labels.spread_labels(figure)
     after = label_centres(ax)
     assert all(np.allclose(before[name], after[name]) for name in before)
+
+
+# ----------------------------------------------------------------- palette
+def marker_faces(ax):
+    return {to_hex(line.get_markerfacecolor()) for line in ax.lines
+            if line.get_marker() in ("o", "s")}
+
+
+def test_the_chain_takes_its_colours_from_the_palette():
+    ax = new_axes()
+    drawing.draw_chain(ax, [[0, 0], [1, 0], [1, 1]], target=(2, 2))
+    assert {PALETTE.effector, PALETTE.target, PALETTE.joint_face} <= marker_faces(ax)
+    bars = [line for line in ax.lines if line.get_linestyle() == "-"]
+    assert to_hex(bars[0].get_color()) == PALETTE.bar
+    colours = {t.get_text(): to_hex(t.get_color()) for t in ax.texts}
+    assert colours["$e$"] == PALETTE.effector and colours["$t$"] == PALETTE.target
+    assert colours["$q_{0}$"] == PALETTE.text
+
+
+def test_the_watch_takes_its_hands_colours_from_the_palette():
+    ax = new_axes()
+    draw_watch(ax, 0.0)
+    hands = {to_hex(line.get_color()) for line in ax.lines if len(line.get_xydata()) == 2
+             and np.allclose(line.get_xydata()[0], 0.0)}
+    assert hands == {PALETTE.hour_hand, PALETTE.minute_hand}
+
+
+@pytest.mark.parametrize("module", ["drawing", "drawing_3d", "drawing_watch", "drawing_labels",
+                                    "figures"])
+def test_no_colour_is_written_outside_the_palette_and_its_extras(module):
+    source = (Path(drawing.__file__).parent / f"{module}.py").read_text()
+    written = re.findall(r"#[0-9a-fA-F]{6}\b", source)
+    expected = sorted(drawing.EXTRA_COLOURS.values()) if module == "drawing" else []
+    assert sorted(written) == expected
+    assert "rgb(" not in source and "rgba(" not in source
