@@ -49,7 +49,8 @@ from .drawing_labels import spread_labels
 from .drawing_watch import draw_watch
 from .palette import PALETTE
 from .recording import RecordingChain
-from .student import call_student
+from .sandbox import call_student
+from .values import read_array
 
 #: Figure 9: the initial chain q_0, q_1, q_2, e (bars 1.2, 1.0, 0.8).
 FIGURE_9_POINTS = ((0.0, 0.0), (1.2, 0.0), (2.184808, 0.173648), (2.797643, 0.687878))
@@ -215,23 +216,18 @@ def figure_6(forward_kinematics_2d: Callable, lengths: Sequence[float] = (1.0, 1
 def _student_poses(function: Callable, lengths, thetas_list) -> tuple[list, str]:
     """The student's poses, or ([], the reason they cannot be drawn)."""
     expected = (len(lengths) + 1, 2)
+    name = getattr(function, "__name__", "forward_kinematics_2d")
     poses = []
     for thetas in thetas_list:
         outcome = call_student(function, np.asarray(lengths, dtype=float),
                                np.asarray(thetas, dtype=float))
         if not outcome.ok:
             return [], outcome.error.summary
-        name = getattr(function, "__name__", "forward_kinematics_2d")
-        if outcome.value is None:
-            return [], f"{name} returned None: did you forget the return statement?"
-        try:
-            points = np.asarray(outcome.value, dtype=float)
-        except (TypeError, ValueError):
-            return [], f"{name} returned {outcome.value!r}, expected an array of shape {expected}"
-        if points.shape != expected or not np.all(np.isfinite(points)):
-            return [], (f"{name} returned an array of shape {points.shape}, expected "
-                        f"{expected}: the points q_0 … q_{len(lengths) - 1} then e, finite")
-        poses.append(points)
+        reading = read_array(outcome.value, expected, finite=True)
+        if not reading.ok:
+            return [], (f"{name} returned {reading.reason}: the figure needs the points "
+                        f"q_0 … q_{len(lengths) - 1} then e")
+        poses.append(reading.array)
     return poses, ""
 
 
