@@ -5,9 +5,12 @@ import pytest
 from matplotlib.figure import Figure
 
 import ccd.drawing
+import ccd.drawing_3d
+import ccd.drawing_labels
+import ccd.drawing_watch
 import ccd.figures
 import ccd.replay
-from ccd import figures
+from ccd import drawing_labels, figures
 from ccd.chain import Chain
 
 
@@ -27,10 +30,7 @@ def joined(fig):
 
 def posed(lengths, thetas):
     """A test-side stand-in for the student's forward_kinematics_2d."""
-    chain = Chain.straight(lengths)
-    for i, theta in enumerate(thetas):
-        chain.rotate_around(i, float(theta))
-    return np.array(chain.points)
+    return np.array(Chain.from_angles(lengths, thetas).points)
 
 
 def test_figure_1_two_watches_at_2h15_the_second_with_the_frame():
@@ -178,7 +178,8 @@ STUDENT_FUNCTIONS = ("clock_forward", "clock_inverse", "forward_kinematics_2d",
                      "compute_angle_2d", "ccd_step_2d", "compute_rotation_3d", "ccd_step_3d")
 
 
-@pytest.mark.parametrize("module", [ccd.drawing, ccd.figures, ccd.replay])
+@pytest.mark.parametrize("module", [ccd.drawing, ccd.drawing_3d, ccd.drawing_labels,
+                                    ccd.drawing_watch, ccd.figures, ccd.replay])
 def test_the_drawing_layer_holds_no_answer_to_the_exercises(module):
     assert not [name for name in STUDENT_FUNCTIONS if hasattr(module, name)]
 
@@ -186,3 +187,28 @@ def test_the_drawing_layer_holds_no_answer_to_the_exercises(module):
 def test_every_figure_displays_as_png():
     for fig in (figures.figure_1(), figures.figure_9()):
         assert fig._repr_png_().startswith(b"\x89PNG")
+
+
+def panel_labels_and_markers(ax):
+    labels = [t for t in ax.texts if t.get_text() and t.get_transform() != ax.transAxes]
+    centres = np.array([drawing_labels.label_centre(ax, t) for t in labels])
+    markers = [ax.transData.transform(line.get_xydata()) for line in ax.lines
+               if line.get_marker() in ("o", "s")]
+    return centres, np.vstack(markers)
+
+
+@pytest.mark.parametrize("make", [
+    figures.figure_4, figures.figure_5, lambda: figures.figure_5(lengths=(2.0, 0.5, 0.4),
+                                                                 target=(0.3, 0.4)),
+    lambda: figures.figure_6(posed), figures.figure_9,
+])
+def test_labels_stay_off_one_another_and_off_the_joints(make):
+    fig = make()
+    points = 72.0 / fig.dpi
+    for ax in fig.axes:
+        centres, markers = panel_labels_and_markers(ax)
+        between = np.linalg.norm(centres[:, None] - centres[None], axis=2) * points
+        np.fill_diagonal(between, np.inf)
+        assert between.min() >= 0.9 * drawing_labels.LABEL_GAP, ax.get_title()
+        to_markers = np.linalg.norm(centres[:, None] - markers[None], axis=2) * points
+        assert to_markers.min() >= 0.5 * drawing_labels.LABEL_GAP, ax.get_title()
