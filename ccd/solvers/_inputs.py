@@ -1,0 +1,93 @@
+"""Validation of the solvers' inputs: one clear ``ValueError`` per kind of bad value."""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+
+SWEEP_ORDERS = ("effector_to_root", "root_to_effector")
+
+
+def as_lengths(lengths) -> np.ndarray:
+    """The n bar lengths as a float array; each must be positive and finite."""
+    try:
+        array = np.asarray(lengths, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"lengths must be a sequence of positive numbers, got {lengths!r}") from None
+    if array.ndim != 1 or array.size == 0:
+        raise ValueError(f"lengths must be a non-empty 1-D sequence, got shape {array.shape}")
+    if not np.all(np.isfinite(array)) or np.any(array <= 0):
+        raise ValueError(
+            f"every bar length must be a positive finite number, got {array.tolist()}")
+    return array
+
+
+def as_start_thetas(thetas, n: int, m: int) -> np.ndarray:
+    """Start angles θ_i as an ``(m, n)`` array, from one pose ``(n,)`` or one per target."""
+    array = _as_finite(thetas, "thetas", "angles θ_i in radians")
+    if array.shape == (n,):
+        return np.broadcast_to(array, (m, n)).copy()
+    if array.shape != (m, n):
+        raise ValueError(
+            f"thetas must be one pose of {n} angles, shape ({n},), or one pose per target, "
+            f"shape ({m}, {n}), got shape {array.shape}")
+    return array.copy()
+
+
+def as_targets(targets, dim: int = 2) -> np.ndarray:
+    """The targets p_t as an ``(m, dim)`` float array of finite coordinates."""
+    array = _as_finite(targets, "targets", f"{dim}-vectors")
+    if array.ndim != 2 or array.shape[1] != dim or array.shape[0] == 0:
+        raise ValueError(
+            f"targets must be an (m, {dim}) array, one target per row with m ≥ 1, "
+            f"got shape {array.shape}")
+    return array
+
+
+def as_count(value, name: str, minimum: int = 0) -> int:
+    """An integer ≥ `minimum` (a number of sweeps or of iterations)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise ValueError(f"{name} must be an integer ≥ {minimum}, got {value!r}")
+    if value < minimum:
+        raise ValueError(f"{name} must be an integer ≥ {minimum}, got {value}")
+    return int(value)
+
+
+def as_positive(value, name: str) -> float:
+    """A positive finite float (a tolerance ε, a damping λ)."""
+    is_real = isinstance(value, numbers.Real) and not isinstance(value, bool)
+    if not is_real or not np.isfinite(value) or value <= 0:
+        raise ValueError(f"{name} must be a positive finite number, got {value!r}")
+    return float(value)
+
+
+def as_stall(value) -> float:
+    """The stall threshold: a finite float ≥ 0 (0 stops only on an unchanged distance)."""
+    is_real = isinstance(value, numbers.Real) and not isinstance(value, bool)
+    if not is_real or not np.isfinite(value) or value < 0:
+        raise ValueError(f"stall must be a finite number ≥ 0, got {value!r}")
+    return float(value)
+
+
+def as_order(order) -> str:
+    """One of :data:`SWEEP_ORDERS`."""
+    if order not in SWEEP_ORDERS:
+        raise ValueError(f"order must be one of {SWEEP_ORDERS}, got {order!r}")
+    return order
+
+
+def joint_order(n: int, order: str) -> range:
+    """The joints of one sweep: q_{n−1} … q_0 (the session's order) or q_0 … q_{n−1}."""
+    return range(n - 1, -1, -1) if as_order(order) == "effector_to_root" else range(n)
+
+
+def _as_finite(value, name: str, what: str) -> np.ndarray:
+    try:
+        array = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be an array of {what}, got {value!r}") from None
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite: found NaN or infinity")
+    return array

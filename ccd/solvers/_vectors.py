@@ -1,0 +1,49 @@
+"""The rotation that turns one vector onto another, in 2D and 3D (shared by the solvers)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+ZERO = 1e-12
+"""Below this norm a vector counts as zero: no rotation is defined, none is applied.
+
+Two vectors with |sin(a, b)| ≤ ZERO count as collinear: the angle is exactly 0 or π.
+Without that snap, a chain on a line (a fixed point of CCD, often an unstable one) would
+leave it, or not, by the sign of rounding noise, and two correct solvers would disagree.
+"""
+
+
+def signed_angle(a: np.ndarray, b: np.ndarray) -> float:
+    """The angle in (−π, π] that turns `a` onto the direction of `b` (0 for a zero vector).
+
+    atan2(a × b, a · b), snapped to 0 or π for collinear vectors (see :data:`ZERO`).
+    """
+    na, nb = np.hypot(*a), np.hypot(*b)
+    if na < ZERO or nb < ZERO:
+        return 0.0
+    cross, dot = a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]
+    if abs(cross) <= ZERO * na * nb:
+        return 0.0 if dot > 0 else float(np.pi)
+    return float(np.arctan2(cross, dot))
+
+
+def axis_angle(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, float]:
+    """A unit axis u and an angle in [0, π] that turn `a` onto `b` in 3D.
+
+    u = a ∧ b / |a ∧ b|; for parallel vectors, or a zero one, the angle is 0; for
+    opposite vectors the angle is π about an axis perpendicular to `a`.
+    """
+    na, nb = np.linalg.norm(a), np.linalg.norm(b)
+    if na < ZERO or nb < ZERO:
+        return np.array([0.0, 0.0, 1.0]), 0.0
+    cross = np.cross(a, b)
+    angle = float(np.arctan2(np.linalg.norm(cross), np.dot(a, b)))
+    if np.linalg.norm(cross) > ZERO * na * nb:
+        return cross / np.linalg.norm(cross), angle
+    return _perpendicular(a / na), (np.pi if np.dot(a, b) < 0 else 0.0)
+
+
+def _perpendicular(u: np.ndarray) -> np.ndarray:
+    other = np.eye(3)[int(np.argmin(np.abs(u)))]
+    axis = np.cross(u, other)
+    return axis / np.linalg.norm(axis)

@@ -1,0 +1,105 @@
+"""Damped least squares (the Jacobian method with damping λ) for a 2D chain.
+
+The effector p_e(θ) = Σ_i l_i (cos φ_i, sin φ_i), with φ_i = θ_0 + … + θ_i, has the
+Jacobian J = ∂p_e/∂θ of shape (2, n) whose column i is ẑ ∧ (p_e − p_i) =
+(−(y_e − y_i), x_e − x_i): turning θ_i turns everything after q_i about q_i. One step
+moves the angles by Δθ = Jᵀ (J Jᵀ + λ² I)⁻¹ e, with e = p_t − p_e (clamped to a length of
+at most `max_error`, so that a far target does not give one huge linearised step).
+λ > 0 keeps the step finite where J loses rank (a straight or folded chain).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..chain import Chain
+from ..geometry import as_vector
+from ._inputs import as_count, as_lengths, as_positive, as_stall
+from .result import IKSolution, iterate
+
+DAMPING = 0.5
+"""λ of the course's examples: steady steps for chains of bars about 1 long."""
+
+
+def effector_jacobian(lengths, thetas) -> np.ndarray:
+    """J = ∂p_e / ∂θ, shape ``(2, n)``: column i is ẑ ∧ (p_e − p_i).
+
+    Examples
+    --------
+    >>> effector_jacobian([1.0, 1.0], [0.0, 0.0])
+    array([[0., 0.],
+           [2., 1.]])
+    """
+    points = Chain.from_angles(lengths, thetas).points
+    arms = points[-1] - points[:-1]
+    return np.vstack([-arms[:, 1], arms[:, 0]]) + 0.0
+
+
+def dls_update(lengths, thetas, target, damping: float = DAMPING,
+               max_error: float | None = None) -> np.ndarray:
+    """The angles after one damped-least-squares step: θ + Jᵀ (J Jᵀ + λ² I)⁻¹ e.
+
+    e = p_t − p_e, scaled down to length `max_error` when longer (no clamp by default).
+
+    Examples
+    --------
+    >>> new = dls_update([1.0, 1.0], [0.0, np.pi / 2], [1.0, 1.2], damping=0.1)
+    >>> np.round(new, 4)
+    array([0.1961, 1.3766])
+    """
+    lengths, damping = as_lengths(lengths), as_positive(damping, "damping")
+    chain = Chain.from_angles(lengths, thetas)
+    error = as_vector(target, 2, "target") - chain.effector
+    if max_error is not None and np.linalg.norm(error) > as_positive(max_error, "max_error"):
+        error *= max_error / np.linalg.norm(error)
+    jacobian = effector_jacobian(lengths, chain.thetas)
+    square = jacobian @ jacobian.T + damping**2 * np.eye(2)
+    return np.asarray(thetas, dtype=float) + jacobian.T @ np.linalg.solve(square, error)
+
+
+def dls_step(chain: Chain, target, damping: float = DAMPING,
+             max_error: float | None = None) -> float:
+    """Move a 2D `chain` by one damped-least-squares step; returns |p_e p_t| after it.
+
+    Rotating about q_i by Δθ_i changes θ_i alone, so the step is n calls of
+    ``chain.rotate_around(i, Δθ_i)``; a live scene can call this once per frame.
+
+    Examples
+    --------
+    >>> chain = Chain.from_angles([1.0, 1.0], [0.0, np.pi / 2])
+    >>> round(dls_step(chain, [1.0, 1.2], damping=0.1), 4)
+    0.0217
+    """
+    _require_2d(chain)
+    thetas = chain.thetas
+    change = dls_update(chain.lengths, thetas, target, damping, max_error) - thetas
+    for i, angle in enumerate(change):
+        chain.rotate_around(i, float(angle))
+    return chain.distance_to(target)
+
+
+def solve_dls(chain: Chain, target, *, damping: float = DAMPING, max_error: float | None = None,
+              tolerance: float = 1e-3, max_iterations: int = 200,
+              stall: float = 1e-12) -> IKSolution:
+    """Damped-least-squares steps on a copy of a 2D `chain` until |p_e p_t| ≤ ε (or stop).
+
+    Examples
+    --------
+    >>> solution = solve_dls(Chain.straight([1.0, 1.0, 1.0]), [1.0, 1.5])
+    >>> solution.success, solution.reason
+    (True, 'reached')
+    """
+    _require_2d(chain)
+    target = as_vector(target, 2, "target")
+    tolerance = as_positive(tolerance, "tolerance")
+    max_iterations = as_count(max_iterations, "max_iterations")
+    stall, work = as_stall(stall), chain.copy()
+    history, reason = iterate(lambda: dls_step(work, target, damping, max_error),
+                              work.distance_to(target), tolerance, max_iterations, stall)
+    return IKSolution.of("dls", work, history, reason, tolerance)
+
+
+def _require_2d(chain: Chain) -> None:
+    if chain.dim != 2:
+        raise ValueError("damped least squares here works on 2D chains (relative angles θ_i), "
+                         "got a 3D chain")

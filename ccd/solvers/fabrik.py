@@ -1,0 +1,123 @@
+"""FABRIK, Forward And Backward Reaching Inverse Kinematics (Aristidou & Lasenby, 2011).
+
+An iteration works on the points p_0 … p_n, not on angles: the *backward* pass puts
+p_n on p_t and walks to the root, placing each p_i on the segment towards p_{i+1} at
+the bar's length l_i; the *forward* pass puts p_0 back on the root and walks out the same
+way. Every bar keeps its length exactly and the root stays where it is. A target out of
+reach (|p_t − p_0| > Σ l_i) gets the chain stretched straight towards it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..chain import Chain
+from ..geometry import as_vector
+from ._inputs import as_count, as_lengths, as_positive, as_stall
+from ._vectors import ZERO, axis_angle, signed_angle
+from .result import IKSolution, iterate
+
+
+def fabrik_iteration(points, lengths, target) -> np.ndarray:
+    """One FABRIK iteration (backward then forward pass), as new points ``(n + 1, d)``.
+
+    With p_0 the root, each pass places p_i = p_j + l · (p_i − p_j) / |p_i − p_j| from
+    its neighbour p_j already placed. When |p_t − p_0| > Σ l_i the chain is stretched:
+    p_{i+1} = p_i + l_i · (p_t − p_0) / |p_t − p_0|.
+
+    Examples
+    --------
+    >>> np.round(fabrik_iteration([[0, 0], [1, 0], [2, 0]], [1.0, 1.0], [0.0, 3.0]), 12)
+    array([[0., 0.],
+           [0., 1.],
+           [0., 2.]])
+    >>> moved = fabrik_iteration([[0, 0, 0], [1, 0, 0], [2, 0, 0]], [1.0, 1.0], [1, 1, 0])
+    >>> np.round(np.linalg.norm(np.diff(moved, axis=0), axis=1), 12)
+    array([1., 1.])
+    """
+    points, lengths = _as_pose(points, lengths)
+    target = as_vector(target, points.shape[1], "target")
+    root, reach = points[0].copy(), lengths.sum()
+    if np.linalg.norm(target - root) > reach:
+        direction = _unit(target - root, points[-1] - root)
+        return root + np.concatenate([[0.0], np.cumsum(lengths)])[:, None] * direction
+    points[-1] = target
+    for i in range(lengths.size - 1, -1, -1):
+        points[i] = _place(points[i + 1], points[i], lengths[i])
+    points[0] = root
+    for i in range(lengths.size):
+        points[i + 1] = _place(points[i], points[i + 1], lengths[i])
+    return points
+
+
+def fabrik_step(chain: Chain, target) -> float:
+    """Move `chain` (2D or 3D) by one FABRIK iteration; returns |p_e p_t| after it.
+
+    The new pose is reached by rotations about q_0, q_1, … (``chain.rotate_around``),
+    so a live scene can call this once per frame on its chain.
+
+    Examples
+    --------
+    >>> chain = Chain.straight([1.0, 1.0])
+    >>> fabrik_step(chain, [0.0, 3.0])
+    1.0
+    >>> np.round(chain.effector, 12)
+    array([0., 2.])
+    """
+    target = as_vector(target, chain.dim, "target")
+    pose = fabrik_iteration(chain.points, chain.lengths, target)
+    for i in range(chain.n_joints):
+        current, wanted = chain.points[i + 1] - chain.points[i], pose[i + 1] - pose[i]
+        if chain.dim == 2:
+            chain.rotate_around(i, signed_angle(current, wanted))
+        else:
+            axis, angle = axis_angle(current, wanted)
+            if angle != 0.0:
+                chain.rotate_around(i, angle, axis)
+    return chain.distance_to(target)
+
+
+def solve_fabrik(chain: Chain, target, *, tolerance: float = 1e-3, max_iterations: int = 100,
+                 stall: float = 1e-12) -> IKSolution:
+    """FABRIK iterations on a copy of `chain` until |p_e p_t| ≤ ε, a stall or the limit.
+
+    Examples
+    --------
+    >>> solution = solve_fabrik(Chain.straight([1.0, 1.0, 1.0], dim=3), [1.0, 1.0, 1.0])
+    >>> solution.success, solution.reason, solution.thetas is None
+    (True, 'reached', True)
+    >>> solve_fabrik(Chain.straight([1.0, 1.0]), [0.0, 5.0]).reason
+    'stalled'
+    """
+    target = as_vector(target, chain.dim, "target")
+    tolerance = as_positive(tolerance, "tolerance")
+    max_iterations = as_count(max_iterations, "max_iterations")
+    stall, work = as_stall(stall), chain.copy()
+    history, reason = iterate(lambda: fabrik_step(work, target), work.distance_to(target),
+                              tolerance, max_iterations, stall)
+    return IKSolution.of("fabrik", work, history, reason, tolerance)
+
+
+def _place(anchor: np.ndarray, point: np.ndarray, length: float) -> np.ndarray:
+    """The point at `length` from `anchor` on the half-line towards `point`."""
+    return anchor + length * _unit(point - anchor, None)
+
+
+def _unit(vector: np.ndarray, fallback: np.ndarray | None) -> np.ndarray:
+    norm = np.linalg.norm(vector)
+    if norm >= ZERO:
+        return vector / norm
+    if fallback is not None and np.linalg.norm(fallback) >= ZERO:
+        return fallback / np.linalg.norm(fallback)
+    return np.eye(vector.size)[0]
+
+
+def _as_pose(points, lengths) -> tuple[np.ndarray, np.ndarray]:
+    lengths = as_lengths(lengths)
+    points = np.array(points, dtype=float)
+    if points.shape not in ((lengths.size + 1, 2), (lengths.size + 1, 3)):
+        raise ValueError(f"points must be an ({lengths.size + 1}, 2) or ({lengths.size + 1}, 3) "
+                         f"array for {lengths.size} bars, got shape {points.shape}")
+    if not np.all(np.isfinite(points)):
+        raise ValueError("points must be finite: found NaN or infinity")
+    return points, lengths
