@@ -3,9 +3,12 @@
 The effector p_e(θ) = Σ_i l_i (cos φ_i, sin φ_i), with φ_i = θ_0 + … + θ_i, has the
 Jacobian J = ∂p_e/∂θ of shape (2, n) whose column i is ẑ ∧ (p_e − p_i) =
 (−(y_e − y_i), x_e − x_i): turning θ_i turns everything after q_i about q_i. One step
-moves the angles by Δθ = Jᵀ (J Jᵀ + λ² I)⁻¹ e, with e = p_t − p_e (clamped to a length of
-at most `max_error`, so that a far target does not give one huge linearised step).
-λ > 0 keeps the step finite where J loses rank (a straight or folded chain).
+moves the angles by Δθ = Jᵀ (J Jᵀ + λ² I)⁻¹ e, with e = p_t − p_e clamped to a length of
+at most `max_error` (Σ l_i / 5 unless given), so that a far target does not give one huge
+linearised step: without the clamp, on a target out of reach the chain swings about a
+bent pose instead of stretching towards p_t. λ > 0 keeps the step finite where J loses
+rank. A straight chain with p_t on its own line does not move at all (e is then
+perpendicular to every column of J): the singular pose of the Jacobian methods.
 """
 
 from __future__ import annotations
@@ -39,7 +42,7 @@ def dls_update(lengths, thetas, target, damping: float = DAMPING,
                max_error: float | None = None) -> np.ndarray:
     """The angles after one damped-least-squares step: θ + Jᵀ (J Jᵀ + λ² I)⁻¹ e.
 
-    e = p_t − p_e, scaled down to length `max_error` when longer (no clamp by default).
+    e = p_t − p_e, scaled down to length `max_error` when longer (default: Σ l_i / 5).
 
     Examples
     --------
@@ -50,8 +53,9 @@ def dls_update(lengths, thetas, target, damping: float = DAMPING,
     lengths, damping = as_lengths(lengths), as_positive(damping, "damping")
     chain = Chain.from_angles(lengths, thetas)
     error = as_vector(target, 2, "target") - chain.effector
-    if max_error is not None and np.linalg.norm(error) > as_positive(max_error, "max_error"):
-        error *= max_error / np.linalg.norm(error)
+    limit = lengths.sum() / 5 if max_error is None else as_positive(max_error, "max_error")
+    if np.linalg.norm(error) > limit:
+        error *= limit / np.linalg.norm(error)
     jacobian = effector_jacobian(lengths, chain.thetas)
     square = jacobian @ jacobian.T + damping**2 * np.eye(2)
     return np.asarray(thetas, dtype=float) + jacobian.T @ np.linalg.solve(square, error)

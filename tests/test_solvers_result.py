@@ -1,0 +1,57 @@
+"""IKSolution and the solve loop; the solvers stay a reference layer the checks never use."""
+
+import dataclasses
+import importlib
+import pkgutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import ccd.solvers
+from ccd.chain import Chain
+from ccd.solvers import IKSolution, solve_ccd, solve_dls, solve_fabrik
+from ccd.solvers.result import iterate
+
+STUDENT_NAMES = {"ccd_step_2d", "ccd_step_3d", "compute_angle_2d", "compute_rotation_3d",
+                 "ccd_step_2d_limited"}
+
+
+def test_a_solution_is_frozen_and_its_arrays_read_only():
+    solution = solve_ccd(Chain.straight([1.0, 1.0]), [0.5, 1.0])
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        solution.success = False
+    for array in (solution.points, solution.thetas, solution.distances):
+        with pytest.raises(ValueError):
+            array[0] = 1.0
+
+
+@pytest.mark.parametrize("solve", [solve_ccd, solve_fabrik, solve_dls])
+def test_every_solver_fills_the_same_fields(solve):
+    solution = solve(Chain.straight([1.0, 0.8, 0.6]), [0.5, 1.2])
+    assert isinstance(solution, IKSolution) and solution.success
+    assert solution.reason == "reached" and solution.tolerance == 1e-3
+    assert solution.distances.shape == (solution.iterations + 1,)
+    assert solution.points.shape == (4, 2) and solution.thetas.shape == (3,)
+    np.testing.assert_allclose(Chain.from_angles([1.0, 0.8, 0.6], solution.thetas).points,
+                               solution.points, atol=1e-9)
+
+
+def test_iterate_stops_for_each_reason():
+    assert iterate(lambda: 0.5, 0.5, 1e-3, 10, 1e-12) == ([0.5, 0.5], "stalled")
+    assert iterate(lambda: 0.0, 1e-4, 1e-3, 10, 1e-12) == ([1e-4], "reached")
+    history, reason = iterate(iter(np.linspace(0.9, 0.1, 9)).__next__, 1.0, 1e-3, 4, 0.0)
+    assert reason == "max_iterations" and len(history) == 5
+
+
+def test_the_solvers_use_none_of_the_students_function_names():
+    names = set()
+    for module in pkgutil.iter_modules(ccd.solvers.__path__):
+        names |= set(vars(importlib.import_module(f"ccd.solvers.{module.name}")))
+    assert not names & STUDENT_NAMES
+
+
+def test_the_checks_never_import_the_solvers():
+    checks = Path(ccd.__file__).parent / "checks"
+    for source in checks.rglob("*.py"):
+        assert "solvers" not in source.read_text(encoding="utf-8"), source
