@@ -157,25 +157,32 @@ def goals_met(figures: dict) -> dict:
 
 def table(figures: dict) -> str:
     """The figures as two small text tables."""
-    ok = {True: "✔", False: "✘"}
-    met = figures["goals_met"]
-    lines = [
+    return "\n".join(batch_lines(figures) + [""] + solve_lines(figures))
+
+
+def batch_lines(figures: dict) -> list[str]:
+    """The batch solver against the looped reference CCD, with the goals."""
+    met = {key: "✔" if value else "✘" for key, value in figures["goals_met"].items()}
+    return [
         f"batch CCD: {figures['targets']} targets × {figures['sweeps']} sweeps, "
         f"4-bar chain {figures['lengths']}",
         f"  batch solver            {figures['batch_seconds']:8.3f} s    goal < 0.5 s  "
-        f"{ok[met['batch_seconds']]}",
+        f"{met['batch_seconds']}",
         f"  reference CCD, looped   {figures['scalar_seconds_scaled']:8.2f} s    "
         f"(timed on {figures['scalar_sample']} targets, scaled)",
         f"  speed-up                {figures['speedup_vs_scalar']:8.0f} ×    goal ≥ 50 ×   "
-        f"{ok[met['speedup_vs_scalar']]}",
+        f"{met['speedup_vs_scalar']}",
         f"  agreement               {figures['agreement_max_distance_error']:8.1e} "
         f"(distances), {figures['agreement_max_theta_error']:.1e} (θ)   goal ≤ 1e-9  "
-        f"{ok[met['agreement']]}",
-        "",
-        f"per solve: {figures['ik_targets']} reachable targets, from the straight pose, "
-        f"ε = {TOLERANCE:g}, at most {LIMIT} iterations",
-        f"  {'solver':<28}{'median ms/solve':>16}{'reached':>10}",
+        f"{met['agreement']}",
     ]
+
+
+def solve_lines(figures: dict) -> list[str]:
+    """Median time per solve and share reached, per solver."""
+    lines = [f"per solve: {figures['ik_targets']} reachable targets, from the straight pose, "
+             f"ε = {TOLERANCE:g}, at most {LIMIT} iterations",
+             f"  {'solver':<28}{'median ms/solve':>16}{'reached':>10}"]
     rows = [("CCD (ccd.solvers)", "ccd"), ("FABRIK (ccd.solvers)", "fabrik"),
             ("damped least squares", "dls"), (f"batch CCD, {BATCH_SWEEPS} sweeps (mean)", "batch"),
             (f"ikpy {figures['ikpy_version']}", "ikpy")]
@@ -183,7 +190,7 @@ def table(figures: dict) -> str:
         ms, share = figures[f"{key}_ms_per_solve"], figures[f"{key}_success"]
         lines.append(f"  {label:<28}{'—' if ms is None else f'{ms:.3f}':>16}"
                      f"{'—' if share is None else f'{share:.1%}':>10}")
-    return "\n".join(lines)
+    return lines
 
 
 def main(argv: list[str] | None = None) -> int:

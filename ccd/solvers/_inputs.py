@@ -79,7 +79,13 @@ def as_order(order) -> str:
 
 
 def joint_order(n: int, order: str) -> range:
-    """The joints of one sweep: q_{n−1} … q_0 (the session's order) or q_0 … q_{n−1}."""
+    """The joints of one sweep: q_{n−1} … q_0 (the session's order) or q_0 … q_{n−1}.
+
+    Examples
+    --------
+    >>> list(joint_order(3, "effector_to_root")), list(joint_order(3, "root_to_effector"))
+    ([2, 1, 0], [0, 1, 2])
+    """
     return range(n - 1, -1, -1) if as_order(order) == "effector_to_root" else range(n)
 
 

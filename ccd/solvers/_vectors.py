@@ -17,6 +17,13 @@ def signed_angle(a: np.ndarray, b: np.ndarray) -> float:
     """The angle in (−π, π] that turns `a` onto the direction of `b` (0 for a zero vector).
 
     atan2(a × b, a · b), snapped to 0 or π for collinear vectors (see :data:`ZERO`).
+
+    Examples
+    --------
+    >>> round(signed_angle(np.array([1.0, 0.0]), np.array([0.0, 2.0])) / np.pi, 12)
+    0.5
+    >>> signed_angle(np.array([1.0, 0.0]), np.array([-1.0, 1e-17]))
+    3.141592653589793
     """
     na, nb = np.hypot(*a), np.hypot(*b)
     if na < ZERO or nb < ZERO:
@@ -32,6 +39,14 @@ def axis_angle(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, float]:
 
     u = a ∧ b / |a ∧ b|; for parallel vectors, or a zero one, the angle is 0; for
     opposite vectors the angle is π about an axis perpendicular to `a`.
+
+    Examples
+    --------
+    >>> axis_angle(np.array([1.0, 0.0, 0.0]), np.array([0.0, 3.0, 0.0]))
+    (array([0., 0., 1.]), 1.5707963267948966)
+    >>> axis, angle = axis_angle(np.array([1.0, 0.0, 0.0]), np.array([-1.0, 0.0, 0.0]))
+    >>> float(axis @ [1.0, 0.0, 0.0]), angle
+    (0.0, 3.141592653589793)
     """
     na, nb = np.linalg.norm(a), np.linalg.norm(b)
     if na < ZERO or nb < ZERO:

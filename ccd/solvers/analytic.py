@@ -24,9 +24,10 @@ SLACK = 1e-12
 class TwoBarSolutions:
     """The two poses (θ_0, θ_1) of a two-bar chain that put p_e on p_t.
 
-    ``elbow_up`` bends counter-clockwise (θ_1 ≤ 0: seen from the root towards p_t, the
-    elbow q_1 lies on the left); ``elbow_down`` bends clockwise the other way
-    (θ_1 ≥ 0). On the workspace's edges the two are the same pose.
+    ``elbow_up``: seen from the root towards p_t, the elbow q_1 lies on the left (the
+    counter-clockwise side) and bar c_1 turns back clockwise, θ_1 ≤ 0. ``elbow_down`` is
+    its mirror image about the line from the root to p_t, θ_1 ≥ 0. On the workspace's
+    edges the two are the same pose.
 
     Examples
     --------
