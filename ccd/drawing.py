@@ -34,17 +34,13 @@ from .chain import Chain
 from .geometry import as_vector
 from .palette import PALETTE
 
-#: Colours the figures need that :data:`ccd.palette.PALETTE` does not hold yet (to move there).
-EXTRA_COLOURS = {
-    "message_paper": "#fff4ec",  # the paper of a message shown instead of a figure
-    "dial_edge": "#3d4651",  # the rim, marks and numbers of the watch (as in the scene)
-    "pose_2": "#9c6b30",  # Figure 6: the second, third and fourth poses (the first is `bar`)
-    "pose_3": "#6a4c93",
-    "pose_4": "#5b6675",
-    "axis_x": "#c62828",  # Figure 7: the axes Ox, Oy, Oz and the rotations about them
-    "axis_y": "#2e7d32",
-    "axis_z": "#1565c0",
-}
+#: The colours of :data:`PALETTE` that only the figures use, by name.
+EXTRA_COLOURS = {name: getattr(PALETTE, name) for name in (
+    "message_paper",  # the paper of a message shown instead of a figure
+    "dial_edge",  # the rim, marks and numbers of the watch (as in the scene)
+    "pose_2", "pose_3", "pose_4",  # Figure 6: the second to fourth poses (the first is `bar`)
+    "axis_x", "axis_y", "axis_z",  # Figure 7: the axes Ox, Oy, Oz and the rotations about them
+)}
 
 __all__ = [
     "EXTRA_COLOURS", "PALETTE", "CourseFigure", "Workspace", "any_perpendicular",

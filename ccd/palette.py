@@ -48,6 +48,14 @@ class Palette:
     axis_u: str = "#c2185b"
     error: str = "#b03a2e"
     calm: str = "#2f5f8f"
+    message_paper: str = "#fff4ec"
+    dial_edge: str = "#3d4651"
+    pose_2: str = "#9c6b30"
+    pose_3: str = "#6a4c93"
+    pose_4: str = "#5b6675"
+    axis_x: str = "#c62828"
+    axis_y: str = "#2e7d32"
+    axis_z: str = "#1565c0"
     text_size: float = 15.0
     small_text: float = 12.0
     bar_width: float = 5.0

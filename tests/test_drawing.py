@@ -291,9 +291,8 @@ def test_the_watch_takes_its_hands_colours_from_the_palette():
 
 @pytest.mark.parametrize("module", ["drawing", "drawing_3d", "drawing_watch", "drawing_labels",
                                     "figures"])
-def test_no_colour_is_written_outside_the_palette_and_its_extras(module):
+def test_no_colour_is_written_outside_the_palette(module):
     source = (Path(drawing.__file__).parent / f"{module}.py").read_text()
     written = re.findall(r"#[0-9a-fA-F]{6}\b", source)
-    expected = sorted(drawing.EXTRA_COLOURS.values()) if module == "drawing" else []
-    assert sorted(written) == expected
+    assert written == []
     assert "rgb(" not in source and "rgba(" not in source
