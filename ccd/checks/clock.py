@@ -65,7 +65,8 @@ def forward_cases() -> list[Case]:
     """θ = 0 (2h15), −π/2 (2h30), … from the course, then seeded random angles in [−2π, 2π[."""
     course = [(0.0, "2h15: the minute hand along Ox (Figure 1)"),
               (-np.pi / 2, "2h30 (Figure 2)"), (np.pi / 2, "2h00: the hand points up"),
-              (np.pi, f"{watch_time(np.pi)}: the hand turned back by half a turn"), (-2 * np.pi, "θ = -2π, the start of the domain [-2π, 2π["),
+              (np.pi, f"{watch_time(np.pi)}: the hand turned back by half a turn"),
+              (-2 * np.pi, "θ = -2π, the start of the domain [-2π, 2π["),
               (3 * np.pi / 4, "θ = 3π/4")]
     rng = np.random.default_rng(SEED)
     randoms = [(round(float(t), 3), "random") for t in rng.uniform(-2 * np.pi, 2 * np.pi, 30)]
@@ -102,7 +103,8 @@ def inverse_cases() -> list[Case]:
     """Points of the unit circle: the watch's times, y = 0 (sgn(0) = 1), random angles."""
     s = np.sqrt(0.5)
     course = [((0.0, -1.0), "set the watch to 2h30 (Figure 2)"),
-              ((1.0, 0.0), "2h15, y = 0: sgn(0) = 1"), ((-1.0, 0.0), f"{watch_time(np.pi)}, y = 0: sgn(0) = 1"),
+              ((1.0, 0.0), "2h15, y = 0: sgn(0) = 1"),
+              ((-1.0, 0.0), f"{watch_time(np.pi)}, y = 0: sgn(0) = 1"),
               ((0.0, 1.0), "2h00"), ((s, -s), "half-way between 2h15 and 2h30"),
               ((-s, s), "x < 0, y > 0"), ((-s, -s), "x < 0, y < 0")]
     rng = np.random.default_rng(SEED + 1)
