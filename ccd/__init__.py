@@ -1,12 +1,20 @@
 """Inverse kinematics with the CCD algorithm: the course's package.
 
-Layers, each using only those before it:
+Layers, from the bottom up; each uses only its own and those below it (a test holds it,
+tests/test_layers.py):
 
-- :mod:`ccd.geometry`, :mod:`ccd.chain` — vectors, rotations, the kinematic chain (numpy);
-- :mod:`ccd.drawing`, :mod:`ccd.figures` — the course's figures (matplotlib);
+- the model (numpy): :mod:`ccd.geometry`, :mod:`ccd.chain`, :mod:`ccd.watch`,
+  :mod:`ccd.palette`, :mod:`ccd.values` (reading what a student's function returned);
+- :mod:`ccd.recording` (a chain that records its rotations), :mod:`ccd.sandbox` (the one
+  guarded call of the student's code), :mod:`ccd.solvers` (batch CCD, FABRIK, damped least
+  squares, the two-bar chain: references for comparisons);
+- drawing (matplotlib): :mod:`ccd.drawing` and its ``drawing_3d``, ``drawing_watch``,
+  ``drawing_labels``; :mod:`ccd.figures`, Figures 1–9 of the practical session;
+- what a notebook shows of the student's functions: :mod:`ccd.student` (``try_it``,
+  ``functions_from``), :mod:`ccd.replay`;
 - :mod:`ccd.scenes` — the live scenes (widgets drawn in the browser);
 - :mod:`ccd.checks` — ``ccd.check(f)`` for the student's functions;
-- :mod:`ccd.course` — building the student and teacher notebooks.
+- :mod:`ccd.course` — building the student and teacher notebooks, the command line.
 """
 
 from .chain import Chain
