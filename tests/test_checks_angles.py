@@ -47,3 +47,18 @@ def test_the_solution_never_returns_nan_for_tiny_parallel_vectors():
     for scale in (1e-160, 1e-12, 1e-8):
         axis, angle = rotation(np.array([scale, 0.0, 0.0]), np.array([2 * scale, 0.0, 0.0]))
         assert np.all(np.isfinite(axis)) and np.isfinite(angle)
+
+
+def test_np_sign_copied_from_notebook_01_is_linked_back_to_sgn_of_zero():
+    from ccd import check
+
+    def compute_angle_2d(a, b):
+        na, nb = np.linalg.norm(a), np.linalg.norm(b)
+        if na == 0 or nb == 0:
+            return 0.0
+        cosine = np.clip(a @ b / (na * nb), -1, 1)
+        return float(np.arccos(cosine) * np.sign(a[0] * b[1] - a[1] * b[0]))
+
+    report = check(compute_angle_2d)
+    assert report.hint_codes == ("sign_of_zero",)
+    assert "sgn(0) = 1" in report.main_hint.message

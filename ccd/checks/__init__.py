@@ -78,9 +78,9 @@ def _name_of(value: Any) -> str:
 
 def _not_callable(value: Any) -> str:
     if isinstance(value, str):
-        return (f"ccd.check needs the function itself, without quotes: "
-                f"ccd.check({value}), not ccd.check({value!r}).")
-    return (f"ccd.check needs one of your functions, e.g. ccd.check(clock_inverse); "
+        return (f"check needs the function itself, without quotes: "
+                f"check({value}), not check({value!r}).")
+    return (f"check needs one of your functions, e.g. check(clock_inverse); "
             f"it got a {type(value).__name__}, which cannot be called.")
 
 

@@ -45,6 +45,10 @@ ANGLE_HINTS = {
                          "is NaN. Clip it into [-1, 1] first (np.clip).",
     "not_normalised": "acos needs the cosine a · b / (|a| |b|): divide the dot product by the "
                       "lengths of a and b (here they are not of length 1).",
+    "sign_of_zero": "For opposite vectors a ∧ b = 0, and np.sign(0) is 0, so your angle "
+                    "became 0. This is notebook 01's sgn again: there sgn(0) = 1. Use "
+                    "`1 if cross >= 0 else -1` instead of np.sign, and opposite vectors "
+                    "get π.",
     "wrong_angle": "Turning a by your angle does not give b's direction.",
 }
 
@@ -102,6 +106,7 @@ def _angle_judge(case: Case, args: tuple, value) -> Verdict:
         return Verdict(got)
     return Verdict(got, first_hint([
         (hint_from(ANGLE_HINTS, "out_of_range"), lambda: onto),
+        (hint_from(ANGLE_HINTS, "sign_of_zero"), lambda: theta == 0 and aligned(a, -b)),
         (hint_from(ANGLE_HINTS, "sign_reversed" if theta < 0 else "unsigned"),
          lambda: _turns_onto(-theta, a, b)),
         (hint_from(ANGLE_HINTS, "degrees"), lambda: _turns_onto(np.deg2rad(theta), a, b)),
@@ -153,8 +158,12 @@ ROTATION_HINTS = {
     "nan_zero_vector": "NaN when a or b is the zero vector: test for it first and return "
                        "angle 0 (with any unit axis).",
     "zero_vector": "When a or b is the zero vector there is nothing to align: the angle must be 0.",
-    "opposite_axis": "For opposite vectors the angle π is right, but the axis must be "
-                     "perpendicular to a (a turn of π about any such axis sends a onto -a).",
+    "opposite_axis": "For opposite vectors the angle π is right, but your axis is not "
+                     "perpendicular to a. Here a ∧ b is not exactly 0 but a rounding error "
+                     "(like 2e-15), which has no reliable direction: test whether ‖a ∧ b‖ is "
+                     "tiny compared with ‖a‖ ‖b‖ (say ≤ 1e-9 · ‖a‖ ‖b‖), not a ∧ b == 0, and "
+                     "then take a unit axis perpendicular to a (a ∧ Ox, or a ∧ Oy when a is "
+                     "along Ox).",
     "not_aligned": "Turning a about your axis by your angle does not give b's direction.",
 }
 

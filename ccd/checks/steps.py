@@ -231,7 +231,7 @@ def _turn_hint(r: Rotation, target, dim: int, start_effector) -> Hint | None:
         return None
     toward = partial(_aligns, r, target)
     angle_function = "compute_angle_2d" if dim == 2 else "compute_rotation_3d"
-    check_first = f"(Check {angle_function} first: ccd.check({angle_function}).)"
+    check_first = f"(Check {angle_function} first: check({angle_function}).)"
     found = first_hint([
         (STALE_EFFECTOR, lambda: _stale_effector(r, target, start_effector)),
         (Hint("wrong_sign", f"Turning q_{i} moved the effector away from the target: the turn "
