@@ -24,9 +24,11 @@ from __future__ import annotations
 import os
 import traceback
 from collections.abc import Callable
+from dataclasses import replace
 from typing import Any
 
 from . import angles, clock, kinematics, steps
+from .dependencies import students_helper, with_course_helper
 from .framework import Check, run_check
 from .report import Case, CaseResult, CheckReport, Hint
 from .statuses import INTERNAL_ERROR, NOT_CALLABLE, UNKNOWN_FUNCTION
@@ -67,9 +69,35 @@ def check(function: Any) -> CheckReport:
     if name not in CHECKS:
         return CheckReport(str(name), UNKNOWN_FUNCTION, message=_unknown(name))
     try:
-        return run_check(function, CHECKS[name]())
+        report = run_check(function, CHECKS[name]())
+        return report if report.passed else _with_course_helper(function, report)
     except Exception as exc:  # a bug of the check must not look like the student's
         return CheckReport(name, INTERNAL_ERROR, message=_internal_error(name, exc))
+
+
+def _with_course_helper(step: Callable, report: CheckReport) -> CheckReport:
+    """A failing step whose own helper fails: judged again with the course's helper.
+
+    See :mod:`ccd.checks.dependencies`: one mistake costs one function, not two.
+    """
+    found = students_helper(step)
+    if found is None:
+        return report
+    helper_name, helper = found
+    helper_report = run_check(helper, CHECKS[helper_name]())
+    if helper_report.passed:
+        return report  # the helper is right: the mistake is the step's own
+    again = run_check(with_course_helper(step), CHECKS[step.__name__]())
+    why = ("is not written yet" if helper_report.status == "not_implemented"
+           else f"fails its own check (check({helper_name}) says why)")
+    fix_first = f"Fix {helper_name} first: it {why}"
+    if again.passed:
+        note = (f"Your {step.__name__} is right: with the course's {helper_name} in place of "
+                f"yours it passes every case. {fix_first}; until then your chain will not "
+                "reach the target.")
+        return replace(again, notes=(note, *again.notes))
+    return replace(report, notes=(f"{fix_first}, then check {step.__name__} again.",
+                                  *report.notes))
 
 
 def _name_of(value: Any) -> str:
