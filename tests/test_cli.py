@@ -52,6 +52,15 @@ def test_build_only_writes_the_matching_notebooks(capsys, tmp_path):
                   for line in out.splitlines()) == ["exercises", "solutions"]
 
 
+def test_build_of_a_source_with_an_open_solution_region_is_a_one_line_error(capsys, tmp_path):
+    (tmp_path / "notebooks").mkdir()
+    (tmp_path / "notebooks" / "01_broken.py").write_text(
+        "# %%\ndef f():\n    ### BEGIN SOLUTION\n    return 1\n", encoding="utf-8")
+    status, out, err = run(capsys, "build", "--check", "--root", str(tmp_path))
+    assert status == 2 and out == ""
+    one_line_error(err, "notebooks/01_broken.py", "no end solution")
+
+
 def test_build_outside_a_clone_is_a_one_line_error(capsys, tmp_path):
     status, out, err = run(capsys, "build", "--check", "--root", str(tmp_path))
     assert status == 2 and out == ""

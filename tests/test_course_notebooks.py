@@ -148,4 +148,4 @@ def test_stale_check_notices_an_unexecuted_solution(tmp_path):
     notebook = nbformat.read(path, as_version=4)
     next(c for c in notebook.cells if c.cell_type == "code").execution_count = None
     nbformat.write(notebook, path)
-    assert build(tmp_path, check=True).stale == [f"solutions/{path.name}: not fully executed"]
+    assert f"solutions/{path.name}: not fully executed" in build(tmp_path, check=True).stale

@@ -81,8 +81,12 @@ def chosen_sources(root: Path, only: str | None) -> list[Path]:
 def generated_notebooks(root: Path, source: Path) -> dict[Path, nbformat.NotebookNode]:
     """The student and the teacher notebook made from `source`, by where they go."""
     notebook = read_source(source)
+    try:
+        student = student_version(notebook)
+    except RuntimeError as error:  # nbgrader's preprocessors on a marker left open or nested
+        raise CourseError(f"{source.relative_to(root)}: {error}") from None
     return {
-        root / EXERCISES / f"{source.stem}.ipynb": student_version(notebook),
+        root / EXERCISES / f"{source.stem}.ipynb": student,
         root / SOLUTIONS / f"{source.stem}.ipynb": reference_version(teacher_version(notebook)),
     }
 
