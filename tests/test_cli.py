@@ -1,6 +1,8 @@
 """The command line, through ``main(argv)``: options per subcommand, one-line errors."""
 
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -119,3 +121,19 @@ def test_python_dash_m_ccd_is_the_same_command_line():
     import ccd.__main__
 
     assert ccd.__main__.main is main
+
+
+def test_the_handout_command_does_not_need_nbgrader():
+    loaded = subprocess.run(
+        [sys.executable, "-c", "import sys, ccd.course.__main__; print('nbgrader' in sys.modules)"],
+        capture_output=True, text=True, check=True)
+    assert loaded.stdout.strip() == "False"
+
+
+def test_build_without_nbgrader_is_a_one_line_error(capsys, monkeypatch):
+    for module in ("ccd.course.build", "ccd.course.notebooks"):
+        monkeypatch.delitem(sys.modules, module, raising=False)
+    monkeypatch.setitem(sys.modules, "nbgrader.preprocessors", None)
+    status, out, err = run(capsys, "build", "--check", "--root", str(ROOT))
+    assert status == 2 and out == ""
+    one_line_error(err, "building needs nbgrader", ".[teacher]")

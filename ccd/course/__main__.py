@@ -41,7 +41,7 @@ def _build(args: argparse.Namespace) -> int:
     try:
         from .build import build  # here, not above: only building needs nbgrader
     except ModuleNotFoundError as missing:
-        raise CourseError(f"building needs {missing.name} (the teacher extra): "
+        raise CourseError(f"building needs {missing.name.split('.')[0]} (the teacher extra): "
                           "python -m pip install -e '.[teacher]'") from None
     report = build(args.root, check=args.check, execute=not args.no_execute, only=args.only)
     for path in report.written:
