@@ -1,1 +1,7 @@
-"""Course tooling: one source per notebook, student and teacher versions, the handout."""
+"""Course tooling: one source per notebook, student and teacher versions, the handout.
+
+:mod:`~ccd.course.layout` (where things are in a clone), :mod:`~ccd.course.notebooks`
+(a source to its student and teacher notebooks, with nbgrader's preprocessors),
+:mod:`~ccd.course.build` (``python -m ccd build``), :mod:`~ccd.course.handout`
+(``python -m ccd handout``), :mod:`~ccd.course.__main__` (the command line).
+"""
