@@ -1,6 +1,8 @@
 """The command line, through ``main(argv)``: options per subcommand, one-line errors."""
 
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -50,6 +52,15 @@ def test_build_only_writes_the_matching_notebooks(capsys, tmp_path):
     assert status == 0 and err == ""
     assert sorted(Path(line.removeprefix("wrote ")).parent.name
                   for line in out.splitlines()) == ["exercises", "solutions"]
+
+
+def test_build_of_a_source_with_an_open_solution_region_is_a_one_line_error(capsys, tmp_path):
+    (tmp_path / "notebooks").mkdir()
+    (tmp_path / "notebooks" / "01_broken.py").write_text(
+        "# %%\ndef f():\n    ### BEGIN SOLUTION\n    return 1\n", encoding="utf-8")
+    status, out, err = run(capsys, "build", "--check", "--root", str(tmp_path))
+    assert status == 2 and out == ""
+    one_line_error(err, "notebooks/01_broken.py", "no end solution")
 
 
 def test_build_outside_a_clone_is_a_one_line_error(capsys, tmp_path):
@@ -110,3 +121,19 @@ def test_python_dash_m_ccd_is_the_same_command_line():
     import ccd.__main__
 
     assert ccd.__main__.main is main
+
+
+def test_the_handout_command_does_not_need_nbgrader():
+    loaded = subprocess.run(
+        [sys.executable, "-c", "import sys, ccd.course.__main__; print('nbgrader' in sys.modules)"],
+        capture_output=True, text=True, check=True)
+    assert loaded.stdout.strip() == "False"
+
+
+def test_build_without_nbgrader_is_a_one_line_error(capsys, monkeypatch):
+    for module in ("ccd.course.build", "ccd.course.notebooks"):
+        monkeypatch.delitem(sys.modules, module, raising=False)
+    monkeypatch.setitem(sys.modules, "nbgrader.preprocessors", None)
+    status, out, err = run(capsys, "build", "--check", "--root", str(ROOT))
+    assert status == 2 and out == ""
+    one_line_error(err, "building needs nbgrader", ".[teacher]")
