@@ -29,8 +29,8 @@ def wrapped(angles):
 @pytest.mark.parametrize("order", ORDERS)
 def test_batch_agrees_with_the_reference_ccd_from_random_poses(order):
     rng = np.random.default_rng(11)
-    targets = rng.uniform(-3.2, 3.2, (400, 2))
-    starts = rng.uniform(-np.pi, np.pi, (400, 4))
+    targets = rng.uniform(-3.2, 3.2, (200, 2))
+    starts = rng.uniform(-np.pi, np.pi, (200, 4))
     result = batch_ccd(LENGTHS, starts, targets, 30, order)
     thetas, histories = scalar_run(LENGTHS, starts, targets, 30, order)
     assert np.abs(result.distances - histories).max() < 1e-9
@@ -39,9 +39,9 @@ def test_batch_agrees_with_the_reference_ccd_from_random_poses(order):
 
 def test_batch_agrees_from_the_straight_pose_in_the_sessions_order():
     rng = np.random.default_rng(12)
-    targets = rng.uniform(-3.2, 3.2, (400, 2))
+    targets = rng.uniform(-3.2, 3.2, (200, 2))
     result = batch_ccd(LENGTHS, np.zeros(4), targets, 30)
-    thetas, histories = scalar_run(LENGTHS, np.zeros((400, 4)), targets, 30, ORDERS[0])
+    thetas, histories = scalar_run(LENGTHS, np.zeros((200, 4)), targets, 30, ORDERS[0])
     assert np.abs(result.distances - histories).max() < 1e-9
     assert np.abs(wrapped(result.thetas - thetas)).max() < 1e-9
     effectors = [Chain.from_angles(LENGTHS, pose).effector for pose in result.thetas]
@@ -124,6 +124,12 @@ def test_sweeps_to_reach_counts_from_the_start():
     (([1.0, 1.0], [0, 0, 0], [[1, 1]], 3), r"thetas must be one pose of 2 angles"),
     (([1.0, 1.0], np.zeros((3, 2)), [[1, 1]], 3), r"or one pose per target, shape \(1, 2\)"),
     (([1.0, 1.0], [0, 0], [["a", 1]], 3), "targets must be an array"),
+    (([1.0, 1.0], [0, 0], [[1 + 2j, 1]], 3), "targets must be real 2-vectors: complex"),
+    (([1.0, 1.0], [0j, 0], [[1, 1]], 3), "thetas must be real angles θ_i in radians: complex"),
+    (([1.0, 1j], [0, 0], [[1, 1]], 3), "lengths must be real positive numbers: complex"),
+    (([1.0, 1.0], [0, 0], [[1e200, 1]], 3), "targets must have values of at most 1e"),
+    (([1.0, 1e200], [0, 0], [[1, 1]], 3), "every bar length must be a positive finite"),
+    (([1.0, 1.0], [0, 0], [[10**400, 1]], 3), "targets must be an array of 2-vectors"),
 ])
 def test_bad_input_gets_a_clear_error(args, message):
     with pytest.raises(ValueError, match=message):

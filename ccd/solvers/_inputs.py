@@ -6,19 +6,17 @@ import numbers
 
 import numpy as np
 
+from ..geometry import LARGEST
+
 SWEEP_ORDERS = ("effector_to_root", "root_to_effector")
 
 
 def as_lengths(lengths) -> np.ndarray:
     """The n bar lengths as a float array; each must be positive and finite."""
-    try:
-        array = np.asarray(lengths, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(
-            f"lengths must be a sequence of positive numbers, got {lengths!r}") from None
+    array = _real(lengths, "lengths", "positive numbers")
     if array.ndim != 1 or array.size == 0:
         raise ValueError(f"lengths must be a non-empty 1-D sequence, got shape {array.shape}")
-    if not np.all(np.isfinite(array)) or np.any(array <= 0):
+    if not np.all(np.isfinite(array)) or np.any(array <= 0) or np.any(array > LARGEST):
         raise ValueError(
             f"every bar length must be a positive finite number, got {array.tolist()}")
     return array
@@ -90,10 +88,26 @@ def joint_order(n: int, order: str) -> range:
 
 
 def _as_finite(value, name: str, what: str) -> np.ndarray:
-    try:
-        array = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be an array of {what}, got {value!r}") from None
+    array = _real(value, name, what)
     if not np.all(np.isfinite(array)):
         raise ValueError(f"{name} must be finite: found NaN or infinity")
+    if np.any(np.abs(array) > LARGEST):
+        raise ValueError(f"{name} must have values of at most {LARGEST:g} in size")
     return array
+
+
+def _real(value, name: str, what: str) -> np.ndarray:
+    """`value` as a float array; complex numbers (an imaginary part) are refused."""
+    try:
+        array = np.asarray(value)
+        real = None if array.dtype.kind == "c" else array.astype(float)
+    except (TypeError, OverflowError, ValueError):
+        raise ValueError(f"{name} must be an array of {what}, got {_short(value)}") from None
+    if real is None:
+        raise ValueError(f"{name} must be real {what}: complex numbers have an imaginary part")
+    return real
+
+
+def _short(value, limit: int = 80) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 1] + "…"

@@ -4,19 +4,26 @@ from __future__ import annotations
 
 import numpy as np
 
-ZERO = 1e-12
-"""Below this norm a vector counts as zero: no rotation is defined, none is applied.
+from ..geometry import ZERO_LENGTH
 
-Two vectors with |sin(a, b)| ≤ ZERO count as collinear: the angle is exactly 0 or π.
+ZERO = ZERO_LENGTH
+"""Below this norm a vector is the zero vector (the course's one definition, in
+:mod:`ccd.geometry`): no rotation is defined, none is applied."""
+
+COLLINEAR = 1e-12
+"""Two vectors with |sin(a, b)| ≤ COLLINEAR count as collinear: the angle is exactly 0 or π.
+
 Without that snap, a chain on a line (a fixed point of CCD, often an unstable one) would
 leave it, or not, by the sign of rounding noise, and two correct solvers would disagree.
+It is much finer than ``ccd.geometry.PARALLEL`` (1e-9), which judges a student's answer:
+snapping at 1e-9 would stop CCD's corrections, and its convergence curves, near 1e-9.
 """
 
 
 def signed_angle(a: np.ndarray, b: np.ndarray) -> float:
     """The angle in (−π, π] that turns `a` onto the direction of `b` (0 for a zero vector).
 
-    atan2(a × b, a · b), snapped to 0 or π for collinear vectors (see :data:`ZERO`).
+    atan2(a × b, a · b), snapped to 0 or π for collinear vectors (see :data:`COLLINEAR`).
 
     Examples
     --------
@@ -29,7 +36,7 @@ def signed_angle(a: np.ndarray, b: np.ndarray) -> float:
     if na < ZERO or nb < ZERO:
         return 0.0
     cross, dot = a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]
-    if abs(cross) <= ZERO * na * nb:
+    if abs(cross) <= COLLINEAR * na * nb:
         return 0.0 if dot > 0 else float(np.pi)
     return float(np.arctan2(cross, dot))
 
@@ -53,7 +60,7 @@ def axis_angle(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, float]:
         return np.array([0.0, 0.0, 1.0]), 0.0
     cross = np.cross(a, b)
     angle = float(np.arctan2(np.linalg.norm(cross), np.dot(a, b)))
-    if np.linalg.norm(cross) > ZERO * na * nb:
+    if np.linalg.norm(cross) > COLLINEAR * na * nb:
         return cross / np.linalg.norm(cross), angle
     return _perpendicular(a / na), (np.pi if np.dot(a, b) < 0 else 0.0)
 

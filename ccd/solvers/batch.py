@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._inputs import as_count, as_lengths, as_order, as_start_thetas, as_targets, joint_order
-from ._vectors import ZERO
+from ._vectors import COLLINEAR, ZERO
 
 
 @dataclass(frozen=True)
@@ -128,7 +128,7 @@ def _rotate_toward(z: np.ndarray, goals: np.ndarray, joint: int) -> None:
     product = np.conj(a) * b                       # a · b + i (a × b)
     na, nb = np.abs(a), np.abs(b)
     angle = np.arctan2(product.imag, product.real)
-    collinear = np.abs(product.imag) <= ZERO * na * nb
+    collinear = np.abs(product.imag) <= COLLINEAR * na * nb
     angle[collinear] = np.where(product.real[collinear] > 0, 0.0, np.pi)
     angle[(na < ZERO) | (nb < ZERO)] = 0.0
     turn = np.exp(1j * angle)[:, None]
