@@ -133,7 +133,8 @@ def measure(args: argparse.Namespace) -> dict:
     disc = np.column_stack([radius * np.cos(angle), radius * np.sin(angle)])
     figures = {"lengths": list(LENGTHS), "targets": args.targets, "sweeps": args.sweeps,
                "scalar_sample": args.sample, "ik_targets": args.ik_targets,
-               "cpu_count": os.cpu_count(), "numpy_version": np.__version__}
+               "cpu_count": os.cpu_count(), "numpy_version": np.__version__,
+               "load_average_1min": os.getloadavg()[0]}
     figures.update(batch_figures(disc, args.sweeps, args.sample, args.repeats))
     reachable = reachable_targets(rng, args.ik_targets)
     for name, solve in course_solvers().items():
@@ -165,7 +166,8 @@ def batch_lines(figures: dict) -> list[str]:
     met = {key: "✔" if value else "✘" for key, value in figures["goals_met"].items()}
     return [
         f"batch CCD: {figures['targets']} targets × {figures['sweeps']} sweeps, "
-        f"4-bar chain {figures['lengths']}",
+        f"4-bar chain {figures['lengths']} (load average {figures['load_average_1min']:.1f} "
+        f"on {figures['cpu_count']} cores)",
         f"  batch solver            {figures['batch_seconds']:8.3f} s    goal < 0.5 s  "
         f"{met['batch_seconds']}",
         f"  reference CCD, looped   {figures['scalar_seconds_scaled']:8.2f} s    "

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..geometry import ZERO_LENGTH
@@ -32,13 +34,14 @@ def signed_angle(a: np.ndarray, b: np.ndarray) -> float:
     >>> signed_angle(np.array([1.0, 0.0]), np.array([-1.0, 1e-17]))
     3.141592653589793
     """
-    na, nb = np.hypot(*a), np.hypot(*b)
+    (ax, ay), (bx, by) = a.tolist(), b.tolist()
+    na, nb = math.hypot(ax, ay), math.hypot(bx, by)
     if na < ZERO or nb < ZERO:
         return 0.0
-    cross, dot = a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]
+    cross, dot = ax * by - ay * bx, ax * bx + ay * by
     if abs(cross) <= COLLINEAR * na * nb:
-        return 0.0 if dot > 0 else float(np.pi)
-    return float(np.arctan2(cross, dot))
+        return 0.0 if dot > 0 else math.pi
+    return math.atan2(cross, dot)
 
 
 def axis_angle(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, float]:

@@ -11,7 +11,7 @@ import numpy as np
 
 from ..chain import Chain
 from ..geometry import as_vector
-from ._inputs import as_count, as_order, as_positive, as_stall, joint_order
+from ._inputs import as_count, as_positive, as_stall, joint_order
 from ._vectors import axis_angle, signed_angle
 from .result import IKSolution, iterate
 
@@ -31,8 +31,12 @@ def rotate_joint_toward(chain: Chain, target, joint: int) -> float:
     >>> np.round(chain.effector, 12)
     array([1., 1.])
     """
-    target = as_vector(target, chain.dim, "target")
-    a, b = chain.effector - chain.joint(joint), target - chain.joint(joint)
+    return _turn(chain, as_vector(target, chain.dim, "target"), chain.joint(joint), joint)
+
+
+def _turn(chain: Chain, target: np.ndarray, pivot: np.ndarray, joint: int) -> float:
+    """:func:`rotate_joint_toward` on a validated target, with p_i given."""
+    a, b = chain.effector - pivot, target - pivot
     if chain.dim == 2:
         angle = signed_angle(a, b)
         if angle != 0.0:
@@ -58,9 +62,15 @@ def ccd_sweep(chain: Chain, target, order: str = "effector_to_root") -> float:
     >>> round(ccd_sweep(Chain.straight([1.0, 1.0]), [0.0, 2.0], "root_to_effector"), 12)
     0.0
     """
-    for joint in joint_order(chain.n_joints, order):
-        rotate_joint_toward(chain, target, joint)
-    return chain.distance_to(target)
+    return _sweep(chain, as_vector(target, chain.dim, "target"),
+                  joint_order(chain.n_joints, order))
+
+
+def _sweep(chain: Chain, target: np.ndarray, joints: range) -> float:
+    """One sweep on a validated target (validated once per solve, not once per rotation)."""
+    for joint in joints:
+        _turn(chain, target, chain.joint(joint), joint)
+    return float(np.linalg.norm(target - chain.effector))
 
 
 def ccd_sweeps(chain: Chain, target, sweeps: int, order: str = "effector_to_root") -> np.ndarray:
@@ -74,10 +84,10 @@ def ccd_sweeps(chain: Chain, target, sweeps: int, order: str = "effector_to_root
     >>> np.round(ccd_sweeps(Chain.straight([1.0, 1.0]), [0.5, 1.0], 3), 4)
     array([1.8028, 0.0666, 0.0205, 0.0064])
     """
-    sweeps, order = as_count(sweeps, "sweeps"), as_order(order)
+    sweeps, joints = as_count(sweeps, "sweeps"), joint_order(chain.n_joints, order)
     target = as_vector(target, chain.dim, "target")
     start = chain.distance_to(target)
-    return np.array([start] + [ccd_sweep(chain, target, order) for _ in range(sweeps)])
+    return np.array([start] + [_sweep(chain, target, joints) for _ in range(sweeps)])
 
 
 def solve_ccd(chain: Chain, target, *, tolerance: float = 1e-3, max_sweeps: int = 100,
@@ -95,9 +105,9 @@ def solve_ccd(chain: Chain, target, *, tolerance: float = 1e-3, max_sweeps: int 
     'stalled'
     """
     target = as_vector(target, chain.dim, "target")
-    tolerance, order = as_positive(tolerance, "tolerance"), as_order(order)
+    tolerance, joints = as_positive(tolerance, "tolerance"), joint_order(chain.n_joints, order)
     max_sweeps = as_count(max_sweeps, "max_sweeps")
     stall, work = as_stall(stall), chain.copy()
-    history, reason = iterate(lambda: ccd_sweep(work, target, order),
+    history, reason = iterate(lambda: _sweep(work, target, joints),
                               work.distance_to(target), tolerance, max_sweeps, stall)
     return IKSolution.of("ccd", work, history, reason, tolerance)

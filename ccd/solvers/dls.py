@@ -17,7 +17,7 @@ import numpy as np
 
 from ..chain import Chain
 from ..geometry import as_vector
-from ._inputs import as_count, as_lengths, as_positive, as_stall
+from ._inputs import as_count, as_positive, as_stall
 from .result import IKSolution, iterate
 
 DAMPING = 0.5
@@ -33,9 +33,7 @@ def effector_jacobian(lengths, thetas) -> np.ndarray:
     array([[0., 0.],
            [2., 1.]])
     """
-    points = Chain.from_angles(lengths, thetas).points
-    arms = points[-1] - points[:-1]
-    return np.vstack([-arms[:, 1], arms[:, 0]]) + 0.0
+    return _jacobian(Chain.from_angles(lengths, thetas).points)
 
 
 def dls_update(lengths, thetas, target, damping: float = DAMPING,
@@ -50,15 +48,9 @@ def dls_update(lengths, thetas, target, damping: float = DAMPING,
     >>> np.round(new, 4)
     array([0.1961, 1.3766])
     """
-    lengths, damping = as_lengths(lengths), as_positive(damping, "damping")
     chain = Chain.from_angles(lengths, thetas)
-    error = as_vector(target, 2, "target") - chain.effector
-    limit = lengths.sum() / 5 if max_error is None else as_positive(max_error, "max_error")
-    if np.linalg.norm(error) > limit:
-        error *= limit / np.linalg.norm(error)
-    jacobian = effector_jacobian(lengths, chain.thetas)
-    square = jacobian @ jacobian.T + damping**2 * np.eye(2)
-    return np.asarray(thetas, dtype=float) + jacobian.T @ np.linalg.solve(square, error)
+    target, damping, limit = _settings(chain, target, damping, max_error)
+    return np.asarray(thetas, dtype=float) + _change(chain.points, target, damping, limit)
 
 
 def dls_step(chain: Chain, target, damping: float = DAMPING,
@@ -74,12 +66,7 @@ def dls_step(chain: Chain, target, damping: float = DAMPING,
     >>> round(dls_step(chain, [1.0, 1.2], damping=0.1), 4)
     0.0217
     """
-    _require_2d(chain)
-    thetas = chain.thetas
-    change = dls_update(chain.lengths, thetas, target, damping, max_error) - thetas
-    for i, angle in enumerate(change):
-        chain.rotate_around(i, float(angle))
-    return chain.distance_to(target)
+    return _move(chain, *_settings(chain, target, damping, max_error))
 
 
 def solve_dls(chain: Chain, target, *, damping: float = DAMPING, max_error: float | None = None,
@@ -93,17 +80,40 @@ def solve_dls(chain: Chain, target, *, damping: float = DAMPING, max_error: floa
     >>> solution.success, solution.reason
     (True, 'reached')
     """
-    _require_2d(chain)
-    target = as_vector(target, 2, "target")
+    target, damping, limit = _settings(chain, target, damping, max_error)
     tolerance = as_positive(tolerance, "tolerance")
     max_iterations = as_count(max_iterations, "max_iterations")
     stall, work = as_stall(stall), chain.copy()
-    history, reason = iterate(lambda: dls_step(work, target, damping, max_error),
+    history, reason = iterate(lambda: _move(work, target, damping, limit),
                               work.distance_to(target), tolerance, max_iterations, stall)
     return IKSolution.of("dls", work, history, reason, tolerance)
 
 
-def _require_2d(chain: Chain) -> None:
+def _settings(chain: Chain, target, damping, max_error) -> tuple[np.ndarray, float, float]:
+    """The validated p_t, λ and clamp length (Σ l_i / 5 when `max_error` is None)."""
     if chain.dim != 2:
         raise ValueError("damped least squares here works on 2D chains (relative angles θ_i), "
                          "got a 3D chain")
+    limit = chain.reach / 5 if max_error is None else as_positive(max_error, "max_error")
+    return as_vector(target, 2, "target"), as_positive(damping, "damping"), limit
+
+
+def _jacobian(points: np.ndarray) -> np.ndarray:
+    arms = points[-1] - points[:-1]
+    return np.vstack([-arms[:, 1], arms[:, 0]]) + 0.0
+
+
+def _change(points: np.ndarray, target: np.ndarray, damping: float, limit: float) -> np.ndarray:
+    """Δθ = Jᵀ (J Jᵀ + λ² I)⁻¹ e, with e = p_t − p_e clamped to length `limit`."""
+    error = target - points[-1]
+    norm = float(np.linalg.norm(error))
+    if norm > limit:
+        error *= limit / norm
+    jacobian = _jacobian(points)
+    return jacobian.T @ np.linalg.solve(jacobian @ jacobian.T + damping**2 * np.eye(2), error)
+
+
+def _move(chain: Chain, target: np.ndarray, damping: float, limit: float) -> float:
+    for i, angle in enumerate(_change(chain.points, target, damping, limit).tolist()):
+        chain.rotate_around(i, angle)
+    return float(np.linalg.norm(target - chain.effector))

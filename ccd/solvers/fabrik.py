@@ -36,7 +36,11 @@ def fabrik_iteration(points, lengths, target) -> np.ndarray:
     array([1., 1.])
     """
     points, lengths = _as_pose(points, lengths)
-    target = as_vector(target, points.shape[1], "target")
+    return _iteration(points, lengths, as_vector(target, points.shape[1], "target"))
+
+
+def _iteration(points: np.ndarray, lengths: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """:func:`fabrik_iteration` on validated inputs (`points` is overwritten)."""
     root, reach = points[0].copy(), lengths.sum()
     if np.linalg.norm(target - root) > reach:
         direction = _unit(target - root, points[-1] - root)
@@ -64,8 +68,12 @@ def fabrik_step(chain: Chain, target) -> float:
     >>> np.round(chain.effector, 12)
     array([0., 2.])
     """
-    target = as_vector(target, chain.dim, "target")
-    pose = fabrik_iteration(chain.points, chain.lengths, target)
+    return _move(chain, as_vector(target, chain.dim, "target"))
+
+
+def _move(chain: Chain, target: np.ndarray) -> float:
+    """:func:`fabrik_step` on a validated target."""
+    pose = _iteration(np.array(chain.points), chain.lengths, target)
     for i in range(chain.n_joints):
         current, wanted = chain.points[i + 1] - chain.points[i], pose[i + 1] - pose[i]
         if chain.dim == 2:
@@ -74,7 +82,7 @@ def fabrik_step(chain: Chain, target) -> float:
             axis, angle = axis_angle(current, wanted)
             if angle != 0.0:
                 chain.rotate_around(i, angle, axis)
-    return chain.distance_to(target)
+    return float(np.linalg.norm(target - chain.effector))
 
 
 def solve_fabrik(chain: Chain, target, *, tolerance: float = 1e-3, max_iterations: int = 100,
@@ -93,7 +101,7 @@ def solve_fabrik(chain: Chain, target, *, tolerance: float = 1e-3, max_iteration
     tolerance = as_positive(tolerance, "tolerance")
     max_iterations = as_count(max_iterations, "max_iterations")
     stall, work = as_stall(stall), chain.copy()
-    history, reason = iterate(lambda: fabrik_step(work, target), work.distance_to(target),
+    history, reason = iterate(lambda: _move(work, target), work.distance_to(target),
                               tolerance, max_iterations, stall)
     return IKSolution.of("fabrik", work, history, reason, tolerance)
 
