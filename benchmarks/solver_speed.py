@@ -6,7 +6,7 @@ starting straight along Ox:
 - **batch**: :func:`ccd.solvers.batch_ccd` on 10^4 targets (seeded, uniform in the disc
   of radius 1.1 Σ l_i, so some are out of reach) × 30 sweeps, in the session's order
   q_{n−1} … q_0. The same work looped target by target with the reference CCD on a
-  ``Chain`` (:func:`ccd.solvers.ccd_sweeps`) is timed on a sample and scaled to all the
+  ``Chain`` (:func:`ccd.solvers.ccd.ccd_sweeps`) is timed on a sample and scaled to all the
   targets; the two must agree within 1e-9 (distances after every sweep, final θ_i).
 - **per solve**: 1,000 reachable targets (effectors of seeded random poses), each solved
   from the straight pose until |p_e p_t| ≤ 1e-3 (or a stall, or 1,000 iterations): the
@@ -33,7 +33,8 @@ import warnings
 import numpy as np
 
 from ccd.chain import Chain
-from ccd.solvers import batch_ccd, ccd_sweeps, solve_ccd, solve_dls, solve_fabrik
+from ccd.solvers import batch_ccd, solve_dls, solve_fabrik
+from ccd.solvers.ccd import ccd_sweeps, solve_ccd
 
 LENGTHS = (1.0, 0.8, 0.6, 0.4)
 TOLERANCE = 1e-3

@@ -6,7 +6,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ccd.chain import Chain
-from ccd.solvers import batch_ccd, ccd_sweeps, distance_map
+from ccd.solvers import batch_ccd, distance_map
+from ccd.solvers.ccd import ccd_sweeps
 
 LENGTHS = [1.0, 0.8, 0.6, 0.4]
 ORDERS = ["effector_to_root", "root_to_effector"]

@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ccd.chain import Chain
-from ccd.solvers import ccd_sweep, ccd_sweeps, rotate_joint_toward, solve_ccd
+from ccd.solvers.ccd import ccd_sweep, ccd_sweeps, rotate_joint_toward, solve_ccd
 
 coords = st.floats(-4, 4, allow_nan=False)
 bar_lengths = st.lists(st.floats(0.2, 2.0), min_size=1, max_size=5)

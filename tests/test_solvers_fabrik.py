@@ -26,10 +26,20 @@ def test_an_iteration_keeps_lengths_and_root(lengths, turns, target):
 
 @settings(max_examples=100, deadline=None)
 @given(bar_lengths, angles, st.tuples(coords, coords, coords))
-def test_the_step_moves_a_3d_chain_to_the_iterations_pose(lengths, turns, target):
+def test_a_3d_iteration_keeps_lengths_and_root(lengths, turns, target):
     chain = Chain.straight(lengths, dim=3, direction=[1.0, 0.2, -0.3])
     for i in range(chain.n_joints):
         chain.rotate_around(i, turns[i], [0.3, np.sin(turns[i]), 1.0])
+    moved = fabrik_iteration(chain.points, lengths, target)
+    assert np.all(np.isfinite(moved))
+    np.testing.assert_allclose(np.linalg.norm(np.diff(moved, axis=0), axis=1), lengths, atol=1e-9)
+    np.testing.assert_array_equal(moved[0], chain.points[0])
+
+
+@settings(max_examples=100, deadline=None)
+@given(bar_lengths, angles, st.tuples(coords, coords))
+def test_the_step_moves_a_2d_chain_to_the_iterations_pose_by_rotations(lengths, turns, target):
+    chain = Chain.from_angles(lengths, turns[:len(lengths)])
     expected = fabrik_iteration(chain.points, lengths, target)
     fabrik_step(chain, target)
     np.testing.assert_allclose(chain.points, expected, atol=1e-9)
@@ -86,6 +96,7 @@ def test_solve_does_not_move_the_given_chain():
     (lambda: fabrik_iteration([[0, 0], [1, 0]], [-1.0], [1, 1]), "every bar length must be"),
     (lambda: fabrik_iteration([[0, 0], [1, 0]], [1.0], [1, 1, 1]), "target must be a finite 2"),
     (lambda: fabrik_step(Chain.straight([1.0]), [np.inf, 0.0]), "target must be a finite"),
+    (lambda: fabrik_step(Chain.straight([1.0], dim=3), [1, 0, 0]), "fabrik_step moves 2D"),
     (lambda: solve_fabrik(Chain.straight([1.0]), [1, 0], max_iterations=-1), "max_iterations"),
     (lambda: solve_fabrik(Chain.straight([1.0]), [1, 0], tolerance=np.nan), "tolerance must"),
 ])

@@ -1,6 +1,8 @@
 """Inverse-kinematics solvers of the course, for teachers and for notebook 05 (pure numpy).
 
-- :mod:`ccd.solvers.ccd` — the reference CCD on a :class:`~ccd.chain.Chain` (2D, 3D);
+- :mod:`ccd.solvers.ccd` — the reference CCD on a :class:`~ccd.chain.Chain` (2D, 3D),
+  imported from its module only (``from ccd.solvers.ccd import solve_ccd``): it answers
+  notebooks 03 and 04, so a handout can leave that one file out;
 - :mod:`ccd.solvers.batch` — CCD for many targets at once (2D), and the distance map;
 - :mod:`ccd.solvers.fabrik` — FABRIK (Aristidou & Lasenby, 2011), 2D and 3D;
 - :mod:`ccd.solvers.dls` — damped least squares, Δθ = Jᵀ(JJᵀ + λ²I)⁻¹ e (2D);
@@ -13,14 +15,13 @@ judge a student's function by its properties).
 
 from .analytic import TwoBarSolutions, two_bar_solutions, two_bar_workspace
 from .batch import BatchCCD, DistanceMap, batch_ccd, distance_map
-from .ccd import ccd_sweep, ccd_sweeps, rotate_joint_toward, solve_ccd
 from .dls import dls_step, dls_update, effector_jacobian, solve_dls
 from .fabrik import fabrik_iteration, fabrik_step, solve_fabrik
 from .result import IKSolution
 
 __all__ = [
     "BatchCCD", "DistanceMap", "IKSolution", "TwoBarSolutions",
-    "batch_ccd", "ccd_sweep", "ccd_sweeps", "distance_map", "dls_step", "dls_update",
-    "effector_jacobian", "fabrik_iteration", "fabrik_step", "rotate_joint_toward",
-    "solve_ccd", "solve_dls", "solve_fabrik", "two_bar_solutions", "two_bar_workspace",
+    "batch_ccd", "distance_map", "dls_step", "dls_update", "effector_jacobian",
+    "fabrik_iteration", "fabrik_step", "solve_dls", "solve_fabrik", "two_bar_solutions",
+    "two_bar_workspace",
 ]

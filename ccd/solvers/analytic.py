@@ -31,8 +31,8 @@ class TwoBarSolutions:
 
     Examples
     --------
-    >>> solutions = two_bar_solutions([1.0, 1.0], [1.0, 1.0])
-    >>> np.round(solutions.elbow_up / np.pi, 12), np.round(solutions.elbow_down / np.pi, 12)
+    >>> poses = two_bar_solutions([1.0, 1.0], [1.0, 1.0])
+    >>> np.round(poses.elbow_up / np.pi, 12), np.round(poses.elbow_down / np.pi, 12)
     (array([ 0.5, -0.5]), array([0. , 0.5]))
     """
 

@@ -4,6 +4,7 @@ Each of the m chains is held as the complex numbers z_0 … z_n of its points (z
 so the rotation of q_{i+1} … e by α about q_i is ``z[:, i+1:] = z_i + (z[:, i+1:] − z_i) e^{iα}``
 for all m targets in one numpy operation. The work per sweep is the same as the
 reference :func:`ccd.solvers.ccd.ccd_sweep`, and the results agree with it to 1e-9.
+The turn at each joint is :func:`ccd.solvers._turns.turn_angles`.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._inputs import as_count, as_lengths, as_order, as_start_thetas, as_targets, joint_order
-from ._vectors import COLLINEAR, ZERO
+from ._turns import turn_angles
 
 
 @dataclass(frozen=True)
@@ -124,14 +125,7 @@ def _points(lengths: np.ndarray, thetas: np.ndarray) -> np.ndarray:
 def _rotate_toward(z: np.ndarray, goals: np.ndarray, joint: int) -> None:
     """One CCD rotation about q_joint for every target: turn a = p_e − p_i onto b = p_t − p_i."""
     pivot = z[:, joint]
-    a, b = z[:, -1] - pivot, goals - pivot
-    product = np.conj(a) * b                       # a · b + i (a × b)
-    na, nb = np.abs(a), np.abs(b)
-    angle = np.arctan2(product.imag, product.real)
-    collinear = np.abs(product.imag) <= COLLINEAR * na * nb
-    angle[collinear] = np.where(product.real[collinear] > 0, 0.0, np.pi)
-    angle[(na < ZERO) | (nb < ZERO)] = 0.0
-    turn = np.exp(1j * angle)[:, None]
+    turn = np.exp(1j * turn_angles(z[:, -1] - pivot, goals - pivot))[:, None]
     z[:, joint + 1:] = pivot[:, None] + (z[:, joint + 1:] - pivot[:, None]) * turn
 
 

@@ -2,17 +2,22 @@
 
 A teacher's reference and the yardstick of :mod:`ccd.solvers.batch`: one rotation per
 joint, a sweep from q_{n−1} down to q_0 *included* (the session's order; the root is
-rotated too), or from q_0 up to q_{n−1}. The checks of ``ccd.check`` never use it.
+rotated too), or from q_0 up to q_{n−1}. The checks of ``ccd.check`` never use it, and
+:mod:`ccd.solvers` does not import it (``from ccd.solvers.ccd import solve_ccd``): being
+the answer to notebooks 03 and 04, it can be left out of what students are given.
 """
 
 from __future__ import annotations
+
+import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from ..chain import Chain
 from ..geometry import as_vector
 from ._inputs import as_count, as_positive, as_stall, joint_order
-from ._vectors import axis_angle, signed_angle
+from ._turns import COLLINEAR, ZERO
 from .result import IKSolution, iterate
 
 
@@ -38,14 +43,55 @@ def _turn(chain: Chain, target: np.ndarray, pivot: np.ndarray, joint: int) -> fl
     """:func:`rotate_joint_toward` on a validated target, with p_i given."""
     a, b = chain.effector - pivot, target - pivot
     if chain.dim == 2:
-        angle = signed_angle(a, b)
-        if angle != 0.0:
+        angle = _turn_2d(a, b)
+        if angle:
             chain.rotate_around(joint, angle)
         return angle
-    axis, angle = axis_angle(a, b)
-    if angle != 0.0:
-        chain.rotate_around(joint, angle, axis)
-    return angle
+    turn = _turn_3d(a, b)
+    if turn.angle:
+        chain.rotate_around(joint, turn.angle, turn.axis)
+    return turn.angle
+
+
+def _turn_2d(a: np.ndarray, b: np.ndarray) -> float:
+    """atan2(a × b, a · b) ∈ (−π, π], with the rule of :func:`ccd.solvers._turns.turn_angles`."""
+    (ax, ay), (bx, by) = a.tolist(), b.tolist()
+    size = math.hypot(ax, ay) * math.hypot(bx, by)
+    cross, dot = ax * by - ay * bx, ax * bx + ay * by
+    if min(math.hypot(ax, ay), math.hypot(bx, by)) < ZERO:
+        cross, dot = 0.0, 1.0                      # a zero vector: no direction, no turn
+    elif abs(cross) <= COLLINEAR * size:
+        cross = 0.0                                # collinear: exactly 0 or π
+    return math.atan2(cross, dot)
+
+
+@dataclass(frozen=True)
+class Turn:
+    """A rotation of `angle` ∈ [0, π] radians about the unit `axis` (right-hand rule)."""
+
+    axis: np.ndarray
+    angle: float
+
+
+def _turn_3d(a: np.ndarray, b: np.ndarray) -> Turn:
+    """The turn of a onto b's direction: about u = a ∧ b / |a ∧ b| by atan2(|a ∧ b|, a · b).
+
+    No turn for a zero vector or parallel vectors; for opposite ones, π about an axis ⟂ a.
+    """
+    sizes = float(np.linalg.norm(a)), float(np.linalg.norm(b))
+    if min(sizes) < ZERO:
+        return Turn(np.eye(3)[2], 0.0)
+    normal, dot = np.cross(a, b), float(a @ b)
+    sine = float(np.linalg.norm(normal))
+    if sine > COLLINEAR * sizes[0] * sizes[1]:
+        return Turn(normal / sine, math.atan2(sine, dot))
+    return Turn(_perpendicular(a / sizes[0]), 0.0 if dot > 0 else math.pi)
+
+
+def _perpendicular(u: np.ndarray) -> np.ndarray:
+    other = np.eye(3)[int(np.argmin(np.abs(u)))]
+    axis = np.cross(u, other)
+    return axis / np.linalg.norm(axis)
 
 
 def ccd_sweep(chain: Chain, target, order: str = "effector_to_root") -> float:

@@ -9,12 +9,14 @@ reach (|p_t − p_0| > Σ l_i) gets the chain stretched straight towards it.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..chain import Chain
 from ..geometry import as_vector
 from ._inputs import as_count, as_lengths, as_positive, as_stall
-from ._vectors import ZERO, axis_angle, signed_angle
+from ._turns import ZERO
 from .result import IKSolution, iterate
 
 
@@ -55,10 +57,11 @@ def _iteration(points: np.ndarray, lengths: np.ndarray, target: np.ndarray) -> n
 
 
 def fabrik_step(chain: Chain, target) -> float:
-    """Move `chain` (2D or 3D) by one FABRIK iteration; returns |p_e p_t| after it.
+    """Move a 2D `chain` by one FABRIK iteration; returns |p_e p_t| after it.
 
-    The new pose is reached by rotations about q_0, q_1, … (``chain.rotate_around``),
-    so a live scene can call this once per frame on its chain.
+    The new pose θ'_i is reached by turning each joint q_i by θ'_i − θ_i
+    (``chain.rotate_around``, which changes θ_i alone), so a live scene can call this once
+    per frame on its chain. In 3D, :func:`fabrik_iteration` moves the points.
 
     Examples
     --------
@@ -68,26 +71,20 @@ def fabrik_step(chain: Chain, target) -> float:
     >>> np.round(chain.effector, 12)
     array([0., 2.])
     """
-    return _move(chain, as_vector(target, chain.dim, "target"))
-
-
-def _move(chain: Chain, target: np.ndarray) -> float:
-    """:func:`fabrik_step` on a validated target."""
-    pose = _iteration(np.array(chain.points), chain.lengths, target)
-    for i in range(chain.n_joints):
-        current, wanted = chain.points[i + 1] - chain.points[i], pose[i + 1] - pose[i]
-        if chain.dim == 2:
-            chain.rotate_around(i, signed_angle(current, wanted))
-        else:
-            axis, angle = axis_angle(current, wanted)
-            if angle != 0.0:
-                chain.rotate_around(i, angle, axis)
+    if chain.dim != 2:
+        raise ValueError("fabrik_step moves 2D chains (by their angles θ_i); in 3D, "
+                         "fabrik_iteration(points, lengths, target) moves the points")
+    target = as_vector(target, 2, "target")
+    pose = Chain.from_points(_iteration(np.array(chain.points), chain.lengths, target))
+    for i, change in enumerate((pose.thetas - chain.thetas).tolist()):
+        chain.rotate_around(i, math.remainder(change, 2 * math.pi))
     return float(np.linalg.norm(target - chain.effector))
 
 
 def solve_fabrik(chain: Chain, target, *, tolerance: float = 1e-3, max_iterations: int = 100,
                  stall: float = 1e-12) -> IKSolution:
-    """FABRIK iterations on a copy of `chain` until |p_e p_t| ≤ ε, a stall or the limit.
+    """FABRIK iterations from the pose of `chain` (2D or 3D, which does not move) until
+    |p_e p_t| ≤ ε, a stall or the limit.
 
     Examples
     --------
@@ -100,10 +97,14 @@ def solve_fabrik(chain: Chain, target, *, tolerance: float = 1e-3, max_iteration
     target = as_vector(target, chain.dim, "target")
     tolerance = as_positive(tolerance, "tolerance")
     max_iterations = as_count(max_iterations, "max_iterations")
-    stall, work = as_stall(stall), chain.copy()
-    history, reason = iterate(lambda: _move(work, target), work.distance_to(target),
-                              tolerance, max_iterations, stall)
-    return IKSolution.of("fabrik", work, history, reason, tolerance)
+    stall, lengths, pose = as_stall(stall), chain.lengths, [np.array(chain.points)]
+
+    def step() -> float:
+        pose[0] = _iteration(pose[0], lengths, target)
+        return float(np.linalg.norm(target - pose[0][-1]))
+
+    history, reason = iterate(step, chain.distance_to(target), tolerance, max_iterations, stall)
+    return IKSolution.of("fabrik", Chain.from_points(pose[0]), history, reason, tolerance)
 
 
 def _place(anchor: np.ndarray, point: np.ndarray, length: float) -> np.ndarray:
