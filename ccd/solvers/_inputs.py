@@ -34,6 +34,15 @@ def as_start_thetas(thetas, n: int, m: int) -> np.ndarray:
     return array.copy()
 
 
+def as_points(points, n: int) -> np.ndarray:
+    """The n + 1 points p_0 … p_n of a pose as a new ``(n + 1, 2)`` or ``(n + 1, 3)`` array."""
+    array = _as_finite(points, "points", "coordinates")
+    if array.shape not in ((n + 1, 2), (n + 1, 3)):
+        raise ValueError(f"points must be an ({n + 1}, 2) or ({n + 1}, 3) array for {n} bars, "
+                         f"got shape {array.shape}")
+    return array.copy()
+
+
 def as_targets(targets, dim: int = 2) -> np.ndarray:
     """The targets p_t as an ``(m, dim)`` float array of finite coordinates."""
     array = _as_finite(targets, "targets", f"{dim}-vectors")

@@ -56,11 +56,11 @@ def _turn(chain: Chain, target: np.ndarray, pivot: np.ndarray, joint: int) -> fl
 def _turn_2d(a: np.ndarray, b: np.ndarray) -> float:
     """atan2(a × b, a · b) ∈ (−π, π], with the rule of :func:`ccd.solvers._turns.turn_angles`."""
     (ax, ay), (bx, by) = a.tolist(), b.tolist()
-    size = math.hypot(ax, ay) * math.hypot(bx, by)
+    size_a, size_b = math.hypot(ax, ay), math.hypot(bx, by)
     cross, dot = ax * by - ay * bx, ax * bx + ay * by
-    if min(math.hypot(ax, ay), math.hypot(bx, by)) < ZERO:
+    if min(size_a, size_b) < ZERO:
         cross, dot = 0.0, 1.0                      # a zero vector: no direction, no turn
-    elif abs(cross) <= COLLINEAR * size:
+    elif abs(cross) <= COLLINEAR * size_a * size_b:
         cross = 0.0                                # collinear: exactly 0 or π
     return math.atan2(cross, dot)
 

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..chain import Chain
 from ..geometry import as_vector
-from ._inputs import as_count, as_lengths, as_positive, as_stall
+from ._inputs import as_count, as_lengths, as_points, as_positive, as_stall
 from ._turns import ZERO
 from .result import IKSolution, iterate
 
@@ -123,10 +123,4 @@ def _unit(vector: np.ndarray, fallback: np.ndarray | None) -> np.ndarray:
 
 def _as_pose(points, lengths) -> tuple[np.ndarray, np.ndarray]:
     lengths = as_lengths(lengths)
-    points = np.array(points, dtype=float)
-    if points.shape not in ((lengths.size + 1, 2), (lengths.size + 1, 3)):
-        raise ValueError(f"points must be an ({lengths.size + 1}, 2) or ({lengths.size + 1}, 3) "
-                         f"array for {lengths.size} bars, got shape {points.shape}")
-    if not np.all(np.isfinite(points)):
-        raise ValueError("points must be finite: found NaN or infinity")
-    return points, lengths
+    return as_points(points, lengths.size), lengths
