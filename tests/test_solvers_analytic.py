@@ -7,7 +7,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from ccd.chain import Chain
-from ccd.solvers import two_bar_solutions, two_bar_workspace
+from ccd.solvers import batch_ccd, two_bar_solutions, two_bar_workspace
 
 
 @settings(max_examples=200, deadline=None)
@@ -57,3 +57,17 @@ def test_an_unreachable_target_names_the_workspace(target):
 def test_bad_input_gets_a_clear_error(lengths, target, message):
     with pytest.raises(ValueError, match=message):
         two_bar_solutions(lengths, target)
+
+
+def test_ccd_converges_to_one_of_the_two_analytic_poses():
+    lengths, rng = [1.0, 0.7], np.random.default_rng(41)
+    targets = np.array([Chain.from_angles(lengths, pose).effector
+                        for pose in rng.uniform(-np.pi, np.pi, (60, 2))])
+    result = batch_ccd(lengths, [0.2, 0.3], targets, 2000)
+    converged = result.final_distances < 1e-9
+    assert converged.mean() > 0.9
+    for target, thetas in zip(targets[converged], result.thetas[converged], strict=True):
+        poses = two_bar_solutions(lengths, target)
+        gaps = [np.abs(np.angle(np.exp(1j * (thetas - pose)))).max()
+                for pose in (poses.elbow_up, poses.elbow_down)]
+        assert min(gaps) < 1e-6
