@@ -1,13 +1,22 @@
 """Tests of ccd.drawing: primitives drawn on plain matplotlib Figures (no pyplot)."""
 
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
+from matplotlib.colors import to_hex
 from matplotlib.figure import Figure
 from matplotlib.patches import Annulus, Circle
 
-from ccd import drawing
+from ccd import drawing, drawing_labels, watch
+from ccd.drawing_3d import draw_arc_3d, draw_chain_3d, draw_frame_3d, draw_turn_3d, tidy_axes_3d
+from ccd.drawing_watch import draw_watch
+from ccd.palette import PALETTE
+
+coords = st.floats(-5, 5)
 
 
 def new_axes():
@@ -19,33 +28,57 @@ def texts(ax):
 
 
 # ------------------------------------------------------------------ watch
-@pytest.mark.parametrize("theta, reading, minute_tip, hour_degrees", [
-    (0.0, "2h15", (1.0, 0.0), 90 - 360 * 2.25 / 12),
-    (-np.pi / 2, "2h30", (0.0, -1.0), 90 - 360 * 2.5 / 12),
-    (np.pi / 2, "2h00", (0.0, 1.0), 90 - 360 * 2.0 / 12),
+def hour_hand_at(hours, minutes):
+    """Where the hour hand (length HOUR_HAND) points at hours:minutes, drawn from 12 clockwise."""
+    angle = np.pi / 2 - 2 * np.pi * (hours % 12 + minutes / 60) / 12
+    return watch.HOUR_HAND * np.array([np.cos(angle), np.sin(angle)])
+
+
+@pytest.mark.parametrize("theta, reading, minute_tip", [
+    (0.0, "2h15", (1.0, 0.0)),
+    (-np.pi / 2, "2h30", (0.0, -1.0)),
+    (np.pi / 2, "2h00", (0.0, 1.0)),
 ])
-def test_draw_watch_puts_the_hands_where_the_time_says(theta, reading, minute_tip, hour_degrees):
-    watch = drawing.draw_watch(new_axes(), theta)
-    assert watch.text == reading
-    np.testing.assert_allclose(watch.minute_tip, minute_tip, atol=1e-12)
-    hour = np.radians(hour_degrees)
-    np.testing.assert_allclose(watch.hour_tip, 0.58 * np.array([np.cos(hour), np.sin(hour)]),
+def test_draw_watch_puts_the_hands_where_the_time_says(theta, reading, minute_tip):
+    shown = draw_watch(new_axes(), theta)
+    assert shown.text == reading
+    np.testing.assert_allclose(shown.minute_tip, minute_tip, atol=1e-12)
+    np.testing.assert_allclose(shown.hour_tip, hour_hand_at(shown.time.hours, shown.time.minutes),
                                atol=1e-12)
+
+
+@pytest.mark.parametrize("theta, reading", [
+    (np.pi, "1h45"), (-np.pi, "2h45"), (-2 * np.pi, "3h15"),
+    (np.nextafter(2 * np.pi, 0.0), "1h15"),
+])
+def test_the_figure_reads_the_time_of_the_watch_model_past_one_turn(theta, reading):
+    shown = draw_watch(new_axes(), theta)
+    assert shown.time == watch.watch_time(theta)
+    assert shown.text == reading
+    np.testing.assert_allclose(shown.hour_tip, hour_hand_at(shown.time.hours, shown.time.minutes),
+                               atol=1e-9)
+
+
+@given(st.floats(-2 * np.pi, 2 * np.pi, exclude_max=True), st.tuples(coords, coords))
+def test_the_figure_agrees_with_the_watch_model_everywhere(theta, center):
+    shown = draw_watch(new_axes(), theta, center=center)
+    assert shown.time == watch.watch_time(theta)
+    np.testing.assert_allclose(shown.hour_tip, center + watch.hour_hand_tip(theta), atol=1e-9)
+    assert np.linalg.norm(shown.hour_tip - center) == pytest.approx(watch.HOUR_HAND)
+    assert np.linalg.norm(shown.minute_tip - center) == pytest.approx(watch.MINUTE_HAND)
 
 
 def test_draw_watch_has_twelve_numbers_and_no_hands_when_asked():
     ax = new_axes()
-    drawing.draw_watch(ax, 0.0, hands=False)
+    draw_watch(ax, 0.0, hands=False)
     assert sorted(texts(ax), key=int) == [str(i) for i in range(1, 13)]
     assert len(ax.lines) == 12  # the marks only
 
 
-@given(st.floats(-2 * np.pi, 2 * np.pi, exclude_max=True))
-def test_watch_minutes_follow_theta_clockwise(theta):
-    hour, minutes = drawing.watch_time(theta)
-    assert hour == 2 and 0 <= minutes < 60
-    turned = drawing.watch_time(theta - np.pi / 30)[1]  # 6° clockwise = one more minute
-    assert np.isclose((turned - minutes) % 60, 1.0, atol=1e-6)
+@pytest.mark.parametrize("theta", [np.nan, np.inf, "0", None])
+def test_draw_watch_rejects_an_angle_that_is_not_a_number(theta):
+    with pytest.raises(ValueError, match="theta must be a finite number"):
+        draw_watch(new_axes(), theta)
 
 
 # ------------------------------------------------------------------ chain
@@ -136,9 +169,9 @@ def test_draw_workspace_has_a_hole_only_when_one_bar_is_too_long(lengths, patch)
     assert [type(p) for p in ax.patches] == [patch]
 
 
-@pytest.mark.parametrize("lengths", [(), (1.0, -1.0), (0.0,), (np.inf,)])
+@pytest.mark.parametrize("lengths", [(), (1.0, -1.0), (0.0,), (np.inf,), ("a",)])
 def test_workspace_radii_rejects_bad_lengths(lengths):
-    with pytest.raises(ValueError, match="positive"):
+    with pytest.raises(ValueError, match="lengths must be|bar length must be"):
         drawing.workspace_radii(lengths)
 
 
@@ -163,16 +196,103 @@ def test_draw_rotation_rejects_a_joint_out_of_range():
 # ---------------------------------------------------------------------- 3D
 def test_3d_primitives_draw_labels():
     ax = Figure().add_subplot(projection="3d")
-    drawing.draw_chain_3d(ax, [[0, 0, 0], [1, 0, 0], [1, 1, 1]], target=(0, 1, 1))
-    drawing.draw_frame_3d(ax)
-    drawing.draw_arc_3d(ax, (0, 0, 0), (1, 0, 0), (0, 1, 0), r"$\alpha$")
-    drawing.draw_turn_3d(ax, (0, 0, 0), (0, 0, 1), 0.3, r"$\theta_z$")
-    drawing.tidy_axes_3d(ax)
+    draw_chain_3d(ax, [[0, 0, 0], [1, 0, 0], [1, 1, 1]], target=(0, 1, 1))
+    draw_frame_3d(ax)
+    draw_arc_3d(ax, (0, 0, 0), (1, 0, 0), (0, 1, 0), r"$\alpha$")
+    draw_turn_3d(ax, (0, 0, 0), (0, 0, 1), 0.3, r"$\theta_z$")
+    tidy_axes_3d(ax)
     assert {"$q_{0}$", "$q_{1}$", "$e$", "$t$", r"$\overrightarrow{Oz}$", r"$\alpha$",
             r"$\theta_z$"} <= set(texts(ax))
 
 
-def test_course_figure_shows_itself_as_png():
+def test_course_figure_shows_itself_as_the_png_of_to_png():
     fig = drawing.CourseFigure(figsize=(2, 2))
-    drawing.draw_watch(fig.subplots(), 0.0)
-    assert fig._repr_png_().startswith(b"\x89PNG")
+    draw_watch(fig.subplots(), 0.0)
+    png = fig._repr_png_()
+    assert png.startswith(b"\x89PNG") and png == drawing.to_png(fig)
+    assert drawing.to_png(fig, dpi=50) != png
+
+
+# ------------------------------------------------------------------ labels
+def label_centres(ax):
+    labels = [t for t in ax.texts if t.get_text() and t.get_transform() != ax.transAxes]
+    return {t.get_text(): drawing_labels.label_centre(ax, t) for t in labels}
+
+
+def closest_pair(centres, figure):
+    points = np.array(list(centres.values()))
+    gaps = np.linalg.norm(points[:, None] - points[None], axis=2) + np.diag([np.inf] * len(points))
+    return gaps.min() * 72.0 / figure.dpi  # in points
+
+
+def bunched_chain_figure():
+    figure = Figure(figsize=(4, 4), layout="constrained")
+    ax = figure.subplots()
+    points = [[0, 0], [0.06, 0.0], [0.1, 0.03], [0.12, 0.07]]
+    drawing.draw_chain(ax, points, target=(0.15, 0.05))
+    drawing.draw_distance(ax, points[-1], (0.15, 0.05))
+    drawing.tidy_axes(ax, [(-1, -1), (1, 1)], margin=0.0)
+    return figure, ax
+
+
+def test_spread_labels_moves_the_labels_of_bunched_joints_apart():
+    figure, ax = bunched_chain_figure()
+    figure.get_layout_engine().execute(figure)
+    assert closest_pair(label_centres(ax), figure) < 0.6 * drawing_labels.LABEL_GAP  # they overlap
+    corner = [t for t in ax.texts if t.get_transform() == ax.transAxes][0].get_position()
+    drawing_labels.spread_labels(figure)
+    assert closest_pair(label_centres(ax), figure) >= 0.9 * drawing_labels.LABEL_GAP
+    assert [t for t in ax.texts if t.get_transform() == ax.transAxes][0].get_position() == corner
+
+
+def test_spread_labels_keeps_each_label_near_its_point():
+    figure, ax = bunched_chain_figure()
+    drawing_labels.spread_labels(figure)
+    for label in ax.texts:
+        if label.get_text() and hasattr(label, "xyann"):
+            assert np.linalg.norm(label.xyann) < 2 * drawing_labels.LABEL_GAP
+
+
+def test_spread_labels_leaves_labels_alone_when_nothing_overlaps():
+    figure = Figure(figsize=(4, 4))
+    ax = figure.subplots()
+    drawing.draw_chain(ax, [[0, 0], [1, 0]], root_mount=False)
+    drawing.tidy_axes(ax, [(-1, -1), (2, 1)])
+    before = label_centres(ax)
+    drawing_labels.spread_labels(figure)
+    after = label_centres(ax)
+    assert all(np.allclose(before[name], after[name]) for name in before)
+
+
+# ----------------------------------------------------------------- palette
+def marker_faces(ax):
+    return {to_hex(line.get_markerfacecolor()) for line in ax.lines
+            if line.get_marker() in ("o", "s")}
+
+
+def test_the_chain_takes_its_colours_from_the_palette():
+    ax = new_axes()
+    drawing.draw_chain(ax, [[0, 0], [1, 0], [1, 1]], target=(2, 2))
+    assert {PALETTE.effector, PALETTE.target, PALETTE.joint_face} <= marker_faces(ax)
+    bars = [line for line in ax.lines if line.get_linestyle() == "-"]
+    assert to_hex(bars[0].get_color()) == PALETTE.bar
+    colours = {t.get_text(): to_hex(t.get_color()) for t in ax.texts}
+    assert colours["$e$"] == PALETTE.effector and colours["$t$"] == PALETTE.target
+    assert colours["$q_{0}$"] == PALETTE.text
+
+
+def test_the_watch_takes_its_hands_colours_from_the_palette():
+    ax = new_axes()
+    draw_watch(ax, 0.0)
+    hands = {to_hex(line.get_color()) for line in ax.lines if len(line.get_xydata()) == 2
+             and np.allclose(line.get_xydata()[0], 0.0)}
+    assert hands == {PALETTE.hour_hand, PALETTE.minute_hand}
+
+
+@pytest.mark.parametrize("module", ["drawing", "drawing_3d", "drawing_watch", "drawing_labels",
+                                    "figures"])
+def test_no_colour_is_written_outside_the_palette(module):
+    source = (Path(drawing.__file__).parent / f"{module}.py").read_text()
+    written = re.findall(r"#[0-9a-fA-F]{6}\b", source)
+    assert written == []
+    assert "rgb(" not in source and "rgba(" not in source
