@@ -6,7 +6,7 @@ starting straight along Ox:
 - **batch**: :func:`ccd.solvers.batch_ccd` on 10^4 targets (seeded, uniform in the disc
   of radius 1.1 Σ l_i, so some are out of reach) × 30 sweeps, in the session's order
   q_{n−1} … q_0. The same work looped target by target with the reference CCD on a
-  ``Chain`` (:func:`ccd.solvers.ccd_sweeps`) is timed on a sample and scaled to all the
+  ``Chain`` (:func:`ccd.solvers.ccd.ccd_sweeps`) is timed on a sample and scaled to all the
   targets; the two must agree within 1e-9 (distances after every sweep, final θ_i).
 - **per solve**: 1,000 reachable targets (effectors of seeded random poses), each solved
   from the straight pose until |p_e p_t| ≤ 1e-3 (or a stall, or 1,000 iterations): the
@@ -33,7 +33,8 @@ import warnings
 import numpy as np
 
 from ccd.chain import Chain
-from ccd.solvers import batch_ccd, ccd_sweeps, solve_ccd, solve_dls, solve_fabrik
+from ccd.solvers import batch_ccd, solve_dls, solve_fabrik
+from ccd.solvers.ccd import ccd_sweeps, solve_ccd
 
 LENGTHS = (1.0, 0.8, 0.6, 0.4)
 TOLERANCE = 1e-3
@@ -133,7 +134,8 @@ def measure(args: argparse.Namespace) -> dict:
     disc = np.column_stack([radius * np.cos(angle), radius * np.sin(angle)])
     figures = {"lengths": list(LENGTHS), "targets": args.targets, "sweeps": args.sweeps,
                "scalar_sample": args.sample, "ik_targets": args.ik_targets,
-               "cpu_count": os.cpu_count(), "numpy_version": np.__version__}
+               "cpu_count": os.cpu_count(), "numpy_version": np.__version__,
+               "load_average_1min": os.getloadavg()[0]}
     figures.update(batch_figures(disc, args.sweeps, args.sample, args.repeats))
     reachable = reachable_targets(rng, args.ik_targets)
     for name, solve in course_solvers().items():
@@ -165,7 +167,8 @@ def batch_lines(figures: dict) -> list[str]:
     met = {key: "✔" if value else "✘" for key, value in figures["goals_met"].items()}
     return [
         f"batch CCD: {figures['targets']} targets × {figures['sweeps']} sweeps, "
-        f"4-bar chain {figures['lengths']}",
+        f"4-bar chain {figures['lengths']} (load average {figures['load_average_1min']:.1f} "
+        f"on {figures['cpu_count']} cores)",
         f"  batch solver            {figures['batch_seconds']:8.3f} s    goal < 0.5 s  "
         f"{met['batch_seconds']}",
         f"  reference CCD, looped   {figures['scalar_seconds_scaled']:8.2f} s    "
