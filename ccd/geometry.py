@@ -68,30 +68,39 @@ def as_vector(value, dim: int, name: str = "vector") -> np.ndarray:
     ...
     ccd.geometry.GeometryError: target must be a finite 3-vector (x, y, z), got (1, 2) (shape (2,))
     """
-    coords = "(x, y)" if dim == 2 else "(x, y, z)"
-    expected = f"{name} must be a finite {dim}-vector {coords}"
-    vector = _real_array(value, f"{expected}, got {_short(value)}")
+    vector = _real_array(value, lambda: f"{_expected(name, dim)}, got {_short(value)}")
     if vector.shape != (dim,):
-        raise GeometryError(f"{expected}, got {_short(value)} (shape {vector.shape})")
+        raise GeometryError(f"{_expected(name, dim)}, got {_short(value)} "
+                            f"(shape {vector.shape})")
     if not np.all(np.isfinite(vector)):
-        raise GeometryError(f"{expected}, got {_short(value)}")
+        raise GeometryError(f"{_expected(name, dim)}, got {_short(value)}")
     if np.any(np.abs(vector) > LARGEST):
-        raise GeometryError(f"{expected} with coordinates of at most {LARGEST:g} in size, "
-                            f"got {_short(value)}")
+        raise GeometryError(f"{_expected(name, dim)} with coordinates of at most "
+                            f"{LARGEST:g} in size, got {_short(value)}")
     return vector
 
 
-def _real_array(value, message: str) -> np.ndarray:
-    """`value` as a float array; complex numbers and overflowing integers are refused."""
+def _expected(name: str, dim: int) -> str:
+    coords = "(x, y)" if dim == 2 else "(x, y, z)"
+    return f"{name} must be a finite {dim}-vector {coords}"
+
+
+def _real_array(value, message) -> np.ndarray:
+    """`value` as a float array; complex numbers and overflowing integers are refused.
+
+    `message()` makes the error's text, only when there is an error (it costs a repr).
+    """
+    if type(value) is np.ndarray and value.dtype.kind in "fiu":
+        return value.astype(float)
     try:
         array = np.asarray(value)
         if array.dtype.kind == "c":
-            raise GeometryError(f"{message}: complex numbers have an imaginary part")
+            raise GeometryError(f"{message()}: complex numbers have an imaginary part")
         return array.astype(float)
     except (TypeError, ValueError, OverflowError) as error:
         if isinstance(error, GeometryError):
             raise
-        raise GeometryError(message) from None
+        raise GeometryError(message()) from None
 
 
 def _short(value, limit: int = 80) -> str:

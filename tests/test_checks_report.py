@@ -88,7 +88,7 @@ def test_printed_text_is_hidden_and_noted(capsys):
 def test_a_non_callable_gets_a_clear_message(value, status):
     report = ccd.check(value)
     assert report.status == status and not report.passed
-    assert "ccd.check" in report.message
+    assert "check(" in report.message and "ccd.check" not in report.message
 
 
 def test_passing_the_name_as_a_string_says_to_drop_the_quotes():

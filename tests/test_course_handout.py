@@ -135,3 +135,8 @@ def test_handout_that_fails_midway_leaves_nothing_behind(tmp_path, monkeypatch):
     with pytest.raises(CourseError, match="No space left"):
         write_handout(ROOT, tmp_path / "course", archive=True)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_the_reference_ccd_is_not_handed_out(handout):
+    assert "ccd/solvers/ccd.py" not in handout.files
+    assert "ccd/solvers/batch.py" in handout.files  # notebook 05's batch solver is

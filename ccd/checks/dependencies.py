@@ -12,11 +12,46 @@ from __future__ import annotations
 import types
 from collections.abc import Callable
 
-from ..solvers._vectors import axis_angle, signed_angle
+import numpy as np
+
+from ..geometry import PARALLEL, ZERO_LENGTH
+
+
+def course_angle_2d(a, b) -> float:
+    """The signed angle in (−π, π] that turns `a` onto `b`'s direction (0 for a zero vector).
+
+    Examples
+    --------
+    >>> round(course_angle_2d([1.0, 0.0], [0.0, -2.0]), 6), course_angle_2d([1, 0], [0, 0])
+    (-1.570796, 0.0)
+    """
+    za, zb = complex(*np.asarray(a, dtype=float)), complex(*np.asarray(b, dtype=float))
+    angle = float(np.angle(zb / za)) if min(abs(za), abs(zb)) >= ZERO_LENGTH else 0.0
+    return angle if angle > -np.pi else float(np.pi)
+
+
+def course_rotation_3d(a, b) -> tuple[np.ndarray, float]:
+    """A unit axis and an angle in [0, π] that turn `a` onto `b`'s direction.
+
+    Examples
+    --------
+    >>> course_rotation_3d([1.0, 0.0, 0.0], [0.0, 0.0, 5.0])
+    (array([ 0., -1.,  0.]), 1.5707963267948966)
+    """
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    size = np.linalg.norm(a) * np.linalg.norm(b)
+    if min(np.linalg.norm(a), np.linalg.norm(b)) < ZERO_LENGTH:
+        return np.eye(3)[2], 0.0  # any unit axis: there is nothing to align
+    normal = np.cross(a, b)
+    if np.linalg.norm(normal) <= PARALLEL * size:  # parallel or opposite: any axis ⟂ a
+        normal = np.cross(a, np.eye(3)[int(np.argmin(np.abs(a)))])
+    angle = float(np.arctan2(np.linalg.norm(np.cross(a, b)), a @ b))
+    return normal / np.linalg.norm(normal), angle
+
 
 HELPERS: dict[str, tuple[str, Callable]] = {
-    "ccd_step_2d": ("compute_angle_2d", signed_angle),
-    "ccd_step_3d": ("compute_rotation_3d", axis_angle),
+    "ccd_step_2d": ("compute_angle_2d", course_angle_2d),
+    "ccd_step_3d": ("compute_rotation_3d", course_rotation_3d),
 }
 """For each step: the name of the helper it calls, and the course's own helper."""
 
@@ -34,28 +69,22 @@ def students_helper(step: Callable) -> tuple[str, Callable] | None:
 def with_course_helper(step: Callable) -> Callable:
     """A copy of `step` that calls the course's helper in place of the student's.
 
-    The copy's recursive calls (``ccd_step_2d(chain, target, joint - 1)``) call the copy.
+    When the step calls itself (the recursion down to q_0), it calls the copy.
 
     Examples
     --------
     >>> def compute_angle_2d(a, b):
-    ...     return 0.0
+    ...     return -1.0
     >>> def ccd_step_2d(chain, target, joint):
     ...     return compute_angle_2d((1.0, 0.0), (0.0, 1.0))
     >>> ccd_step_2d(None, None, 0), round(with_course_helper(ccd_step_2d)(None, None, 0), 6)
-    (0.0, 1.570796)
+    (-1.0, 1.570796)
     """
     name, course = HELPERS[step.__name__]
     namespace = dict(step.__globals__)
     copy = types.FunctionType(step.__code__, namespace, step.__name__, step.__defaults__,
                               step.__closure__)
     copy.__kwdefaults__ = step.__kwdefaults__
-    namespace[name] = lambda a, b: course(_array(a), _array(b))
+    namespace[name] = course
     namespace[step.__name__] = copy
     return copy
-
-
-def _array(vector):
-    import numpy as np
-
-    return np.asarray(vector, dtype=float)

@@ -20,7 +20,17 @@ import ccd
 from .layout import EXERCISES, INSTALL_FILE, PACKAGE, CourseError, course_root
 
 STUDENT_README = Path(__file__).with_name("STUDENT_README.md")
-_SKIP = shutil.ignore_patterns("__pycache__", "*.pyc", ".ipynb_checkpoints")
+REFERENCE_CCD = "ccd.py"
+"""ccd/solvers/ccd.py, the package's reference CCD: the answer to notebooks 03 and 04, so
+never handed out (nothing a student's notebook runs imports it)."""
+
+
+def _skip(folder: str, names: list[str]) -> set[str]:
+    skipped = set(shutil.ignore_patterns("__pycache__", "*.pyc", ".ipynb_checkpoints")(
+        folder, names))
+    if Path(folder).name == "solvers" and Path(folder).parent.name == PACKAGE:
+        skipped.add(REFERENCE_CCD)
+    return skipped
 
 
 @dataclass(frozen=True)
@@ -114,7 +124,7 @@ def _fill(folder: Path, root: Path, notebooks: list[Path]) -> None:
     (folder / "notebooks").mkdir()
     for notebook in notebooks:
         shutil.copy2(notebook, folder / "notebooks" / notebook.name)
-    shutil.copytree(root / PACKAGE, folder / PACKAGE, ignore=_SKIP)
+    shutil.copytree(root / PACKAGE, folder / PACKAGE, ignore=_skip)
     shutil.copy2(root / INSTALL_FILE, folder / INSTALL_FILE)
     shutil.copy2(STUDENT_README, folder / "README.md")
 
