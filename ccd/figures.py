@@ -1,4 +1,4 @@
-"""The figures of the course, one function per figure of the seed (1 to 9).
+"""The figures of the course, one function per figure of the practical session (1 to 9).
 
 Each function returns a :class:`matplotlib.figure.Figure` built without pyplot;
 default arguments reproduce the course's figures. Nothing here solves the
@@ -62,7 +62,7 @@ FIGURE_9_ROTATIONS = (
     (2, 2.034052596884), (1, 1.279154384162), (0, 1.080472263516),
     (2, 0.144721774911), (1, -0.362044820637), (0, 0.071510736551),
 )
-#: The stop distance ε of the seed's §2.
+#: The stop distance ε of the session's §2.
 EPSILON = 0.01
 
 

@@ -18,7 +18,12 @@
 # | **01 · The clock hand** | forward and inverse kinematics of one bar | `clock_forward`, `clock_inverse` |
 # | **02 · Kinematic chains in 2D** | bars, joints, angles; reachable points | `forward_kinematics_2d` |
 # | **03 · CCD in 2D** | the CCD algorithm, a live scene | `compute_angle_2d`, `ccd_step_2d` |
-# | **04 · CCD in 3D** | one rotation about an axis u = a ∧ b | `compute_rotation_3d`, `ccd_step_3d` |
+# | **04 · CCD in 3D** | one rotation about an axis $\vec u = \vec a \wedge \vec b$ | `compute_rotation_3d`, `ccd_step_3d` |
+#
+# The exercises are numbered by notebook: Exercise 3.2 is the second exercise of notebook
+# 03. Some ask for a function, some for a written answer (in the cell *Your answer*), some
+# for trying a live scene. Where an exercise is one of the numbered questions of the
+# practical session, its title says which one, for example *(session, question 2)*.
 #
 # Do them in order: each one uses what you wrote in the one before.
 
@@ -66,7 +71,7 @@ check(clock_forward)
 #
 # | you do | the target does |
 # |---|---|
-# | click the scene once | the scene listens to the keyboard (a blue outline shows it) |
+# | click the scene once | the scene listens to the keyboard (a blue outline shows it; until then, the arrow keys move JupyterLab's cell selection, and the scene says "click here") |
 # | ← → | moves along Ox |
 # | ↑ ↓ | moves along Oy |
 # | V, B | moves along Oz (3D scene) |
@@ -75,7 +80,8 @@ check(clock_forward)
 #
 # **Play / Pause** starts and stops the frame loop: at each frame, your CCD step is
 # called once. **Reset** puts the chain back straight. The readouts show the distance
-# |p_e p_t| from the effector to the target and the number of frames.
+# $\|\overrightarrow{p_e p_t}\|$ from the effector $e$ to the target $t$ and the number of
+# frames.
 #
 # If your function raises an error while a scene plays, the scene pauses and shows the
 # error with the line of *your* code where it happened. Fix the function, run its cell,

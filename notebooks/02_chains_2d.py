@@ -16,15 +16,18 @@ from ccd.scenes import TeachPanel
 # %% [markdown]
 # ## What a kinematic chain is
 #
-# In this course, a **kinematic chain** *(chaîne cinématique)* is a set of n **rigid
-# bars** *(barres rigides)* c_i, i = 0, 1, …, n − 1, held together two by two at their
-# ends by **joints** *(articulations)* q_i:
+# In this course, a **kinematic chain** *(chaîne cinématique)* is a set of $n$ **rigid
+# bars** *(barres rigides)* $c_i$, $i = 0, 1, \dots, n - 1$, held together two by two at
+# their ends by **joints** *(articulations)* $q_i$:
 #
-# - the joint q_j, j = 1, …, n − 1, connects the bars $c_{j-1}$ and c_j;
-# - the joint q_0 connects the first bar to the world around it: it is the **root**
+# - the joint $q_j$, $j = 1, \dots, n - 1$, connects the bars $c_{j-1}$ and $c_j$;
+# - the joint $q_0$ connects the first bar to the world around it: it is the **root**
 #   *(racine)*: it can turn, but it stays in place;
 # - the last bar is connected at one end only; its free end is the **effector**
-#   *(effecteur)* e.
+#   *(effecteur)* $e$.
+#
+# We write $l_i$ for the length of the bar $c_i$, $p_i$ for the position of the joint $q_i$
+# (a point of the plane) and $p_e$ for the position of the effector.
 #
 # The minute hand of the watch is a chain of a single bar: its root is the centre of the
 # watch and its effector the tip of the hand (Figure 3).
@@ -33,9 +36,10 @@ from ccd.scenes import TeachPanel
 figure_3()
 
 # %% [markdown]
-# Each joint q_i turns by an angle θ_i. θ_0 is measured from Ox; each following θ_i is
-# **relative**: it is measured from the direction of the bar before, $c_{i-1}$. When θ_1 = 0
-# the bar c_1 continues c_0 in a straight line. Figure 4 shows a chain of four bars.
+# Each joint $q_i$ turns by an angle $\theta_i$. $\theta_0$ is measured from $\vec{Ox}$; each
+# following $\theta_i$ is **relative**: it is measured from the direction of the bar before,
+# $c_{i-1}$. When $\theta_1 = 0$ the bar $c_1$ continues $c_0$ in a straight line. Figure 4
+# shows a chain of four bars.
 
 # %%
 figure_4()
@@ -48,19 +52,20 @@ figure_4()
 # $$f\begin{pmatrix}\theta_0 \\ \vdots \\ \theta_{n-1}\end{pmatrix} =
 # \begin{pmatrix} x_e \\ y_e \end{pmatrix}.$$
 #
-# Because the angles are relative, the direction of the bar c_i is the **sum** of the
-# angles up to it, φ_i = θ_0 + θ_1 + … + θ_i. Starting from the root p_0 = (0, 0), each
-# bar of length l_i adds its own clock hand:
+# Because the angles are relative, the direction of the bar $c_i$ is the **sum** of the
+# angles up to it, $\varphi_i = \theta_0 + \theta_1 + \dots + \theta_i$. Starting from the
+# root $p_0 = (0, 0)$, each bar $c_i$, of length $l_i$, adds its own clock hand:
 #
 # $$p_{i+1} = p_i + l_i \begin{pmatrix} \cos\varphi_i \\ \sin\varphi_i \end{pmatrix}.$$
 #
-# The last point, p_n, is the effector.
+# The last point, $p_n$, is the effector: $p_e = p_n$.
 #
-# ### Exercise 3 — `forward_kinematics_2d(lengths, thetas)`
+# ### Exercise 2.1 — `forward_kinematics_2d(lengths, thetas)`
 #
-# Write `forward_kinematics_2d(lengths, thetas)`: given the n bar lengths and the n
-# relative angles, it returns all n + 1 points q_0, q_1, …, $q_{n-1}$, e as a numpy array of
-# shape (n + 1, 2), the root first, at the origin. `np.cumsum` computes running sums.
+# Write `forward_kinematics_2d(lengths, thetas)`: given the $n$ bar lengths $l_i$ and the
+# $n$ relative angles $\theta_i$, it returns all $n + 1$ points $p_0, p_1, \dots, p_{n-1}, p_e$
+# (the joints $q_0 \dots q_{n-1}$, then the effector $e$) as a numpy array of shape
+# `(n + 1, 2)`, the root first, at the origin. `np.cumsum` computes running sums.
 
 # %%
 def forward_kinematics_2d(lengths, thetas):
@@ -83,9 +88,9 @@ check(forward_kinematics_2d)
 # ### Teach the chain
 #
 # Robot programmers "teach" a robot by turning its joints one by one. Below, one slider
-# per joint angle θ_i; the chain is drawn from the points **your**
-# `forward_kinematics_2d` returns. Turn θ_0: the whole chain turns. Turn θ_3: only the
-# last bar moves. That is what "relative angles" means.
+# per joint angle $\theta_i$; the chain is drawn from the points **your**
+# `forward_kinematics_2d` returns. Turn $\theta_0$: the whole chain turns. Turn $\theta_3$:
+# only the last bar moves. That is what "relative angles" means.
 
 # %%
 TeachPanel(forward_kinematics_2d, lengths=[1.0, 0.8, 0.6, 0.4])
@@ -98,28 +103,28 @@ TeachPanel(forward_kinematics_2d, lengths=[1.0, 0.8, 0.6, 0.4])
 # $$f^{-1}\begin{pmatrix} x_e \\ y_e \end{pmatrix} =
 # \begin{pmatrix}\theta_0 \\ \vdots \\ \theta_{n-1}\end{pmatrix}.$$
 #
-# For the clock hand we had a formula. For a chain, f is not a bijection, in two ways.
+# For the clock hand we had a formula. The trouble is that, in complex cases, $f$ is not a
+# bijection *(bijective)*, in two ways.
 #
-# **f is not onto** *(pas surjective)*: f⁻¹ is not defined everywhere. A point farther from
-# the root than the sum of the lengths is out of reach. And when one bar is longer than all
-# the others together, the points too close to the root are out of reach too: the
-# reachable **workspace** is a ring, with a hole in the middle. In Figure 5, the target t
-# cannot be reached by the effector e.
+# **$f$ is not onto** *(pas surjective)*: $f^{-1}$ is not necessarily defined everywhere.
+# A point farther from the root than the sum of the lengths is out of reach. And when one
+# bar is longer than all the others together, the points too close to the root are out of
+# reach too: the reachable **workspace** is then a ring, with a hole in the middle. In
+# Figure 5, the target $t$ cannot be reached by the effector $e$.
 
 # %%
 figure_5()
 
 # %% [markdown]
-# Here the first bar (1.6) is longer than the two others together (0.5 + 0.4 = 0.9): even
-# folded back along it, they leave the effector at least 1.6 − 0.9 = 0.7 from the root.
-# The target t, 0.51 from the root, is in the hole of the ring: the closest e gets is the
-# folded pose below.
+# Here the first bar is longer than the two others together, and the target $t$ is close
+# to the root: it is in the hole of the ring. The closest $e$ gets is the folded pose
+# below.
 
 # %%
 figure_5(lengths=(1.6, 0.5, 0.4), target=(-0.45, 0.25))
 
 # %% [markdown]
-# **f is not one-to-one** *(pas injective)*: several combinations of angles can put the
+# **$f$ is not one-to-one** *(pas injective)*: several combinations of angles can put the
 # effector at the same point. In Figure 6, drawn with **your** `forward_kinematics_2d`,
 # an "elbow up" and an "elbow down" pose of the same chain reach the same point.
 
@@ -127,9 +132,11 @@ figure_5(lengths=(1.6, 0.5, 0.4), target=(-0.45, 0.25))
 figure_6(forward_kinematics_2d)
 
 # %% [markdown]
-# **Question.** A chain has bars of lengths 3, 1 and 0.5. What are the smallest and the
-# largest distance from the root that its effector can reach? Is the point (1, 0)
-# reachable?
+# ### Exercise 2.2 — the workspace (a written answer)
+#
+# A chain has bars of lengths 3, 1 and 0.5, its root at the origin. What are the smallest
+# and the largest distance from the root that its effector can reach? Is the point
+# $(1, 0)$ reachable? And the point $(3, 3)$? Explain how you found them.
 
 # %% [markdown]
 # **Your answer:**
@@ -138,17 +145,20 @@ figure_6(forward_kinematics_2d)
 # The largest distance is the chain stretched out: 3 + 1 + 0.5 = **4.5**. The bar of
 # length 3 is longer than the two others together (1 + 0.5 = 1.5): even folding them back
 # completely along it, the effector stays at least 3 − 1.5 = **1.5** from the root. The
-# workspace is the ring 1.5 ≤ |p_e − p_0| ≤ 4.5, and (1, 0), at distance 1, is **not
-# reachable**: it is in the hole.
+# workspace is the ring $1.5 \le \|\overrightarrow{p_0 p_e}\| \le 4.5$: $(1, 0)$, at
+# distance 1, is **not reachable** (it is in the hole), and $(3, 3)$, at distance
+# $3\sqrt 2 \approx 4.24$, **is reachable**.
 # ### END SOLUTION
 
 # %% [markdown]
 # ## What we saw
 #
-# - A chain is n bars, n joints q_0 … $q_{n-1}$ (the root q_0 first) and an effector e.
+# - A chain is $n$ bars $c_i$, $n$ joints $q_0 \dots q_{n-1}$ (the root $q_0$ first) and an
+#   effector $e$.
 # - Forward kinematics adds up the relative angles along the chain: easy.
 # - Inverse kinematics may have no solution (out of the workspace) or many (elbow up,
-#   elbow down). For long chains, writing f⁻¹ as a formula becomes hard, or impossible.
+#   elbow down). When a chain gets complex, writing $f^{-1}$ as a formula becomes hard, or
+#   impossible.
 #
-# That is why numerical methods were invented to compute f⁻¹, like the one of the next
+# That is why numerical methods were invented to compute $f^{-1}$, like the one of the next
 # notebook: **03 · CCD in 2D**.

@@ -3,9 +3,9 @@
 #
 # *Practical session, §1.3, §2 and questions 6 and 7.*
 #
-# In 2D every joint turns about the same axis, Oz. In 3D a joint can turn about any axis.
-# That sounds like three times more work; with one good idea — a single rotation about a
-# well-chosen axis — it is even simpler than 2D.
+# In 2D every joint turns about the same axis, $\vec{Oz}$. In 3D a joint can turn about any
+# axis. That sounds like three times more work; with one good idea — a single rotation
+# about a well-chosen axis — it is even simpler than 2D.
 
 # %%
 import numpy as np
@@ -18,51 +18,71 @@ from ccd.student import functions_from
 # %% [markdown]
 # ## Three rotations, or one
 #
-# In 2D we only turned about Oz = Ox ∧ Oy. In 3D, a joint can also turn about Ox and about
-# Oy (Figure 7): in theory, three angles per joint, three times more unknowns.
+# In 2D we only turned about $\vec{Oz} = \vec{Ox} \wedge \vec{Oy}$. In 3D, a joint can also
+# turn about $\vec{Ox}$ and about $\vec{Oy}$ (Figure 7): in theory, three angles per joint,
+# three times more unknowns.
 
 # %%
 figure_7()
 
 # %% [markdown]
 # Another way of seeing it: any combination of these three rotations is **one** rotation,
-# of some angle α, about some axis u. And for CCD we know which one we want: the one that
-# turns the vector a = q_i p_e onto the direction of b = q_i p_t. As in 2D, the cross
-# product gives the axis,
+# of some angle, about some axis $\vec u$. (The session calls this angle $\theta$; we call it
+# $\alpha$, because it is the angle $\alpha$ of step 1 of the CCD algorithm, now in 3D.) And
+# for CCD we know which rotation we want: the one that turns the vector
+# $\vec a = \overrightarrow{q_i p_e}$ onto the direction of $\vec b = \overrightarrow{q_i p_t}$.
+# As in 2D, the cross product gives the axis,
 #
 # $$\vec u = \vec a \wedge \vec b,$$
 #
-# perpendicular to both a and b, and the angle is the (unsigned) angle between them,
+# perpendicular to both $\vec a$ and $\vec b$, and the angle is the (unsigned) angle between
+# them,
 #
 # $$\alpha = \operatorname{acos}\left(\frac{\vec a \cdot \vec b}{\|\vec a\|\,\|\vec b\|}\right)
 # \in [0, \pi].$$
 #
-# No sign to worry about this time: the direction of u carries it (right-hand rule: turning
-# about u by α takes a to b; turning about −u would take b to a). Figure 8 shows it.
+# No sign to worry about this time: the direction of $\vec u$ carries it (right-hand rule:
+# turning about $\vec u$ by $\alpha$ takes $\vec a$ to $\vec b$; turning about $-\vec u$ would
+# turn it away from $\vec b$). Figure 8 shows it.
 
 # %%
 figure_8()
 
 # %% [markdown]
-# ### When a ∧ b = 0
+# ### Computing the angle without traps
 #
-# The cross product is the zero vector when a and b are **parallel**, and then u has no
-# direction. Three cases:
+# With rounding, $\frac{\vec a \cdot \vec b}{\|\vec a\|\,\|\vec b\|}$ can come out as
+# 1.0000000000000002 for almost parallel vectors, and `np.arccos` of it is NaN. As in 2D,
+# two numbers give the angle with no such trap: $\|\vec a \wedge \vec b\| =
+# \|\vec a\|\,\|\vec b\| \sin\alpha$ and $\vec a \cdot \vec b = \|\vec a\|\,\|\vec b\|
+# \cos\alpha$, so that `np.arctan2(np.linalg.norm(np.cross(a, b)), np.dot(a, b))` is
+# $\alpha$, in $[0, \pi]$. (`np.arccos` of the quotient works too, if you clip it into
+# $[-1, 1]$ first with `np.clip`.)
 #
-# - a and b point the **same way**: α = 0, nothing to turn (any axis will do);
-# - a and b point **opposite ways**: α = π, and *any* axis perpendicular to a works — pick
-#   one, for example a ∧ Ox, or a ∧ Oy if a is along Ox;
-# - a or b is the **zero vector** (the target or the effector on the joint): no direction,
-#   α = 0.
+# ### When $\vec a \wedge \vec b$ is (almost) zero
 #
-# One more trap: with rounding, a·b / (|a||b|) can come out as 1.0000000000000002 for
-# almost parallel vectors, and `np.arccos` of it is NaN. Clip it into [−1, 1] first
-# (`np.clip`).
+# The cross product is zero when $\vec a$ and $\vec b$ are **parallel**, and then $\vec u$
+# has no direction. With rounding, it is often not exactly zero: for
+# $\vec a = (-2.8, -1.88, 1.05)$ and $\vec b = -2.4\,\vec a$, `np.cross(a, b)` is a vector of
+# length about $2 \cdot 10^{-15}$, pointing anywhere. So do not test `== 0`: treat $\vec a$ and $\vec b$ as parallel when
+# $\|\vec a \wedge \vec b\| \le 10^{-9}\, \|\vec a\|\,\|\vec b\|$. Three cases:
 #
-# ### Exercise 6 — `compute_rotation_3d(a, b)`
+# - $\vec a$ and $\vec b$ point the **same way** ($\vec a \cdot \vec b > 0$): $\alpha = 0$,
+#   nothing to turn (any unit axis will do);
+# - $\vec a$ and $\vec b$ point **opposite ways** ($\vec a \cdot \vec b < 0$): $\alpha = \pi$,
+#   and *any* unit axis perpendicular to $\vec a$ works — pick one, for example
+#   $\vec a \wedge \vec{Ox}$, or $\vec a \wedge \vec{Oy}$ if $\vec a$ is along $\vec{Ox}$,
+#   divided by its length;
+# - $\vec a$ or $\vec b$ is the **zero vector** (shorter than $10^{-9}$: the target or the
+#   effector on the joint): no direction, $\alpha = 0$ and any unit axis, for example
+#   $\vec{Oz} = (0, 0, 1)$ (the axis must still have length 1: `rotate_around` refuses a
+#   zero axis).
+#
+# ### Exercise 4.1 — `compute_rotation_3d(a, b)` *(session, question 6)*
 #
 # Return the pair `(axis, angle)`: a unit vector `axis` (numpy array of 3 numbers) and an
-# `angle` in [0, π], such that turning a by `angle` about `axis` aligns it with b.
+# `angle` in $[0, \pi]$, such that turning $\vec a$ by `angle` about `axis` aligns it with
+# $\vec b$.
 
 # %%
 def compute_rotation_3d(a, b):
@@ -89,13 +109,35 @@ assert check(compute_rotation_3d).passed
 check(compute_rotation_3d)
 
 # %% [markdown]
-# ## Question 6 — `ccd_step_3d(chain, target, joint)`
+# ## The step in 3D
 #
-# The step is the one of 2D, with one change: the rotation about q_i is given by your
+# In Unity, the session now disables the script `CCD2d.cs` (in the **Inspector**) and adds
+# the script `CCD3d.cs` to an object of the same scene, whose hierarchy has not changed.
+#
+# ### Exercise 4.2 — where the 3D script goes *(session, question 6; a written answer)*
+#
+# To which object of the scene must `CCD3d.cs` be added, and why? What plays the role of
+# disabling `CCD2d.cs` and adding `CCD3d.cs` in this notebook?
+
+# %% [markdown]
+# **Your answer:**
+#
+# ### BEGIN SOLUTION
+# To the **effector**, the last sphere of the hierarchy, as `CCD2d.cs` was: the 3D step
+# starts, like the 2D one, from the parent of `gameObject`, the joint $q_{n-1}$ closest to
+# the effector, and climbs the parents up to the root $q_0$. Attached to another sphere, the
+# script would leave the joints after it still, and the effector would not be the point
+# aimed at the target. Here, we give the scene `ChainScene3D` our `ccd_step_3d` instead of
+# giving `ChainScene2D` our `ccd_step_2d`; the scene calls it with
+# `joint = chain.n_joints - 1`, the index of the effector's parent.
+# ### END SOLUTION
+
+# %% [markdown]
+# ### Exercise 4.3 — `ccd_step_3d(chain, target, joint)` *(session, question 6)*
+#
+# The step is the one of 2D, with one change: the rotation about $q_i$ is given by your
 # `compute_rotation_3d`, and `chain.rotate_around(i, angle, axis)` takes the axis as a third
-# argument (it turns by the right-hand rule about the axis through p_i).
-#
-# ### Exercise 7 — `ccd_step_3d(chain, target, joint)`
+# argument (it turns by the right-hand rule about the axis through $p_i$).
 
 # %%
 def ccd_step_3d(chain, target, joint):
@@ -118,8 +160,9 @@ check(ccd_step_3d)
 # %% [markdown]
 # ## 3D is even easier than 2D
 #
-# The session ends with a remark: "in Unity, it is even easier to work in 3D than in 2D".
-# Let us make it concrete. A flat chain (every z = 0) and a target in the same plane: the
+# Question 6 of the session ends with a remark: "in Unity, it is even easier to work in 3D
+# than in 2D". Let us make it concrete. A flat chain (every $z = 0$) and a target in the
+# same plane: the
 # 3D step, which never computed a signed angle, should turn the chain exactly as the 2D
 # step did. The cell below takes **your** `compute_angle_2d` and `ccd_step_2d` from the
 # file `03_ccd_2d.ipynb` (as you last **saved** it: save notebook 03 first), runs one step
@@ -143,17 +186,19 @@ mine = functions_from("03_ccd_2d.ipynb", "compute_angle_2d", "ccd_step_2d")
 try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d)
 
 # %% [markdown]
-# You should read `True`: the same chain. In the plane z = 0, a ∧ b points along +Oz when the
-# turn from a to b is counter-clockwise and along −Oz when it is clockwise: the direction of
-# the axis plays the role of the sign of the 2D angle. The 3D version needs no sign at all.
+# You should read `True`: the same chain. In the plane $z = 0$, $\vec a \wedge \vec b$ points
+# along $+\vec{Oz}$ when the turn from $\vec a$ to $\vec b$ is counter-clockwise and along
+# $-\vec{Oz}$ when it is clockwise: the direction of the axis plays the role of the sign of
+# the 2D angle. The 3D version needs no sign at all.
 
 # %% [markdown]
-# ## Question 7 — the live 3D scene
+# ### Exercise 4.4 — the live 3D scene *(session, question 7)*
 #
 # The scene calls **your** `ccd_step_3d` once per frame. Drag with the mouse to turn the
 # view. Click the scene, then move the target: the arrow keys move it in the horizontal
-# plane (Ox, Oy), **V** and **B** along Oz, as `TargetController.cs` did in Unity; the sliders
-# do the same.
+# plane $(\vec{Ox}, \vec{Oy})$, **V** and **B** along $\vec{Oz}$, as `TargetController.cs` did
+# in Unity; the sliders do the same. Check that your CCD works in 3D: put the target above
+# the chain, below it, behind the root.
 
 # %%
 scene = ChainScene3D(ccd_step_3d, lengths=[1.0, 0.8, 0.6, 0.4], target=(1.0, 0.8, 0.6))
@@ -163,10 +208,10 @@ scene
 # ## What we saw
 #
 # - In 3D, a joint's three rotations can be replaced by one rotation about the axis
-#   u = a ∧ b, by the angle between a and b.
+#   $\vec u = \vec a \wedge \vec b$, by the angle $\alpha$ between $\vec a$ and $\vec b$.
 # - Parallel and opposite vectors, zero vectors and rounding need care: that is where 3D
 #   code breaks.
 # - The CCD step itself does not change: one sweep per frame, from the effector's parent
 #   down to the root.
 #
-# You have written a complete inverse-kinematics solver, the one many games use.
+# You have written a complete inverse-kinematics solver, of the kind many games use.

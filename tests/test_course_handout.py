@@ -2,6 +2,7 @@
 
 import re
 import shutil
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -32,10 +33,24 @@ SOLUTION_LINES = solution_lines()
 TEXT_FILES = {".ipynb", ".py", ".md", ".js", ".toml", ".txt", ".css"}
 
 
+def tracked_or_kept(folder: Path) -> list[Path]:
+    """The files of `folder` that git does not ignore (all of them outside a git work tree).
+
+    A student who runs JupyterLab in exercises/ leaves .ipynb_checkpoints/ there: git ignores
+    it and so does the handout, and so must the leak test.
+    """
+    listed = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+                            cwd=folder, capture_output=True, check=False)
+    if listed.returncode != 0:
+        return sorted(path for path in folder.rglob("*") if path.is_file())
+    names = [name for name in listed.stdout.decode("utf-8").split("\0") if name]
+    return sorted(path for path in (folder / name for name in names) if path.is_file())
+
+
 def leaks(folder: Path):
     found = []
-    for path in sorted(folder.rglob("*")):
-        if path.is_file() and path.suffix in TEXT_FILES:
+    for path in tracked_or_kept(folder):
+        if path.suffix in TEXT_FILES:
             text = path.read_text(encoding="utf-8")
             found += [f"{path.relative_to(folder)}: {line}" for line in SOLUTION_LINES
                       if line in text]
@@ -48,6 +63,18 @@ def test_there_are_solutions_to_look_for():
 
 def test_no_solution_line_in_the_student_notebooks():
     assert leaks(ROOT / "exercises") == []
+
+
+def test_the_leak_test_ignores_what_git_ignores_and_nothing_else(tmp_path):
+    line = next(iter(SOLUTION_LINES))
+    subprocess.run(["git", "init", "-q", str(tmp_path)], check=True)
+    (tmp_path / ".gitignore").write_text(".ipynb_checkpoints/\n")
+    (tmp_path / ".ipynb_checkpoints").mkdir()
+    (tmp_path / ".ipynb_checkpoints" / "03_ccd_2d-checkpoint.ipynb").write_text(line)
+    (tmp_path / "03_ccd_2d.ipynb").write_text("# YOUR CODE HERE")
+    assert leaks(tmp_path) == []
+    (tmp_path / "new.md").write_text(line)  # untracked but not ignored: scanned
+    assert leaks(tmp_path) == [f"new.md: {line}"]
 
 
 @pytest.fixture(scope="module")

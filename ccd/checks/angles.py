@@ -169,8 +169,8 @@ ROTATION_HINTS = {
 
 
 def rotation_cases() -> list[Case]:
-    """Figure 8, parallel, opposite and zero vectors, rounding traps, random pairs."""
-    course = [((1, 0, 0), (0, 1, 0), "Figure 8: u = a ∧ b = Oz, a quarter turn"),
+    """A quarter turn, parallel, opposite and zero vectors, rounding traps, random pairs."""
+    course = [((1, 0, 0), (0, 1, 0), "a quarter turn from Ox to Oy: u = a ∧ b = Oz"),
               ((0, 0, 2), (1, 0, 0), "a of length 2"), ((1, 2, 3), (2, 4, 6), "parallel: 0"),
               ((1, 0, 0), (-2, 0, 0), "opposite: π about an axis ⟂ a"),
               ((1, 2, 2), (-1, -2, -2), "opposite"), ((0, 0, 1), (0, 0, -1), "opposite, along Oz"),

@@ -163,7 +163,7 @@ def _stopped_hint(turned, rotations, joint, name, reach, target) -> Hint:
     if np.linalg.norm(rotations[-1].after[-1] - target) < 0.05 * reach:
         return Hint("stopped_early", "Your step stopped before q_0 because the effector was close "
                     "to the target: here a step always turns every joint down to q_0 (no ε "
-                    "test is needed, see question 4).")
+                    "test is needed: see the stop condition ε in notebook 03).")
     if turned == list(range(joint, 0, -1)):
         return Hint("root_skipped", "The root q_0 never turned: the practical session's test "
                     "'if i > 1' stops one joint too early. The course turns q_0 too: go on "
@@ -323,12 +323,12 @@ def _random_chain_2d(rng: np.random.Generator, n: int, root) -> np.ndarray:
 
 
 def step_cases_2d() -> list[Case]:
-    """Figure 9, a joint argument below n − 1, degenerate chains and targets, random chains."""
+    """Straight and bent chains, a joint argument below n − 1, degenerate chains and targets, random chains."""
     straight, four = [[0, 0], [1, 0], [2, 0], [3, 0]], Chain.from_angles(
         [1.0, 0.8, 0.6, 0.4], [np.pi / 6, np.pi / 4, -np.pi / 3, np.pi / 2]).points.round(3)
     folded = [[0, 0], [1, 0], [2, 0], [1, 0]]
-    course = [(straight, (1.5, 1.5), 2, "a straight chain of 3 bars (Figure 9)"),
-              (four, (-0.5, 1.8), 3, "the chain of Figure 4"),
+    course = [(straight, (1.5, 1.5), 2, "a straight chain of 3 bars, the target above it"),
+              (four, (-0.5, 1.8), 3, "a bent chain of four bars"),
               (four, (-0.5, 1.8), 1, "joint = 1: only q_1 and q_0 turn"),
               ([[0, 0], [1, 0]], (0, -1), 0, "one bar, the clock hand: set it to 2h30"),
               (straight, (1.0, 0.0), 2, "the target on the joint q_1"),
