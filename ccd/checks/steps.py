@@ -323,7 +323,8 @@ def _random_chain_2d(rng: np.random.Generator, n: int, root) -> np.ndarray:
 
 
 def step_cases_2d() -> list[Case]:
-    """Straight and bent chains, a joint argument below n − 1, degenerate chains and targets, random chains."""
+    """Straight and bent chains, a joint argument below n − 1, degenerate chains and targets,
+    random chains."""
     straight, four = [[0, 0], [1, 0], [2, 0], [3, 0]], Chain.from_angles(
         [1.0, 0.8, 0.6, 0.4], [np.pi / 6, np.pi / 4, -np.pi / 3, np.pi / 2]).points.round(3)
     folded = [[0, 0], [1, 0], [2, 0], [1, 0]]

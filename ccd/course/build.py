@@ -116,6 +116,7 @@ def without_outputs(notebook: nbformat.NotebookNode) -> nbformat.NotebookNode:
     """A copy of `notebook` with no outputs, execution counts, timings nor widget state."""
     bare = copy.deepcopy(notebook)
     bare.metadata.pop("widgets", None)
+    bare.metadata.get("language_info", {}).pop("version", None)  # the builder's Python
     clear = ClearOutputPreprocessor(remove_metadata_fields={"collapsed", "scrolled", "execution"})
     return clear.preprocess(bare, {})[0]
 

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import copy
 import re
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -52,13 +53,22 @@ class Region:
 
 
 def read_source(path: Path) -> nbformat.NotebookNode:
-    """Read a jupytext percent source into a notebook without jupytext's own metadata."""
+    """Read a jupytext percent source into a notebook without jupytext's own metadata.
+
+    The notebook carries the kernel's metadata in full, as ipykernel reports it (the version
+    is this Python's): JupyterLab, which writes what the kernel reports into a notebook it
+    opens, then finds nothing to change and does not mark the notebook modified.
+    """
     notebook = jupytext.read(path, fmt="py:percent")
     notebook.metadata.pop("jupytext", None)
     notebook.metadata["kernelspec"] = {
         "display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3",
     }
-    notebook.metadata["language_info"] = {"name": "python"}
+    notebook.metadata["language_info"] = {
+        "codemirror_mode": {"name": "ipython", "version": 3}, "file_extension": ".py",
+        "mimetype": "text/x-python", "name": "python", "nbconvert_exporter": "python",
+        "pygments_lexer": "ipython3", "version": sys.version.split()[0],
+    }
     for cell in notebook.cells:
         cell.metadata.pop("lines_to_next_cell", None)
     return notebook
