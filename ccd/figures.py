@@ -17,8 +17,10 @@ from __future__ import annotations
 
 import textwrap
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
+from matplotlib.colors import to_rgb
 from matplotlib.figure import Figure
 
 from .chain import Chain
@@ -190,12 +192,11 @@ def figure_6(forward_kinematics_2d: Callable, lengths: Sequence[float] = (1.0, 1
     thetas)``; if it is unwritten, raises, or returns a bad shape, the figure
     shows why instead. `names` (one per combination, optional) go in the legend.
     """
-    fig = CourseFigure(figsize=(7, 6), layout="constrained")
-    ax = fig.subplots()
     poses, problem = _student_poses(forward_kinematics_2d, lengths, thetas_list)
     if problem:
-        _show_message(ax, problem)
-        return fig
+        return _message_figure(problem)
+    fig = CourseFigure(figsize=(7, 6), layout="constrained")
+    ax = fig.subplots()
     colors = (PALETTE.bar, *(EXTRA_COLOURS[f"pose_{k}"] for k in (2, 3, 4)))
     for k, (points, thetas) in enumerate(zip(poses, thetas_list, strict=True)):
         joints = ["" if k and i == 0 else f"$q_{{{i}}}$" for i in range(len(points) - 1)]
@@ -213,7 +214,16 @@ def figure_6(forward_kinematics_2d: Callable, lengths: Sequence[float] = (1.0, 1
     return fig
 
 
-def _student_poses(function: Callable, lengths, thetas_list) -> tuple[list, str]:
+@dataclass(frozen=True)
+class _Problem:
+    """Why a figure drawn with the student's function cannot be drawn; `calm` when the
+    function is only not written yet."""
+
+    text: str
+    calm: bool = False
+
+
+def _student_poses(function: Callable, lengths, thetas_list) -> tuple[list, _Problem | None]:
     """The student's poses, or ([], the reason they cannot be drawn)."""
     expected = (len(lengths) + 1, 2)
     name = getattr(function, "__name__", "forward_kinematics_2d")
@@ -222,21 +232,28 @@ def _student_poses(function: Callable, lengths, thetas_list) -> tuple[list, str]
         outcome = call_student(function, np.asarray(lengths, dtype=float),
                                np.asarray(thetas, dtype=float))
         if not outcome.ok:
-            return [], outcome.error.summary
+            return [], _Problem(outcome.error.summary, calm=outcome.error.not_implemented)
         reading = read_array(outcome.value, expected, finite=True)
         if not reading.ok:
-            return [], (f"{name} returned {reading.reason}: the figure needs the points "
-                        f"q_0 … q_{len(lengths) - 1} then e")
+            return [], _Problem(f"{name} returned {reading.reason}: the figure needs the "
+                                f"points q_0 … q_{len(lengths) - 1} then e")
         poses.append(reading.array)
-    return poses, ""
+    return poses, None
 
 
-def _show_message(ax, message: str) -> None:
+def _message_figure(problem: _Problem) -> Figure:
+    """A small figure holding only `problem`: calm blue when the function is not written
+    yet (as the checks and the scenes say it), red when it went wrong."""
+    text = textwrap.fill(problem.text, 72)
+    fig = CourseFigure(figsize=(7, 0.45 + 0.3 * text.count("\n")), layout="constrained")
+    ax = fig.subplots()
     ax.set_axis_off()
-    ax.text(0.5, 0.5, textwrap.fill(message, 48), transform=ax.transAxes, ha="center",
-            va="center", fontsize=PALETTE.small_text + 1, color=PALETTE.error,
-            bbox=dict(boxstyle="round", facecolor=EXTRA_COLOURS["message_paper"],
-                      edgecolor=PALETTE.error))
+    colour = PALETTE.calm if problem.calm else PALETTE.error
+    paper = (*to_rgb(PALETTE.calm), 0.08) if problem.calm else EXTRA_COLOURS["message_paper"]
+    ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center",
+            fontsize=PALETTE.small_text + 1, color=colour,
+            bbox=dict(boxstyle="round", facecolor=paper, edgecolor=colour))
+    return fig
 
 
 # ------------------------------------------------------------------ 1.3 3D
