@@ -21,6 +21,7 @@ from __future__ import annotations
 import html
 import io
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import ipywidgets as widgets
 import numpy as np
@@ -129,12 +130,13 @@ def replay_figure_9() -> RotationReplay:
     return RotationReplay(figure_9_rotations(), FIGURE_9_TARGET)
 
 
-def replay_step(step: Callable, chain: Chain, target, sweeps: int = 2) -> widgets.Widget:
+def replay_step(step: Callable, chain: Chain, target,
+                sweeps: int = 2) -> RotationReplay | ReplayMessage:
     """Run the student's ``ccd_step_2d`` `sweeps` times and replay its rotations.
 
     Each sweep calls ``step(chain, target, n − 1)`` on a recording copy of
-    `chain` (which is not moved). If the step is unwritten or raises, the
-    widget returned says so instead.
+    `chain` (which is not moved). If the step is unwritten or raises, a
+    :class:`ReplayMessage` says so instead (calm when it is only not written yet).
     """
     if isinstance(sweeps, bool) or not isinstance(sweeps, int) or sweeps < 1:
         raise ValueError(f"sweeps must be a positive integer, got {sweeps!r}")
@@ -144,16 +146,36 @@ def replay_step(step: Callable, chain: Chain, target, sweeps: int = 2) -> widget
         outcome = call_student(step, recording, target.copy(), recording.n_joints - 1,
                                limit=STEP_LIMIT)
         if not outcome.ok:
-            return message_widget(outcome.error.summary)
+            return ReplayMessage(outcome.error.summary, calm=outcome.error.not_implemented)
     if not recording.rotations:
         name = getattr(step, "__name__", "the step")
-        return message_widget(f"{name} made no rotation: it should call "
-                              "chain.rotate_around(joint, angle).")
+        return ReplayMessage(f"{name} made no rotation: it should call "
+                             "chain.rotate_around(joint, angle).")
     return RotationReplay(recording.rotations, target, start=chain.points)
 
 
-def message_widget(message: str) -> widgets.HTML:
-    """A framed message in place of a replay (e.g. the StudentError's summary)."""
-    style = (f"color:{PALETTE.target};background:#fff4ec;border:1px solid {PALETTE.target};"
-             "border-radius:6px;padding:8px 12px;font-size:15px")
-    return widgets.HTML(f'<div style="{style}">{html.escape(message)}</div>')
+@dataclass(frozen=True)
+class ReplayMessage:
+    """What the replay shows instead of the rotations: calm blue when the step is only not
+    written yet (as the checks and the scenes say it), red when it went wrong.
+
+    Not a widget: a notebook saved and opened again still shows it.
+
+    Examples
+    --------
+    >>> ReplayMessage("ccd_step_2d is not implemented yet", calm=True)
+    ccd_step_2d is not implemented yet
+    """
+
+    text: str
+    calm: bool = False
+
+    def __repr__(self) -> str:
+        return self.text
+
+    def _repr_html_(self) -> str:
+        colour = PALETTE.calm if self.calm else PALETTE.error
+        style = (f"color:{colour};border-left:5px solid {colour};padding:8px 12px;"
+                 f"background:color-mix(in srgb, {colour} 10%, white);font-size:15px;"
+                 "max-width:640px")
+        return f'<div style="{style}">{html.escape(self.text)}</div>'

@@ -9,7 +9,8 @@ import pytest
 
 from ccd import figures
 from ccd.chain import Chain
-from ccd.replay import RotationReplay, message_widget, replay_figure_9, replay_step
+from ccd.palette import PALETTE
+from ccd.replay import ReplayMessage, RotationReplay, replay_figure_9, replay_step
 
 
 def shown_png(replay):
@@ -85,15 +86,23 @@ def does_nothing(chain, target, joint):
     pass
 
 
-@pytest.mark.parametrize("step, expected", [
-    (unwritten, "not implemented yet"),
-    (goes_past_the_root, "did the recursion go past the root"),
-    (does_nothing, "made no rotation"),
+@pytest.mark.parametrize("step, expected, calm", [
+    (unwritten, "not implemented yet", True),
+    (goes_past_the_root, "did the recursion go past the root", False),
+    (does_nothing, "made no rotation", False),
 ])
-def test_replay_step_shows_the_students_mistake_in_place(step, expected):
-    widget = replay_step(step, Chain.straight([1.0, 1.0]), (1.0, 1.0))
-    assert isinstance(widget, widgets.HTML)
-    assert expected in widget.value
+def test_replay_step_shows_the_students_mistake_in_place(step, expected, calm):
+    message = replay_step(step, Chain.straight([1.0, 1.0]), (1.0, 1.0))
+    assert isinstance(message, ReplayMessage) and not isinstance(message, widgets.Widget)
+    assert expected in message.text and expected in message._repr_html_()
+    assert message.calm is calm
+
+
+def test_a_step_not_written_yet_is_calm_blue_and_a_mistake_red():
+    calm = replay_step(unwritten, Chain.straight([1.0, 1.0]), (1.0, 1.0))._repr_html_()
+    wrong = replay_step(does_nothing, Chain.straight([1.0, 1.0]), (1.0, 1.0))._repr_html_()
+    assert PALETTE.calm in calm and PALETTE.error not in calm
+    assert PALETTE.error in wrong and PALETTE.calm not in wrong
 
 
 @pytest.mark.parametrize("sweeps", [0, -1, 1.5, True])
@@ -102,8 +111,8 @@ def test_replay_step_wants_a_positive_number_of_sweeps(sweeps):
         replay_step(does_nothing, Chain.straight([1.0]), (1.0, 0.0), sweeps=sweeps)
 
 
-def test_message_widget_escapes_html():
-    assert "&lt;b&gt;" in message_widget("<b>").value
+def test_the_message_escapes_html():
+    assert "&lt;b&gt;" in ReplayMessage("<b>")._repr_html_()
 
 
 def test_importing_the_replay_loads_no_scene_and_no_anywidget():
@@ -119,5 +128,5 @@ def test_replay_step_stops_an_endless_step():
         while True:
             pass
 
-    widget = replay_step(endless, Chain.straight([1.0, 1.0]), (1.0, 1.0))
-    assert isinstance(widget, widgets.HTML) and "ran longer than its time limit" in widget.value
+    message = replay_step(endless, Chain.straight([1.0, 1.0]), (1.0, 1.0))
+    assert "ran longer than its time limit" in message.text and not message.calm
