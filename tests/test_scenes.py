@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import asyncio
 import math
+import re
 import time
 
 import numpy as np
@@ -335,6 +336,14 @@ def test_teach_panel_draws_the_students_chain():
     panel.sliders[1].value = -math.pi / 2
     np.testing.assert_allclose(panel.effector, [0.5, 1.0], atol=1e-12)
     assert panel.banner == "" and "e = (0.500, 1.000)" in panel.canvas.frame["lines"]
+
+
+def test_teach_panel_never_reads_minus_zero():
+    panel = TeachPanel(fk, [1.0, 1.0], thetas=[-0.001, 0.0])
+    panel.sliders[1].value = -0.004
+    lines = panel.canvas.frame["lines"]
+    assert lines[:2] == ["θ_0 = +0.00 rad (+0°)", "θ_1 = +0.00 rad (+0°)"]
+    assert not [line for line in lines if re.search(r"-0\.0+(?!\d)|\(-0°\)", line)]
 
 
 @pytest.mark.parametrize("function, message", [

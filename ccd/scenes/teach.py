@@ -109,10 +109,12 @@ class TeachPanel(Scene):
                     "lines": self._readout_lines(effector)})
 
     def _readout_lines(self, effector) -> list[str]:
-        lines = [f"θ_{i} = {t:+.2f} rad ({math.degrees(t):+.0f}°)"
+        lines = [f"θ_{i} = {_unsigned_zero(t, 2):+.2f} rad "
+                 f"({_unsigned_zero(math.degrees(t), 0):+.0f}°)"
                  for i, t in enumerate(self._thetas)]
         if effector is not None:
-            lines.append(f"e = ({effector[0]:.3f}, {effector[1]:.3f})")
+            x, y = (_unsigned_zero(v, 3) for v in effector)
+            lines.append(f"e = ({x:.3f}, {y:.3f})")
         return lines
 
     def _controls(self) -> list:
@@ -131,3 +133,14 @@ class TeachPanel(Scene):
         thetas[self._sliders.index(change["owner"])] = change["new"]
         self._thetas = thetas
         self._redraw()
+
+
+def _unsigned_zero(value: float, digits: int) -> float:
+    """`value` rounded to `digits`, a negative zero made 0 (so it never reads "-0.00").
+
+    Examples
+    --------
+    >>> f"{_unsigned_zero(-0.001, 2):+.2f}", f"{_unsigned_zero(-0.3, 0):+.0f}"
+    ('+0.00', '+0')
+    """
+    return round(float(value), digits) + 0.0
