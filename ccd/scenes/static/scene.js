@@ -39,6 +39,43 @@ function pointName(i, n) {
   return i === n ? ["e", ""] : ["q", String(i)];
 }
 
+// Where each point's label goes when joints bunch up: of eight places around its point,
+// the one least crowded by the labels placed before it and by the points, and nearer to
+// its own point than to any other (as the figures do, ccd/drawing_labels.py). The usual
+// place, below right, wins when nothing is near.
+const LABEL_PLACES = [[10, 18], [10, -14], [-24, 18], [-24, -14], [14, 2], [-30, 2],
+                      [-7, 24], [-7, -22]];
+const LABEL_ROOM = [24, 17];  // a label's width and height, about
+
+function crowding(x, y, taken) {
+  let cost = 0;
+  for (const [u, v] of taken) {
+    const d = Math.hypot((x - u) / LABEL_ROOM[0], (y - v) / LABEL_ROOM[1]);
+    if (d < 1) cost += 200 * (1 - d) * (1 - d);
+  }
+  return cost;
+}
+
+function closerToAnother(x, y, own, points) {
+  const mine = Math.hypot(x - own[0], y - own[1]);
+  return points.filter((p) => p !== own && Math.hypot(x - p[0], y - p[1]) < mine).length;
+}
+
+function labelPlaces(screen, extra = []) {
+  const points = screen.concat(extra), placed = [];
+  return screen.map((s) => {
+    let best = null, bestCost = Infinity;
+    LABEL_PLACES.forEach(([dx, dy], k) => {
+      const x = s[0] + dx + 8, y = s[1] + dy;  // about the centre of the label
+      const cost = crowding(x, y, placed) + 0.5 * crowding(x, y, points)
+        + 2.5 * closerToAnother(x, y, s, points) + k;
+      if (cost < bestCost) { bestCost = cost; best = [x, y, s[0] + dx, s[1] + dy]; }
+    });
+    placed.push([best[0], best[1]]);
+    return [best[2], best[3]];
+  });
+}
+
 function disc(ctx, x, y, r, fill, edge, width = 2) {
   ctx.beginPath();
   ctx.arc(x, y, r, 0, 2 * Math.PI);
@@ -129,7 +166,7 @@ function drawTarget2d(pen, s) {
   label(ctx, "t", "", s[0] + h + 5, s[1] - h, c.target, 17);
 }
 
-function drawChain2d(pen, screen) {
+function drawChain2d(pen, screen, target) {
   const { ctx, c } = pen;
   const n = screen.length - 1;
   for (let i = 0; i < n; i++) segment(ctx, screen[i], screen[i + 1], c.bar_edge, 13);
@@ -140,17 +177,18 @@ function drawChain2d(pen, screen) {
   ctx.fillRect(r[0] - 9, r[1] - 9, 18, 18);
   disc(ctx, r[0], r[1], 5, c.joint_face);
   disc(ctx, screen[n][0], screen[n][1], 8, c.effector, c.effector_edge, 2);
-  screen.forEach((s, i) => {
+  labelPlaces(screen, target ? [target] : []).forEach(([x, y], i) => {
     const [base, sub] = pointName(i, n);
-    label(ctx, base, sub, s[0] + 10, s[1] + 18, i === n ? c.effector_edge : c.text, 16);
+    label(ctx, base, sub, x, y, i === n ? c.effector_edge : c.text, 16);
   });
 }
 
 function drawPlane(pen, frame) {
   const view = plane(pen, pen.config.extent || 3);
   const screen = (frame.points || []).map(view.toScreen);
-  if (frame.target) drawTarget2d(pen, view.toScreen(frame.target));
-  if (screen.length > 1) drawChain2d(pen, screen);
+  const target = frame.target ? view.toScreen(frame.target) : null;
+  if (target) drawTarget2d(pen, target);
+  if (screen.length > 1) drawChain2d(pen, screen, target);
 }
 
 // ---------------------------------------------------------------- 3D view
@@ -275,9 +313,10 @@ function drawSpace(pen, frame) {
   drawShadows(pen, cam, points, target);
   for (const item of sceneItems3d(pen, cam, points, target, 0.09)) item.draw(ctx);
   const n = points.length - 1;
-  points.map(cam.project).forEach((s, i) => {
+  const extra = target ? [cam.project(target)] : [];
+  labelPlaces(points.map(cam.project), extra).forEach(([x, y], i) => {
     const [base, sub] = pointName(i, n);
-    label(ctx, base, sub, s[0] + 12, s[1] + 14, i === n ? c.effector_edge : c.text, 16);
+    label(ctx, base, sub, x, y, i === n ? c.effector_edge : c.text, 16);
   });
   if (target) { const s = cam.project(target); label(ctx, "t", "", s[0] + 14, s[1] - 14, c.target, 17); }
 }
@@ -345,12 +384,14 @@ function drawWatch(pen, frame) {
 const MODES = {
   chain2d: {
     backdrop: planeBackdrop, draw: drawPlane, orbits: false,
-    hint: "click the scene, then use ← ↑ → ↓ to move the target",
+    hint: "← ↑ → ↓ move the target · click outside the scene to give the keys back",
+    unfocused: "click the scene to move the target with ← ↑ → ↓ (until then, they move JupyterLab's cells)",
   },
   teach: { backdrop: planeBackdrop, draw: drawPlane, orbits: false, hint: "move the sliders θ_i" },
   chain3d: {
     backdrop: groundBackdrop, draw: drawSpace, orbits: true,
-    hint: "click the scene, then use ← ↑ → ↓ (and V / B for Oz) to move the target · drag to orbit",
+    hint: "← ↑ → ↓ move the target, V / B along Oz · drag to orbit · click outside to give the keys back",
+    unfocused: "click the scene to move the target with ← ↑ → ↓, V / B (until then, they move JupyterLab's cells) · drag to orbit",
   },
   watch: {
     backdrop: watchBackdrop, draw: drawWatch, orbits: false,
@@ -509,14 +550,27 @@ function elements(el, mode, kind) {
   const canvas = makeElement("canvas", "ccd-canvas", root);
   canvas.tabIndex = 0;
   const readout = makeElement("div", "ccd-readout", root);
-  makeElement("div", "ccd-hint", root).textContent = mode.hint;
-  return { root, banner, canvas, readout };
+  const hint = makeElement("div", "ccd-hint", root);
+  return { root, banner, canvas, readout, hint };
+}
+
+// The hint says whether the keys reach the scene: without the focus, the arrow keys move
+// JupyterLab's cell selection, and the scene says so (the modes without keys never change).
+function focusHint(canvas, hint, mode, signal) {
+  const show = () => {
+    const focused = document.activeElement === canvas;
+    hint.textContent = focused || !mode.unfocused ? mode.hint : mode.unfocused;
+    hint.classList.toggle("ccd-unfocused", !focused && Boolean(mode.unfocused));
+  };
+  canvas.addEventListener("focus", show, { signal });
+  canvas.addEventListener("blur", show, { signal });
+  show();
 }
 
 function render({ model, el }) {
   const kind = model.get("kind");
   const mode = MODES[kind] || MODES.chain2d;
-  const { root, banner, canvas, readout } = elements(el, mode, kind);
+  const { root, banner, canvas, readout, hint } = elements(el, mode, kind);
   const id = Math.random().toString(36).slice(2);
   const send = (content) => { try { model.send({ ...content, id }); } catch (e) { /* closed */ } };
   const stop = new AbortController();
@@ -539,6 +593,7 @@ function render({ model, el }) {
   };
   const onFirstFrame = () => { frame = model.get("first_frame") || {}; schedule(); };
   keyboard(canvas, send, stop.signal);
+  focusHint(canvas, hint, mode, stop.signal);
   pointer(canvas, mode, view, schedule, stop.signal);
   heartbeat(send, stop.signal);
   model.on("msg:custom", onMessage);
