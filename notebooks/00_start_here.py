@@ -71,7 +71,7 @@ check(clock_forward)
 #
 # | you do | the target does |
 # |---|---|
-# | click the scene once | the scene listens to the keyboard (a blue outline shows it; until then, the arrow keys move JupyterLab's cell selection, and the scene says "click here") |
+# | click the scene once | the scene listens to the keyboard: a blue outline shows it (until then, the arrow keys move JupyterLab's selection from cell to cell, and the line under the scene says so) |
 # | ← → | moves along Ox |
 # | ↑ ↓ | moves along Oy |
 # | V, B | moves along Oz (3D scene) |

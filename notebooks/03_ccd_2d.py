@@ -160,7 +160,7 @@ check(compute_angle_2d)
 # **Your answer:**
 #
 # ### BEGIN SOLUTION
-# `gameObject` is the **effector** e, the last sphere of the hierarchy: the script is
+# `gameObject` is the **effector** $e$, the last sphere of the hierarchy: the script is
 # attached to it, the step starts from its parent $q_{n-1}$, the joint closest to the
 # effector, and climbs the hierarchy of parents up to the root. Here there are no game
 # objects: the effector is `chain.effector`, and the call
