@@ -72,9 +72,9 @@ check(clock_forward)
 # | you do | the target does |
 # |---|---|
 # | click the scene once | the scene listens to the keyboard: a blue outline shows it (until then, the arrow keys move JupyterLab's selection from cell to cell, and the line under the scene says so) |
-# | ← → | moves along Ox |
-# | ↑ ↓ | moves along Oy |
-# | V, B | moves along Oz (3D scene) |
+# | ← → | moves along $\vec{Ox}$ |
+# | ↑ ↓ | moves along $\vec{Oy}$ |
+# | V, B | moves along $\vec{Oz}$ (3D scene) |
 # | drag the sliders *target x*, *target y*, *target z* | moves to the value you choose |
 # | drag with the mouse (3D scene) | turns the view around the chain |
 #
