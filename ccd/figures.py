@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from matplotlib.colors import to_rgb
+from matplotlib.colors import to_rgba_array
 from matplotlib.figure import Figure
 
 from .chain import Chain
@@ -249,7 +249,8 @@ def _message_figure(problem: _Problem) -> Figure:
     ax = fig.subplots()
     ax.set_axis_off()
     colour = PALETTE.calm if problem.calm else PALETTE.error
-    paper = (*to_rgb(PALETTE.calm), 0.08) if problem.calm else EXTRA_COLOURS["message_paper"]
+    tint = (*to_rgba_array(colour)[0, :3], 0.08)  # the colour, faint, as the scenes' banner
+    paper = tint if problem.calm else EXTRA_COLOURS["message_paper"]
     ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center",
             fontsize=PALETTE.small_text + 1, color=colour,
             bbox=dict(boxstyle="round", facecolor=paper, edgecolor=colour))
