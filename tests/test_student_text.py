@@ -137,3 +137,25 @@ def test_the_command_test_catches_what_students_tripped_on():
     assert unrunnable("ccd.check", "compute_angle_2d", names)
     assert not unrunnable("check", "compute_angle_2d", names)
     assert unrunnable("check", "compute_rotation_3d", names)
+
+
+# ------------------------------------------------------------ not written yet: calm
+
+
+def test_figure_6_of_a_function_not_written_yet_is_a_small_calm_note():
+    from matplotlib.colors import to_hex
+
+    from ccd.figures import figure_6
+    from ccd.palette import PALETTE
+
+    def forward_kinematics_2d(lengths, thetas):
+        raise NotImplementedError()
+
+    def broken(lengths, thetas):
+        return 1 / 0
+
+    calm, wrong = figure_6(forward_kinematics_2d), figure_6(broken)
+    (note,), (error,) = calm.axes[0].texts, wrong.axes[0].texts
+    assert "not implemented yet" in note.get_text() and to_hex(note.get_color()) == PALETTE.calm
+    assert to_hex(error.get_color()) == PALETTE.error
+    assert calm.get_figheight() < 1.5  # a line of text, not a blank canvas
