@@ -513,45 +513,52 @@ function elements(el, mode, kind) {
   return { root, banner, canvas, readout };
 }
 
-function render({ model, el }) {
-  const kind = model.get("kind");
-  const mode = MODES[kind] || MODES.chain2d;
-  const { root, banner, canvas, readout } = elements(el, mode, kind);
-  const id = Math.random().toString(36).slice(2);
-  const send = (content) => { try { model.send({ ...content, id }); } catch (e) { /* closed */ } };
-  const stop = new AbortController();
-  const view = { yaw: -2.2, pitch: 0.42 }, cache = {};
-  const writeAttributes = attributeWriter(root), showBanner = bannerWriter(banner);
-  const showReadout = readoutWriter(readout, stop.signal);
+// Draws the latest frame at the next animation frame, at most once per frame.
+function drawer(model, mode, dom, view, signal) {
+  const cache = {}, writeAttributes = attributeWriter(dom.root);
+  const showBanner = bannerWriter(dom.banner), showReadout = readoutWriter(dom.readout, signal);
   let frame = model.get("first_frame") || {}, pending = 0, coloured = null;
   const draw = () => {
     pending = 0;
     const config = model.get("config") || {};
-    if (config !== coloured) { applyColours(root, config.colours || {}); coloured = config; }
+    if (config !== coloured) { applyColours(dom.root, config.colours || {}); coloured = config; }
     writeAttributes(frame);
     showBanner(frame.error || "", Boolean(frame.calm));
     showReadout(frame.lines);
-    paint(canvas, mode, config, frame, view, cache);
+    paint(dom.canvas, mode, config, frame, view, cache);
   };
   const schedule = () => { if (!pending) pending = requestAnimationFrame(draw); };
-  const onMessage = (msg) => {
-    if (msg && msg.type === "frame" && msg.frame) { frame = msg.frame; schedule(); }
+  signal.addEventListener("abort", () => cancelAnimationFrame(pending));
+  return {
+    schedule,
+    show: (next) => { frame = next || {}; schedule(); },
   };
-  const onFirstFrame = () => { frame = model.get("first_frame") || {}; schedule(); };
-  keyboard(canvas, send, stop.signal);
-  pointer(canvas, mode, view, schedule, stop.signal);
+}
+
+function render({ model, el }) {
+  const kind = model.get("kind");
+  const mode = MODES[kind] || MODES.chain2d;
+  const dom = elements(el, mode, kind);
+  const id = Math.random().toString(36).slice(2);
+  const send = (content) => { try { model.send({ ...content, id }); } catch (e) { /* closed */ } };
+  const stop = new AbortController();
+  const view = { yaw: -2.2, pitch: 0.42 };
+  const scene = drawer(model, mode, dom, view, stop.signal);
+  const onMessage = (msg) => { if (msg && msg.type === "frame" && msg.frame) scene.show(msg.frame); };
+  const onFirstFrame = () => scene.show(model.get("first_frame"));
+  keyboard(dom.canvas, send, stop.signal);
+  pointer(dom.canvas, mode, view, scene.schedule, stop.signal);
   heartbeat(send, stop.signal);
   model.on("msg:custom", onMessage);
   model.on("change:first_frame", onFirstFrame);
-  model.on("change:config", schedule);
-  schedule();
+  model.on("change:config", scene.schedule);
+  scene.schedule();
   send({ type: "view", open: true });
   return () => {
     stop.abort();
-    cancelAnimationFrame(pending);
     model.off("msg:custom", onMessage);
     model.off("change:first_frame", onFirstFrame);
-    model.off("change:config", schedule);
+    model.off("change:config", scene.schedule);
     send({ type: "view", open: false });
   };
 }
