@@ -17,8 +17,10 @@ from .geometry import (
     GeometryError,
     as_angle,
     as_vector,
+    real_array,
     rotation_matrix_2d,
     rotation_matrix_3d,
+    short_repr,
 )
 
 
@@ -274,14 +276,8 @@ class Chain:
 
 
 def _as_points(points) -> np.ndarray:
-    try:
-        array = np.asarray(points)
-        if array.dtype.kind == "c":
-            raise TypeError("complex")
-        array = array.astype(float)
-    except (TypeError, ValueError, OverflowError):
-        raise ValueError(
-            f"points must be an (n + 1, 2) or (n + 1, 3) array, got {points!r}") from None
+    array = real_array(points, lambda: "points must be an (n + 1, 2) or (n + 1, 3) array, "
+                       f"got {short_repr(points)}")
     if array.ndim != 2 or array.shape[1] not in DIMENSIONS or array.shape[0] < 2:
         raise ValueError(
             "points must be an (n + 1, 2) or (n + 1, 3) array with n ≥ 1 "
@@ -295,14 +291,8 @@ def _as_points(points) -> np.ndarray:
 
 
 def _as_lengths(lengths) -> np.ndarray:
-    try:
-        array = np.asarray(lengths)
-        if array.dtype.kind == "c":
-            raise TypeError("complex")
-        array = array.astype(float)
-    except (TypeError, ValueError, OverflowError):
-        raise ValueError(
-            f"lengths must be a sequence of positive numbers, got {lengths!r}") from None
+    array = real_array(lengths, lambda: "lengths must be a sequence of positive numbers, "
+                       f"got {short_repr(lengths)}")
     if array.ndim != 1 or array.size == 0:
         raise ValueError(f"lengths must be a non-empty 1-D sequence, got shape {array.shape}")
     if not np.all(np.isfinite(array)) or np.any(array <= 0) or np.any(array > LARGEST):
@@ -311,14 +301,8 @@ def _as_lengths(lengths) -> np.ndarray:
 
 
 def _as_thetas(thetas, n: int) -> np.ndarray:
-    try:
-        array = np.asarray(thetas)
-        if array.dtype.kind == "c":
-            raise TypeError("complex")
-        array = array.astype(float)
-    except (TypeError, ValueError, OverflowError):
-        raise ValueError(
-            f"thetas must be a sequence of {n} angles in radians, got {thetas!r}") from None
+    array = real_array(thetas, lambda: f"thetas must be a sequence of {n} angles in radians, "
+                       f"got {short_repr(thetas)}")
     if array.shape != (n,):
         raise ValueError(f"thetas must hold one angle per bar ({n}), got shape {array.shape}")
     if not np.all(np.isfinite(array)):

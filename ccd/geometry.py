@@ -68,15 +68,15 @@ def as_vector(value, dim: int, name: str = "vector") -> np.ndarray:
     ...
     ccd.geometry.GeometryError: target must be a finite 3-vector (x, y, z), got (1, 2) (shape (2,))
     """
-    vector = _real_array(value, lambda: f"{_expected(name, dim)}, got {_short(value)}")
+    vector = real_array(value, lambda: f"{_expected(name, dim)}, got {short_repr(value)}")
     if vector.shape != (dim,):
-        raise GeometryError(f"{_expected(name, dim)}, got {_short(value)} "
+        raise GeometryError(f"{_expected(name, dim)}, got {short_repr(value)} "
                             f"(shape {vector.shape})")
     if not np.all(np.isfinite(vector)):
-        raise GeometryError(f"{_expected(name, dim)}, got {_short(value)}")
+        raise GeometryError(f"{_expected(name, dim)}, got {short_repr(value)}")
     if np.any(np.abs(vector) > LARGEST):
         raise GeometryError(f"{_expected(name, dim)} with coordinates of at most "
-                            f"{LARGEST:g} in size, got {_short(value)}")
+                            f"{LARGEST:g} in size, got {short_repr(value)}")
     return vector
 
 
@@ -85,10 +85,19 @@ def _expected(name: str, dim: int) -> str:
     return f"{name} must be a finite {dim}-vector {coords}"
 
 
-def _real_array(value, message) -> np.ndarray:
+def real_array(value, message) -> np.ndarray:
     """`value` as a float array; complex numbers and overflowing integers are refused.
 
     `message()` makes the error's text, only when there is an error (it costs a repr).
+
+    Examples
+    --------
+    >>> real_array([1, 2], lambda: "two numbers")
+    array([1., 2.])
+    >>> real_array([1j], lambda: "real numbers")
+    Traceback (most recent call last):
+    ...
+    ccd.geometry.GeometryError: real numbers: complex numbers have an imaginary part
     """
     if type(value) is np.ndarray and value.dtype.kind in "fiu":
         return value.astype(float)
@@ -103,7 +112,8 @@ def _real_array(value, message) -> np.ndarray:
         raise GeometryError(message()) from None
 
 
-def _short(value, limit: int = 80) -> str:
+def short_repr(value, limit: int = 80) -> str:
+    """A repr of `value` for an error message, at most `limit` characters."""
     try:
         text = repr(value)
     except Exception:  # an object with a broken __repr__
@@ -129,18 +139,18 @@ def as_angle(value, name: str = "angle") -> float:
     if isinstance(value, (bool, np.bool_)) or not is_number:
         why = " (complex numbers have an imaginary part)" if isinstance(
             value, (complex, np.complexfloating)) else ""
-        raise AngleError(f"{name} must be a finite number of radians, got {_short(value)}{why}")
+        raise AngleError(f"{name} must be a finite number of radians, got {short_repr(value)}{why}")
     try:
         angle = float(value)
     except OverflowError:
-        raise AngleError(f"{name} must be a finite number of radians, got {_short(value)}") \
+        raise AngleError(f"{name} must be a finite number of radians, got {short_repr(value)}") \
             from None
     if np.isnan(angle):
         raise NanAngleError(f"{name} must be a finite number of radians, got nan: the angle "
                             "was computed from a NaN, e.g. arccos of a value past ±1 (clip it), "
                             "or 0/0 for a zero vector")
     if not np.isfinite(angle):
-        raise AngleError(f"{name} must be a finite number of radians, got {_short(value)}")
+        raise AngleError(f"{name} must be a finite number of radians, got {short_repr(value)}")
     return angle
 
 
@@ -194,7 +204,7 @@ def unit_axis(axis) -> np.ndarray:
     scale = float(np.max(np.abs(vector)))
     if scale < 1e-12:
         raise ZeroAxisError(
-            f"axis must be a non-zero 3-vector, got {_short(axis)}: "
+            f"axis must be a non-zero 3-vector, got {short_repr(axis)}: "
             "a ∧ b is zero when a and b are parallel or one of them is zero"
         )
     scaled = vector / scale  # no overflow nor underflow in the norm, whatever the size

@@ -6,7 +6,7 @@ import numbers
 
 import numpy as np
 
-from ..geometry import LARGEST
+from ..geometry import LARGEST, real_array
 
 SWEEP_ORDERS = ("effector_to_root", "root_to_effector")
 
@@ -107,16 +107,4 @@ def _as_finite(value, name: str, what: str) -> np.ndarray:
 
 def _real(value, name: str, what: str) -> np.ndarray:
     """`value` as a float array; complex numbers (an imaginary part) are refused."""
-    try:
-        array = np.asarray(value)
-        real = None if array.dtype.kind == "c" else array.astype(float)
-    except (TypeError, OverflowError, ValueError):
-        raise ValueError(f"{name} must be an array of {what}, got {_short(value)}") from None
-    if real is None:
-        raise ValueError(f"{name} must be real {what}: complex numbers have an imaginary part")
-    return real
-
-
-def _short(value, limit: int = 80) -> str:
-    text = repr(value)
-    return text if len(text) <= limit else text[: limit - 1] + "…"
+    return real_array(value, lambda: f"{name} must be real {what}")
