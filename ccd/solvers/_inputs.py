@@ -6,7 +6,7 @@ import numbers
 
 import numpy as np
 
-from ..geometry import LARGEST, real_array
+from ..geometry import LARGEST
 
 SWEEP_ORDERS = ("effector_to_root", "root_to_effector")
 
@@ -107,4 +107,11 @@ def _as_finite(value, name: str, what: str) -> np.ndarray:
 
 def _real(value, name: str, what: str) -> np.ndarray:
     """`value` as a float array; complex numbers (an imaginary part) are refused."""
-    return real_array(value, lambda: f"{name} must be real {what}")
+    try:
+        array = np.asarray(value)
+        real = None if array.dtype.kind == "c" else array.astype(float)
+    except (TypeError, OverflowError, ValueError):
+        raise ValueError(f"{name} must be an array of {what}, got {short_repr(value)}") from None
+    if real is None:
+        raise ValueError(f"{name} must be real {what}: complex numbers have an imaginary part")
+    return real
