@@ -6,7 +6,7 @@ import numbers
 
 import numpy as np
 
-from ..geometry import LARGEST
+from ..geometry import LARGEST, short_repr
 
 SWEEP_ORDERS = ("effector_to_root", "root_to_effector")
 
