@@ -266,10 +266,20 @@ class _Worker:
                          daemon=True).start()
 
     def _stop(self, job: _Job) -> None:
+        """Send :class:`TimeLimit` while the worker runs, until its job ends.
+
+        Nothing is sent while it waits in a C call that uses no processor (``time.sleep``):
+        an exception left pending there would slow every other thread (CPython 3.11 flags
+        it for the whole interpreter) until the call returns.
+        """
+        clock = _cpu_clock(self._thread.ident)
+        used = None
         while self._thread.is_alive() and not job.done.is_set():
-            _send_time_limit(self._thread.ident)
-            time.sleep(RESEND_EVERY)
-        self._jobs.put(_Job(_nothing, (), {}))  # wakes it if it waits for a job: it ends
+            now = clock() if clock is not None else None
+            if now is None or (used is not None and now > used):  # it runs: send
+                _send_time_limit(self._thread.ident)
+            used = now
+            job.done.wait(RESEND_EVERY)
 
     def student_line(self) -> tuple[int | None, str]:
         """The line of the student's code this worker is running now.
@@ -285,6 +295,22 @@ class _Worker:
 
 def _nothing() -> None:
     return None
+
+
+def _cpu_clock(ident: int | None) -> Callable[[], float] | None:
+    """A function giving the processor time the thread `ident` used, where the system tells."""
+    try:
+        clock = time.pthread_getcpuclockid(ident)
+    except (AttributeError, OSError, TypeError, OverflowError):  # Windows, macOS…
+        return None
+
+    def used() -> float | None:
+        try:
+            return time.clock_gettime(clock)
+        except OSError:  # the thread has ended
+            return None
+
+    return used
 
 
 def _send_time_limit(ident: int | None) -> None:

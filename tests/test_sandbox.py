@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import signal
+import sys
 import threading
 import time
 import warnings
@@ -172,3 +173,19 @@ def test_a_real_interrupt_of_the_caller_goes_through():
     timer.start()
     with pytest.raises(KeyboardInterrupt):
         call_student(forever, limit=5.0)
+
+
+def test_a_worker_left_asleep_does_not_slow_traced_code_elsewhere():
+    def traced():
+        def tracer(frame, event, arg):
+            return tracer
+        sys.settrace(tracer)
+        try:
+            return sum(i for i in range(10))
+        finally:
+            sys.settrace(None)
+
+    assert call_student(lambda: time.sleep(2), limit=0.1).error.code == "too_slow"
+    started = time.monotonic()
+    assert call_student(traced, limit=1.0).value == 45
+    assert time.monotonic() - started < 0.5
