@@ -19,7 +19,6 @@ Examples
 from __future__ import annotations
 
 import html
-import io
 from collections.abc import Callable, Sequence
 
 import ipywidgets as widgets
@@ -28,12 +27,14 @@ from IPython.display import Image
 from matplotlib.figure import Figure
 
 from .chain import Chain
-from .drawing import PALETTE, draw_chain, draw_distance, draw_rotation, tidy_axes
+from .drawing import PALETTE, draw_chain, draw_distance, draw_rotation, tidy_axes, to_png
 from .geometry import as_vector
 from .offline import OfflineNotice
 from .recording import RecordingChain, Rotation
 from .student import call_student
 
+REPLAY_DPI = 90
+"""Resolution of a replay's panel (a little smaller than a figure's)."""
 STEP_LIMIT = 0.5
 """Seconds one call of the student's step may take in a replay before it is stopped."""
 
@@ -113,13 +114,7 @@ class RotationReplay(OfflineNotice, widgets.VBox):
         """Show rotation k in the Output (as a PNG image) and in the label."""
         self.label.value = self._caption(k)
         self.output.outputs = ()
-        self.output.append_display_data(Image(data=_png(self.figure(k))))
-
-
-def _png(fig: Figure) -> bytes:
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=90)
-    return buffer.getvalue()
+        self.output.append_display_data(Image(data=to_png(self.figure(k), dpi=REPLAY_DPI)))
 
 
 def replay_figure_9() -> RotationReplay:
