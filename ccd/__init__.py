@@ -11,7 +11,8 @@ tests/test_layers.py):
 - drawing (matplotlib): :mod:`ccd.drawing` and its ``drawing_3d``, ``drawing_watch``,
   ``drawing_labels``; :mod:`ccd.figures`, Figures 1–9 of the practical session;
 - what a notebook shows of the student's functions: :mod:`ccd.student` (``try_it``,
-  ``functions_from``), :mod:`ccd.replay`;
+  ``functions_from``), :mod:`ccd.replay`, and :mod:`ccd.offline` (the calm notice a widget
+  shows without its kernel);
 - :mod:`ccd.scenes` — the live scenes (widgets drawn in the browser);
 - :mod:`ccd.checks` — ``ccd.check(f)`` for the student's functions;
 - :mod:`ccd.course` — building the student and teacher notebooks, the command line.

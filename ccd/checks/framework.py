@@ -57,16 +57,19 @@ CHECK_BUDGET = 1.8
 """Seconds all the calls of one check may take together: a whole check ends within 2 s."""
 
 
-def run_check(function: Callable, check: Check, budget: float = CHECK_BUDGET) -> CheckReport:
+def run_check(function: Callable, check: Check,
+              budget: Budget | float = CHECK_BUDGET) -> CheckReport:
     """Run `function` on every case of `check`, through the guarded call, and build the report.
 
     Each case gets fresh arguments from ``check.prepare``; the judge reads the case's own
     inputs (never the arguments the function could have changed) and what came back.
+    `budget` is the time all its calls may take (a :class:`~ccd.sandbox.Budget` may be
+    shared with other checks of the same ``check(f)``).
     """
     name = function.__name__
     printed: list[str] = []
     results: list[CaseResult] = []
-    time_left = Budget(budget)
+    time_left = budget if isinstance(budget, Budget) else Budget(budget)
     for case in check.cases:
         args = check.prepare(case)
         outcome = call_student(function, *args, budget=time_left)
