@@ -64,10 +64,10 @@ def clock_forward(theta):
 
 
 # %%
+report = check(clock_forward, show=True)
 ### BEGIN HIDDEN TESTS
-assert check(clock_forward).passed
+assert report.passed, report.headline
 ### END HIDDEN TESTS
-check(clock_forward)
 
 # %% [markdown]
 # ### The live watch
@@ -115,10 +115,10 @@ def clock_inverse(x, y):
 
 
 # %%
+report = check(clock_inverse, show=True)
 ### BEGIN HIDDEN TESTS
-assert check(clock_inverse).passed
+assert report.passed, report.headline
 ### END HIDDEN TESTS
-check(clock_inverse)
 
 # %% [markdown]
 # ## Setting the watch

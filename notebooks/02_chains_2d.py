@@ -74,10 +74,10 @@ def forward_kinematics_2d(lengths, thetas):
 
 
 # %%
+report = check(forward_kinematics_2d, show=True)
 ### BEGIN HIDDEN TESTS
-assert check(forward_kinematics_2d).passed
+assert report.passed, report.headline
 ### END HIDDEN TESTS
-check(forward_kinematics_2d)
 
 # %% [markdown]
 # ### Teach the chain

@@ -104,10 +104,10 @@ def compute_angle_2d(a, b):
 
 
 # %%
+report = check(compute_angle_2d, show=True)
 ### BEGIN HIDDEN TESTS
-assert check(compute_angle_2d).passed
+assert report.passed, report.headline
 ### END HIDDEN TESTS
-check(compute_angle_2d)
 
 # %% [markdown]
 # ## Question 3 — a recursive step, once per frame
@@ -164,10 +164,10 @@ def ccd_step_2d(chain, target, joint):
 
 
 # %%
+report = check(ccd_step_2d, show=True)
 ### BEGIN HIDDEN TESTS
-assert check(ccd_step_2d).passed
+assert report.passed, report.headline
 ### END HIDDEN TESTS
-check(ccd_step_2d)
 
 # %% [markdown]
 # Your step, replayed rotation by rotation on the chain of Figure 9 (two sweeps, that is,

@@ -83,10 +83,10 @@ def compute_rotation_3d(a, b):
 
 
 # %%
+report = check(compute_rotation_3d, show=True)
 ### BEGIN HIDDEN TESTS
-assert check(compute_rotation_3d).passed
+assert report.passed, report.headline
 ### END HIDDEN TESTS
-check(compute_rotation_3d)
 
 # %% [markdown]
 # ## Question 6 — `ccd_step_3d(chain, target, joint)`
@@ -110,10 +110,10 @@ def ccd_step_3d(chain, target, joint):
 
 
 # %%
+report = check(ccd_step_3d, show=True)
 ### BEGIN HIDDEN TESTS
-assert check(ccd_step_3d).passed
+assert report.passed, report.headline
 ### END HIDDEN TESTS
-check(ccd_step_3d)
 
 # %% [markdown]
 # ## 3D is even easier than 2D

@@ -111,10 +111,43 @@ def test_bad_usage_is_a_one_line_error_with_status_2(capsys, argv):
     one_line_error(err, "--help")
 
 
-def test_help_names_both_commands(capsys):
+def test_help_names_every_command(capsys):
     status, out, _ = run(capsys, "--help")
     assert status == 0
-    assert out.startswith("usage: python -m ccd") and "build" in out and "handout" in out
+    assert out.startswith("usage: python -m ccd")
+    assert all(command in out for command in ("build", "handout", "teacher-kit"))
+
+
+def test_teacher_kit_writes_an_nbgrader_course_directory(capsys, tmp_path):
+    status, out, err = run(capsys, "teacher-kit", str(tmp_path / "kit"), "--root", str(ROOT))
+    assert status == 0 and err == ""
+    assert "wrote the nbgrader course directory in" in out
+    kit = tmp_path / "kit"
+    assert (kit / "nbgrader_config.py").is_file() and (kit / "not_graded.py").is_file()
+    assert (kit / "source" / "ccd" / "04_ccd_3d.ipynb").is_file()
+
+
+@pytest.mark.parametrize("existing", ["a file", "a folder with a file"])
+def test_teacher_kit_over_an_existing_dest_is_a_one_line_error(capsys, tmp_path, existing):
+    dest = tmp_path / "kit"
+    if existing == "a file":
+        dest.write_text("keep me")
+    else:
+        dest.mkdir()
+        (dest / "notes.txt").write_text("keep me")
+    status, out, err = run(capsys, "teacher-kit", str(dest), "--root", str(ROOT))
+    assert status == 2 and out == ""
+    one_line_error(err, str(dest))
+    assert sorted(p.name for p in tmp_path.rglob("*")) == sorted(
+        ["kit"] + (["notes.txt"] if existing != "a file" else []))
+
+
+def test_teacher_kit_inside_the_repository_is_a_one_line_error(capsys, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    status, out, err = run(capsys, "teacher-kit", "kit")
+    assert status == 2 and out == ""
+    one_line_error(err, "inside the course repository")
+    assert not (ROOT / "kit").exists()
 
 
 def test_python_dash_m_ccd_is_the_same_command_line():
@@ -123,7 +156,7 @@ def test_python_dash_m_ccd_is_the_same_command_line():
     assert ccd.__main__.main is main
 
 
-def test_the_handout_command_does_not_need_nbgrader():
+def test_the_handout_and_teacher_kit_commands_do_not_need_nbgrader():
     loaded = subprocess.run(
         [sys.executable, "-c", "import sys, ccd.course.__main__; print('nbgrader' in sys.modules)"],
         capture_output=True, text=True, check=True)

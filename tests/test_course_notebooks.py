@@ -41,7 +41,15 @@ def test_written_answer_becomes_your_answer_here_and_keeps_its_prompt():
     text = "**Answer:**\n### BEGIN SOLUTION\nBecause.\n### END SOLUTION"
     source = notebook(new_markdown_cell(text))
     assert student_version(source).cells[0].source == "**Answer:**\nYOUR ANSWER HERE"
-    assert teacher_version(source).cells[0].source == "**Answer:**\nBecause."
+    assert teacher_version(source).cells[0].source == (
+        "**Answer:**\n<!-- ### BEGIN SOLUTION -->\nBecause.\n<!-- ### END SOLUTION -->")
+
+
+def test_student_version_carries_nbgraders_locks_and_checksums():
+    text = "show(check(f))\n### BEGIN HIDDEN TESTS\nassert False\n### END HIDDEN TESTS"
+    cell = student_version(notebook(new_code_cell(text))).cells[0]
+    assert cell.metadata["editable"] is False and cell.metadata["deletable"] is False
+    assert len(cell.metadata["nbgrader"]["checksum"]) == 32
 
 
 def test_unclosed_solution_region_stops_the_build():

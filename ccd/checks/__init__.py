@@ -3,7 +3,9 @@
 The function is found by its name (the fixed contract of the course). The
 checks verify properties — never a copy of a solution — on cases from the
 course and on seeded random cases, and turn the failures into hints that name
-the likely mistake.
+the likely mistake. A graded check cell shows the report at once with
+``check(f, show=True)`` (:mod:`ccd.checks.grading`: how nbgrader grades the cell and
+validates the notebook).
 
 Examples
 --------
@@ -28,12 +30,13 @@ from dataclasses import replace
 from typing import Any
 
 from . import angles, clock, kinematics, steps
-from .dependencies import students_helper, with_course_helper
+from .dependencies import HELPERS, students_helper, with_course_helper
 from .framework import Check, run_check
+from .grading import show as show_report
 from .report import Case, CaseResult, CheckReport, Hint
 from .statuses import INTERNAL_ERROR, NOT_CALLABLE, UNKNOWN_FUNCTION
 
-__all__ = ["check", "CHECKS", "CheckReport", "CaseResult", "Case", "Hint"]
+__all__ = ["check", "show_report", "CHECKS", "CheckReport", "CaseResult", "Case", "Hint"]
 
 CHECKS: dict[str, Callable[[], Check]] = {
     "clock_forward": clock.forward_check,
@@ -47,22 +50,35 @@ CHECKS: dict[str, Callable[[], Check]] = {
 """The functions of the contract, by name, and how to build their check."""
 
 
-def check(function: Any) -> CheckReport:
+def check(function: Any, show: bool = False) -> CheckReport:
     """Check the student's `function` (one of :data:`CHECKS`, found by its ``__name__``).
 
-    Never raises: an unknown name, a non-callable, an unwritten function or a
-    bug of the check itself all give a report saying so.
+    Never raises because of the student's code: an unknown name, a non-callable, an
+    unwritten function or a bug of the check itself all give a report saying so. (With
+    `show`, while ``nbgrader validate`` runs the notebook, a failing report is raised.)
 
     Parameters
     ----------
     function : callable
         The student's function, e.g. ``clock_inverse`` (the function itself, no quotes).
+    show : bool
+        Display the report at once (the graded check cells: ``report = check(f, show=True)``,
+        then the hidden test ``assert report.passed, report.headline``); see
+        :mod:`ccd.checks.grading`.
 
     Returns
     -------
     CheckReport
         ``report.passed`` says whether it passed; a notebook shows the report as HTML.
     """
+    __tracebackhide__ = True  # under nbgrader validate: the student's cell, not this frame
+    report = _checked(function)
+    if show:
+        show_report(report)
+    return report
+
+
+def _checked(function: Any) -> CheckReport:
     if not callable(function):
         return CheckReport(_name_of(function), NOT_CALLABLE, message=_not_callable(function))
     name = getattr(function, "__name__", "")
@@ -76,20 +92,38 @@ def check(function: Any) -> CheckReport:
 
 
 def _with_course_helper(step: Callable, report: CheckReport) -> CheckReport:
-    """A failing step whose own helper fails: judged again with the course's helper.
+    """A failing step whose own helper fails (or is missing): judged again with the
+    course's helper.
 
     See :mod:`ccd.checks.dependencies`: one mistake costs one function, not two.
     """
     found = students_helper(step)
     if found is None:
-        return report
+        missing = _missing_helper(step)
+        return report if missing is None else _judged_again(
+            step, report, missing, "is not defined (its cell has an error, or has not run)")
     helper_name, helper = found
     helper_report = run_check(helper, CHECKS[helper_name]())
     if helper_report.passed:
         return report  # the helper is right: the mistake is the step's own
-    again = run_check(with_course_helper(step), CHECKS[step.__name__]())
     why = ("is not written yet" if helper_report.status == "not_implemented"
            else f"fails its own check (check({helper_name}) says why)")
+    return _judged_again(step, report, helper_name, why)
+
+
+def _missing_helper(step: Callable) -> str | None:
+    """The name of the helper `step` calls when the step's namespace has no such function."""
+    name = HELPERS.get(getattr(step, "__name__", ""), ("", None))[0]
+    code, namespace = getattr(step, "__code__", None), getattr(step, "__globals__", None)
+    if not name or code is None or not isinstance(namespace, dict):
+        return None
+    return name if name in code.co_names and not callable(namespace.get(name)) else None
+
+
+def _judged_again(step: Callable, report: CheckReport, helper_name: str,
+                  why: str) -> CheckReport:
+    """`step` judged with the course's `helper_name`: its report, saying what to fix first."""
+    again = run_check(with_course_helper(step), CHECKS[step.__name__]())
     fix_first = f"Fix {helper_name} first: it {why}"
     if again.passed:
         note = (f"Your {step.__name__} is right: with the course's {helper_name} in place of "

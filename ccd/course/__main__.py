@@ -1,4 +1,4 @@
-"""The course's command line: ``python -m ccd build`` and ``python -m ccd handout DEST``.
+"""The course's command line: ``python -m ccd build``, ``handout DEST`` and ``teacher-kit DEST``.
 
 Every error is one line on stderr: exit status 2 for a command the tooling cannot carry
 out as asked (bad option, bad folder), 1 for ``build --check`` finding stale notebooks.
@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 from .handout import write_handout
+from .kit import write_kit
 from .layout import CourseError
 
 PROG = "python -m ccd"
@@ -61,6 +62,13 @@ def _handout(args: argparse.Namespace) -> int:
     return 0
 
 
+def _teacher_kit(args: argparse.Namespace) -> int:
+    kit = write_kit(args.root, args.dest)
+    print(f"wrote the nbgrader course directory in {kit.folder} ({len(kit.files)} files): "
+          f"see {kit.folder / 'README.md'}")
+    return 0
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = _Parser(prog=PROG, description="The course's tooling, for teachers and maintainers.")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -77,7 +85,11 @@ def _parser() -> argparse.ArgumentParser:
     give.add_argument("dest", type=Path, metavar="DEST",
                       help="a new (or empty) folder outside the repository")
     give.add_argument("--zip", action="store_true", help="also write DEST.zip (a new file)")
-    for command, run in ((make, _build), (give, _handout)):
+    kit = commands.add_parser("teacher-kit", help="write an nbgrader course directory",
+                              description="Write an nbgrader course directory, ready to grade.")
+    kit.add_argument("dest", type=Path, metavar="DEST",
+                     help="a new (or empty) folder outside the repository")
+    for command, run in ((make, _build), (give, _handout), (kit, _teacher_kit)):
         command.add_argument("--root", type=Path, default=Path.cwd(),
                              help="the clone of the course (default: the current folder)")
         command.set_defaults(run=run)

@@ -63,12 +63,12 @@ def write_handout(root: Path, dest: Path, archive: bool = False) -> Handout:
     dest = Path(dest).expanduser().resolve()
     zipped = dest.with_name(dest.name + ".zip") if archive else None
     notebooks = _student_notebooks(root)
-    _refuse(dest, zipped, root)
+    refuse(dest, zipped, root)
     made: list[Path] = []  # what this call created, and only that, is removed on failure
     try:
         files = _write_whole(dest, zipped, root, notebooks, made)
     except OSError as error:
-        _remove(made)
+        remove_made(made)
         raise CourseError(f"could not write the handout in {dest}: {error}") from error
     return Handout(dest, files, zipped)
 
@@ -89,7 +89,8 @@ def _write_whole(dest: Path, zipped: Path | None, root: Path, notebooks: list[Pa
     return files
 
 
-def _remove(made: list[Path]) -> None:
+def remove_made(made: list[Path]) -> None:
+    """Remove what a failed write made (`made`: the paths it created, in order)."""
     for path in reversed(made):
         if path.is_dir():
             shutil.rmtree(path, ignore_errors=True)
@@ -104,16 +105,16 @@ def _student_notebooks(root: Path) -> list[Path]:
     return found
 
 
-def _refuse(dest: Path, zipped: Path | None, root: Path) -> None:
-    """Raise a `CourseError` saying why `dest` (or `zipped`) cannot take the handout."""
+def refuse(dest: Path, zipped: Path | None, root: Path, what: str = "handout") -> None:
+    """Raise a `CourseError` saying why `dest` (or `zipped`) cannot take the `what`."""
     package = Path(ccd.__file__).resolve().parent
-    for home, what in ((package, "the ccd package"), (root, "the course repository")):
+    for home, name in ((package, "the ccd package"), (root, "the course repository")):
         if dest == home or home in dest.parents:
-            raise CourseError(f"{dest} is inside {what} ({home}): choose a folder outside it")
+            raise CourseError(f"{dest} is inside {name} ({home}): choose a folder outside it")
     if dest.is_file():
         raise CourseError(f"{dest} is a file: choose a new folder")
     if dest.is_dir() and any(dest.iterdir()):
-        raise CourseError(f"the handout folder {dest} is not empty: choose a new one")
+        raise CourseError(f"the {what} folder {dest} is not empty: choose a new one")
     if not dest.parent.is_dir():
         raise CourseError(f"{dest.parent} is not a folder: create it first, or choose another")
     if zipped and zipped.exists():

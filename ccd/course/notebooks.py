@@ -13,10 +13,14 @@ and check cells may end with hidden tests (``### BEGIN HIDDEN TESTS`` …
 In a Markdown cell, the markers enclose a written answer.
 
 Both versions carry nbgrader's cell metadata (schema 3), derived from the
-markers. The student version is what nbgrader's own preprocessors make of the
-source (``ClearSolutions``, ``ClearHiddenTests``, ``ClearOutput``): each solution
-region becomes ``# YOUR CODE HERE`` then ``raise NotImplementedError()`` (or
-``YOUR ANSWER HERE`` in Markdown), hidden tests and outputs are gone.
+markers, and the points of :data:`POINTS`. The teacher version is nbgrader's source
+notebook (in a written answer the markers become HTML comments: hidden when the
+Markdown is shown, still found by nbgrader). The student version is what nbgrader's
+``generate_assignment`` releases from it, made by the same preprocessors in the same
+order (those that serve its database aside): each solution region becomes ``# YOUR
+CODE HERE`` then ``raise NotImplementedError()`` (or ``YOUR ANSWER HERE`` in
+Markdown), hidden tests and outputs are gone, graded cells are locked and carry
+nbgrader's checksums (an untouched written answer is graded 0 automatically).
 """
 
 from __future__ import annotations
@@ -28,15 +32,30 @@ from pathlib import Path
 
 import jupytext
 import nbformat
-from nbgrader.preprocessors import ClearHiddenTests, ClearOutput, ClearSolutions
+from nbgrader.preprocessors import (
+    CheckCellMetadata,
+    ClearHiddenTests,
+    ClearMarkScheme,
+    ClearOutput,
+    ClearSolutions,
+    ComputeChecksums,
+    LockCells,
+)
+from traitlets.config import Config
 
-BEGIN_SOLUTION = "### BEGIN SOLUTION"
-END_SOLUTION = "### END SOLUTION"
-BEGIN_HIDDEN = "### BEGIN HIDDEN TESTS"
-END_HIDDEN = "### END HIDDEN TESTS"
-CODE_STUB = "# YOUR CODE HERE\nraise NotImplementedError()"
-ANSWER_STUB = "YOUR ANSWER HERE"
-POINTS = 1
+from .markers import (  # noqa: F401 - the markers are read from here too
+    ANSWER_POINTS,
+    ANSWER_STUB,
+    BEGIN_HIDDEN,
+    BEGIN_SOLUTION,
+    CODE_STUB,
+    END_HIDDEN,
+    END_SOLUTION,
+    HIDDEN_MARKER,
+    NBGRADER_CONFIG,
+    OTHER_POINTS,
+    POINTS,
+)
 
 _DEF = re.compile(r"^\s*def\s+(\w+)", re.MULTILINE)
 _CHECK = re.compile(r"check\(\s*(\w+)")
@@ -65,22 +84,40 @@ def read_source(path: Path) -> nbformat.NotebookNode:
 
 
 def teacher_version(source: nbformat.NotebookNode) -> nbformat.NotebookNode:
-    """The source with nbgrader metadata on its cells.
+    """The source with nbgrader metadata on its cells: nbgrader's source notebook.
 
-    Code cells keep their markers, as nbgrader expects; a written answer loses them (it
-    reads as the model answer, and nbgrader replaces a whole Markdown solution cell).
+    Code cells keep their markers, as nbgrader expects; in a written answer each marker
+    line becomes an HTML comment, so that the cell reads as the model answer while
+    nbgrader still replaces the region only (the prompt before it stays).
+
+    Examples
+    --------
+    >>> source = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell(
+    ...     "**Your answer:**\\n### BEGIN SOLUTION\\nBecause.\\n### END SOLUTION")])
+    >>> print(teacher_version(source).cells[0].source)
+    **Your answer:**
+    <!-- ### BEGIN SOLUTION -->
+    Because.
+    <!-- ### END SOLUTION -->
     """
     notebook = with_nbgrader_metadata(source)
     for cell in notebook.cells:
         if cell.cell_type == "markdown" and has_solution(cell):
-            cell.source = "\n".join(line for line in cell.source.splitlines()
-                                    if not _is_marker(line, BEGIN_SOLUTION, END_SOLUTION))
+            cell.source = "\n".join(_hidden(line) for line in cell.source.splitlines())
     return notebook
 
 
+def _hidden(line: str) -> str:
+    """A Markdown marker line as an HTML comment (any other line as it is)."""
+    marker = line.strip()
+    if marker in (BEGIN_SOLUTION, END_SOLUTION):
+        return HIDDEN_MARKER.format(marker)
+    return line
+
+
 def student_version(source: nbformat.NotebookNode) -> nbformat.NotebookNode:
-    """The source as nbgrader's ``generate_assignment`` clears it: stubs, no hidden tests,
-    no outputs.
+    """The source as nbgrader's ``generate_assignment`` releases its teacher version: stubs,
+    no hidden tests, no outputs, locked graded cells with their checksums.
 
     Examples
     --------
@@ -91,27 +128,25 @@ def student_version(source: nbformat.NotebookNode) -> nbformat.NotebookNode:
         # YOUR CODE HERE
         raise NotImplementedError()
     """
-    notebook = with_nbgrader_metadata(source)
-    for preprocessor in _clearing_preprocessors():
+    notebook = teacher_version(source)
+    for preprocessor in _release_preprocessors():
         notebook, _ = preprocessor.preprocess(notebook, {})
     return notebook
 
 
-def _clearing_preprocessors():
+def _release_preprocessors():
     """nbgrader's preprocessors that make the student version, configured for the course.
 
-    They run in the order of nbgrader's ``generate_assignment`` (less ``LockCells``,
-    ``ComputeChecksums``, ``SaveCells`` and ``CheckCellMetadata``, which serve its
-    gradebook database). ``enforce_metadata`` stays on: a region outside a cell the
-    build marked as a solution or a test is a bug of the build, and stops it.
+    They run in the order of nbgrader's ``generate_assignment``, less ``SaveCells``
+    (it fills the gradebook database) and ``IncludeHeaderFooter``, ``InstantiateTests``
+    (the course has no header, footer nor test template). ``enforce_metadata`` stays
+    on: a region outside a cell the build marked as a solution or a test is a bug of the
+    build, and stops it.
     """
-    return (
-        ClearSolutions(code_stub={"python": CODE_STUB}, text_stub=ANSWER_STUB,
-                       begin_solution_delimeter=BEGIN_SOLUTION,
-                       end_solution_delimeter=END_SOLUTION),
-        ClearOutput(),
-        ClearHiddenTests(begin_test_delimeter=BEGIN_HIDDEN, end_test_delimeter=END_HIDDEN),
-    )
+    config = Config(NBGRADER_CONFIG)
+    kinds = (LockCells, ClearSolutions, ClearOutput, CheckCellMetadata, ComputeChecksums,
+             ClearHiddenTests, ClearMarkScheme, ComputeChecksums, CheckCellMetadata)
+    return tuple(kind(config=config) for kind in kinds)
 
 
 def with_nbgrader_metadata(source: nbformat.NotebookNode) -> nbformat.NotebookNode:
@@ -163,9 +198,10 @@ def _nbgrader_metadata(cell, answers: int) -> dict | None:
     if cell.cell_type == "code" and BEGIN_HIDDEN in cell.source:
         checked = _CHECK.search(cell.source)
         grade_id = f"check_{checked.group(1)}" if checked else f"test_{answers}"
+        points = POINTS.get(checked.group(1), OTHER_POINTS) if checked else OTHER_POINTS
         return {**base, "grade": True, "grade_id": grade_id, "locked": True,
-                "points": POINTS, "solution": False}
+                "points": points, "solution": False}
     if cell.cell_type == "markdown" and has_solution(cell):
         return {**base, "grade": True, "grade_id": f"answer_{answers + 1}", "locked": False,
-                "points": POINTS, "solution": True}
+                "points": ANSWER_POINTS, "solution": True}
     return None

@@ -1,0 +1,161 @@
+"""The teacher kit: an nbgrader course directory, ready to grade the course.
+
+``python -m ccd teacher-kit DEST`` writes::
+
+    DEST/nbgrader_config.py          course id, cell time limit, the course's markers
+    DEST/source/<assignment>/*.ipynb nbgrader's source notebooks (the solutions, no outputs)
+    DEST/README.md                   the commands from the kit to the grades, the points
+    DEST/not_graded.py               lists the submissions autograde could not grade
+
+The source notebooks are ``solutions/`` less their outputs: the same build made
+``exercises/``, which nbgrader's ``generate_assignment`` releases again, cell by cell
+(a test holds it). Notebooks that read one another stay in one assignment: notebook 04
+reads the student's functions from ``03_ccd_2d.ipynb``. Notebook 00 has no graded cell
+and stays out. Like the handout, the kit never writes over a file: DEST must be new (or
+an empty folder), outside the repository.
+"""
+
+from __future__ import annotations
+
+import copy
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from string import Template
+
+import nbformat
+
+from .handout import refuse, remove_made
+from .layout import SOLUTIONS, CourseError, course_root
+from .markers import NBGRADER_CONFIG
+
+COURSE_ID = "ccd-course"
+CELL_TIMEOUT = 60
+"""Seconds nbgrader lets a cell run. Every cell that runs the student's code has its own
+limit of a few seconds (:mod:`ccd.sandbox`); this is the backstop for the rest."""
+ASSIGNMENTS = {
+    "clock_hand": ("01_clock_hand",),
+    "chains_2d": ("02_chains_2d",),
+    "ccd": ("03_ccd_2d", "04_ccd_3d"),
+}
+"""The kit's assignments and their notebooks (04 reads the functions of 03)."""
+NBVAL_CHECK = "nbval-check-output"  # the tag build.py puts on the solutions: not nbgrader's
+README = Path(__file__).with_name("KIT_README.md")
+NOT_GRADED = Path(__file__).with_name("not_graded.py")
+
+CONFIG = Template('''"""nbgrader's configuration of the course $course_id (made by the teacher kit).
+
+Run every nbgrader command in this folder (see README.md).
+"""
+
+c = get_config()  # noqa: F821 - nbgrader defines it
+
+c.CourseDirectory.course_id = "$course_id"
+# The notebooks import the ccd package: install the course where nbgrader runs.
+# Each cell that runs a student's function stops it after a few seconds by itself; this
+# is the limit of any cell, the backstop.
+c.Execute.timeout = $timeout
+# The course's markers and stubs (nbgrader's defaults, written out).
+$markers
+''')
+
+
+@dataclass(frozen=True)
+class Kit:
+    """Where the kit was written and the files it holds (relative paths)."""
+
+    folder: Path
+    files: tuple[str, ...]
+
+
+def write_kit(root: Path, dest: Path) -> Kit:
+    """Write the nbgrader course directory of the course found in `root` into `dest`.
+
+    Raises
+    ------
+    CourseError
+        When `root` is not a clone of the course (built), or `dest` is refused;
+        nothing is written then.
+    """
+    root = course_root(root, (SOLUTIONS,))
+    dest = Path(dest).expanduser().resolve()
+    notebooks = kit_notebooks(root)
+    refuse(dest, None, root, "teacher kit")
+    made: list[Path] = []
+    try:
+        staging = Path(tempfile.mkdtemp(prefix=f".{dest.name}.partial-", dir=dest.parent))
+        made.append(staging)
+        _fill(staging, notebooks)
+        files = tuple(sorted(str(p.relative_to(staging))
+                             for p in staging.rglob("*") if p.is_file()))
+        if dest.exists():
+            dest.rmdir()  # an empty folder (checked): rmdir cannot delete a file
+        staging.rename(dest)
+    except OSError as error:
+        remove_made(made)
+        raise CourseError(f"could not write the teacher kit in {dest}: {error}") from error
+    return Kit(dest, files)
+
+
+def kit_notebooks(root: Path) -> dict[str, nbformat.NotebookNode]:
+    """nbgrader's source notebooks, by their path in the kit (``source/<assignment>/…``)."""
+    found = {}
+    for assignment, names in ASSIGNMENTS.items():
+        for name in names:
+            path = root / SOLUTIONS / f"{name}.ipynb"
+            if not path.exists():
+                raise CourseError(f"no {path}: run `python -m ccd build`")
+            found[f"source/{assignment}/{name}.ipynb"] = source_notebook(
+                nbformat.read(path, as_version=4))
+    return found
+
+
+def source_notebook(solution: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    """A solution notebook as nbgrader's source: no outputs, no execution counts, no nbval tag."""
+    notebook = copy.deepcopy(solution)
+    for cell in notebook.cells:
+        tags = [tag for tag in cell.metadata.get("tags", []) if tag != NBVAL_CHECK]
+        if tags:
+            cell.metadata["tags"] = tags
+        else:
+            cell.metadata.pop("tags", None)
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+    return notebook
+
+
+def points_table(notebooks: dict[str, nbformat.NotebookNode]) -> str:
+    """The kit's Markdown table of the graded cells: assignment, notebook, cell, points."""
+    rows = ["| assignment | notebook | graded cell | points | graded by |", "|---|---|---|---|---|"]
+    for path, notebook in notebooks.items():
+        _, assignment, name = path.split("/")
+        for cell in notebook.cells:
+            meta = cell.metadata.get("nbgrader", {})
+            if meta.get("grade"):
+                how = "hand (0 when untouched)" if meta["solution"] else "autograde"
+                rows.append(f"| {assignment} | {name} | `{meta['grade_id']}` | "
+                            f"{meta['points']:g} | {how} |")
+    return "\n".join(rows)
+
+
+def _fill(folder: Path, notebooks: dict[str, nbformat.NotebookNode]) -> None:
+    for path, notebook in notebooks.items():
+        (folder / path).parent.mkdir(parents=True, exist_ok=True)
+        nbformat.write(notebook, folder / path)
+    settings = {"course_id": COURSE_ID, "timeout": CELL_TIMEOUT}
+    config = CONFIG.substitute(settings, markers=_markers())
+    (folder / "nbgrader_config.py").write_text(config, encoding="utf-8")
+    assignments = "\n".join(f"- `{name}`: {', '.join(f'`{n}.ipynb`' for n in names)}"
+                            for name, names in ASSIGNMENTS.items())
+    readme = Template(README.read_text(encoding="utf-8")).substitute(
+        settings, assignments=assignments, points=points_table(notebooks))
+    (folder / "README.md").write_text(readme, encoding="utf-8")
+    shutil.copy2(NOT_GRADED, folder / "not_graded.py")
+
+
+def _markers() -> str:
+    """The lines of nbgrader_config.py that set :data:`~.notebooks.NBGRADER_CONFIG`."""
+    return "\n".join(f"c.{section}.{name} = {value!r}"
+                     for section, values in NBGRADER_CONFIG.items()
+                     for name, value in values.items())

@@ -1,0 +1,37 @@
+"""The course's nbgrader markers, stubs and points: what the build and the teacher kit share.
+
+Imports nothing heavy (no nbgrader), so that the kit is written without it.
+"""
+
+BEGIN_SOLUTION = "### BEGIN SOLUTION"
+END_SOLUTION = "### END SOLUTION"
+BEGIN_HIDDEN = "### BEGIN HIDDEN TESTS"
+END_HIDDEN = "### END HIDDEN TESTS"
+CODE_STUB = "# YOUR CODE HERE\nraise NotImplementedError()"
+ANSWER_STUB = "YOUR ANSWER HERE"
+POINTS = {
+    "clock_forward": 1,
+    "clock_inverse": 2,
+    "forward_kinematics_2d": 3,
+    "compute_angle_2d": 2,
+    "ccd_step_2d": 3,
+    "compute_rotation_3d": 3,
+    "ccd_step_3d": 3,
+}
+"""Points of each function's check cell: its share of the work (a one-liner 1, a function
+with a special case 2, a loop or a recursion over the chain 3)."""
+ANSWER_POINTS = 1
+"""Points of a written answer (graded by hand; 0 automatically when left untouched)."""
+OTHER_POINTS = 1
+"""Points of a check cell of a function not in :data:`POINTS`."""
+HIDDEN_MARKER = "<!-- {} -->"
+"""A marker in a Markdown cell of the teacher version: hidden when shown, read by nbgrader."""
+
+NBGRADER_CONFIG = {
+    "ClearSolutions": {"code_stub": {"python": CODE_STUB}, "text_stub": ANSWER_STUB,
+                       "begin_solution_delimeter": BEGIN_SOLUTION,
+                       "end_solution_delimeter": END_SOLUTION},
+    "ClearHiddenTests": {"begin_test_delimeter": BEGIN_HIDDEN,
+                         "end_test_delimeter": END_HIDDEN},
+}
+"""What the course sets of nbgrader: the build uses it, the teacher kit writes it out."""

@@ -1,0 +1,298 @@
+"""The teacher kit, graded end to end by the real nbgrader: a simulated class.
+
+The kit (``python -m ccd teacher-kit``) is released with ``nbgrader generate_assignment``
+(which must give ``exercises/`` again, cell by cell); submissions made here (one per
+typical case) are autograded, validated and given feedback by nbgrader itself. Only the
+assignment ``ccd`` (notebooks 03 and 04) is graded: it has every kind of graded cell, the
+two steps that call a helper, and notebook 04 reading notebook 03.
+"""
+
+from __future__ import annotations
+
+import csv
+import html
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import nbformat
+import numpy as np
+import pytest
+
+from ccd.checks import check
+from ccd.course.kit import ASSIGNMENTS, write_kit
+from ccd.course.layout import CourseError
+from ccd.course.not_graded import NOT_GRADED, mark_csv, not_graded
+
+ROOT = Path(__file__).resolve().parents[1]
+ASSIGNMENT = "ccd"
+NOTEBOOK_03, NOTEBOOK_04 = "03_ccd_2d.ipynb", "04_ccd_3d.ipynb"
+
+pytest.importorskip("nbgrader")
+
+# The mistakes, each the only one of its student. They replace the solution cell of the
+# same function (its grade id); everything else is the course's solution.
+ANGLE_SIGN_REVERSED = '''
+def compute_angle_2d(a, b):
+    ax, ay = a
+    bx, by = b
+    if np.hypot(ax, ay) < 1e-9 or np.hypot(bx, by) < 1e-9:
+        return 0.0
+    return float(np.arctan2(ay * bx - ax * by, ax * bx + ay * by))
+'''
+STEP_STOPS_BEFORE_ROOT = '''
+def ccd_step_2d(chain, target, joint):
+    pivot = chain.joint(joint)
+    alpha = compute_angle_2d(chain.effector - pivot, np.asarray(target) - pivot)
+    chain.rotate_around(joint, alpha)
+    if joint > 1:
+        ccd_step_2d(chain, target, joint - 1)
+'''
+AXIS_REVERSED = '''
+def compute_rotation_3d(a, b):
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if np.linalg.norm(a) < 1e-9 or np.linalg.norm(b) < 1e-9:
+        return np.array([0.0, 0.0, 1.0]), 0.0
+    axis = np.cross(b, a)
+    if np.linalg.norm(axis) < 1e-9:
+        axis = np.cross(a, np.eye(3)[np.argmin(np.abs(a))])
+    return axis / np.linalg.norm(axis), float(np.arctan2(np.linalg.norm(axis), a @ b))
+'''
+STEP_3D_ONE_JOINT = '''
+def ccd_step_3d(chain, target, joint):
+    pivot = chain.joint(joint)
+    axis, angle = compute_rotation_3d(chain.effector - pivot, np.asarray(target) - pivot)
+    chain.rotate_around(joint, angle, axis)
+'''
+SYNTAX_ERROR = '''
+def compute_angle_2d(a, b)
+    return 0.0
+'''
+ENDLESS_LOOP = '''
+def ccd_step_2d(chain, target, joint):
+    while True:
+        pass
+'''
+SYS_EXIT = '''
+def compute_rotation_3d(a, b):
+    import sys
+    sys.exit("done")
+'''
+KERNEL_DEATH = '''
+def ccd_step_3d(chain, target, joint):
+    import os
+    os._exit(1)
+'''
+ANSWER = "Because each call makes one sweep and ends at the root."
+
+# student: (the solution cells replaced, written answers given, points expected per cell)
+ALL_POINTS = {"check_compute_angle_2d": 2, "check_ccd_step_2d": 3,
+              "check_compute_rotation_3d": 3, "check_ccd_step_3d": 3}
+CLASS = {
+    "all_correct": ({}, True, ALL_POINTS),
+    "untouched": (None, False, dict.fromkeys(ALL_POINTS, 0)),
+    "angle_sign": ({"compute_angle_2d": ANGLE_SIGN_REVERSED}, True,
+                   {**ALL_POINTS, "check_compute_angle_2d": 0}),
+    "step_no_root": ({"ccd_step_2d": STEP_STOPS_BEFORE_ROOT}, True,
+                     {**ALL_POINTS, "check_ccd_step_2d": 0}),
+    "axis_reversed": ({"compute_rotation_3d": AXIS_REVERSED}, True,
+                      {**ALL_POINTS, "check_compute_rotation_3d": 0}),
+    "step_3d_one_joint": ({"ccd_step_3d": STEP_3D_ONE_JOINT}, True,
+                          {**ALL_POINTS, "check_ccd_step_3d": 0}),
+    "syntax_error": ({"compute_angle_2d": SYNTAX_ERROR}, True,
+                     {**ALL_POINTS, "check_compute_angle_2d": 0}),
+    "endless_loop": ({"ccd_step_2d": ENDLESS_LOOP}, True,
+                     {**ALL_POINTS, "check_ccd_step_2d": 0}),
+    "sys_exit": ({"compute_rotation_3d": SYS_EXIT}, True,
+                 {**ALL_POINTS, "check_compute_rotation_3d": 0}),
+    "kernel_death": ({"ccd_step_3d": KERNEL_DEATH}, True, None),  # not graded
+}
+
+
+def nbgrader(course: Path, *args: str, timeout: float = 300) -> subprocess.CompletedProcess:
+    """Run the real nbgrader command line in the kit's folder."""
+    return subprocess.run([sys.executable, "-m", "nbgrader", *args], cwd=course,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def submission(release: nbformat.NotebookNode, source: nbformat.NotebookNode,
+               replaced: dict[str, str] | None, answers: bool) -> nbformat.NotebookNode:
+    """A student's notebook: the release with the course's solutions (or `replaced`)."""
+    notebook = nbformat.from_dict(release)
+    solutions = {cell.metadata["nbgrader"]["grade_id"]: cell.source for cell in source.cells
+                 if cell.metadata.get("nbgrader", {}).get("solution")}
+    for cell in notebook.cells:
+        meta = cell.metadata.get("nbgrader", {})
+        if not meta.get("solution") or replaced is None:
+            continue
+        if cell.cell_type == "markdown":
+            cell.source = f"**Your answer:**\n\n{ANSWER}" if answers else cell.source
+        else:
+            cell.source = replaced.get(meta["grade_id"], solutions[meta["grade_id"]]).strip()
+    return notebook
+
+
+@pytest.fixture(scope="module")
+def kit(tmp_path_factory) -> Path:
+    course = write_kit(ROOT, tmp_path_factory.mktemp("teacher") / "course").folder
+    for assignment in ASSIGNMENTS:
+        done = nbgrader(course, "generate_assignment", assignment, "--create")
+        assert done.returncode == 0, done.stderr
+    return course
+
+
+@pytest.fixture(scope="module")
+def graded(kit):
+    """The class handed in, autograded one student at a time, given feedback and exported."""
+    release = kit / "release" / ASSIGNMENT
+    source = kit / "source" / ASSIGNMENT
+    for student, (replaced, answers, _) in CLASS.items():
+        folder = kit / "submitted" / student / ASSIGNMENT
+        folder.mkdir(parents=True)
+        for name in (NOTEBOOK_03, NOTEBOOK_04):
+            made = submission(nbformat.read(release / name, as_version=4),
+                              nbformat.read(source / name, as_version=4), replaced, answers)
+            nbformat.write(made, folder / name)
+    seconds, logs = {}, {}
+    for student in CLASS:
+        start = time.perf_counter()
+        done = nbgrader(kit, "autograde", ASSIGNMENT, "--student", student, "--create")
+        seconds[student], logs[student] = time.perf_counter() - start, done.stderr
+    feedback = nbgrader(kit, "generate_feedback", ASSIGNMENT)
+    assert feedback.returncode == 0, feedback.stderr
+    export = nbgrader(kit, "export", "--to", str(kit / "grades.csv"))
+    assert export.returncode == 0, export.stderr
+    print("\nautograde seconds:", {s: round(t, 1) for s, t in seconds.items()})
+    return {"seconds": seconds, "logs": logs}
+
+
+def cell_points(course: Path, student: str) -> dict[str, float]:
+    """The score of each graded cell of `student`'s assignment, from nbgrader's gradebook."""
+    from nbgrader.api import Gradebook
+
+    with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gradebook:
+        found = gradebook.find_submission(ASSIGNMENT, student)
+        return {grade.name: grade.score for notebook in found.notebooks
+                for grade in notebook.grades}
+
+
+def answers_of(course: Path, student: str) -> list[tuple[float | None, bool]]:
+    from nbgrader.api import Gradebook
+
+    with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gradebook:
+        found = gradebook.find_submission(ASSIGNMENT, student)
+        return [(grade.auto_score, grade.needs_manual_grade) for notebook in found.notebooks
+                for grade in notebook.grades if grade.name.startswith("answer")]
+
+
+def feedback_page(course: Path, student: str, name: str) -> str:
+    page = course / "feedback" / student / ASSIGNMENT / name.replace(".ipynb", ".html")
+    return page.read_text(encoding="utf-8")
+
+
+def wrong_function(code: str, name: str):
+    namespace = {"np": np}
+    exec(code, namespace)
+    return namespace[name]
+
+
+# --- the kit itself ---------------------------------------------------------------------
+
+def test_release_is_exercises_cell_by_cell(kit):
+    for assignment, names in ASSIGNMENTS.items():
+        for name in names:
+            released = nbformat.read(kit / "release" / assignment / f"{name}.ipynb", 4)
+            handed_out = nbformat.read(ROOT / "exercises" / f"{name}.ipynb", 4)
+            assert len(released.cells) == len(handed_out.cells)
+            for ours, theirs in zip(handed_out.cells, released.cells, strict=True):
+                assert ours == theirs, f"{name}, cell {ours.get('id')}"
+            assert released.metadata == handed_out.metadata
+
+
+def test_untouched_written_answers_read_nbgraders_stub(kit):
+    released = nbformat.read(kit / "release" / ASSIGNMENT / NOTEBOOK_03, 4)
+    answers = [cell.source for cell in released.cells if cell.cell_type == "markdown"
+               and cell.metadata.get("nbgrader", {}).get("solution")]
+    assert answers and all(text.endswith("\nYOUR ANSWER HERE") for text in answers)
+
+
+def test_kit_config_sets_the_course_and_the_cell_time_limit(kit):
+    config = (kit / "nbgrader_config.py").read_text()
+    assert 'c.CourseDirectory.course_id = "ccd-course"' in config
+    assert "c.Execute.timeout = 60" in config
+    readme = (kit / "README.md").read_text()
+    assert "| ccd | 03_ccd_2d.ipynb | `check_ccd_step_2d` | 3 | autograde |" in readme
+
+
+def test_kit_never_writes_over_an_existing_folder(kit):
+    before = sorted(kit.rglob("*"))
+    with pytest.raises(CourseError, match="not empty"):
+        write_kit(ROOT, kit)
+    assert sorted(kit.rglob("*")) == before
+
+
+def test_notebooks_that_read_one_another_share_an_assignment():
+    for names in ASSIGNMENTS.values():
+        for name in names:
+            text = (ROOT / "notebooks" / f"{name}.py").read_text()
+            for needed in (line.split('"')[1] for line in text.splitlines()
+                           if "functions_from(" in line and '"' in line):
+                assert needed.removesuffix(".ipynb") in names, (name, needed)
+
+
+# --- the simulated class ----------------------------------------------------------------
+
+@pytest.mark.parametrize("student", [s for s, case in CLASS.items() if case[2] is not None])
+def test_each_student_gets_the_points_of_their_functions(kit, graded, student):
+    expected = CLASS[student][2]
+    points = cell_points(kit, student)
+    assert {name: points[name] for name in expected} == expected, graded["logs"][student]
+
+
+def test_untouched_written_answers_score_zero_without_a_teacher(kit, graded):
+    assert answers_of(kit, "untouched") == [(0.0, False), (0.0, False)]
+    assert all(needs for _, needs in answers_of(kit, "all_correct"))
+
+
+def test_a_dead_kernel_is_reported_as_not_graded_not_as_zero(kit, graded):
+    missing = not_graded(kit)
+    assert {(student, notebook) for student, _, notebook in missing} == {
+        ("kernel_death", NOTEBOOK_03), ("kernel_death", NOTEBOOK_04)}
+    checked = mark_csv(kit / "grades.csv", missing)
+    with checked.open(newline="") as file:
+        rows = {row["student_id"]: row for row in csv.DictReader(file)
+                if row["assignment"] == ASSIGNMENT}
+    assert rows["kernel_death"]["score"] == NOT_GRADED
+    assert float(rows["all_correct"]["score"]) == sum(ALL_POINTS.values())
+
+
+def test_an_endless_loop_costs_seconds_not_the_cell_time_limit(graded):
+    assert graded["seconds"]["endless_loop"] < graded["seconds"]["all_correct"] + 20
+
+
+def test_autograde_has_no_warning_about_scores_that_are_not_numbers(graded):
+    for student, log in graded["logs"].items():
+        assert "cannot be converted to" not in log, student
+
+
+def test_feedback_shows_the_checks_report_and_the_headline(kit, graded):
+    report = check(wrong_function(ANGLE_SIGN_REVERSED, "compute_angle_2d"))
+    page = feedback_page(kit, "angle_sign", NOTEBOOK_03)
+    assert html.escape(report.main_hint.message) in page
+    assert page.count(html.escape(report.headline)) >= 2  # the report and the assertion
+
+
+def test_feedback_of_a_right_step_says_which_helper_to_fix_first(kit, graded):
+    page = feedback_page(kit, "angle_sign", NOTEBOOK_03)
+    assert "Your ccd_step_2d is right" in page and "Fix compute_angle_2d first" in page
+
+
+def test_validate_names_each_function_that_still_fails(kit, tmp_path):
+    notebook = tmp_path / NOTEBOOK_03
+    shutil.copy(kit / "release" / ASSIGNMENT / NOTEBOOK_03, notebook)
+    done = nbgrader(kit, "validate", str(notebook))
+    assert "compute_angle_2d" in done.stdout and "ccd_step_2d" in done.stdout
+    assert "YOUR ANSWER HERE" in done.stdout
+    assert "Success" not in done.stdout
