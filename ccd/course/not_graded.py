@@ -2,8 +2,9 @@
 
 When a notebook kills its kernel (``os._exit`` in a student's function, a crash),
 ``nbgrader autograde`` gives up on that student's whole assignment: it removes it from
-``autograded/``, and ``nbgrader export`` then shows a score of 0, as if it had been
-graded. Run in the kit's folder, after autograde::
+``autograded/``, and ``nbgrader export`` then shows a score as if it had been graded (0,
+or the points of the notebooks graded before the crash). Run in the kit's folder, after
+autograde::
 
     python not_graded.py              # lists them; exit status 1 when there is one
     python not_graded.py grades.csv   # also writes grades-checked.csv: "not graded" in
