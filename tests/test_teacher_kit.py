@@ -155,17 +155,33 @@ def graded(kit):
             made = submission(nbformat.read(release / name, as_version=4),
                               nbformat.read(source / name, as_version=4), replaced, answers)
             nbformat.write(made, folder / name)
-    seconds, logs = {}, {}
-    for student in CLASS:
-        start = time.perf_counter()
-        done = nbgrader(kit, "autograde", ASSIGNMENT, "--student", student, "--create")
-        seconds[student], logs[student] = time.perf_counter() - start, done.stderr
+    done = nbgrader(kit, "autograde", ASSIGNMENT, "--create",
+                    f"--Application.log_format={STAMPED}")
+    seconds = seconds_per_student(done.stderr, time.time())
+    assert set(seconds) == set(CLASS), done.stderr
     feedback = nbgrader(kit, "generate_feedback", ASSIGNMENT)
     assert feedback.returncode == 0, feedback.stderr
     export = nbgrader(kit, "export", "--to", str(kit / "grades.csv"))
     assert export.returncode == 0, export.stderr
     print("\nautograde seconds:", {s: round(t, 1) for s, t in seconds.items()})
-    return {"seconds": seconds, "logs": logs}
+    return {"seconds": seconds, "log": done.stderr}
+
+
+STAMPED = "%(created).3f %(message)s"
+"""nbgrader's log lines, each with its time: when each student's autograde began."""
+
+
+def seconds_per_student(log: str, end: float) -> dict[str, float]:
+    """How long autograde took on each student, from its stamped log."""
+    began: dict[str, float] = {}
+    for line in log.splitlines():
+        stamp, _, message = line.partition(" ")
+        if message.startswith("Sanitizing ") and "/submitted/" in message:
+            student = message.split("/submitted/")[1].split("/")[0]
+            began.setdefault(student, float(stamp))
+    order = sorted(began, key=began.get)
+    ends = [began[s] for s in order[1:]] + [end]
+    return {student: stop - began[student] for student, stop in zip(order, ends, strict=True)}
 
 
 def cell_points(course: Path, student: str) -> dict[str, float]:
@@ -248,7 +264,7 @@ def test_notebooks_that_read_one_another_share_an_assignment():
 def test_each_student_gets_the_points_of_their_functions(kit, graded, student):
     expected = CLASS[student][2]
     points = cell_points(kit, student)
-    assert {name: points[name] for name in expected} == expected, graded["logs"][student]
+    assert {name: points[name] for name in expected} == expected
 
 
 def test_untouched_written_answers_score_zero_without_a_teacher(kit, graded):
@@ -260,6 +276,9 @@ def test_a_dead_kernel_is_reported_as_not_graded_not_as_zero(kit, graded):
     missing = not_graded(kit)
     assert {(student, notebook) for student, _, notebook in missing} == {
         ("kernel_death", NOTEBOOK_03), ("kernel_death", NOTEBOOK_04)}
+    with (kit / "grades.csv").open(newline="") as file:
+        exported = {row["student_id"]: row["score"] for row in csv.DictReader(file)}
+    assert float(exported["kernel_death"]) >= 0  # nbgrader's export: a score, as if graded
     checked = mark_csv(kit / "grades.csv", missing)
     with checked.open(newline="") as file:
         rows = {row["student_id"]: row for row in csv.DictReader(file)
@@ -273,8 +292,7 @@ def test_an_endless_loop_costs_seconds_not_the_cell_time_limit(graded):
 
 
 def test_autograde_has_no_warning_about_scores_that_are_not_numbers(graded):
-    for student, log in graded["logs"].items():
-        assert "cannot be converted to" not in log, student
+    assert "cannot be converted to" not in graded["log"]
 
 
 def test_feedback_shows_the_checks_report_and_the_headline(kit, graded):
@@ -296,3 +314,9 @@ def test_validate_names_each_function_that_still_fails(kit, tmp_path):
     assert "compute_angle_2d" in done.stdout and "ccd_step_2d" in done.stdout
     assert "YOUR ANSWER HERE" in done.stdout
     assert "Success" not in done.stdout
+
+
+def test_validate_says_success_for_a_notebook_that_passes_everything(kit, graded):
+    notebook = kit / "submitted" / "all_correct" / ASSIGNMENT / NOTEBOOK_03
+    done = nbgrader(kit, "validate", str(notebook))
+    assert "Success! Your notebook passes all the tests." in done.stdout, done.stdout
