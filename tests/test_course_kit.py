@@ -1,0 +1,111 @@
+"""The teacher kit's files, without running nbgrader (tests/test_teacher_kit.py runs it)."""
+
+from __future__ import annotations
+
+import csv
+import os
+from pathlib import Path
+
+import nbformat
+import pytest
+from traitlets.config import Config
+
+from ccd.checks.grading import VALIDATING, CheckFailed, validating
+from ccd.course.kit import ASSIGNMENTS, CELL_TIMEOUT, COURSE_ID, points_table, write_kit
+from ccd.course.markers import ANSWER_POINTS, POINTS
+from ccd.course.not_graded import NOT_GRADED, main
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def kit(tmp_path_factory):
+    return write_kit(ROOT, tmp_path_factory.mktemp("kit") / "course")
+
+
+def test_kit_holds_the_config_the_sources_the_readme_and_the_script(kit):
+    sources = {f"source/{a}/{n}.ipynb" for a, names in ASSIGNMENTS.items() for n in names}
+    assert set(kit.files) == sources | {"nbgrader_config.py", "README.md", "not_graded.py"}
+
+
+def test_every_graded_notebook_is_in_the_kit_and_notebook_00_is_not():
+    graded = {path.stem for path in (ROOT / "solutions").glob("*.ipynb")
+              if any(cell.metadata.get("nbgrader", {}).get("grade")
+                     for cell in nbformat.read(path, 4).cells)}
+    in_kit = [name for names in ASSIGNMENTS.values() for name in names]
+    assert sorted(in_kit) == sorted(graded) and "00_start_here" not in in_kit
+
+
+def test_config_is_what_nbgrader_reads(kit):
+    config = Config()
+    exec((kit.folder / "nbgrader_config.py").read_text(), {"get_config": lambda: config})
+    assert config.CourseDirectory.course_id == COURSE_ID
+    assert config.Execute.timeout == CELL_TIMEOUT
+    assert config.ClearSolutions.text_stub == "YOUR ANSWER HERE"
+
+
+def test_sources_are_the_solutions_without_outputs_nor_nbval_tags(kit):
+    for name in ASSIGNMENTS["ccd"]:
+        source = nbformat.read(kit.folder / "source" / "ccd" / f"{name}.ipynb", 4)
+        solution = nbformat.read(ROOT / "solutions" / f"{name}.ipynb", 4)
+        assert [c.source for c in source.cells] == [c.source for c in solution.cells]
+        for cell in source.cells:
+            assert "nbval-check-output" not in cell.metadata.get("tags", [])
+            if cell.cell_type == "code":
+                assert cell.outputs == [] and cell.execution_count is None
+
+
+def test_readme_lists_the_points_of_every_graded_cell(kit):
+    readme = (kit.folder / "README.md").read_text()
+    assert "$" not in readme.replace("$$…$$", "")  # every placeholder filled
+    for function, points in POINTS.items():
+        assert f"`check_{function}` | {points} | autograde |" in readme
+    assert f"`answer_1` | {ANSWER_POINTS} | hand (0 when untouched) |" in readme
+
+
+def test_points_table_skips_cells_that_are_not_graded():
+    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("x = 1")])
+    assert points_table({"source/a/n.ipynb": notebook}).count("\n") == 1
+
+
+def submitted(course: Path, *paths: str) -> None:
+    for path in paths:
+        (course / path).parent.mkdir(parents=True, exist_ok=True)
+        (course / path).write_text("{}")
+
+
+def test_not_graded_lists_and_marks_what_autograde_dropped(tmp_path, monkeypatch, capsys):
+    submitted(tmp_path, "submitted/ada/ccd/03_ccd_2d.ipynb", "submitted/bob/ccd/03_ccd_2d.ipynb",
+              "autograded/bob/ccd/03_ccd_2d.ipynb")
+    (tmp_path / "grades.csv").write_text(
+        "assignment,student_id,raw_score,score,max_score\nccd,ada,0.0,0.0,13.0\n"
+        "ccd,bob,11.0,11.0,13.0\n")
+    monkeypatch.chdir(tmp_path)
+    assert main(["grades.csv"]) == 1
+    out = capsys.readouterr().out
+    assert "NOT GRADED: ada, ccd/03_ccd_2d.ipynb" in out and "bob" not in out
+    with (tmp_path / "grades-checked.csv").open(newline="") as file:
+        scores = {row["student_id"]: row["score"] for row in csv.DictReader(file)}
+    assert scores == {"ada": NOT_GRADED, "bob": "11.0"}
+
+
+def test_not_graded_says_when_everything_was_graded(tmp_path, monkeypatch, capsys):
+    submitted(tmp_path, "submitted/bob/ccd/03.ipynb", "autograded/bob/ccd/03.ipynb")
+    monkeypatch.chdir(tmp_path)
+    assert main([]) == 0
+    assert "every submitted notebook was autograded" in capsys.readouterr().out
+
+
+def test_a_check_cell_raises_only_while_nbgrader_validates(monkeypatch, capsys):
+    from ccd.checks import check
+
+    def clock_forward(theta):
+        raise NotImplementedError()
+
+    monkeypatch.delenv(VALIDATING, raising=False)
+    assert not validating() and not check(clock_forward, show=True).passed
+    assert "clock_forward" in capsys.readouterr().out  # shown at once
+    monkeypatch.setitem(os.environ, VALIDATING, "1")
+    with pytest.raises(CheckFailed, match="clock_forward is not implemented yet"):
+        check(clock_forward, show=True)
+    assert not check(clock_forward).passed  # without show, check never raises
