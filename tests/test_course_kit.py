@@ -109,3 +109,30 @@ def test_a_check_cell_raises_only_while_nbgrader_validates(monkeypatch, capsys):
     with pytest.raises(CheckFailed, match="clock_forward is not implemented yet"):
         check(clock_forward, show=True)
     assert not check(clock_forward).passed  # without show, check never raises
+
+
+def test_a_right_step_whose_helper_did_not_compile_keeps_its_points():
+    from ccd.checks import check
+
+    namespace = {"np": __import__("numpy")}
+    exec(
+        "def ccd_step_2d(chain, target, joint):\n"
+        "    pivot = chain.joint(joint)\n"
+        "    alpha = compute_angle_2d(chain.effector - pivot, np.asarray(target) - pivot)\n"
+        "    chain.rotate_around(joint, alpha)\n"
+        "    if joint > 0:\n"
+        "        ccd_step_2d(chain, target, joint - 1)\n", namespace)
+    report = check(namespace["ccd_step_2d"])  # compute_angle_2d was never defined
+    assert report.passed
+    assert "Fix compute_angle_2d first: it is not defined" in report.notes[0]
+
+
+def test_a_wrong_step_whose_helper_is_missing_still_fails_and_says_so():
+    from ccd.checks import check
+
+    namespace = {}
+    exec("def ccd_step_2d(chain, target, joint):\n"
+         "    chain.rotate_around(joint, compute_angle_2d(chain.effector, target) / 2)\n",
+         namespace)
+    report = check(namespace["ccd_step_2d"])
+    assert not report.passed and "then check ccd_step_2d again" in report.notes[0]
