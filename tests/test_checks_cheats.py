@@ -214,3 +214,22 @@ def test_the_points_of_a_chain_are_truly_read_only():
         pass
     np.testing.assert_array_equal(chain.root, [0.0, 0.0])
     assert rotation_matrix_2d(0.0).shape == (2, 2)
+
+
+def test_a_step_whose_helper_loops_for_ever_is_still_checked_within_two_seconds():
+    namespace = {"np": np}
+    exec('''
+def compute_angle_2d(a, b):
+    while True:
+        pass
+
+def ccd_step_2d(chain, target, joint):
+    pivot = chain.joint(joint)
+    chain.rotate_around(joint, compute_angle_2d(chain.effector - pivot, target - pivot))
+    if joint > 0:
+        ccd_step_2d(chain, target, joint - 1)
+''', namespace)
+    started = time.monotonic()
+    report = check(namespace["ccd_step_2d"])
+    assert time.monotonic() - started < 2.5
+    assert not report.passed and "too_slow" in report.hint_codes

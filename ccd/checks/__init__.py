@@ -26,12 +26,12 @@ from __future__ import annotations
 import os
 import traceback
 from collections.abc import Callable
-from dataclasses import replace
 from typing import Any
 
+from ..sandbox import Budget
 from . import angles, clock, kinematics, steps
-from .dependencies import HELPERS, students_helper, with_course_helper
-from .framework import Check, run_check
+from .dependencies import judged_with_course_helper
+from .framework import CHECK_BUDGET, Check, run_check
 from .grading import show as show_report
 from .report import Case, CaseResult, CheckReport, Hint
 from .statuses import INTERNAL_ERROR, NOT_CALLABLE, UNKNOWN_FUNCTION
@@ -85,53 +85,12 @@ def _checked(function: Any) -> CheckReport:
     if name not in CHECKS:
         return CheckReport(str(name), UNKNOWN_FUNCTION, message=_unknown(name))
     try:
-        report = run_check(function, CHECKS[name]())
-        return report if report.passed else _with_course_helper(function, report)
+        budget = Budget(CHECK_BUDGET)  # one budget for every run of this check: within 2 s
+        report = run_check(function, CHECKS[name](), budget)
+        return report if report.passed else judged_with_course_helper(
+            function, report, lambda f, name: run_check(f, CHECKS[name](), budget))
     except Exception as exc:  # a bug of the check must not look like the student's
         return CheckReport(name, INTERNAL_ERROR, message=_internal_error(name, exc))
-
-
-def _with_course_helper(step: Callable, report: CheckReport) -> CheckReport:
-    """A failing step whose own helper fails (or is missing): judged again with the
-    course's helper.
-
-    See :mod:`ccd.checks.dependencies`: one mistake costs one function, not two.
-    """
-    found = students_helper(step)
-    if found is None:
-        missing = _missing_helper(step)
-        return report if missing is None else _judged_again(
-            step, report, missing, "is not defined (its cell has an error, or has not run)")
-    helper_name, helper = found
-    helper_report = run_check(helper, CHECKS[helper_name]())
-    if helper_report.passed:
-        return report  # the helper is right: the mistake is the step's own
-    why = ("is not written yet" if helper_report.status == "not_implemented"
-           else f"fails its own check (check({helper_name}) says why)")
-    return _judged_again(step, report, helper_name, why)
-
-
-def _missing_helper(step: Callable) -> str | None:
-    """The name of the helper `step` calls when the step's namespace has no such function."""
-    name = HELPERS.get(getattr(step, "__name__", ""), ("", None))[0]
-    code, namespace = getattr(step, "__code__", None), getattr(step, "__globals__", None)
-    if not name or code is None or not isinstance(namespace, dict):
-        return None
-    return name if name in code.co_names and not callable(namespace.get(name)) else None
-
-
-def _judged_again(step: Callable, report: CheckReport, helper_name: str,
-                  why: str) -> CheckReport:
-    """`step` judged with the course's `helper_name`: its report, saying what to fix first."""
-    again = run_check(with_course_helper(step), CHECKS[step.__name__]())
-    fix_first = f"Fix {helper_name} first: it {why}"
-    if again.passed:
-        note = (f"Your {step.__name__} is right: with the course's {helper_name} in place of "
-                f"yours it passes every case. {fix_first}; until then your chain will not "
-                "reach the target.")
-        return replace(again, notes=(note, *again.notes))
-    return replace(report, notes=(f"{fix_first}, then check {step.__name__} again.",
-                                  *report.notes))
 
 
 def _name_of(value: Any) -> str:

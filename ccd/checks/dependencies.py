@@ -11,10 +11,15 @@ from __future__ import annotations
 
 import types
 from collections.abc import Callable
+from dataclasses import replace
 
 import numpy as np
 
 from ..geometry import PARALLEL, ZERO_LENGTH
+from .report import CheckReport
+
+Runner = Callable[[Callable, str], CheckReport]
+"""Runs the check of a name on a function."""
 
 
 def course_angle_2d(a, b) -> float:
@@ -88,3 +93,47 @@ def with_course_helper(step: Callable) -> Callable:
     namespace[name] = course
     namespace[step.__name__] = copy
     return copy
+
+
+def judged_with_course_helper(step: Callable, report: CheckReport, run: Runner) -> CheckReport:
+    """A failing step whose own helper fails (or is missing): judged again with the
+    course's helper.
+
+    `run(function, name)` runs the check of `name` on `function` (sharing the time of the
+    first run): one mistake costs one function, not two.
+    """
+    found = students_helper(step)
+    if found is None:
+        missing = _missing_helper(step)
+        return report if missing is None else _judged_again(
+            step, report, run, missing, "is not defined (its cell has an error, or has not run)")
+    helper_name, helper = found
+    helper_report = run(helper, helper_name)
+    if helper_report.passed:
+        return report  # the helper is right: the mistake is the step's own
+    why = ("is not written yet" if helper_report.status == "not_implemented"
+           else f"fails its own check (check({helper_name}) says why)")
+    return _judged_again(step, report, run, helper_name, why)
+
+
+def _missing_helper(step: Callable) -> str | None:
+    """The name of the helper `step` calls when the step's namespace has no such function."""
+    name = HELPERS.get(getattr(step, "__name__", ""), ("", None))[0]
+    code, namespace = getattr(step, "__code__", None), getattr(step, "__globals__", None)
+    if not name or code is None or not isinstance(namespace, dict):
+        return None
+    return name if name in code.co_names and not callable(namespace.get(name)) else None
+
+
+def _judged_again(step: Callable, report: CheckReport, run: Runner, helper_name: str,
+                  why: str) -> CheckReport:
+    """`step` judged with the course's `helper_name`: its report, saying what to fix first."""
+    again = run(with_course_helper(step), step.__name__)
+    fix_first = f"Fix {helper_name} first: it {why}"
+    if again.passed:
+        note = (f"Your {step.__name__} is right: with the course's {helper_name} in place of "
+                f"yours it passes every case. {fix_first}; until then your chain will not "
+                "reach the target.")
+        return replace(again, notes=(note, *again.notes))
+    return replace(report, notes=(f"{fix_first}, then check {step.__name__} again.",
+                                  *report.notes))
