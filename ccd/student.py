@@ -71,7 +71,11 @@ def functions_from(notebook: str, *names: str) -> dict[str, Callable]:
     """Your functions `names`, as defined in another notebook of the course (as saved).
 
     Runs the cells of `notebook` that only import modules, then the cells that
-    define one of `names`, in a fresh namespace: nothing else of that notebook runs.
+    define one of `names`, in a fresh namespace and in the guard: nothing else of that
+    notebook runs. Never raises because of that notebook: a function it cannot give (the
+    file is missing, the function is not written, its cell has an error) is replaced by a
+    stand-in with the same name that says so when it is called, so ``try_it`` shows a calm
+    status instead of a traceback.
 
     Parameters
     ----------
@@ -80,37 +84,71 @@ def functions_from(notebook: str, *names: str) -> dict[str, Callable]:
     names : str
         The functions wanted, e.g. ``"compute_angle_2d", "ccd_step_2d"``.
 
-    Raises
-    ------
-    FileNotFoundError, LookupError
-        When the notebook is missing, or does not define one of `names`.
+    Examples
+    --------
+    >>> step = functions_from("no_such_notebook.ipynb", "ccd_step_2d")["ccd_step_2d"]
+    >>> try_it(step)
+    ✘ ccd_step_2d raised LookupError: no_such_notebook.ipynb was not found next to this \
+notebook: save that notebook in this folder, then run this cell again.
     """
+    try:
+        sources = _code_cells(notebook)
+    except (OSError, ValueError) as error:
+        problem = (f"{os.path.basename(notebook)} was not found next to this notebook: save "
+                   "that notebook in this folder, then run this cell again."
+                   if isinstance(error, FileNotFoundError) else
+                   f"{os.path.basename(notebook)} could not be read ({type(error).__name__})")
+        return {n: _stand_in(n, problem) for n in names}
+    namespace: dict[str, Any] = {}
+    problems = [_run_cell(text, f"{os.path.basename(notebook)}, cell {k + 1}", namespace)
+                for k, text in _wanted_cells(sources, names)]
+    problem = next((p for p in problems if p), "")
+    return {n: namespace[n] if callable(namespace.get(n)) else _stand_in(
+        n, problem or f"{n} is not written in {os.path.basename(notebook)} yet: write it "
+        "there, save that notebook, then run this cell again.", not_written=not problem)
+        for n in names}
+
+
+def _code_cells(notebook: str) -> list[str]:
     with warnings.catch_warnings():  # an older notebook's missing cell ids: not the student's
         warnings.simplefilter("ignore")
         cells = nbformat.read(notebook, as_version=4).cells
-    sources = [cell.source for cell in cells if cell.cell_type == "code"]
+    return [cell.source for cell in cells if cell.cell_type == "code"]
+
+
+def _wanted_cells(sources: list[str], names: tuple[str, ...]) -> list[tuple[int, str]]:
+    """The cells that only import, then those that define one of `names` (index, text)."""
     wanted = [(k, text) for k, text in enumerate(sources)
               if any(re.search(rf"^def {n}\(", text, re.M) for n in names)]
     imports = [(k, text) for k, text in enumerate(sources) if text.strip() and all(
         line.startswith(("import ", "from ")) or not line.strip() for line in text.splitlines())]
-    namespace: dict[str, Any] = {}
-    for k, text in imports + wanted:
-        _run_cell(text, f"{os.path.basename(notebook)}, cell {k + 1}", namespace)
-    missing = [n for n in names if not callable(namespace.get(n))]
-    if missing:
-        raise LookupError(f"{notebook} does not define {', '.join(missing)}")
-    return {n: namespace[n] for n in names}
+    return imports + wanted
+
+
+def _stand_in(name: str, problem: str, not_written: bool = False) -> Callable:
+    """A function called `name` that raises `problem` (as not written, if so)."""
+    kind = NotImplementedError if not_written else LookupError
+
+    def stand_in(*args, **kwargs):
+        raise kind(problem)
+
+    stand_in.__code__ = stand_in.__code__.replace(co_name=name)  # tracebacks name it so
+    stand_in.__name__ = stand_in.__qualname__ = name
+    return stand_in
 
 
 CELL_LIMIT = 10.0
 """Seconds one cell of another notebook may take (imports included)."""
 
 
-def _run_cell(source: str, name: str, namespace: dict) -> None:
-    """Run a cell of another notebook in the guard; its error is raised as a LookupError."""
-    outcome = call_student(exec, _compiled(source, name), namespace, limit=CELL_LIMIT)
-    if not outcome.ok:
-        raise LookupError(f"{name} could not run: {outcome.error.summary}")
+def _run_cell(source: str, name: str, namespace: dict) -> str:
+    """Run a cell of another notebook in the guard; "" or what went wrong, in one line."""
+    outcome = call_student(_execute, source, name, namespace, limit=CELL_LIMIT)
+    return "" if outcome.ok else f"{name} could not run: {outcome.error.summary}"
+
+
+def _execute(source: str, name: str, namespace: dict) -> None:
+    exec(_compiled(source, name), namespace)
 
 
 def _compiled(source: str, name: str):

@@ -1,7 +1,6 @@
 import json
 
 import numpy as np
-import pytest
 
 from ccd.chain import Chain
 from ccd.student import call_student, functions_from, try_it
@@ -68,8 +67,24 @@ def test_functions_from_runs_imports_and_definitions_only(tmp_path):
 def test_functions_from_says_what_is_missing(tmp_path):
     notebook = tmp_path / "other.ipynb"
     write_notebook(notebook, ["x = 1"])
-    with pytest.raises(LookupError, match="does not define ccd_step_2d"):
-        functions_from(str(notebook), "ccd_step_2d")
+    step = functions_from(str(notebook), "ccd_step_2d")["ccd_step_2d"]
+    status = try_it(step)
+    assert status.calm and "ccd_step_2d is not written in other.ipynb yet" in status.text
+
+
+def test_functions_from_reports_a_broken_cell_calmly(tmp_path):
+    notebook = tmp_path / "other.ipynb"
+    write_notebook(notebook, ["import numpy as np", "def ccd_step_2d(chain, target, joint):\n"
+                              "    return (", "def compute_angle_2d(a, b):\n    while True: pass"])
+    found = functions_from(str(notebook), "ccd_step_2d", "compute_angle_2d")
+    status = try_it(found["ccd_step_2d"])
+    assert not status.calm and "cell 2 could not run" in status.text
+    assert "SyntaxError" in status.text
+
+
+def test_functions_from_a_missing_notebook_says_where_it_should_be(tmp_path):
+    step = functions_from(str(tmp_path / "03_ccd_2d.ipynb"), "ccd_step_2d")["ccd_step_2d"]
+    assert "03_ccd_2d.ipynb was not found next to this notebook" in try_it(step).text
 
 
 def test_an_error_in_a_function_from_another_notebook_shows_that_notebooks_line(tmp_path):
