@@ -27,7 +27,7 @@ from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
-from . import angles, clock, kinematics, steps
+from . import angles, clock, kinematics, limits, steps
 from .dependencies import students_helper, with_course_helper
 from .framework import Check, run_check
 from .report import Case, CaseResult, CheckReport, Hint
@@ -43,6 +43,7 @@ CHECKS: dict[str, Callable[[], Check]] = {
     "ccd_step_2d": steps.step_check_2d,
     "compute_rotation_3d": angles.rotation_check,
     "ccd_step_3d": steps.step_check_3d,
+    "ccd_step_2d_limited": limits.limits_check,
 }
 """The functions of the contract, by name, and how to build their check."""
 

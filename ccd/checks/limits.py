@@ -1,0 +1,327 @@
+"""The check of ``ccd_step_2d_limited(chain, target, joint, lower, upper)`` (notebook 05).
+
+The student's step runs on a :class:`~ccd.recording.RecordingChain`; its rotations are
+replayed from the case's own points on a chain of the check's own
+(:func:`~ccd.recording.replayed`). For each turn about q_i the check recomputes, on that
+replayed geometry, the angle α that turns q_i p_e onto q_i p_t and the relative angle θ_i,
+and asks the property of the contract: the turn is ``clip(θ_i + α, lower[i], upper[i]) − θ_i``
+(up to a whole turn), so that θ_i stays within its limits. The joints turn q_joint, …, q_0
+once each, in this order; a joint may be skipped only when its limited turn is 0.
+
+A wrong turn is matched against the typical mistakes, each a hint with a stable code:
+``limits_ignored`` (the turn is α), ``limits_on_alpha`` (clip(α, lower, upper)),
+``absolute_direction`` (the limits applied to the direction of bar c_i from Ox),
+``wrong_index`` (the limits or the angle of another joint), ``degrees`` and ``root_skipped``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..chain import Chain
+from ..recording import RecordingChain, Rotation, replayed
+from .dependencies import course_angle_2d
+from .formatting import fmt_list, fmt_number, fmt_points, fmt_vector
+from .framework import Check, Verdict
+from .judging import TOLERANCE
+from .report import Case, Hint
+from .steps import MOVED_OUTSIDE, TARGET_CHANGED
+
+SEED = 2005
+NAME = "ccd_step_2d_limited"
+TURN_TOLERANCE = 1e-6
+"""How far a turn may be from the limited turn (radians, up to a whole turn)."""
+
+HINTS = {
+    "limits_ignored": "q_{i} turned by the whole angle α, past its limits: cut the turn so "
+                      "that θ_{i} stays in [lower[{i}], upper[{i}]]: "
+                      "np.clip(theta + alpha, lower[i], upper[i]) - theta.",
+    "limits_on_alpha": "Your limits cut the rotation α itself (np.clip(alpha, lower[i], "
+                       "upper[i])); they bound the angle θ_{i} of the joint after the turn: "
+                       "clip θ_{i} + α, then turn by the difference with θ_{i}.",
+    "absolute_direction": "Your limits were applied to the direction of bar c_{i} measured "
+                          "from Ox (θ_0 + … + θ_{i}); they bound the relative angle θ_{i} = "
+                          "chain.thetas[{i}], measured from bar c_{i_1}.",
+    "wrong_index": "At q_{i} you used the limits or the angle of another joint: use "
+                   "chain.thetas[i], lower[i] and upper[i] with the same i as the joint turned.",
+    "degrees": "Angles and limits are in radians (chain.thetas, lower, upper, "
+               "chain.rotate_around): no conversion to degrees is needed.",
+    "wrong_turn": "q_{i} did not turn by clip(θ_{i} + α, lower[{i}], upper[{i}]) − θ_{i}, where "
+                  "α turns q_{i} p_e toward q_{i} p_t and θ_{i} = chain.thetas[{i}] before the "
+                  "turn (see what your step did).",
+    "limits_changed": "Your step wrote into lower or upper: leave the limits as they are.",
+}
+
+
+def _hint(code: str, i: int = 0) -> Hint:
+    text = HINTS[code].replace("{i_1}", str(i - 1)).replace("{i}", str(i))
+    return Hint(code, text)
+
+
+# ------------------------------------------------------------------ the turn asked for
+@dataclass(frozen=True)
+class Turn:
+    """What the check recomputes before a turn about q_i: α, θ_i, and the limited turn."""
+
+    joint: int
+    alpha: float
+    thetas: tuple[float, ...]
+    direction: float
+    limited: float
+
+    @property
+    def theta(self) -> float:
+        """θ_i before the turn."""
+        return self.thetas[self.joint]
+
+
+def limited_turn(points, target, i: int, lower, upper) -> Turn:
+    """α, θ_i and the turn ``clip(θ_i + α, lower[i], upper[i]) − θ_i`` about q_i.
+
+    Examples
+    --------
+    >>> turn = limited_turn([[0, 0], [1, 0], [2, 0]], [1.0, 1.0], 1, [-1, -0.5], [1, 0.5])
+    >>> round(turn.alpha, 6), turn.theta, turn.limited
+    (1.570796, 0.0, 0.5)
+    """
+    points, target = np.asarray(points, dtype=float), np.asarray(target, dtype=float)
+    chain = Chain.from_points(points)
+    thetas = tuple(float(t) for t in chain.thetas)
+    alpha = course_angle_2d(points[-1] - points[i], target - points[i])
+    limited = float(np.clip(thetas[i] + alpha, lower[i], upper[i]) - thetas[i])
+    return Turn(i, alpha, thetas, float(np.sum(thetas[: i + 1])), limited)
+
+
+def same_turn(a: float, b: float, tolerance: float = TURN_TOLERANCE) -> bool:
+    """True when turning by `a` and by `b` is the same rotation (up to a whole turn).
+
+    Examples
+    --------
+    >>> same_turn(0.5, 0.5 + 2 * math.pi), same_turn(0.5, -0.5)
+    (True, False)
+    """
+    return abs(math.remainder(a - b, 2 * math.pi)) <= tolerance
+
+
+def allowed_turns(turn: Turn, lower, upper) -> list[float]:
+    """The right turns: the limited one, and for α = ±π (opposite vectors) both signs."""
+    turns = [turn.limited]
+    if abs(abs(turn.alpha) - math.pi) < 1e-9:
+        turns.append(float(np.clip(turn.theta - turn.alpha, lower[turn.joint],
+                                   upper[turn.joint]) - turn.theta))
+    return turns
+
+
+# ------------------------------------------------------------------ the mistakes
+def _mistakes(turn: Turn, lower, upper) -> list[tuple[str, Callable[[float], bool]]]:
+    """(code, does the student's angle match this mistake?) for one turn, in order."""
+    i, alpha, theta, phi = turn.joint, turn.alpha, turn.theta, turn.direction
+    lo, hi, n = lower[i], upper[i], len(lower)
+
+    def others(angle: float) -> bool:
+        thetas = turn.thetas
+        return any(same_turn(angle, c) for j in range(-1, n) if j % n != i for c in (
+            np.clip(theta + alpha, lower[j], upper[j]) - theta,
+            np.clip(thetas[j] + alpha, lo, hi) - thetas[j],
+            np.clip(thetas[j] + alpha, lower[j], upper[j]) - thetas[j]))
+
+    def degrees(angle: float) -> bool:
+        return any(same_turn(angle, c, 1e-4) for c in (
+            math.degrees(turn.limited), math.degrees(alpha),
+            np.clip(theta + alpha, math.radians(lo), math.radians(hi)) - theta,
+            np.clip(math.degrees(theta + alpha), lo, hi) - math.degrees(theta)))
+
+    return [("limits_ignored", lambda a: same_turn(a, alpha)),
+            ("limits_on_alpha", lambda a: same_turn(a, np.clip(alpha, lo, hi))),
+            ("absolute_direction", lambda a: same_turn(a, np.clip(phi + alpha, lo, hi) - phi)),
+            ("wrong_index", others), ("degrees", degrees)]
+
+
+def turn_hint(rotation: Rotation, target, lower, upper) -> Hint | None:
+    """The mistake of one recorded turn (replayed geometry), or None when it is right."""
+    turn = limited_turn(rotation.before, target, rotation.joint, lower, upper)
+    if any(same_turn(rotation.angle, t) for t in allowed_turns(turn, lower, upper)):
+        return None
+    for code, matches in _mistakes(turn, lower, upper):
+        if matches(rotation.angle):
+            return _hint(code, turn.joint)
+    return _hint("wrong_turn", turn.joint)
+
+
+# ------------------------------------------------------------------ the order of the turns
+@dataclass(frozen=True)
+class Walk:
+    """The recorded turns matched with the sweep q_joint, …, q_0."""
+
+    matched: tuple[Rotation, ...]
+    missing: tuple[int, ...]
+    extra: tuple[Rotation, ...]
+
+
+def walk(start, rotations: list[Rotation], target, joint: int, lower, upper) -> Walk:
+    """Match the turns with q_joint, …, q_0; a joint whose limited turn is 0 may be missing."""
+    matched, missing, points, k = [], [], np.asarray(start, dtype=float), 0
+    for j in range(joint, -1, -1):
+        if k < len(rotations) and rotations[k].joint == j:
+            matched.append(rotations[k])
+            points, k = rotations[k].after, k + 1
+        elif not any(same_turn(0.0, t) for t in allowed_turns(
+                limited_turn(points, target, j, lower, upper), lower, upper)):
+            missing.append(j)
+    return Walk(tuple(matched), tuple(missing), tuple(rotations[k:]))
+
+
+def order_hint(found: Walk, turned: list[int], joint: int) -> Hint | None:
+    """The hint for turns in the wrong order, or None when the order is right."""
+    if not found.missing and not found.extra:
+        return None
+    wanted = ", ".join(f"q_{j}" for j in range(joint, -1, -1))
+    mine = ", ".join(f"q_{j}" for j in turned) or "nothing"
+    if not turned:
+        return Hint("nothing_turned", f"Your step turned no joint: turn {wanted}, in this "
+                    "order, with chain.rotate_around.")
+    if max(turned) > joint:
+        return Hint("joint_ignored", f"Your step started at q_{max(turned)}, but joint = "
+                    f"{joint}: start at the joint you are given.")
+    if found.missing == (0,) and not found.extra:
+        return Hint("root_skipped", "The root q_0 never turned (the session's test 'if i > 1' "
+                    "stops one joint too early): go on down to q_0 included.")
+    if joint > 0 and turned == list(range(joint + 1)):
+        return Hint("from_root", f"Your step went from the root up ({mine}): CCD goes from the "
+                    f"joint next to the effector down to the root ({wanted}).")
+    return Hint("wrong_order", f"Your step turned {mine}; it should turn {wanted}, in this "
+                "order, each once (a joint whose limited turn is 0 may be left out).")
+
+
+# ------------------------------------------------------------------ the judge
+def _judge(case: Case, args: tuple, value) -> Verdict:
+    """Judge the step on the case's own inputs and on geometry replayed here."""
+    chain, given_target, joint, given_lower, given_upper = args
+    start, target, _, lower, upper = (np.array(x, dtype=float) if k != 2 else x
+                                      for k, x in enumerate(case.inputs))
+    rotations = replayed(start, _records(chain))
+    end = rotations[-1].after if rotations else start
+    tampered = rotations is None or not _same_points(_final_points(chain), end)
+    rotations = rotations or []
+    found = walk(start, rotations, target, joint, lower, upper)
+    hints = [order_hint(found, [r.joint for r in rotations], joint)]
+    hints += [turn_hint(r, target, lower, upper) for r in found.matched]
+    hints += [MOVED_OUTSIDE] if tampered else []
+    hints += [] if _unchanged(given_target, target) else [TARGET_CHANGED]
+    hints += [] if _unchanged(given_lower, lower) and _unchanged(given_upper, upper) else [
+        _hint("limits_changed")]
+    unique = {h.code: h for h in reversed([h for h in hints if h is not None])}
+    return Verdict(_describe(rotations, start, target), tuple(unique.values())[::-1],
+                   detail=tuple(r.joint for r in rotations))
+
+
+def _records(chain) -> list:
+    if type(chain) is not RecordingChain:
+        return []
+    records = chain.__dict__.get("rotations")
+    return list(records)[:1000] if type(records) is list else []
+
+
+def _final_points(chain) -> np.ndarray | None:
+    points = chain.__dict__.get("_points") if type(chain) is RecordingChain else None
+    return np.array(points, dtype=float) if type(points) is np.ndarray else None
+
+
+def _same_points(points, wanted) -> bool:
+    return points is not None and points.shape == wanted.shape and bool(
+        np.all(np.abs(points - wanted) <= 1e-9 * (1 + np.abs(wanted))))
+
+
+def _unchanged(given, wanted) -> bool:
+    return type(given) is np.ndarray and given.shape == wanted.shape and bool(
+        np.array_equal(given, wanted))
+
+
+def _describe(rotations: list[Rotation], start, target, shown: int = 5) -> str:
+    if not rotations:
+        return "no joint turned"
+    turns = ", ".join(_describe_turn(r) for r in rotations[:shown])
+    more = f", … ({len(rotations)} turns in all)" if len(rotations) > shown else ""
+    before = float(np.linalg.norm(start[-1] - target))
+    after = float(np.linalg.norm(rotations[-1].after[-1] - target))
+    return f"turned {turns}{more}; |p_e p_t|: {fmt_number(before, 3)} → {fmt_number(after, 3)}"
+
+
+def _describe_turn(r: Rotation) -> str:
+    theta = Chain.from_points(r.after).thetas[r.joint]
+    return f"q_{r.joint} by {fmt_number(r.angle, 3)} (θ_{r.joint} then {fmt_number(theta, 3)})"
+
+
+def _expected(case: Case) -> str:
+    joint = case.inputs[2]
+    order = ", ".join(f"q_{i}" for i in range(joint, -1, -1))
+    return (f"{order} turned once each, in this order; each q_i by clip(θ_i + α, lower[i], "
+            "upper[i]) − θ_i, α turning q_i p_e toward q_i p_t")
+
+
+def _prepare(case: Case) -> tuple:
+    points, target, joint, lower, upper = case.inputs
+    return (RecordingChain(np.array(points)), np.array(target), joint, np.array(lower),
+            np.array(upper))
+
+
+# ------------------------------------------------------------------ the cases
+def limits_case(points, target, joint: int, lower, upper, note: str) -> Case:
+    """A case: the chain through `points` (within its limits), the target, the joint, limits."""
+    points = tuple(tuple(float(x) for x in p) for p in np.round(points, 3))
+    lower, upper = (tuple(float(x) for x in np.round(v, 4)) for v in (lower, upper))
+    call = (f"{NAME}(Chain.from_points({fmt_points(points)}), target={fmt_vector(target)}, "
+            f"joint={joint}, lower=np.array({fmt_list(lower)}), "
+            f"upper=np.array({fmt_list(upper)}))")
+    return Case(call, (points, tuple(float(x) for x in target), int(joint), lower, upper), note)
+
+
+def _course_cases() -> list[Case]:
+    straight, quarter = [[0, 0], [1, 0], [2, 0], [3, 0]], np.full(3, np.pi / 4)
+    bent = Chain.from_angles([1.0, 0.8, 0.6], [0.3, 0.5, 0.4]).points
+    one_side = ([0.1, 0.2, 0.0], [1.2, 1.0, 0.8])
+    return [
+        limits_case(straight, (1.5, 1.5), 2, -quarter, quarter,
+                    "a straight chain of 3 bars, each joint within ±π/4"),
+        limits_case(straight, (1.5, 1.5), 2, [-3.0] * 3, [3.0] * 3,
+                    "limits too wide to cut any turn: the step of ccd_step_2d"),
+        limits_case(straight, (-2.0, 0.5), 2, [-1.5] * 3, [1.5] * 3,
+                    "a target behind the root: the limits stop the chain folding"),
+        limits_case(straight, (1.0, 1.8), 2, [-1.0, 0.0, -1.0], [1.0, 0.0, 1.0],
+                    "q_1 locked (lower[1] = upper[1] = 0)"),
+        limits_case(bent, (1.0, -1.5), 2, *one_side, "limits on one side: it bends left only"),
+        limits_case(bent, (-0.5, 1.5), 1, *one_side, "joint = 1: only q_1 and q_0 turn"),
+        limits_case(straight, (0.0, 2.5), 2, [-0.3, -2.0, -2.0], [0.3, 2.0, 2.0],
+                    "the root q_0 within ±0.3: it stops at its limit"),
+        limits_case(straight, (1.0, 0.0), 2, -quarter, quarter, "the target on the joint q_1"),
+        limits_case(straight, (3.0, 0.0), 2, -quarter, quarter, "the target already reached"),
+    ]
+
+
+def _random_case(rng: np.random.Generator, k: int) -> Case:
+    n = int(rng.integers(2, 6))
+    lower, upper = -rng.uniform(0.1, 2.8, n), rng.uniform(0.1, 2.8, n)
+    thetas = rng.uniform(lower + 0.05, upper - 0.05)
+    points = Chain.from_angles(rng.uniform(0.4, 1.5, n), thetas).points
+    target = (rng.uniform(-1.2, 1.2, 2) * points.shape[0] * 0.7).round(2)
+    joint = n - 1 if k % 4 else int(rng.integers(0, n - 1))
+    return limits_case(points, target, joint, lower, upper, "random")
+
+
+def limits_cases() -> list[Case]:
+    """The course's cases, then seeded random chains, limits and targets."""
+    rng = np.random.default_rng(SEED)
+    return _course_cases() + [_random_case(rng, k) for k in range(24)]
+
+
+def limits_check() -> Check:
+    """The check of ``ccd_step_2d_limited(chain, target, joint, lower, upper)``."""
+    return Check(limits_cases(), _expected, _judge, prepare=_prepare)
+
+
+__all__ = ["HINTS", "Turn", "Walk", "allowed_turns", "limited_turn", "limits_cases",
+           "limits_check", "order_hint", "same_turn", "turn_hint", "walk", "TOLERANCE"]
