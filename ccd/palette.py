@@ -56,6 +56,9 @@ class Palette:
     axis_x: str = "#c62828"
     axis_y: str = "#2e7d32"
     axis_z: str = "#1565c0"
+    fabrik: str = "#d9822b"
+    dls: str = "#8e44ad"
+    limit: str = "#e0a526"
     text_size: float = 15.0
     small_text: float = 12.0
     bar_width: float = 5.0

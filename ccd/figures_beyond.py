@@ -1,0 +1,285 @@
+"""The figures of notebook 05, "Beyond the session": how fast and where CCD converges,
+joint limits, and CCD next to FABRIK and damped least squares.
+
+Each function returns a :class:`~ccd.drawing.CourseFigure` built without pyplot. The
+student's steps run through :mod:`ccd.beyond` (the one guarded call); when a step is not
+written yet or fails, the figure shows the sentence saying so instead of its curves.
+
+Examples
+--------
+>>> def ccd_step_2d(chain, target, joint):
+...     raise NotImplementedError()
+>>> fig = convergence_figure(ccd_step_2d)
+>>> "not implemented yet" in fig.axes[1].texts[0].get_text()
+True
+"""
+
+from __future__ import annotations
+
+import textwrap
+from collections.abc import Callable, Sequence
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.colors import LogNorm
+from matplotlib.patches import Circle, Wedge
+
+from .beyond import FLOOR, rival_distances, rival_poses, start_chain, student_sweeps
+from .chain import Chain
+from .drawing import (
+    EXTRA_COLOURS,
+    CourseFigure,
+    draw_chain,
+    draw_target,
+    draw_workspace,
+    tidy_axes,
+    workspace_radii,
+)
+from .palette import PALETTE
+from .solvers import batch_ccd, distance_map, two_bar_solutions
+
+LENGTHS = (1.0, 0.8, 0.6, 0.4)
+"""The chain of notebook 03's live scene (reach 2.8)."""
+TARGETS = {"reachable": (1.2, 1.0), "near the edge": (-1.0, 2.55), "out of reach": (3.0, 1.5)}
+"""Three targets of item 1: well inside, at 0.98 of the reach, beyond it."""
+MAP_LENGTHS = (1.2, 0.6, 0.3)
+"""A chain with a hole: bar c_0 is longer than the others together (radius 0.3)."""
+TARGET_COLOURS = (PALETTE.bar, EXTRA_COLOURS["pose_2"], PALETTE.target)
+SOLVER_COLOURS = {"ccd": PALETTE.bar, "fabrik": PALETTE.fabrik, "dls": PALETTE.dls}
+SOLVER_NAMES = {"ccd": "CCD (your step)", "fabrik": "FABRIK", "dls": "damped least squares"}
+MAP_COLOURS = "viridis"
+
+
+# ---------------------------------------------------------------- shared pieces
+def show_message(ax: Axes, message: str) -> None:
+    """Write `message` in the middle of `ax` instead of a plot."""
+    ax.set_axis_off()
+    ax.text(0.5, 0.5, textwrap.fill(message, 44), transform=ax.transAxes, ha="center",
+            va="center", fontsize=PALETTE.small_text + 1, color=PALETTE.calm,
+            bbox=dict(boxstyle="round", facecolor=EXTRA_COLOURS["message_paper"],
+                      edgecolor=PALETTE.calm))
+
+
+def curve_axes(ax: Axes, ylabel: str = r"$|p_e\,p_t|$", xlabel: str = "sweeps") -> None:
+    """A log-scale axis of distances per sweep (or iteration)."""
+    ax.set_yscale("log")
+    ax.set_ylim(FLOOR / 10, 10)
+    ax.set_xlabel(xlabel, fontsize=PALETTE.small_text + 1)
+    ax.set_ylabel(ylabel, fontsize=PALETTE.small_text + 1)
+    ax.grid(True, color=PALETTE.grid, which="major")
+    ax.tick_params(labelsize=PALETTE.small_text)
+
+
+def plot_curve(ax: Axes, distances, colour: str, label: str, style: str = "-") -> None:
+    """Distances per sweep, 0 drawn at the floor of the log scale."""
+    distances = np.maximum(np.asarray(distances, dtype=float), FLOOR)
+    ax.plot(np.arange(distances.size), distances, style, color=colour, lw=2.2, marker="o",
+            ms=3.5, label=label)
+
+
+def draw_workspace_edges(ax: Axes, lengths) -> None:
+    """Figure 5's workspace as its edges only: the circles of radius Σ l_i (and the hole)."""
+    radii = workspace_radii(lengths)
+    for radius in (radii.outer, radii.inner):
+        if radius > 1e-12:
+            ax.add_patch(Circle((0, 0), radius, fill=False, ec=PALETTE.paper, lw=3, zorder=4))
+            ax.add_patch(Circle((0, 0), radius, fill=False, ec=PALETTE.workspace_edge, lw=1.8,
+                                ls="--", zorder=4))
+
+
+def _targets_panel(ax: Axes, lengths, targets: dict) -> None:
+    draw_workspace(ax, lengths, label="reachable workspace")
+    draw_chain(ax, start_chain(lengths).points, labels=False)
+    for (name, target), colour in zip(targets.items(), TARGET_COLOURS, strict=False):
+        draw_target(ax, target, label="")
+        ax.annotate(name, target, xytext=(0, 14), textcoords="offset points", ha="center",
+                    color=colour, fontsize=PALETTE.small_text)
+    reach = workspace_radii(lengths).outer + 0.5
+    tidy_axes(ax, [(-reach, -reach), (reach, reach)], margin=0.0)
+    ax.set_title("the start: a straight chain", fontsize=PALETTE.small_text + 1)
+
+
+# ---------------------------------------------------------------- item 1
+def convergence_figure(step: Callable, lengths: Sequence[float] = LENGTHS,
+                       targets: dict | None = None, sweeps: int = 25) -> CourseFigure:
+    """|p_e p_t| after each sweep of the student's ``ccd_step_2d``, three targets, log scale."""
+    targets = TARGETS if targets is None else targets
+    fig = CourseFigure(figsize=(12, 5), layout="constrained")
+    left, right = fig.subplots(1, 2, width_ratios=(1, 1.5))
+    _targets_panel(left, lengths, targets)
+    runs = [student_sweeps(step, lengths, t, sweeps) for t in targets.values()]
+    failed = next((run.problem for run in runs if not run.ok), "")
+    if failed:
+        show_message(right, failed)
+        return fig
+    curve_axes(right)
+    reach = workspace_radii(lengths).outer
+    for (name, target), run, colour in zip(targets.items(), runs, TARGET_COLOURS, strict=False):
+        plot_curve(right, run.distances, colour, name)
+        gap = float(np.hypot(*target)) - reach
+        if gap > 0:
+            right.axhline(gap, color=colour, ls=":", lw=1.5)
+            right.annotate(r"$|q_0\,t| - \Sigma\,l_i$", (sweeps, gap), xytext=(-4, 6),
+                           textcoords="offset points", ha="right", color=colour,
+                           fontsize=PALETTE.small_text)
+    right.legend(fontsize=PALETTE.small_text, frameon=False, loc="lower left")
+    right.set_title("your ccd_step_2d, one sweep per frame", fontsize=PALETTE.small_text + 1)
+    return fig
+
+
+def sweep_order_figure(lengths: Sequence[float] = LENGTHS, targets: dict | None = None,
+                       sweeps: int = 25) -> CourseFigure:
+    """The session's order (q_{n−1} → q_0) against root first (q_0 → q_{n−1}), batch CCD."""
+    targets = TARGETS if targets is None else targets
+    fig = CourseFigure(figsize=(8, 5), layout="constrained")
+    ax = fig.subplots()
+    curve_axes(ax)
+    points = np.array(list(targets.values()), dtype=float)
+    for order, style, words in (("effector_to_root", "-", "effector → root"),
+                                ("root_to_effector", "--", "root → effector")):
+        result = batch_ccd(lengths, np.zeros(len(lengths)), points, sweeps, order)
+        for (name, _), distances, colour in zip(targets.items(), result.distances,
+                                                 TARGET_COLOURS, strict=False):
+            plot_curve(ax, distances, colour, f"{name}, {words}", style)
+    ax.legend(fontsize=PALETTE.small_text - 1, frameon=False, loc="lower left", ncols=2)
+    ax.set_title("the order of the joints in a sweep", fontsize=PALETTE.small_text + 1)
+    return fig
+
+
+# ---------------------------------------------------------------- item 2
+def distance_map_figure(lengths: Sequence[float] = MAP_LENGTHS, sweeps: Sequence[int] = (3, 30),
+                        resolution: int = 161) -> CourseFigure:
+    """The plane coloured by |p_e p_t| left after k sweeps (batch CCD from the straight chain)."""
+    fig = CourseFigure(figsize=(6 * len(sweeps) + 1, 5.6), layout="constrained")
+    axes = np.atleast_1d(fig.subplots(1, len(sweeps)))
+    extent = workspace_radii(lengths).outer + 0.4
+    xs = ys = np.linspace(-extent, extent, resolution)
+    grid = distance_map(lengths, np.zeros(len(lengths)), xs, ys, max(sweeps))
+    norm = LogNorm(vmin=1e-6, vmax=max(float(grid.history[..., 0].max()), 1.0))
+    for ax, k in zip(axes, sweeps, strict=True):
+        image = ax.imshow(np.maximum(grid.history[..., k], 1e-6), origin="lower", norm=norm,
+                          extent=(-extent, extent, -extent, extent), cmap=MAP_COLOURS, zorder=0)
+        draw_workspace_edges(ax, lengths)
+        draw_chain(ax, start_chain(lengths).points, labels=False)
+        ax.set_xlim(-extent, extent)
+        ax.set_ylim(-extent, extent)
+        ax.set_xticks([])
+        ax.set_yticks([])
+        ax.set_title(f"after {k} sweeps", fontsize=PALETTE.small_text + 1)
+    bar = fig.colorbar(image, ax=list(axes), shrink=0.9)
+    bar.set_label(r"$|p_e\,p_t|$ left (log scale)", fontsize=PALETTE.small_text + 1)
+    return fig
+
+
+# ---------------------------------------------------------------- item 4
+def rivals_figure(step: Callable, lengths: Sequence[float] = LENGTHS,
+                  targets: dict | None = None, iterations: int = 25) -> CourseFigure:
+    """The convergence curves of item 1 for CCD (the student's), FABRIK and DLS."""
+    targets = TARGETS if targets is None else targets
+    fig = CourseFigure(figsize=(13, 4.6), layout="constrained")
+    axes = fig.subplots(1, len(targets), sharey=True)
+    for ax, (name, target) in zip(axes, targets.items(), strict=True):
+        run = student_sweeps(step, lengths, target, iterations)
+        if not run.ok:
+            show_message(ax, run.problem)
+            continue
+        curve_axes(ax, xlabel="iterations")
+        curves = {"ccd": run.distances, **rival_distances(lengths, target, iterations)}
+        for solver, distances in curves.items():
+            plot_curve(ax, distances, SOLVER_COLOURS[solver], SOLVER_NAMES[solver])
+        ax.set_title(f"target {name}", fontsize=PALETTE.small_text + 1)
+    drawn = [ax for ax in axes if ax.lines]
+    if drawn:
+        drawn[0].legend(fontsize=PALETTE.small_text, frameon=False, loc="lower left")
+    fig.suptitle("one iteration: a CCD sweep, a FABRIK pass (backward, forward), a DLS step",
+                 fontsize=PALETTE.small_text + 1)
+    return fig
+
+
+def shapes_figure(step: Callable, lengths: Sequence[float] = (0.6,) * 6,
+                  target: Sequence[float] = (0.6, 1.9), iterations: int = 40) -> CourseFigure:
+    """The pose each solver leaves, from the same straight chain, on the same target."""
+    fig = CourseFigure(figsize=(13, 4.8), layout="constrained")
+    axes = fig.subplots(1, 3)
+    run = student_sweeps(step, lengths, target, iterations)
+    poses = {"ccd": run.points, **rival_poses(lengths, target, iterations)}
+    reach = float(np.sum(lengths))
+    for ax, (solver, points) in zip(axes, poses.items(), strict=True):
+        if solver == "ccd" and not run.ok:
+            show_message(ax, run.problem)
+            continue
+        draw_chain(ax, start_chain(lengths).points, ghost=True)
+        draw_chain(ax, points, target, labels=False, color=SOLVER_COLOURS[solver])
+        bends = np.degrees(np.abs(Chain.from_points(points).thetas[1:]))
+        ax.set_title(f"{SOLVER_NAMES[solver]}\nbends: " + " ".join(f"{b:.0f}°" for b in bends),
+                     fontsize=PALETTE.small_text + 1, color=SOLVER_COLOURS[solver])
+        tidy_axes(ax, [(-0.4, -0.6), (reach * 0.8, reach * 0.8)], margin=0.1)
+    return fig
+
+
+# ---------------------------------------------------------------- item 5
+def two_bar_figure(step: Callable, lengths: Sequence[float] = (1.0, 1.0),
+                   target: Sequence[float] = (1.0, 1.0), sweeps: int = 30) -> CourseFigure:
+    """Figure 6 solved: elbow up and elbow down by the law of cosines, and where CCD lands."""
+    poses = two_bar_solutions(lengths, target)
+    fig = CourseFigure(figsize=(7, 6), layout="constrained")
+    ax = fig.subplots()
+    colours = (PALETTE.bar, EXTRA_COLOURS["pose_2"])
+    for (name, thetas), colour in zip((("elbow up", poses.elbow_up),
+                                       ("elbow down", poses.elbow_down)), colours, strict=True):
+        degrees = ", ".join(f"{np.degrees(t):.0f}°" for t in thetas)
+        draw_chain(ax, start_chain(lengths, thetas).points, target, labels=False, color=colour,
+                   legend=f"{name}: θ = ({degrees})")
+    run = student_sweeps(step, lengths, target, sweeps)
+    if run.ok:
+        ax.plot(run.points[:, 0], run.points[:, 1], ":", color=PALETTE.text, lw=2.5,
+                label=f"your CCD after {sweeps} sweeps", zorder=9)
+    ax.legend(loc="lower right", fontsize=PALETTE.small_text, frameon=False)
+    title = "The two exact poses (law of cosines)"
+    ax.set_title(title if run.ok else title + "\n" + textwrap.fill(run.problem, 60),
+                 fontsize=PALETTE.small_text + 1)
+    tidy_axes(ax, [(-0.5, -0.5), (2.0, 2.0)], margin=0.1)
+    return fig
+
+
+# ---------------------------------------------------------------- item 3
+def draw_limits(ax: Axes, points, lower, upper, radius: float = 0.4) -> None:
+    """The limits of each joint q_i as a wedge about the direction of bar c_{i−1}."""
+    points = np.asarray(points, dtype=float)
+    directions = np.concatenate([[0.0], np.cumsum(Chain.from_points(points).thetas)])
+    for i, (lo, hi) in enumerate(zip(lower, upper, strict=True)):
+        base = np.degrees(directions[i])
+        ax.add_patch(Wedge(points[i], radius, base + np.degrees(lo), base + np.degrees(hi),
+                           fc=PALETTE.limit, ec=PALETTE.limit, alpha=0.6, zorder=2))
+
+
+def limits_figure(limited_step: Callable, lengths: Sequence[float] = LENGTHS,
+                  lower=None, upper=None, target: Sequence[float] = (-1.4, -0.6),
+                  sweeps: int = 25, free_step: Callable | None = None) -> CourseFigure:
+    """The student's ``ccd_step_2d_limited``: its pose with the limits drawn, and its curve
+    (next to the curve of ``free_step``, the step without limits, when given)."""
+    n = len(lengths)
+    lower = np.full(n, -np.pi / 3) if lower is None else np.asarray(lower, dtype=float)
+    upper = np.full(n, np.pi / 3) if upper is None else np.asarray(upper, dtype=float)
+    fig = CourseFigure(figsize=(12, 5), layout="constrained")
+    left, right = fig.subplots(1, 2)
+    run = student_sweeps(limited_step, lengths, target, sweeps, extra=(lower, upper))
+    if not run.ok:
+        show_message(left, run.problem)
+        right.set_axis_off()
+        return fig
+    draw_workspace(left, lengths)
+    draw_limits(left, run.points, lower, upper)
+    draw_chain(left, run.points, target)
+    reach = workspace_radii(lengths).outer + 0.3
+    tidy_axes(left, [(-reach, -reach), (reach, reach)], margin=0.0)
+    left.set_title(f"after {sweeps} sweeps, each θ_i within its limits",
+                   fontsize=PALETTE.small_text + 1)
+    curve_axes(right)
+    plot_curve(right, run.distances, PALETTE.limit, "with the limits")
+    free = None if free_step is None else student_sweeps(free_step, lengths, target, sweeps)
+    if free is not None and free.ok:
+        plot_curve(right, free.distances, PALETTE.bar, "without limits (ccd_step_2d)", "--")
+    right.legend(fontsize=PALETTE.small_text, frameon=False, loc="lower left")
+    right.set_title("your ccd_step_2d_limited", fontsize=PALETTE.small_text + 1)
+    return fig

@@ -1,0 +1,115 @@
+"""Notebook 05's figures and numbers: drawn from the student's step, calm when it is unwritten."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from matplotlib.patches import Wedge
+
+from ccd import Chain
+from ccd.beyond import agreement, broken, rival_distances, student_sweeps
+from ccd.drawing import to_png
+from ccd.figures_beyond import (
+    TARGETS,
+    convergence_figure,
+    distance_map_figure,
+    limits_figure,
+    rivals_figure,
+    shapes_figure,
+    sweep_order_figure,
+    two_bar_figure,
+)
+
+
+def turn(a, b):
+    value = float(np.arctan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]))
+    return np.pi if value <= -np.pi else value
+
+
+def ccd_step_2d(chain, target, joint):
+    """A right step, written here (the package's reference CCD is never used by a figure)."""
+    pivot = chain.joint(joint)
+    chain.rotate_around(joint, turn(chain.effector - pivot, target - pivot))
+    if joint > 0:
+        ccd_step_2d(chain, target, joint - 1)
+
+
+def ccd_step_2d_limited(chain, target, joint, lower, upper):
+    pivot, theta = chain.joint(joint), chain.thetas[joint]
+    alpha = turn(chain.effector - pivot, target - pivot)
+    chain.rotate_around(joint, float(np.clip(theta + alpha, lower[joint], upper[joint]) - theta))
+    if joint > 0:
+        ccd_step_2d_limited(chain, target, joint - 1, lower, upper)
+
+
+def unwritten(chain, target, joint, *limits):
+    raise NotImplementedError()
+
+
+def texts(fig) -> str:
+    return " ".join(t.get_text() for ax in fig.axes for t in ax.texts)
+
+
+def test_the_curves_fall_for_a_reachable_target_and_level_off_out_of_reach():
+    reachable = student_sweeps(ccd_step_2d, (1.0, 0.8, 0.6, 0.4), TARGETS["reachable"], 20)
+    far = student_sweeps(ccd_step_2d, (1.0, 0.8, 0.6, 0.4), TARGETS["out of reach"], 20)
+    assert reachable.ok and reachable.distances[-1] < 1e-9
+    assert np.all(np.diff(reachable.distances) <= 1e-12)
+    gap = np.hypot(*TARGETS["out of reach"]) - 2.8
+    assert gap < far.distances[-1] < gap + 0.01
+
+
+def test_the_batch_solver_agrees_with_the_students_step():
+    rng = np.random.default_rng(5)
+    targets = rng.uniform(-3, 3, (12, 2))
+    found = agreement(ccd_step_2d, (1.0, 0.8, 0.6, 0.4), targets, 8)
+    assert found.problem == "" and found.largest_gap < 1e-9
+
+
+def test_a_step_that_breaks_the_chain_stops_the_run_with_a_sentence():
+    def ccd_step_2d(chain, target, joint):
+        chain._points[:] = np.nan
+
+    run = student_sweeps(ccd_step_2d, (1.0, 1.0), (1.0, 1.0), 3)
+    assert not run.ok and "NaN" in run.problem
+    assert broken(Chain.straight([1.0]), np.array([1.0])) == ""
+
+
+def test_every_figure_draws_with_a_right_step():
+    figures = [convergence_figure(ccd_step_2d), sweep_order_figure(),
+               distance_map_figure(resolution=41), rivals_figure(ccd_step_2d),
+               shapes_figure(ccd_step_2d), two_bar_figure(ccd_step_2d),
+               limits_figure(ccd_step_2d_limited, free_step=ccd_step_2d)]
+    for fig in figures:
+        assert to_png(fig, dpi=30)[:4] == b"\x89PNG"
+        assert "not implemented" not in texts(fig)
+
+
+def test_an_unwritten_step_gives_a_calm_message_in_each_figure():
+    for fig in (convergence_figure(unwritten), rivals_figure(unwritten),
+                shapes_figure(unwritten), limits_figure(unwritten)):
+        assert "not implemented yet" in texts(fig)
+    assert "not implemented yet" in two_bar_figure(unwritten).axes[0].get_title()
+
+
+def test_the_limits_are_drawn_as_one_wedge_per_joint_and_hold():
+    fig = limits_figure(ccd_step_2d_limited, lower=[-0.5] * 4, upper=[0.5] * 4)
+    wedges = [p for p in fig.axes[0].patches if isinstance(p, Wedge)]
+    assert len(wedges) == 4
+    run = student_sweeps(ccd_step_2d_limited, (1.0, 0.8, 0.6, 0.4), (-1.4, -0.6), 10,
+                         extra=(np.full(4, -0.5), np.full(4, 0.5)))
+    assert np.all(np.abs(Chain.from_points(run.points).thetas) <= 0.5 + 1e-9)
+    assert run.distances[-1] > 0.1  # a reachable target the limited chain no longer reaches
+
+
+def test_the_map_shows_the_stall_behind_the_root_and_the_hole():
+    fig = distance_map_figure(resolution=41, sweeps=(30,))
+    image = fig.axes[0].images[0].get_array()
+    assert image.shape == (41, 41)
+    assert image[20, 5] > 1e-2  # on the line behind the root: CCD stalls
+    assert image[20, 20] > 0.1  # the root, in the hole
+
+
+def test_the_rivals_reach_a_reachable_target():
+    curves = rival_distances((1.0, 0.8, 0.6, 0.4), TARGETS["reachable"], 40)
+    assert curves["fabrik"][-1] < 1e-6 and curves["dls"][-1] < 1e-6
