@@ -341,6 +341,76 @@ function drawWatch(pen, frame) {
   label(ctx, "O", "", o[0] - 22, o[1] + 16, c.axis, 15);
 }
 
+// ---------------------------------------------------------------- race and limits (notebook 05)
+// A chain in one of the palette's colours (a rival of the student's CCD).
+function drawChainIn(pen, screen, colour) {
+  const { ctx, c } = pen;
+  const n = screen.length - 1;
+  for (let i = 0; i < n; i++) segment(ctx, screen[i], screen[i + 1], colour, 7);
+  for (let i = 1; i < n; i++) disc(ctx, screen[i][0], screen[i][1], 5.5, c.joint_face, colour, 2.5);
+  disc(ctx, screen[n][0], screen[n][1], 7, colour, c.text, 1.5);
+}
+
+// One row per solver: its colour, its name, |p_e p_t| and the frames it took to reach t.
+function drawRacers(pen, racers) {
+  const { ctx, c } = pen;
+  const row = 22, x = 12, y = 12, width = 300;
+  faint(ctx, 0.85, () => { ctx.fillStyle = c.paper; ctx.fillRect(x, y, width, row * racers.length + 8); });
+  ctx.lineWidth = 1;
+  ctx.strokeStyle = c.grid;
+  ctx.strokeRect(x, y, width, row * racers.length + 8);
+  racers.forEach((racer, k) => {
+    const cy = y + 4 + row * k + row / 2;
+    segment(ctx, [x + 10, cy], [x + 34, cy], c[racer.colour], 6);
+    const frames = racer.frames === null || racer.frames === undefined ? "…" : `${racer.frames} frames`;
+    ctx.fillStyle = c.text;
+    ctx.font = `13px ${FONT}`;
+    ctx.textAlign = "left";
+    ctx.textBaseline = "middle";
+    ctx.fillText(`${racer.name}  ${Number(racer.distance).toFixed(3)}  ${frames}`, x + 42, cy);
+  });
+}
+
+function drawRace(pen, frame) {
+  const view = plane(pen, pen.config.extent || 3);
+  if (frame.target) drawTarget2d(pen, view.toScreen(frame.target));
+  for (const rival of frame.rivals || []) {
+    drawChainIn(pen, rival.points.map(view.toScreen), pen.c[rival.colour]);
+  }
+  const screen = (frame.points || []).map(view.toScreen);
+  if (screen.length > 1) drawChain2d(pen, screen);
+  drawRacers(pen, frame.racers || []);
+}
+
+// The limits [lower_i, upper_i] of each joint q_i: a sector about the direction of bar
+// c_{i-1} (Ox for the root). The screen's y axis points down: world angle a is -a on screen.
+function drawLimitArcs(pen, view, points, limits) {
+  const { ctx, c } = pen;
+  let base = 0;
+  const radius = 0.32 * view.scale;
+  limits.forEach(([lower, upper], i) => {
+    if (i > 0) base = Math.atan2(points[i][1] - points[i - 1][1], points[i][0] - points[i - 1][0]);
+    const s = view.toScreen(points[i]);
+    ctx.beginPath();
+    ctx.moveTo(s[0], s[1]);
+    ctx.arc(s[0], s[1], radius, -(base + upper), -(base + lower));
+    ctx.closePath();
+    ctx.fillStyle = c.limit;
+    faint(ctx, 0.35, () => ctx.fill());
+    ctx.lineWidth = 2;
+    ctx.strokeStyle = c.limit;
+    ctx.stroke();
+  });
+}
+
+function drawLimits(pen, frame) {
+  const view = plane(pen, pen.config.extent || 3);
+  const points = frame.points || [];
+  if (frame.target) drawTarget2d(pen, view.toScreen(frame.target));
+  if (points.length > 1) drawLimitArcs(pen, view, points, (pen.config.limits || []).slice(0, points.length - 1));
+  if (points.length > 1) drawChain2d(pen, points.map(view.toScreen));
+}
+
 // ---------------------------------------------------------------- the modes
 const MODES = {
   chain2d: {
@@ -355,6 +425,14 @@ const MODES = {
   watch: {
     backdrop: watchBackdrop, draw: drawWatch, orbits: false,
     hint: "move θ with the slider, or set the watch to a time",
+  },
+  race: {
+    backdrop: planeBackdrop, draw: drawRace, orbits: false,
+    hint: "click the scene, then use ← ↑ → ↓ to move the target: three solvers chase it",
+  },
+  limits: {
+    backdrop: planeBackdrop, draw: drawLimits, orbits: false,
+    hint: "click the scene, then use ← ↑ → ↓ to move the target · arcs: the joints' limits",
   },
 };
 

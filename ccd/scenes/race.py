@@ -1,0 +1,135 @@
+"""The race of notebook 05: the student's CCD, FABRIK and damped least squares chasing
+the same target, live.
+
+Three chains of the same bars start straight along Ox; at every frame the student's
+``ccd_step_2d`` makes one sweep on the first (through the guard, as in
+:class:`~ccd.scenes.ChainScene2D`, whose keys, sliders and buttons this scene keeps), and the
+package's :func:`~ccd.solvers.fabrik_step` and :func:`~ccd.solvers.dls_step` make one
+iteration each on the others. The readouts say, per solver, the distance |p_e p_t| and
+how many frames it took to come within :data:`REACHED` of the target since it last moved.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from ..chain import Chain
+from ..solvers import dls_step, fabrik_step
+from .chain_scenes import COUNTER_EVERY, STILL, ChainScene2D
+
+REACHED = 1e-3
+"""|p_e p_t| under which a solver has reached the target (the race's finish line)."""
+SOLVERS = ("ccd", "fabrik", "dls")
+NAMES = {"ccd": "CCD (yours)", "fabrik": "FABRIK", "dls": "damped least squares"}
+COLOURS = {"ccd": "bar", "fabrik": "fabrik", "dls": "dls"}
+"""The palette's colour of each solver (:mod:`ccd.palette`)."""
+RIVALS: dict[str, Callable] = {"fabrik": fabrik_step, "dls": dls_step}
+
+
+class RaceScene2D(ChainScene2D):
+    """The student's ``ccd_step_2d``, FABRIK and damped least squares on one target.
+
+    Parameters
+    ----------
+    step : callable
+        The student's ``ccd_step_2d(chain, target, joint)``.
+    lengths : sequence of float
+        The bars of the three chains (each straight along Ox at the start).
+    target : (x, y)
+        Where the target t starts.
+    play : bool
+        Start the frame loop at once.
+
+    Examples
+    --------
+    >>> def ccd_step_2d(chain, target, joint):
+    ...     pass
+    >>> scene = RaceScene2D(ccd_step_2d, lengths=(1.0, 1.0), target=(1.0, 1.0), play=False)
+    >>> for _ in range(30):
+    ...     _ = scene.step()
+    >>> scene.frames_to_reach()["ccd"] is None, scene.frames_to_reach()["fabrik"] is not None
+    (True, True)
+    >>> round(scene.distances()["fabrik"], 6)
+    0.0
+    """
+
+    offline_notice = "The live race of CCD, FABRIK and damped least squares"
+
+    def __init__(self, step: Callable, lengths=(1.0, 0.8, 0.6, 0.4), target=(1.2, 1.0),
+                 play: bool = True) -> None:
+        self.rivals = {name: Chain.straight(lengths) for name in RIVALS}
+        self._race_start, self._reached = 0, {}
+        super().__init__(step, lengths, target, play)
+        self.canvas.kind = "race"
+
+    # ------------------------------------------------------------ public API
+    def chains(self) -> dict[str, Chain]:
+        """The three chains by solver: ``"ccd"`` (the student's), ``"fabrik"``, ``"dls"``."""
+        return {"ccd": self.chain, **self.rivals}
+
+    def distances(self) -> dict[str, float]:
+        """|p_e p_t| for each solver."""
+        return {name: chain.distance_to(self._target) for name, chain in self.chains().items()}
+
+    def frames_to_reach(self) -> dict[str, int | None]:
+        """Per solver, the frames it took to come within :data:`REACHED` of the target since
+        the target last moved (None: not yet)."""
+        self._note_reached()
+        return {name: self._reached.get(name) for name in SOLVERS}
+
+    def reset(self) -> None:
+        """Straighten the three chains, set the frame count to 0, clear the banner."""
+        self.rivals = {name: Chain.straight(self._lengths) for name in RIVALS}
+        self._race_start, self._reached = 0, {}
+        super().reset()
+
+    # ------------------------------------------------------------ one frame
+    def _advance(self) -> None:
+        """One frame: one iteration of each rival, then the student's sweep (the scene's)."""
+        moved = False
+        for name, iteration in RIVALS.items():
+            before = np.array(self.rivals[name].points)
+            iteration(self.rivals[name], self._target)
+            moved |= float(np.max(np.abs(self.rivals[name].points - before))) > STILL
+        super()._advance()
+        if moved:
+            self._still = 0
+
+    def _target_moved(self) -> None:
+        self._race_start, self._reached = self._frame_count, {}
+        super()._target_moved()
+
+    def _note_reached(self) -> None:
+        for name, distance in self.distances().items():
+            if name not in self._reached and distance <= REACHED:
+                self._reached[name] = self._frame_count - self._race_start
+
+    # ------------------------------------------------------------ drawing
+    def _redraw(self, force: bool = False) -> None:
+        self._note_reached()
+        every = np.concatenate([np.array(chain.points) for chain in self.chains().values()])
+        state = (every, self._target.copy(), self._playing, self.banner, self.canvas.key_seq)
+        self._unsent += 1
+        if not (force or self._changed(state) or self._unsent >= COUNTER_EVERY):
+            return
+        self._sent, self._unsent = state, 0
+        self._draw({
+            "points": np.array(self.chain.points).tolist(), "target": self._target.tolist(),
+            "frame": self._frame_count, "distance": self.distance, "playing": self._playing,
+            "rivals": [{"colour": COLOURS[name], "points": np.array(chain.points).tolist()}
+                       for name, chain in self.rivals.items()],
+            "racers": self._racers(), "lines": self._readout_lines(),
+        })
+
+    def _racers(self) -> list[dict]:
+        distances, frames = self.distances(), self.frames_to_reach()
+        return [{"name": NAMES[name], "colour": COLOURS[name], "distance": distances[name],
+                 "frames": frames[name]} for name in SOLVERS]
+
+    def _readout_lines(self) -> list[str]:
+        distances, frames = self.distances(), self.frames_to_reach()
+        return [f"{NAMES[name]}: {distances[name]:.3f}" + (
+            f" (reached in {frames[name]} frames)" if frames[name] is not None else "")
+            for name in SOLVERS] + [f"frame {self._frame_count}"]

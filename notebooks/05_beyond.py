@@ -1,0 +1,299 @@
+# %% [markdown]
+# # 5 · Beyond the session
+#
+# *After the practical session: how well CCD works, joint limits, and its rivals.*
+#
+# The practical session stops once your CCD chases the target in 3D. Game engines and
+# robotics courses go further: they ask **how fast** CCD converges *(converge)*, **where**
+# it gets stuck, how to give the joints **limits** *(butées articulaires)* as real elbows
+# have, and how CCD compares with other solvers. In this notebook your own `ccd_step_2d`
+# answers these questions, and races two rivals live.
+
+# %%
+import numpy as np
+
+from ccd import Chain, check
+from ccd.beyond import agreement, student_sweeps
+from ccd.figures_beyond import (
+    convergence_figure,
+    distance_map_figure,
+    limits_figure,
+    rivals_figure,
+    shapes_figure,
+    sweep_order_figure,
+    two_bar_figure,
+)
+from ccd.scenes.limits import LimitsScene2D
+from ccd.scenes.race import RaceScene2D
+from ccd.solvers import two_bar_solutions
+from ccd.student import functions_from
+
+# %% [markdown]
+# ## Your CCD, from notebook 03
+#
+# The cell below takes **your** `compute_angle_2d` and `ccd_step_2d` from the file
+# `03_ccd_2d.ipynb`, as you last **saved** it (save notebook 03 first). If the figures below
+# say that a function is not implemented yet, write it in notebook 03, save that notebook,
+# and run this cell again.
+
+# %%
+mine = functions_from("03_ccd_2d.ipynb", "compute_angle_2d", "ccd_step_2d")
+compute_angle_2d, ccd_step_2d = mine["compute_angle_2d"], mine["ccd_step_2d"]
+
+# %% [markdown]
+# ## How fast CCD converges
+#
+# One call of your step is one **sweep** *(passe)*: q_{n−1}, …, q_1, q_0 turn once each. The
+# figure runs 25 sweeps of your `ccd_step_2d` from the straight chain of notebook 03, for
+# three targets, and draws the distance |p_e p_t| after each sweep. The scale of the
+# distances is **logarithmic**: each step down of the grid divides the distance by 100.
+
+# %%
+convergence_figure(ccd_step_2d)
+
+# %% [markdown]
+# **Question.** What do the three curves show? How does the distance fall for the reachable
+# target, for the one near the edge of the workspace, and for the one out of reach?
+
+# %% [markdown]
+# **Your answer:**
+#
+# ### BEGIN SOLUTION
+# - **Reachable**: on the log scale the curve is almost a straight line: each sweep divides
+#   the distance by about the same factor (here about 10), until it reaches the size of the
+#   computer's rounding errors (about 10⁻¹⁶). A few sweeps bring e within ε = 0.01 of t.
+# - **Near the edge**: the first sweeps gain a lot, then the curve flattens: to reach a
+#   point near the edge the chain must be almost straight, and CCD straightens it only a
+#   little at each sweep (each joint sees a small angle α). CCD is slow near the edge of
+#   the workspace.
+# - **Out of reach**: the distance stops falling at |q_0 t| − Σ l_i (the dotted line), the
+#   distance left when the chain points straight at t. CCD still never makes it worse, and
+#   as the step never waits for |p_e p_t| < ε, nothing loops forever.
+# ### END SOLUTION
+
+# %% [markdown]
+# ### The order of a sweep
+#
+# The session turns the joints from the effector to the root: $q_{n-1}$ first, q_0 last.
+# What if a sweep went the other way, root first? The figure compares the two orders on
+# the same three targets (solid: the session's order; dashed: root first), computed by the
+# package's CCD.
+
+# %%
+sweep_order_figure()
+
+# %% [markdown]
+# From the straight start, root first gains more on the first sweep, and then stalls
+# far from the reachable target: turning q_0 first swings the whole chain, and the joints
+# after it then undo part of that turn at each sweep. The session's order starts with the
+# joint that moves the least of the chain, and converges.
+
+# %% [markdown]
+# ## Where CCD converges: a map
+#
+# Which targets does CCD reach, and how fast? To see it, we run CCD for **every** point of
+# a grid of the plane (161 × 161 targets) and colour each point by the distance |p_e p_t|
+# left after k sweeps, from the straight chain: dark means reached. That is 25,921 runs of
+# CCD: the package's **batch solver** does them all at once, with numpy, vectorised over
+# the targets. The dashed circles are Figure 5's workspace. This chain has a long first bar
+# (1.2, then 0.6 and 0.3), so its workspace has a hole around the root.
+
+# %%
+distance_map_figure()
+
+# %% [markdown]
+# The batch solver must do exactly what your step does. The cell below runs your
+# `ccd_step_2d` and the batch solver, 10 sweeps each, on 20 random targets, and gives the
+# largest distance between the two effectors.
+
+# %%
+sample = np.random.default_rng(2005).uniform(-3.0, 3.0, size=(20, 2))
+found = agreement(ccd_step_2d, (1.0, 0.8, 0.6, 0.4), sample, sweeps=10)
+print(found.problem or f"largest gap between your step and the batch solver: "
+      f"{found.largest_gap:.1e}")
+
+# %% [markdown]
+# **Question.** On the map, find the hole, the slow edge, and the places where CCD stalls.
+# Why does CCD stall on the line of Ox behind the root?
+
+# %% [markdown]
+# **Your answer:**
+#
+# ### BEGIN SOLUTION
+# - **The hole**: around the root, within |q_0 t| < 1.2 − 0.6 − 0.3 = 0.3, the map stays
+#   light: no pose reaches there (Figure 5); CCD gets the effector as close as it can.
+# - **The slow edge**: just inside the outer circle the colour is lighter after 3 sweeps and
+#   still not dark everywhere after 30: near the edge the chain must be almost straight,
+#   which CCD does slowly (the curve "near the edge" above).
+# - **Stalls**: the line of Ox behind the root stays light. The chain starts straight along
+#   Ox: for a target on that line, every q_i p_e and q_i p_t lie on the same line, so every
+#   angle α is 0 or π; the chain folds back onto the line and stays on it, a pose that CCD
+#   never leaves (a fixed point). A target a hair off the line, or a chain that starts bent,
+#   sets it free: the thin crescents of slow convergence beside the line are the folded
+#   chains that take many sweeps to unfold.
+# ### END SOLUTION
+
+# %% [markdown]
+# ## Joint limits
+#
+# A real elbow does not turn all the way round: each joint q_i has limits, and its relative
+# angle θ_i (`chain.thetas[i]`, from the direction of bar $c_{i-1}$, Ox for the root) must
+# stay in $[\text{lower}_i, \text{upper}_i]$. Game engines give CCD such limits: at each
+# joint, the rotation α is **cut** so that θ_i stays within them:
+#
+# $$\theta_i' = \operatorname{clip}(\theta_i + \alpha,\ \text{lower}_i,\ \text{upper}_i),
+# \qquad \text{rotation applied} = \theta_i' - \theta_i,$$
+#
+# where `np.clip(x, a, b)` is x brought back into [a, b]. The limits are angles in radians,
+# −π < lower[i] ≤ upper[i] < π, and the chain starts within them.
+#
+# ### Exercise 8 — `ccd_step_2d_limited(chain, target, joint, lower, upper)`
+#
+# Write the sweep of your `ccd_step_2d` (recursive or a loop, from `joint` down to q_0),
+# except that each rotation is cut as above. `lower` and `upper` are numpy arrays of n
+# angles. Use your `compute_angle_2d` for α. The function returns nothing: it moves the chain.
+
+# %%
+def ccd_step_2d_limited(chain, target, joint, lower, upper):
+    """One CCD sweep from q_joint down to q_0, each theta_i kept in [lower[i], upper[i]]."""
+    ### BEGIN SOLUTION
+    pivot = chain.joint(joint)
+    alpha = compute_angle_2d(chain.effector - pivot, np.asarray(target) - pivot)
+    theta = chain.thetas[joint]
+    cut = float(np.clip(theta + alpha, lower[joint], upper[joint]) - theta)
+    chain.rotate_around(joint, cut)
+    if joint > 0:
+        ccd_step_2d_limited(chain, target, joint - 1, lower, upper)
+    ### END SOLUTION
+
+
+# %%
+### BEGIN HIDDEN TESTS
+assert check(ccd_step_2d_limited).passed
+### END HIDDEN TESTS
+check(ccd_step_2d_limited)
+
+# %% [markdown]
+# Your limited step on the chain of notebook 03, every joint within ±60° (±π/3), for a
+# target below and behind the root — a target the chain reaches without limits. The
+# orange sectors are the limits of each joint; the dashed curve is your `ccd_step_2d`.
+
+# %%
+limits_figure(ccd_step_2d_limited, free_step=ccd_step_2d)
+
+# %% [markdown]
+# And live: the scene calls your `ccd_step_2d_limited` once per frame, with the limits
+# drawn as arcs at the joints. Move the target with the arrow keys (click the scene first)
+# or the sliders; bring it behind the root, then close to it.
+
+# %%
+limits_scene = LimitsScene2D(ccd_step_2d_limited, lengths=[1.0, 0.8, 0.6, 0.4],
+                             lower=[-np.pi / 3] * 4, upper=[np.pi / 3] * 4, target=(1.2, 1.0))
+limits_scene
+
+# %% [markdown]
+# **Question.** What do the limits break? Find a target the chain could reach without
+# limits that it no longer reaches, and say why CCD stalls there.
+
+# %% [markdown]
+# **Your answer:**
+#
+# ### BEGIN SOLUTION
+# The limits shrink the workspace: a target behind the root or close to it needs bends
+# sharper than ±60° (the figure: the chain curls up to its limits and stops about 1 away
+# from t, where `ccd_step_2d` reached it). They also break CCD's greed: each joint still
+# turns as far as it may toward t, so |p_e p_t| never grows, but once the joints near the
+# effector sit at their limits they cannot help any more, and the pose CCD drifts into can
+# be a dead end — a pose with the joints bent the other way round would reach t, but CCD
+# never goes through a worse pose to find it. The curve flattens: CCD **stalls** at a
+# distance that no number of sweeps reduces.
+# ### END SOLUTION
+
+# %% [markdown]
+# ## The rivals: FABRIK and damped least squares
+#
+# CCD is not the only solver. Two others are common:
+#
+# - **FABRIK** (*Forward And Backward Reaching Inverse Kinematics*, Aristidou and Lasenby,
+#   2011) works on the points, not on angles: one iteration puts e on t and walks back to
+#   the root, placing each joint on the line to the next at its bar's length, then puts
+#   q_0 back on the root and walks out again.
+# - **Damped least squares** (a *Jacobian* method) turns all the joints at once, each by a
+#   small angle: the small changes Δθ that move e best toward t, computed with the matrix J
+#   of how e moves when each θ_i changes, and a damping λ that keeps the steps moderate.
+#
+# The figure runs your CCD, FABRIK and damped least squares on the three targets of the
+# start, one iteration each at a time.
+
+# %%
+rivals_figure(ccd_step_2d)
+
+# %% [markdown]
+# The same target, from the same straight chain of six bars: the pose each solver leaves.
+
+# %%
+shapes_figure(ccd_step_2d)
+
+# %% [markdown]
+# ### The race, live
+#
+# Three chains, three colours: **your** CCD (blue), FABRIK (orange) and damped least squares
+# (purple) chase **the same** target, one iteration each per frame. The same keys and
+# sliders as in notebook 03 move the target; the panel says, for each solver, the distance
+# |p_e p_t| and how many frames it took to reach the target since it last moved.
+
+# %%
+race = RaceScene2D(ccd_step_2d, lengths=[1.0, 0.8, 0.6, 0.4], target=(1.2, 1.0))
+race
+
+# %% [markdown]
+# **Question.** What does each solver do to the shape of the chain?
+
+# %% [markdown]
+# **Your answer:**
+#
+# ### BEGIN SOLUTION
+# - **CCD** curls the joints near the effector: the last joint turns first and the most, so
+#   the bends pile up at the end of the chain (large angles at q_4 and q_5 in the figure)
+#   while the root barely moves; after a big move of the target the end of the chain may
+#   fold sharply.
+# - **FABRIK** spreads the bend along the whole chain: every point moves a little toward
+#   its place, so the bends are moderate and similar, the pose looks natural; it is also
+#   the fastest per iteration here, and it keeps the bars' lengths exactly.
+# - **Damped least squares** moves all the joints at once, smoothly, by small angles: no
+#   sudden fold, the most even pose; but it needs more iterations (each step is small, by
+#   the damping λ and the clamp of the error) and more work per step (the Jacobian and a
+#   small linear system), so it is the slowest to reach the target.
+# ### END SOLUTION
+
+# %% [markdown]
+# ## Ground truth: the two-bar chain, exactly
+#
+# For a chain of **two** bars there is no need to iterate: the law of cosines gives the
+# answer. A target at distance d from the root is reached when
+# $d^2 = l_0^2 + l_1^2 + 2\,l_0 l_1 \cos\theta_1$, so
+# $\theta_1 = \pm\operatorname{acos}\left(\frac{d^2 - l_0^2 - l_1^2}{2\,l_0 l_1}\right)$: the two
+# signs are the two poses of **Figure 6**, elbow up and elbow down, that reach the same point.
+# Which one does your CCD find, from the straight chain?
+
+# %%
+poses = two_bar_solutions([1.0, 1.0], [1.0, 1.0])
+print("elbow up:  ", np.round(np.degrees(poses.elbow_up), 3), "degrees")
+print("elbow down:", np.round(np.degrees(poses.elbow_down), 3), "degrees")
+run = student_sweeps(ccd_step_2d, [1.0, 1.0], [1.0, 1.0], 30)
+print(run.problem or f"your CCD: {np.round(np.degrees(Chain.from_points(run.points).thetas), 3)}"
+      " degrees")
+two_bar_figure(ccd_step_2d)
+
+# %% [markdown]
+# CCD finds one of the two exact poses (here elbow down, θ = (0°, 90°)), the one closest
+# to where the chain started: it never jumps from one family of poses to the other.
+#
+# ## What we saw
+#
+# - CCD divides the distance by about the same factor at each sweep for a reachable
+#   target, slows down near the edge, and stops at the best it can do out of reach.
+# - A map of many runs, computed at once, shows where it converges and where it stalls.
+# - Joint limits are one `np.clip` per joint, and they make CCD stall on targets it
+#   reached before.
+# - FABRIK and damped least squares reach the same targets with other shapes of the chain.
