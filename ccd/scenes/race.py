@@ -131,5 +131,16 @@ class RaceScene2D(ChainScene2D):
     def _readout_lines(self) -> list[str]:
         distances, frames = self.distances(), self.frames_to_reach()
         return [f"{NAMES[name]}: {distances[name]:.3f}" + (
-            f" (reached in {frames[name]} frames)" if frames[name] is not None else "")
+            f" (reached in {_frames(frames[name])})" if frames[name] is not None else "")
             for name in SOLVERS] + [f"frame {self._frame_count}"]
+
+
+def _frames(count: int) -> str:
+    """"1 frame", "3 frames".
+
+    Examples
+    --------
+    >>> _frames(1), _frames(0)
+    ('1 frame', '0 frames')
+    """
+    return f"{count} frame" + ("" if count == 1 else "s")

@@ -362,7 +362,8 @@ function drawRacers(pen, racers) {
   racers.forEach((racer, k) => {
     const cy = y + 4 + row * k + row / 2;
     segment(ctx, [x + 10, cy], [x + 34, cy], c[racer.colour], 6);
-    const frames = racer.frames === null || racer.frames === undefined ? "…" : `${racer.frames} frames`;
+    const n = racer.frames;
+    const frames = n === null || n === undefined ? "…" : `${n} frame${n === 1 ? "" : "s"}`;
     ctx.fillStyle = c.text;
     ctx.font = `13px ${FONT}`;
     ctx.textAlign = "left";
