@@ -5,6 +5,9 @@ shows that subject *alone* (its own page and kernel, both closed before the next
 headless Chromium:
 
 - ``ChainScene2D``, ``ChainScene3D``: the course's scenes, frame loop playing;
+- ``RaceScene2D``: notebook 05's race (the same CCD step, FABRIK and damped least squares
+  each frame, three chains drawn): its latency must stay within
+  :data:`RACE_MARGIN_MS` of ChainScene2D's, its frame loop at 50 frames/s or more;
 - ``minimal floor``: the least a kernel-driven canvas can do — an anywidget canvas whose
   key press goes to the kernel as a custom message, the kernel runs the same CCD step
   and sends the points back as a custom message, JavaScript draws them; a bare asyncio
@@ -52,6 +55,8 @@ from tests.browser import jupyterlab as lab
 PRESSES = 40
 ROUNDS = 2
 GOAL = {"median_ms": 25.0, "p90_ms": 45.0, "fps": 50.0, "rest_cpu": 1.0}
+RACE_MARGIN_MS = 5.0
+"""The race's key → on screen median may exceed ChainScene2D's by at most this much."""
 STILL_WAIT = 3.0
 """Seconds left to the scene to converge and rest before its CPU is read."""
 GONE_WAIT = 4.5
@@ -64,6 +69,7 @@ STEPS = '''\
 import numpy as np
 from ccd import Chain
 from ccd.scenes import ChainScene2D, ChainScene3D
+from ccd.scenes.race import RaceScene2D
 
 def ccd_step_2d(chain, target, joint):
     a = chain.effector - chain.joint(joint)
@@ -203,6 +209,8 @@ SUBJECTS = [
     Subject("minimal floor", "FLOOR_JS = " + repr(FLOOR_JS) + "\n" + FLOOR,
             ".floor-scene canvas", ".floor-scene canvas", ".floor-scene", False),
     Subject("ChainScene2D", "scene = ChainScene2D(ccd_step_2d)\nscene",
+            ".ccd-scene canvas", ".ccd-scene canvas", ".ccd-scene", True),
+    Subject("RaceScene2D", "scene = RaceScene2D(ccd_step_2d)\nscene",
             ".ccd-scene canvas", ".ccd-scene canvas", ".ccd-scene", True),
     Subject("ChainScene3D", "scene = ChainScene3D(ccd_step_3d)\nscene",
             ".ccd-scene canvas", ".ccd-scene canvas", ".ccd-scene", True),
@@ -514,6 +522,21 @@ def print_table(rows: list[Row]) -> None:
           "while keys are held (auto-repeat 30 Hz); loop fps: steps of the kernel's frame loop;\n"
           "rest / closed CPU %: the kernel's share of one core, the scene still and its page "
           "open / the page closed.")
+    print_race(rows)
+
+
+def print_race(rows: list[Row]) -> None:
+    """Notebook 05's goal: the race as quick to answer as notebook 03's scene, 50 frames/s."""
+    race = next((r for r in rows if r.name == "RaceScene2D"), None)
+    plain = next((r for r in rows if r.name == "ChainScene2D"), None)
+    if race is None or plain is None:
+        return
+    margin = race.median - plain.median
+    loop = race.loop if race.loop is not None else float("nan")
+    verdict = "met" if margin <= RACE_MARGIN_MS and loop >= GOAL["fps"] else "NOT met"
+    print(f"race vs ChainScene2D: key -> on screen median {margin:+.1f} ms (goal <= "
+          f"+{RACE_MARGIN_MS:.0f} ms), race frame loop {loop:.1f} frames/s (goal >= "
+          f"{GOAL['fps']:.0f}): {verdict}")
 
 
 def main(argv: list[str] | None = None) -> int:

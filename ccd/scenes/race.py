@@ -71,12 +71,14 @@ class RaceScene2D(ChainScene2D):
 
     def distances(self) -> dict[str, float]:
         """|p_e p_t| for each solver."""
-        return {name: chain.distance_to(self._target) for name, chain in self.chains().items()}
+        target = self._target
+        return {name: float(np.hypot(*(chain.effector - target)))
+                for name, chain in self.chains().items()}
 
     def frames_to_reach(self) -> dict[str, int | None]:
         """Per solver, the frames it took to come within :data:`REACHED` of the target since
         the target last moved (None: not yet)."""
-        self._note_reached()
+        self._note_reached(self.distances())
         return {name: self._reached.get(name) for name in SOLVERS}
 
     def reset(self) -> None:
@@ -101,14 +103,15 @@ class RaceScene2D(ChainScene2D):
         self._race_start, self._reached = self._frame_count, {}
         super()._target_moved()
 
-    def _note_reached(self) -> None:
-        for name, distance in self.distances().items():
+    def _note_reached(self, distances: dict[str, float]) -> None:
+        for name, distance in distances.items():
             if name not in self._reached and distance <= REACHED:
                 self._reached[name] = self._frame_count - self._race_start
 
     # ------------------------------------------------------------ drawing
     def _redraw(self, force: bool = False) -> None:
-        self._note_reached()
+        distances = self.distances()
+        self._note_reached(distances)
         every = np.concatenate([np.array(chain.points) for chain in self.chains().values()])
         state = (every, self._target.copy(), self._playing, self.banner, self.canvas.key_seq)
         self._unsent += 1
@@ -120,18 +123,20 @@ class RaceScene2D(ChainScene2D):
             "frame": self._frame_count, "distance": self.distance, "playing": self._playing,
             "rivals": [{"colour": COLOURS[name], "points": np.array(chain.points).tolist()}
                        for name, chain in self.rivals.items()],
-            "racers": self._racers(), "lines": self._readout_lines(),
+            "racers": self._racers(distances), "lines": self._lines(distances),
         })
 
-    def _racers(self) -> list[dict]:
-        distances, frames = self.distances(), self.frames_to_reach()
+    def _racers(self, distances: dict[str, float]) -> list[dict]:
         return [{"name": NAMES[name], "colour": COLOURS[name], "distance": distances[name],
-                 "frames": frames[name]} for name in SOLVERS]
+                 "frames": self._reached.get(name)} for name in SOLVERS]
 
     def _readout_lines(self) -> list[str]:
-        distances, frames = self.distances(), self.frames_to_reach()
+        return self._lines(self.distances())
+
+    def _lines(self, distances: dict[str, float]) -> list[str]:
+        frames = self._reached
         return [f"{NAMES[name]}: {distances[name]:.3f}" + (
-            f" (reached in {_frames(frames[name])})" if frames[name] is not None else "")
+            f" (reached in {_frames(frames[name])})" if name in frames else "")
             for name in SOLVERS] + [f"frame {self._frame_count}"]
 
 
