@@ -151,3 +151,20 @@ def test_every_case_starts_within_its_limits_and_limits_bite_somewhere():
 def test_same_turn_is_modulo_a_whole_turn():
     assert same_turn(-np.pi, np.pi)
     assert not same_turn(0.1, 0.2)
+
+
+def test_a_step_that_swaps_the_chains_method_or_returns_garbage_is_judged_not_trusted():
+    def fakes_rotations(chain, target, joint, lower, upper):
+        chain.rotations.append("a turn")  # records that were not made by rotate_around
+
+    def returns_garbage(chain, target, joint, lower, upper):
+        make_step(right)(chain, target, joint, lower, upper)
+        return object()
+
+    def rebinds(chain, target, joint, lower, upper):
+        chain.rotate_around = lambda i, angle, axis=None: None
+        make_step(right)(chain, target, joint, lower, upper)
+
+    assert not check(_named(fakes_rotations)).passed
+    assert check(_named(returns_garbage)).passed  # the step returns nothing: ignored
+    assert not check(_named(rebinds)).passed

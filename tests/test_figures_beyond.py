@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
 from matplotlib.patches import Wedge
 
 from ccd import Chain
@@ -113,3 +112,15 @@ def test_the_map_shows_the_stall_behind_the_root_and_the_hole():
 def test_the_rivals_reach_a_reachable_target():
     curves = rival_distances((1.0, 0.8, 0.6, 0.4), TARGETS["reachable"], 40)
     assert curves["fabrik"][-1] < 1e-6 and curves["dls"][-1] < 1e-6
+
+
+def test_nothing_notebook_05_imports_loads_the_reference_ccd():
+    import subprocess
+    import sys
+
+    code = ("import sys, ccd, ccd.beyond, ccd.figures_beyond, ccd.scenes.race, "
+            "ccd.scenes.limits, ccd.checks.limits, ccd.solvers\n"
+            "print('ccd.solvers.ccd' in sys.modules)")
+    shown = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           check=True).stdout.strip()
+    assert shown == "False"
