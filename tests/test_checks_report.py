@@ -109,7 +109,7 @@ def test_an_unknown_name_lists_the_names_that_can_be_checked():
 def test_every_contract_function_has_a_check():
     assert set(CHECKS) == {"clock_forward", "clock_inverse", "forward_kinematics_2d",
                            "compute_angle_2d", "ccd_step_2d", "compute_rotation_3d",
-                           "ccd_step_3d"}
+                           "ccd_step_3d", "ccd_step_2d_limited"}
 
 
 def test_the_html_report_of_a_failure_shows_crosses_and_the_hint():

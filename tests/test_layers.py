@@ -13,8 +13,9 @@ PACKAGE = Path(__file__).parent.parent / "ccd"
 
 LAYERS = [
     {"geometry", "chain", "watch", "palette", "values"},  # the model: numpy only
-    {"recording", "sandbox", "solvers"},  # chains that record, the guarded call, solvers
-    {"drawing", "drawing_3d", "drawing_watch", "drawing_labels", "figures"},  # matplotlib
+    {"recording", "sandbox", "solvers", "beyond"},  # chains that record, the guarded call, solvers
+    {"drawing", "drawing_3d", "drawing_watch", "drawing_labels", "figures",
+     "figures_beyond"},  # matplotlib
     {"student", "offline", "replay"},  # what a notebook shows of the student's functions
     {"scenes"},  # the live scenes (widgets drawn in the browser)
     {"checks"},  # ccd.check(f)

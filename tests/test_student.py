@@ -69,7 +69,7 @@ def test_functions_from_says_what_is_missing(tmp_path):
     write_notebook(notebook, ["x = 1"])
     step = functions_from(str(notebook), "ccd_step_2d")["ccd_step_2d"]
     status = try_it(step)
-    assert status.calm and "ccd_step_2d is not written in other.ipynb yet" in status.text
+    assert status.calm and "ccd_step_2d is not implemented yet" in status.text
 
 
 def test_functions_from_reports_a_broken_cell_calmly(tmp_path):

@@ -29,7 +29,7 @@ from collections.abc import Callable
 from typing import Any
 
 from ..sandbox import Budget
-from . import angles, clock, kinematics, steps
+from . import angles, clock, kinematics, limits, steps
 from .dependencies import judged_with_course_helper
 from .framework import CHECK_BUDGET, Check, run_check
 from .grading import show as show_report
@@ -46,6 +46,7 @@ CHECKS: dict[str, Callable[[], Check]] = {
     "ccd_step_2d": steps.step_check_2d,
     "compute_rotation_3d": angles.rotation_check,
     "ccd_step_3d": steps.step_check_3d,
+    "ccd_step_2d_limited": limits.limits_check,
 }
 """The functions of the contract, by name, and how to build their check."""
 

@@ -57,6 +57,7 @@ def course_rotation_3d(a, b) -> tuple[np.ndarray, float]:
 HELPERS: dict[str, tuple[str, Callable]] = {
     "ccd_step_2d": ("compute_angle_2d", course_angle_2d),
     "ccd_step_3d": ("compute_rotation_3d", course_rotation_3d),
+    "ccd_step_2d_limited": ("compute_angle_2d", course_angle_2d),
 }
 """For each step: the name of the helper it calls, and the course's own helper."""
 

@@ -25,7 +25,7 @@ import anywidget
 import traitlets
 
 STATIC = pathlib.Path(__file__).parent / "static"
-KINDS = ("chain2d", "chain3d", "watch", "teach")
+KINDS = ("chain2d", "chain3d", "watch", "teach", "race", "limits")
 VIEW_SILENCE = 3.0
 """Seconds without a heartbeat after which a view counts as gone (views beat every
 second; a background tab's timers may slow down to once a second)."""
