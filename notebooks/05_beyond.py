@@ -168,10 +168,10 @@ def ccd_step_2d_limited(chain, target, joint, lower, upper):
 
 
 # %%
+report = check(ccd_step_2d_limited, show=True)
 ### BEGIN HIDDEN TESTS
-assert check(ccd_step_2d_limited).passed
+assert report.passed, report.headline
 ### END HIDDEN TESTS
-check(ccd_step_2d_limited)
 
 # %% [markdown]
 # Your limited step on the chain of notebook 03, every joint within ±60° (±π/3), for a

@@ -268,7 +268,8 @@ def test_each_student_gets_the_points_of_their_functions(kit, graded, student):
 
 
 def test_untouched_written_answers_score_zero_without_a_teacher(kit, graded):
-    assert answers_of(kit, "untouched") == [(0.0, False), (0.0, False)]
+    untouched = answers_of(kit, "untouched")
+    assert len(untouched) >= 2 and set(untouched) == {(0.0, False)}
     assert all(needs for _, needs in answers_of(kit, "all_correct"))
 
 

@@ -17,6 +17,7 @@ POINTS = {
     "ccd_step_2d": 3,
     "compute_rotation_3d": 3,
     "ccd_step_3d": 3,
+    "ccd_step_2d_limited": 3,
 }
 """Points of each function's check cell: its share of the work (a one-liner 1, a function
 with a special case 2, a loop or a recursion over the chain 3)."""
