@@ -3,7 +3,9 @@
 The function is found by its name (the fixed contract of the course). The
 checks verify properties — never a copy of a solution — on cases from the
 course and on seeded random cases, and turn the failures into hints that name
-the likely mistake.
+the likely mistake. A graded check cell shows the report at once with
+``check(f, show=True)`` (:mod:`ccd.checks.grading`: how nbgrader grades the cell and
+validates the notebook).
 
 Examples
 --------
@@ -24,16 +26,17 @@ from __future__ import annotations
 import os
 import traceback
 from collections.abc import Callable
-from dataclasses import replace
 from typing import Any
 
-from . import angles, clock, kinematics, steps
-from .dependencies import students_helper, with_course_helper
-from .framework import Check, run_check
+from ..sandbox import Budget
+from . import angles, clock, kinematics, limits, steps
+from .dependencies import judged_with_course_helper
+from .framework import CHECK_BUDGET, Check, run_check
+from .grading import show as show_report
 from .report import Case, CaseResult, CheckReport, Hint
 from .statuses import INTERNAL_ERROR, NOT_CALLABLE, UNKNOWN_FUNCTION
 
-__all__ = ["check", "CHECKS", "CheckReport", "CaseResult", "Case", "Hint"]
+__all__ = ["check", "show_report", "CHECKS", "CheckReport", "CaseResult", "Case", "Hint"]
 
 CHECKS: dict[str, Callable[[], Check]] = {
     "clock_forward": clock.forward_check,
@@ -43,61 +46,52 @@ CHECKS: dict[str, Callable[[], Check]] = {
     "ccd_step_2d": steps.step_check_2d,
     "compute_rotation_3d": angles.rotation_check,
     "ccd_step_3d": steps.step_check_3d,
+    "ccd_step_2d_limited": limits.limits_check,
 }
 """The functions of the contract, by name, and how to build their check."""
 
 
-def check(function: Any) -> CheckReport:
+def check(function: Any, show: bool = False) -> CheckReport:
     """Check the student's `function` (one of :data:`CHECKS`, found by its ``__name__``).
 
-    Never raises: an unknown name, a non-callable, an unwritten function or a
-    bug of the check itself all give a report saying so.
+    Never raises because of the student's code: an unknown name, a non-callable, an
+    unwritten function or a bug of the check itself all give a report saying so. (With
+    `show`, while ``nbgrader validate`` runs the notebook, a failing report is raised.)
 
     Parameters
     ----------
     function : callable
         The student's function, e.g. ``clock_inverse`` (the function itself, no quotes).
+    show : bool
+        Display the report at once (the graded check cells: ``report = check(f, show=True)``,
+        then the hidden test ``assert report.passed, report.headline``); see
+        :mod:`ccd.checks.grading`.
 
     Returns
     -------
     CheckReport
         ``report.passed`` says whether it passed; a notebook shows the report as HTML.
     """
+    __tracebackhide__ = True  # under nbgrader validate: the student's cell, not this frame
+    report = _checked(function)
+    if show:
+        show_report(report)
+    return report
+
+
+def _checked(function: Any) -> CheckReport:
     if not callable(function):
         return CheckReport(_name_of(function), NOT_CALLABLE, message=_not_callable(function))
     name = getattr(function, "__name__", "")
     if name not in CHECKS:
         return CheckReport(str(name), UNKNOWN_FUNCTION, message=_unknown(name))
     try:
-        report = run_check(function, CHECKS[name]())
-        return report if report.passed else _with_course_helper(function, report)
+        budget = Budget(CHECK_BUDGET)  # one budget for every run of this check: within 2 s
+        report = run_check(function, CHECKS[name](), budget)
+        return report if report.passed else judged_with_course_helper(
+            function, report, lambda f, name: run_check(f, CHECKS[name](), budget))
     except Exception as exc:  # a bug of the check must not look like the student's
         return CheckReport(name, INTERNAL_ERROR, message=_internal_error(name, exc))
-
-
-def _with_course_helper(step: Callable, report: CheckReport) -> CheckReport:
-    """A failing step whose own helper fails: judged again with the course's helper.
-
-    See :mod:`ccd.checks.dependencies`: one mistake costs one function, not two.
-    """
-    found = students_helper(step)
-    if found is None:
-        return report
-    helper_name, helper = found
-    helper_report = run_check(helper, CHECKS[helper_name]())
-    if helper_report.passed:
-        return report  # the helper is right: the mistake is the step's own
-    again = run_check(with_course_helper(step), CHECKS[step.__name__]())
-    why = ("is not written yet" if helper_report.status == "not_implemented"
-           else f"fails its own check (check({helper_name}) says why)")
-    fix_first = f"Fix {helper_name} first: it {why}"
-    if again.passed:
-        note = (f"Your {step.__name__} is right: with the course's {helper_name} in place of "
-                f"yours it passes every case. {fix_first}; until then your chain will not "
-                "reach the target.")
-        return replace(again, notes=(note, *again.notes))
-    return replace(report, notes=(f"{fix_first}, then check {step.__name__} again.",
-                                  *report.notes))
 
 
 def _name_of(value: Any) -> str:
