@@ -37,6 +37,7 @@ _REVIVE = """<div class="ccd-offline-revive" hidden></div><script>
   const me = document.currentScript;
   const child = me && me.closest('.jp-OutputArea-child');
   const next = child && child.nextElementSibling;
+  if (me) me.remove();  // its text is not for the eyes (nor for a search of the page)
   if (!next) return;
   const notice = %(notice)s, missing = %(missing)s;
   const revive = () => {
