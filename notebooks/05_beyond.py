@@ -43,16 +43,18 @@ compute_angle_2d, ccd_step_2d = mine["compute_angle_2d"], mine["ccd_step_2d"]
 # %% [markdown]
 # ## How fast CCD converges
 #
-# One call of your step is one **sweep** *(passe)*: q_{n−1}, …, q_1, q_0 turn once each. The
-# figure runs 25 sweeps of your `ccd_step_2d` from the straight chain of notebook 03, for
-# three targets, and draws the distance |p_e p_t| after each sweep. The scale of the
+# One call of your step is one **sweep** *(passe)*: $q_{n-1}, \dots, q_1, q_0$ turn once each.
+# The figure runs 25 sweeps of your `ccd_step_2d` from the straight chain of notebook 03, for
+# three targets, and draws the distance $\|\overrightarrow{p_e p_t}\|$ after each sweep. The scale of the
 # distances is **logarithmic**: each step down of the grid divides the distance by 100.
 
 # %%
 convergence_figure(ccd_step_2d)
 
 # %% [markdown]
-# **Question.** What do the three curves show? How does the distance fall for the reachable
+# ### Exercise 5.1 — how fast CCD converges (a written answer)
+#
+# What do the three curves show? How does the distance fall for the reachable
 # target, for the one near the edge of the workspace, and for the one out of reach?
 
 # %% [markdown]
@@ -61,20 +63,20 @@ convergence_figure(ccd_step_2d)
 # ### BEGIN SOLUTION
 # - **Reachable**: on the log scale the curve is almost a straight line: each sweep divides
 #   the distance by about the same factor (here about 10), until it reaches the size of the
-#   computer's rounding errors (about 10⁻¹⁶). A few sweeps bring e within ε = 0.01 of t.
+#   computer's rounding errors (about $10^{-16}$). A few sweeps bring $e$ within $\varepsilon = 0.01$ of $t$.
 # - **Near the edge**: the first sweeps gain a lot, then the curve flattens: to reach a
 #   point near the edge the chain must be almost straight, and CCD straightens it only a
-#   little at each sweep (each joint sees a small angle α). CCD is slow near the edge of
+#   little at each sweep (each joint sees a small angle $\alpha$). CCD is slow near the edge of
 #   the workspace.
-# - **Out of reach**: the distance stops falling at |q_0 t| − Σ l_i (the dotted line), the
-#   distance left when the chain points straight at t. CCD still never makes it worse, and
-#   as the step never waits for |p_e p_t| < ε, nothing loops forever.
+# - **Out of reach**: the distance stops falling at $\|\overrightarrow{q_0 t}\| - \sum l_i$ (the dotted line), the
+#   distance left when the chain points straight at $t$. CCD still never makes it worse, and
+#   as the step never waits for $\|\overrightarrow{p_e p_t}\| < \varepsilon$, nothing loops forever.
 # ### END SOLUTION
 
 # %% [markdown]
 # ### The order of a sweep
 #
-# The session turns the joints from the effector to the root: $q_{n-1}$ first, q_0 last.
+# The session turns the joints from the effector to the root: $q_{n-1}$ first, $q_0$ last.
 # What if a sweep went the other way, root first? The figure compares the two orders on
 # the same three targets (solid: the session's order; dashed: root first), computed by the
 # package's CCD.
@@ -84,7 +86,7 @@ sweep_order_figure()
 
 # %% [markdown]
 # From the straight start, root first gains more on the first sweep, and then stalls
-# far from the reachable target: turning q_0 first swings the whole chain, and the joints
+# far from the reachable target: turning $q_0$ first swings the whole chain, and the joints
 # after it then undo part of that turn at each sweep. The session's order starts with the
 # joint that moves the least of the chain, and converges.
 
@@ -92,8 +94,8 @@ sweep_order_figure()
 # ## Where CCD converges: a map
 #
 # Which targets does CCD reach, and how fast? To see it, we run CCD for **every** point of
-# a grid of the plane (161 × 161 targets) and colour each point by the distance |p_e p_t|
-# left after k sweeps, from the straight chain: dark means reached. That is 25,921 runs of
+# a grid of the plane (161 × 161 targets) and colour each point by the distance
+# $\|\overrightarrow{p_e p_t}\|$ left after $k$ sweeps, from the straight chain: dark means reached. That is 25,921 runs of
 # CCD: the package's **batch solver** does them all at once, with numpy, vectorised over
 # the targets. The dashed circles are Figure 5's workspace. This chain has a long first bar
 # (1.2, then 0.6 and 0.3), so its workspace has a hole around the root.
@@ -113,21 +115,23 @@ print(found.problem or f"largest gap between your step and the batch solver: "
       f"{found.largest_gap:.1e}")
 
 # %% [markdown]
-# **Question.** On the map, find the hole, the slow edge, and the places where CCD stalls.
-# Why does CCD stall on the line of Ox behind the root?
+# ### Exercise 5.2 — where CCD converges (a written answer)
+#
+# On the map, find the hole, the slow edge, and the places where CCD stalls.
+# Why does CCD stall on the line of $\vec{Ox}$ behind the root?
 
 # %% [markdown]
 # **Your answer:**
 #
 # ### BEGIN SOLUTION
-# - **The hole**: around the root, within |q_0 t| < 1.2 − 0.6 − 0.3 = 0.3, the map stays
+# - **The hole**: around the root, within $\|\overrightarrow{q_0 t}\| < 1.2 - 0.6 - 0.3 = 0.3$, the map stays
 #   light: no pose reaches there (Figure 5); CCD gets the effector as close as it can.
 # - **The slow edge**: just inside the outer circle the colour is lighter after 3 sweeps and
 #   still not dark everywhere after 30: near the edge the chain must be almost straight,
 #   which CCD does slowly (the curve "near the edge" above).
-# - **Stalls**: the line of Ox behind the root stays light. The chain starts straight along
-#   Ox: for a target on that line, every q_i p_e and q_i p_t lie on the same line, so every
-#   angle α is 0 or π; the chain folds back onto the line and stays on it, a pose that CCD
+# - **Stalls**: the line of $\vec{Ox}$ behind the root stays light. The chain starts straight along
+#   $\vec{Ox}$: for a target on that line, every $\overrightarrow{q_i p_e}$ and
+#   $\overrightarrow{q_i p_t}$ lie on the same line, so every angle $\alpha$ is 0 or $\pi$; the chain folds back onto the line and stays on it, a pose that CCD
 #   never leaves (a fixed point). A target a hair off the line, or a chain that starts bent,
 #   sets it free: the thin crescents of slow convergence beside the line are the folded
 #   chains that take many sweeps to unfold.
@@ -136,22 +140,22 @@ print(found.problem or f"largest gap between your step and the batch solver: "
 # %% [markdown]
 # ## Joint limits
 #
-# A real elbow does not turn all the way round: each joint q_i has limits, and its relative
-# angle θ_i (`chain.thetas[i]`, from the direction of bar $c_{i-1}$, Ox for the root) must
-# stay in $[\text{lower}_i, \text{upper}_i]$. Game engines give CCD such limits: at each
-# joint, the rotation α is **cut** so that θ_i stays within them:
+# A real elbow does not turn all the way round: each joint $q_i$ has limits, and its relative
+# angle $\theta_i$ (`chain.thetas[i]`, from the direction of bar $c_{i-1}$, $\vec{Ox}$ for the
+# root) must stay in $[\text{lower}_i, \text{upper}_i]$. Game engines give CCD such limits: at
+# each joint, the rotation $\alpha$ is **cut** so that $\theta_i$ stays within them:
 #
 # $$\theta_i' = \operatorname{clip}(\theta_i + \alpha,\ \text{lower}_i,\ \text{upper}_i),
 # \qquad \text{rotation applied} = \theta_i' - \theta_i,$$
 #
-# where `np.clip(x, a, b)` is x brought back into [a, b]. The limits are angles in radians,
-# −π < lower[i] ≤ upper[i] < π, and the chain starts within them.
+# where `np.clip(x, a, b)` is $x$ brought back into $[a, b]$. The limits are angles in
+# radians, $-\pi < \text{lower}_i \le \text{upper}_i < \pi$, and the chain starts within them.
 #
-# ### Exercise 8 — `ccd_step_2d_limited(chain, target, joint, lower, upper)`
+# ### Exercise 5.3 — `ccd_step_2d_limited(chain, target, joint, lower, upper)`
 #
-# Write the sweep of your `ccd_step_2d` (recursive or a loop, from `joint` down to q_0),
-# except that each rotation is cut as above. `lower` and `upper` are numpy arrays of n
-# angles. Use your `compute_angle_2d` for α. The function returns nothing: it moves the chain.
+# Write the sweep of your `ccd_step_2d` (recursive or a loop, from `joint` down to $q_0$),
+# except that each rotation is cut as above. `lower` and `upper` are numpy arrays of $n$
+# angles. Use your `compute_angle_2d` for $\alpha$. The function returns nothing: it moves the chain.
 
 # %%
 def ccd_step_2d_limited(chain, target, joint, lower, upper):
@@ -174,7 +178,7 @@ assert report.passed, report.headline
 ### END HIDDEN TESTS
 
 # %% [markdown]
-# Your limited step on the chain of notebook 03, every joint within ±60° (±π/3), for a
+# Your limited step on the chain of notebook 03, every joint within ±60° ($\pm\pi/3$), for a
 # target below and behind the root — a target the chain reaches without limits. The
 # orange sectors are the limits of each joint; the dashed curve is your `ccd_step_2d`.
 
@@ -192,7 +196,9 @@ limits_scene = LimitsScene2D(ccd_step_2d_limited, lengths=[1.0, 0.8, 0.6, 0.4],
 limits_scene
 
 # %% [markdown]
-# **Question.** What do the limits break? Find a target the chain could reach without
+# ### Exercise 5.4 — what the limits break (a written answer)
+#
+# What do the limits break? Find a target the chain could reach without
 # limits that it no longer reaches, and say why CCD stalls there.
 
 # %% [markdown]
@@ -201,10 +207,10 @@ limits_scene
 # ### BEGIN SOLUTION
 # The limits shrink the workspace: a target behind the root or close to it needs bends
 # sharper than ±60° (the figure: the chain curls up to its limits and stops about 1 away
-# from t, where `ccd_step_2d` reached it). They also break CCD's greed: each joint still
-# turns as far as it may toward t, so |p_e p_t| never grows, but once the joints near the
+# from $t$, where `ccd_step_2d` reached it). They also break CCD's greed: each joint still
+# turns as far as it may toward $t$, so $\|\overrightarrow{p_e p_t}\|$ never grows, but once the joints near the
 # effector sit at their limits they cannot help any more, and the pose CCD drifts into can
-# be a dead end — a pose with the joints bent the other way round would reach t, but CCD
+# be a dead end — a pose with the joints bent the other way round would reach $t$, but CCD
 # never goes through a worse pose to find it. The curve flattens: CCD **stalls** at a
 # distance that no number of sweeps reduces.
 # ### END SOLUTION
@@ -215,12 +221,13 @@ limits_scene
 # CCD is not the only solver. Two others are common:
 #
 # - **FABRIK** (*Forward And Backward Reaching Inverse Kinematics*, Aristidou and Lasenby,
-#   2011) works on the points, not on angles: one iteration puts e on t and walks back to
-#   the root, placing each joint on the line to the next at its bar's length, then puts
-#   q_0 back on the root and walks out again.
+#   2011) works on the points, not on angles: one iteration puts $e$ on $t$ and walks back
+#   to the root, placing each joint on the line to the next at its bar's length, then puts
+#   $q_0$ back on the root and walks out again.
 # - **Damped least squares** (a *Jacobian* method) turns all the joints at once, each by a
-#   small angle: the small changes Δθ that move e best toward t, computed with the matrix J
-#   of how e moves when each θ_i changes, and a damping λ that keeps the steps moderate.
+#   small angle: the small changes $\Delta\theta$ that move $e$ best toward $t$, computed with
+#   the matrix $J$ of how $e$ moves when each $\theta_i$ changes, and a damping $\lambda$ that
+#   keeps the steps moderate.
 #
 # The figure runs your CCD, FABRIK and damped least squares on the three targets of the
 # start, one iteration each at a time.
@@ -240,21 +247,24 @@ shapes_figure(ccd_step_2d)
 # Three chains, three colours: **your** CCD (blue), FABRIK (orange) and damped least squares
 # (purple) chase **the same** target, one iteration each per frame. The same keys and
 # sliders as in notebook 03 move the target; the panel says, for each solver, the distance
-# |p_e p_t| and how many frames it took to reach the target since it last moved.
+# $\|\overrightarrow{p_e p_t}\|$ and how many frames it took to reach the target since it last
+# moved.
 
 # %%
 race = RaceScene2D(ccd_step_2d, lengths=[1.0, 0.8, 0.6, 0.4], target=(1.2, 1.0))
 race
 
 # %% [markdown]
-# **Question.** What does each solver do to the shape of the chain?
+# ### Exercise 5.5 — the shapes of the chain (a written answer)
+#
+# What does each solver do to the shape of the chain?
 
 # %% [markdown]
 # **Your answer:**
 #
 # ### BEGIN SOLUTION
 # - **CCD** curls the joints near the effector: the last joint turns first and the most, so
-#   the bends pile up at the end of the chain (large angles at q_4 and q_5 in the figure)
+#   the bends pile up at the end of the chain (large angles at $q_4$ and $q_5$ in the figure)
 #   while the root barely moves; after a big move of the target the end of the chain may
 #   fold sharply.
 # - **FABRIK** spreads the bend along the whole chain: every point moves a little toward
@@ -262,7 +272,7 @@ race
 #   the fastest per iteration here, and it keeps the bars' lengths exactly.
 # - **Damped least squares** moves all the joints at once, smoothly, by small angles: no
 #   sudden fold, the most even pose; but it needs more iterations (each step is small, by
-#   the damping λ and the clamp of the error) and more work per step (the Jacobian and a
+#   the damping $\lambda$ and the clamp of the error) and more work per step (the Jacobian and a
 #   small linear system), so it is the slowest to reach the target.
 # ### END SOLUTION
 
@@ -270,7 +280,7 @@ race
 # ## Ground truth: the two-bar chain, exactly
 #
 # For a chain of **two** bars there is no need to iterate: the law of cosines gives the
-# answer. A target at distance d from the root is reached when
+# answer. A target at distance $d$ from the root is reached when
 # $d^2 = l_0^2 + l_1^2 + 2\,l_0 l_1 \cos\theta_1$, so
 # $\theta_1 = \pm\operatorname{acos}\left(\frac{d^2 - l_0^2 - l_1^2}{2\,l_0 l_1}\right)$: the two
 # signs are the two poses of **Figure 6**, elbow up and elbow down, that reach the same point.
@@ -286,7 +296,7 @@ print(run.problem or f"your CCD: {np.round(np.degrees(Chain.from_points(run.poin
 two_bar_figure(ccd_step_2d)
 
 # %% [markdown]
-# CCD finds one of the two exact poses (here elbow down, θ = (0°, 90°)), the one closest
+# CCD finds one of the two exact poses (here elbow down, $\theta = (0°, 90°)$), the one closest
 # to where the chain started: it never jumps from one family of poses to the other.
 #
 # ## What we saw
