@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 from ccd.checks import check
-from ccd.course.kit import ASSIGNMENTS, write_kit
+from ccd.course.kit import ASSIGNMENTS, OPTIONAL_READS, write_kit
 from ccd.course.layout import CourseError
 from ccd.course.not_graded import NOT_GRADED, mark_csv, not_graded
 
@@ -255,7 +255,8 @@ def test_notebooks_that_read_one_another_share_an_assignment():
             text = (ROOT / "notebooks" / f"{name}.py").read_text()
             for needed in (line.split('"')[1] for line in text.splitlines()
                            if "functions_from(" in line and '"' in line):
-                assert needed.removesuffix(".ipynb") in names, (name, needed)
+                needed = needed.removesuffix(".ipynb")
+                assert needed in names or needed in OPTIONAL_READS.get(name, ()), (name, needed)
 
 
 # --- the simulated class ----------------------------------------------------------------
@@ -269,7 +270,7 @@ def test_each_student_gets_the_points_of_their_functions(kit, graded, student):
 
 def test_untouched_written_answers_score_zero_without_a_teacher(kit, graded):
     untouched = answers_of(kit, "untouched")
-    assert len(untouched) >= 2 and set(untouched) == {(0.0, False)}
+    assert untouched == [(0.0, False), (0.0, False)]
     assert all(needs for _, needs in answers_of(kit, "all_correct"))
 
 

@@ -37,9 +37,14 @@ limit of a few seconds (:mod:`ccd.sandbox`); this is the backstop for the rest."
 ASSIGNMENTS = {
     "clock_hand": ("01_clock_hand",),
     "chains_2d": ("02_chains_2d",),
-    "ccd": ("03_ccd_2d", "04_ccd_3d", "05_beyond"),
+    "ccd": ("03_ccd_2d", "04_ccd_3d"),
+    "beyond": ("05_beyond",),
 }
-"""The kit's assignments and their notebooks (04 and 05 read the functions of 03)."""
+"""The kit's assignments and their notebooks. 04 reads the functions of 03, so they are
+handed in together; 05 reads them too, but only for its figures (its graded step is
+judged with the course's angle function when the student's is missing): it stands alone."""
+OPTIONAL_READS = {"05_beyond": ("03_ccd_2d",)}
+"""Notebooks an assignment's notebook reads when they are there (calm notes otherwise)."""
 NBVAL_CHECK = "nbval-check-output"  # the tag build.py puts on the solutions: not nbgrader's
 README = Path(__file__).with_name("KIT_README.md")
 NOT_GRADED = Path(__file__).with_name("not_graded.py")
