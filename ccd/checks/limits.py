@@ -23,13 +23,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..chain import Chain
-from ..recording import RecordingChain, Rotation, replayed
+from ..recording import RecordingChain, Rotation
 from .dependencies import course_angle_2d
+from .evidence import MOVED_OUTSIDE, TARGET_CHANGED, turns_made, unchanged
 from .formatting import fmt_list, fmt_number, fmt_points, fmt_vector
 from .framework import Check, Verdict
 from .judging import TOLERANCE
 from .report import Case, Hint
-from .steps import MOVED_OUTSIDE, TARGET_CHANGED
 
 SEED = 2005
 NAME = "ccd_step_2d_limited"
@@ -203,42 +203,18 @@ def _judge(case: Case, args: tuple, value) -> Verdict:
     chain, given_target, joint, given_lower, given_upper = args
     start, target, _, lower, upper = (np.array(x, dtype=float) if k != 2 else x
                                       for k, x in enumerate(case.inputs))
-    rotations = replayed(start, _records(chain))
-    end = rotations[-1].after if rotations else start
-    tampered = rotations is None or not _same_points(_final_points(chain), end)
-    rotations = rotations or []
+    turns = turns_made(chain, start)
+    rotations, tampered = list(turns.rotations), turns.tampered
     found = walk(start, rotations, target, joint, lower, upper)
     hints = [order_hint(found, [r.joint for r in rotations], joint)]
     hints += [turn_hint(r, target, lower, upper) for r in found.matched]
     hints += [MOVED_OUTSIDE] if tampered else []
-    hints += [] if _unchanged(given_target, target) else [TARGET_CHANGED]
-    hints += [] if _unchanged(given_lower, lower) and _unchanged(given_upper, upper) else [
+    hints += [] if unchanged(given_target, target) else [TARGET_CHANGED]
+    hints += [] if unchanged(given_lower, lower) and unchanged(given_upper, upper) else [
         _hint("limits_changed")]
     unique = {h.code: h for h in reversed([h for h in hints if h is not None])}
     return Verdict(_describe(rotations, start, target), tuple(unique.values())[::-1],
                    detail=tuple(r.joint for r in rotations))
-
-
-def _records(chain) -> list:
-    if type(chain) is not RecordingChain:
-        return []
-    records = chain.__dict__.get("rotations")
-    return list(records)[:1000] if type(records) is list else []
-
-
-def _final_points(chain) -> np.ndarray | None:
-    points = chain.__dict__.get("_points") if type(chain) is RecordingChain else None
-    return np.array(points, dtype=float) if type(points) is np.ndarray else None
-
-
-def _same_points(points, wanted) -> bool:
-    return points is not None and points.shape == wanted.shape and bool(
-        np.all(np.abs(points - wanted) <= 1e-9 * (1 + np.abs(wanted))))
-
-
-def _unchanged(given, wanted) -> bool:
-    return type(given) is np.ndarray and given.shape == wanted.shape and bool(
-        np.array_equal(given, wanted))
 
 
 def _describe(rotations: list[Rotation], start, target, shown: int = 5) -> str:

@@ -19,10 +19,11 @@ import numpy as np
 
 from ..chain import Chain
 from ..geometry import rotation_matrix_2d, rotation_matrix_3d
-from ..recording import RecordingChain, Rotation, replayed
+from ..recording import RecordingChain, Rotation
+from .evidence import MOVED_OUTSIDE, TARGET_CHANGED, turns_made, unchanged
 from .formatting import fmt_number, fmt_points, fmt_vector
 from .framework import Check, Verdict
-from .judging import TINY, aligned, close, first_hint
+from .judging import TINY, aligned, first_hint
 from .report import Case, CaseResult, Hint
 
 SEED_2D = 1115
@@ -59,14 +60,6 @@ def _expected(case: Case) -> str:
             "point toward q_i p_t")
 
 
-MOVED_OUTSIDE = Hint("moved_outside", "The chain moved without chain.rotate_around (or "
-                     "something of the chain was written to): move it only with "
-                     "chain.rotate_around.")
-TARGET_CHANGED = Hint("target_changed", "Your step wrote into the target array t: leave it as "
-                      "it is. `v = target; v -= pivot` changes target itself; write "
-                      "`v = target - pivot`, which makes a new array.")
-
-
 def _judge(case: Case, args: tuple, value, dim: int) -> Verdict:
     """Judge a step on the case's own inputs and on geometry recomputed here.
 
@@ -76,35 +69,16 @@ def _judge(case: Case, args: tuple, value, dim: int) -> Verdict:
     """
     chain, given_target, joint = args
     start, target = np.array(case.inputs[0]), np.array(case.inputs[1])
-    rotations = replayed(start, _records(chain))
-    tampered = rotations is None or not close(_final_points(chain), (
-        rotations[-1].after if rotations else start), 1e-9)
-    rotations = rotations or []
+    turns = turns_made(chain, start)
+    rotations, tampered = list(turns.rotations), turns.tampered
     hints = _order_hints(rotations, start, target, joint, dim)
     hints += tuple(h for h in (_turn_hint(r, target, dim, start[-1]) for r in rotations)
                    if h is not None)
     hints += (MOVED_OUTSIDE,) if tampered else ()
-    hints += () if _unchanged(given_target, target) else (TARGET_CHANGED,)
+    hints += () if unchanged(given_target, target) else (TARGET_CHANGED,)
     unique = tuple({h.code: h for h in reversed(hints)}.values())[::-1]
     return Verdict(_describe(rotations, start, target), unique,
                    detail=tuple(r.joint for r in rotations))
-
-
-def _records(chain) -> list:
-    if type(chain) is not RecordingChain:
-        return []
-    records = chain.__dict__.get("rotations")
-    return list(records)[:1000] if type(records) is list else []
-
-
-def _final_points(chain) -> np.ndarray | None:
-    points = chain.__dict__.get("_points") if type(chain) is RecordingChain else None
-    return np.array(points, dtype=float) if type(points) is np.ndarray else None
-
-
-def _unchanged(given, target) -> bool:
-    return type(given) is np.ndarray and given.shape == target.shape and bool(
-        np.array_equal(given, target))
 
 
 # ------------------------------------------------------------------ order of the turns

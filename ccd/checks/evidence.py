@@ -1,0 +1,73 @@
+"""What a step did, read from the chain it was given without trusting that chain.
+
+The student's step gets a :class:`~ccd.recording.RecordingChain`. Its record of turns is
+only the student's claim: :func:`turns_made` replays the joints, angles and axes of the
+record from the case's own points on a chain of the check's own, and the student's chain
+must end where that replay ends. Anything else written into the chain (its points, its
+lengths, fake records, another class) shows as tampering.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..recording import RecordingChain, Rotation, replayed
+from .report import Hint
+
+MOVED_OUTSIDE = Hint("moved_outside", "The chain moved without chain.rotate_around (or "
+                     "something of the chain was written to): move it only with "
+                     "chain.rotate_around.")
+TARGET_CHANGED = Hint("target_changed", "Your step wrote into the target array t: leave it as "
+                      "it is. `v = target; v -= pivot` changes target itself; write "
+                      "`v = target - pivot`, which makes a new array.")
+
+
+@dataclass(frozen=True)
+class Turns:
+    """The turns a step made, recomputed (`rotations`), and whether the chain was tampered."""
+
+    rotations: tuple[Rotation, ...]
+    tampered: bool
+
+
+def turns_made(chain, start: np.ndarray) -> Turns:
+    """The turns recorded by `chain`, replayed from `start` (see the module's docstring).
+
+    Examples
+    --------
+    >>> chain = RecordingChain.straight([1.0])
+    >>> chain.rotate_around(0, np.pi / 2)
+    >>> turns = turns_made(chain, np.array([[0.0, 0.0], [1.0, 0.0]]))
+    >>> len(turns.rotations), turns.tampered
+    (1, False)
+    """
+    rotations = replayed(start, _records(chain))
+    if rotations is None:
+        return Turns((), True)
+    end = rotations[-1].after if rotations else start
+    return Turns(tuple(rotations), not _same_points(_final_points(chain), end))
+
+
+def unchanged(given, original: np.ndarray) -> bool:
+    """True when the array `given` to the student still holds `original`."""
+    return type(given) is np.ndarray and given.shape == original.shape and bool(
+        np.array_equal(given, original))
+
+
+def _records(chain) -> list:
+    if type(chain) is not RecordingChain:
+        return []
+    records = chain.__dict__.get("rotations")
+    return list(records)[:1000] if type(records) is list else []
+
+
+def _final_points(chain) -> np.ndarray | None:
+    points = chain.__dict__.get("_points") if type(chain) is RecordingChain else None
+    return np.array(points, dtype=float) if type(points) is np.ndarray else None
+
+
+def _same_points(points, wanted: np.ndarray) -> bool:
+    return points is not None and points.shape == wanted.shape and bool(
+        np.all(np.abs(points - wanted) <= 1e-9 * (1 + np.abs(wanted))))
