@@ -169,10 +169,9 @@ class ChainScene(Scene):
         be running, in its own thread: it never touches the scene's chain)."""
         self._step = latest_definition(self._step)
         work = self.chain.copy()
-        outcome = call_student(self._step, work, self._target.copy(), work.n_joints - 1,
-                               limit=STEP_LIMIT)
+        outcome = call_student(self._step, work, *self._step_args(), limit=STEP_LIMIT)
         self._frame_count += 1
-        error = outcome.error or self._broken(work)
+        error = outcome.error or self._broken(work) or self._problem(work)
         if error is not None:
             self.error = error
             self.pause()
@@ -182,6 +181,14 @@ class ChainScene(Scene):
         self._still = 0 if moved else self._still + 1
         self._redraw()
 
+    def _step_args(self) -> tuple:
+        """The step's arguments after the chain: fresh copies, (target, joint) here."""
+        return self._target.copy(), self.chain.n_joints - 1
+
+    def _problem(self, chain: Chain) -> StudentError | None:
+        """A scene's own rule the step may break (none here; joint limits, say)."""
+        return None
+
     def _broken(self, chain: Chain) -> StudentError | None:
         """The error of a step that broke `chain` (the scene keeps its own), or None.
 
@@ -190,8 +197,8 @@ class ChainScene(Scene):
         problem = chain_problem(chain, self._lengths, self._root)
         if not problem:
             return None
-        again = call_student(self._step, LockedChain.of(self.chain), self._target.copy(),
-                             chain.n_joints - 1, limit=STEP_LIMIT)
+        again = call_student(self._step, LockedChain.of(self.chain), *self._step_args(),
+                             limit=STEP_LIMIT)
         number, line = (again.error.line_number, again.error.line) if again.error else (None, "")
         return scene_error(self._step, "broken_chain",
                            f"{function_name(self._step)} broke the chain: {problem}. The scene "

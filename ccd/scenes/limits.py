@@ -14,10 +14,9 @@ from collections.abc import Callable
 import numpy as np
 
 from ..chain import Chain
-from ..sandbox import StudentError, call_student
-from .base import function_name, latest_definition, scene_error
-from .chain_scenes import STEP_LIMIT, STILL, ChainScene2D
-from .verify import LockedChain, chain_problem
+from ..sandbox import StudentError
+from .base import function_name, scene_error
+from .chain_scenes import ChainScene2D
 
 SLACK = 1e-6
 """How far past a limit θ_i may be (rounding)."""
@@ -74,34 +73,12 @@ class LimitsScene2D(ChainScene2D):
                              f"0, got lower {self.lower.tolist()}, upper {self.upper.tolist()}")
         super().__init__(step, lengths, target, play)
 
-    def _advance(self) -> None:
-        """One frame, as :class:`ChainScene2D`'s, the limits given to the step."""
-        self._step = latest_definition(self._step)
-        work = self.chain.copy()
-        outcome = call_student(self._step, work, self._target.copy(), work.n_joints - 1,
-                               self.lower.copy(), self.upper.copy(), limit=STEP_LIMIT)
-        self._frame_count += 1
-        error = outcome.error or self._broken(work) or self._outside(work)
-        if error is not None:
-            self.error = error
-            self.pause()
-            return
-        moved = float(np.max(np.abs(work.points - self.chain.points))) > STILL
-        self.chain = work
-        self._still = 0 if moved else self._still + 1
-        self._redraw()
+    def _step_args(self) -> tuple:
+        """(target, joint, lower, upper): the limits given to the step, as copies."""
+        return (*super()._step_args(), self.lower.copy(), self.upper.copy())
 
-    def _broken(self, chain: Chain) -> StudentError | None:
-        problem = chain_problem(chain, self._lengths, self._root)
-        if not problem:
-            return None
-        again = call_student(self._step, LockedChain.of(self.chain), self._target.copy(),
-                             chain.n_joints - 1, self.lower.copy(), self.upper.copy(),
-                             limit=STEP_LIMIT)
-        number, line = (again.error.line_number, again.error.line) if again.error else (None, "")
-        return scene_error(self._step, "broken_chain",
-                           f"{function_name(self._step)} broke the chain: {problem}. The scene "
-                           "shows the chain as it was before this frame.", number, line)
+    def _problem(self, chain: Chain) -> StudentError | None:
+        return self._outside(chain)
 
     def _outside(self, chain: Chain) -> StudentError | None:
         thetas = chain.thetas
