@@ -132,7 +132,8 @@ class StudentError:
         >>> StudentError("f", "too_slow", "TimeLimit", 3, "while True:").summary
         'f ran longer than its time limit and was stopped (an endless loop?) at line 3: while True:'
         """
-        where = f" at line {self.line_number}: {self.line}" if self.line_number else ""
+        where = (f" at line {self.line_number}" + (f": {self.line}" if self.line else "")
+                 if self.line_number else "")
         if self.not_implemented:
             return (f"{self.function} is not implemented yet: write it in its cell, "
                     "run the cell, then try again.")

@@ -16,6 +16,7 @@ from typing import Any
 import nbformat
 import numpy as np
 
+from .palette import PALETTE
 from .sandbox import Outcome, StudentError, call_student, describe_error  # noqa: F401
 
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
@@ -25,7 +26,7 @@ _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 class Status:
     """A one-line status shown in a notebook instead of a traceback.
 
-    `calm` statuses (a function not written yet) are shown in grey, the others in red.
+    `calm` statuses (a function not written yet) are shown in calm blue, the others in red.
     """
 
     text: str
@@ -37,7 +38,7 @@ class Status:
     def _repr_html_(self) -> str:
         import html
 
-        colour = "#5f6b7a" if self.calm else "#b03a2e"
+        colour = PALETTE.calm if self.calm else PALETTE.error
         return f'<span style="color:{colour}">{html.escape(self.text)}</span>'
 
 

@@ -43,7 +43,7 @@ def forward_kinematics_cases() -> list[Case]:
     course = [([1.0], [-np.pi / 2], "the clock hand at 2h30: a chain of one bar"),
               ([1.0, 1.0, 1.0], [0.0, 0.0, 0.0], "a straight chain along Ox"),
               ([1.0, 0.8, 0.6, 0.4], [np.pi / 6, np.pi / 4, -np.pi / 3, np.pi / 2],
-               "a chain of four bars (Figure 4)"),
+               "a chain of four bars"),
               ([1.0, 1.0], [0.0, np.pi], "folded on itself: e back on q_0"),
               ([2.0, 0.5], [np.pi / 2, -np.pi / 2], "two bars of different lengths")]
     rng = np.random.default_rng(SEED)

@@ -212,7 +212,8 @@ def kernel_client(server: LabServer, kernel_id: str | None = None) -> Any:
                                                       / f"kernel-{kernel_id}.json"))
     client.load_connection_file()
     client.start_channels()
-    client.wait_for_ready(timeout=30)
+    client.kernel_info(reply=True, timeout=30)  # not wait_for_ready: it drains IOPub until
+    # it is quiet, which a playing scene never is
     return client
 
 
