@@ -52,6 +52,9 @@ PRINTED_LIMIT = 2000
 """Characters kept of what one call printed."""
 RESEND_EVERY = 0.01
 """Seconds between two :class:`TimeLimit` sent to a worker that is past its limit."""
+RUNNING = 0.001
+"""Processor seconds a worker must use between two looks to count as running (a worker
+asleep in a C call uses next to none)."""
 
 
 class TimeLimit(BaseException):
@@ -277,7 +280,7 @@ class _Worker:
         used = None
         while self._thread.is_alive() and not job.done.is_set():
             now = clock() if clock is not None else None
-            if now is None or (used is not None and now > used):  # it runs: send
+            if now is None or (used is not None and now - used > RUNNING):  # it runs: send
                 _send_time_limit(self._thread.ident)
             used = now
             job.done.wait(RESEND_EVERY)

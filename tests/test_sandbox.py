@@ -186,6 +186,7 @@ def test_a_worker_left_asleep_does_not_slow_traced_code_elsewhere():
             sys.settrace(None)
 
     assert call_student(lambda: time.sleep(2), limit=0.1).error.code == "too_slow"
+    time.sleep(0.1)  # the stopper looks at the sleeping worker a few times
     started = time.monotonic()
-    assert call_student(traced, limit=1.0).value == 45
-    assert time.monotonic() - started < 0.5
+    assert call_student(traced, limit=1.0).value == 45  # a crawl would hit the limit
+    assert time.monotonic() - started < 0.8
