@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import inspect
 import signal
+import subprocess
 import sys
 import threading
 import time
@@ -64,9 +66,19 @@ def test_a_call_past_its_limit_returns_too_slow_in_time(function):
 
 
 def test_code_that_catches_the_limit_itself_still_returns_in_time():
-    started = time.monotonic()
-    assert call_student(catches_everything, limit=0.2).error.code == "too_slow"
-    assert time.monotonic() - started < 0.6
+    # In a process of its own: the abandoned worker may spin on for a while, and would
+    # slow the tests that run after this one.
+    code = ("import inspect, time, tests_sandbox_hostile as h\n"
+            "from ccd.sandbox import call_student\n"
+            "started = time.monotonic()\n"
+            "code = call_student(h.catches_everything, limit=0.2).error.code\n"
+            "print(code, time.monotonic() - started < 0.6)")
+    source = inspect.getsource(catches_everything)
+    result = subprocess.run(
+        [sys.executable, "-c", f"import types, sys\nh = types.ModuleType('h')\n"
+         f"exec({source!r}, h.__dict__)\nsys.modules['tests_sandbox_hostile'] = h\n{code}"],
+        capture_output=True, text=True, timeout=60)
+    assert result.stdout.split() == ["too_slow", "True"], result.stderr
 
 
 def test_the_line_where_an_endless_loop_was_stopped_is_named():
