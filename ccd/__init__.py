@@ -3,7 +3,8 @@
 Layers, from the bottom up; each uses only its own and those below it (a test holds it,
 tests/test_layers.py):
 
-- the model (numpy): :mod:`ccd.geometry`, :mod:`ccd.chain`, :mod:`ccd.watch`,
+- the model (numpy): :mod:`ccd.messages` (the words shown, in the notebook's language),
+  :mod:`ccd.geometry`, :mod:`ccd.chain`, :mod:`ccd.watch`,
   :mod:`ccd.palette`, :mod:`ccd.values` (reading what a student's function returned);
 - :mod:`ccd.recording` (a chain that records its rotations), :mod:`ccd.sandbox` (the one
   guarded call of the student's code), :mod:`ccd.solvers` (batch CCD, FABRIK, damped least
@@ -19,9 +20,10 @@ tests/test_layers.py):
 """
 
 from .chain import Chain
+from .messages import use_language
 from .student import try_it
 
-__all__ = ["Chain", "check", "try_it"]
+__all__ = ["Chain", "check", "try_it", "use_language"]
 
 
 def __getattr__(name):

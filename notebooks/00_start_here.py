@@ -49,10 +49,16 @@
 # 4. **Play**: the live scenes use *your* functions. Sliders and the keyboard move the
 #    target, and your code moves the chain after it, frame after frame.
 #
+# The first code cell of every notebook says which language the checks, scenes and figures
+# speak: `use_language("en")` here. (The French edition of the course, in the folder
+# `exercises/fr/`, says `use_language("fr")`.)
+#
 # Let us see a check on a function that is not written yet: it says so, calmly.
 
 # %%
-from ccd import check
+from ccd import check, use_language
+
+use_language("en")  # the language of the checks, scenes and figures
 
 
 def clock_forward(theta):

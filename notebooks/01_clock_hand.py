@@ -17,9 +17,11 @@
 # %%
 import numpy as np
 
-from ccd import check, try_it
+from ccd import check, try_it, use_language
 from ccd.figures import figure_1, figure_2
 from ccd.scenes import WatchScene
+
+use_language("en")  # the language of the checks, scenes and figures
 
 # %% [markdown]
 # ## The watch and its frame

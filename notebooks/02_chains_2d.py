@@ -9,9 +9,11 @@
 # %%
 import numpy as np
 
-from ccd import check
+from ccd import check, use_language
 from ccd.figures import figure_3, figure_4, figure_5, figure_6
 from ccd.scenes import TeachPanel
+
+use_language("en")  # the language of the checks, scenes and figures
 
 # %% [markdown]
 # ## What a kinematic chain is

@@ -12,10 +12,12 @@
 # %%
 import numpy as np
 
-from ccd import Chain, check
+from ccd import Chain, check, use_language
 from ccd.figures import FIGURE_9_POINTS, FIGURE_9_TARGET, figure_9
 from ccd.replay import replay_figure_9, replay_step
 from ccd.scenes import ChainScene2D
+
+use_language("en")  # the language of the checks, scenes and figures
 
 # %% [markdown]
 # ## The algorithm

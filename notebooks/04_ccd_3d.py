@@ -10,10 +10,12 @@
 # %%
 import numpy as np
 
-from ccd import Chain, check, try_it
+from ccd import Chain, check, try_it, use_language
 from ccd.figures import figure_7, figure_8
 from ccd.scenes import ChainScene3D
 from ccd.student import functions_from
+
+use_language("en")  # the language of the checks, scenes and figures
 
 # %% [markdown]
 # ## Three rotations, or one

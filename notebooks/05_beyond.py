@@ -12,7 +12,7 @@
 # %%
 import numpy as np
 
-from ccd import Chain, check
+from ccd import Chain, check, use_language
 from ccd.beyond import agreement, student_sweeps
 from ccd.figures_beyond import (
     convergence_figure,
@@ -27,6 +27,8 @@ from ccd.scenes.limits import LimitsScene2D
 from ccd.scenes.race import RaceScene2D
 from ccd.solvers import two_bar_solutions
 from ccd.student import functions_from
+
+use_language("en")  # the language of the checks, scenes and figures
 
 # %% [markdown]
 # ## Your CCD, from notebook 03

@@ -1,0 +1,4 @@
+"""Messages of ``course``, in English: every key starts with ``course.``."""
+
+MESSAGES = {
+}

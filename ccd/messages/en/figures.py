@@ -1,0 +1,4 @@
+"""Messages of ``figures``, in English: every key starts with ``figures.``."""
+
+MESSAGES = {
+}

@@ -1,0 +1,4 @@
+"""Messages of ``model``, in English: every key starts with ``model.``."""
+
+MESSAGES = {
+}

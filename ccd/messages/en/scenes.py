@@ -1,0 +1,4 @@
+"""Messages of ``scenes``, in English: every key starts with ``scenes.``."""
+
+MESSAGES = {
+}

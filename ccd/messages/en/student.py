@@ -1,0 +1,4 @@
+"""Messages of ``student``, in English: every key starts with ``student.``."""
+
+MESSAGES = {
+}

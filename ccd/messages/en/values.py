@@ -1,0 +1,4 @@
+"""Messages of ``values``, in English: every key starts with ``values.``."""
+
+MESSAGES = {
+}

@@ -1,0 +1,4 @@
+"""Messages of ``course``, in French: every key starts with ``course.``."""
+
+MESSAGES = {
+}

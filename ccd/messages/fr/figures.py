@@ -1,0 +1,4 @@
+"""Messages of ``figures``, in French: every key starts with ``figures.``."""
+
+MESSAGES = {
+}

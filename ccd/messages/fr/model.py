@@ -1,0 +1,4 @@
+"""Messages of ``model``, in French: every key starts with ``model.``."""
+
+MESSAGES = {
+}

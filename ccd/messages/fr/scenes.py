@@ -1,0 +1,4 @@
+"""Messages of ``scenes``, in French: every key starts with ``scenes.``."""
+
+MESSAGES = {
+}

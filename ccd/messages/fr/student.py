@@ -1,0 +1,4 @@
+"""Messages of ``student``, in French: every key starts with ``student.``."""
+
+MESSAGES = {
+}

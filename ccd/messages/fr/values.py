@@ -1,0 +1,4 @@
+"""Messages of ``values``, in French: every key starts with ``values.``."""
+
+MESSAGES = {
+}
