@@ -3,13 +3,14 @@
 import re
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
 import ccd
 from ccd.course.handout import write_handout
-from ccd.course.layout import CourseError, sources
+from ccd.course.layout import LANGUAGES, CourseError, edition, sources
 from ccd.course.notebooks import read_source, solution_regions
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -18,7 +19,8 @@ ROOT = Path(__file__).resolve().parents[1]
 def solution_lines():
     """Every line of every solution region that says something (not `else:` nor `)`)."""
     lines = set()
-    for source in sources(ROOT):
+    editions = [edition(ROOT / "notebooks", language) for language in LANGUAGES]
+    for source in (folder / english.name for english in sources(ROOT) for folder in editions):
         for region in solution_regions(read_source(source), source.stem):
             for line in region.lines:
                 text = line.strip().lstrip("#").strip()
@@ -57,11 +59,13 @@ def leaks(folder: Path):
     return found
 
 
-def test_there_are_solutions_to_look_for():
+def test_there_are_solutions_to_look_for_in_both_editions():
     assert len(SOLUTION_LINES) >= 2
+    assert any("é" in line or "è" in line for line in SOLUTION_LINES)  # the French answers
 
 
-def test_no_solution_line_in_the_student_notebooks():
+def test_no_solution_line_in_the_student_notebooks_of_either_edition():
+    assert (ROOT / "exercises" / "fr" / "03_ccd_2d.ipynb") in tracked_or_kept(ROOT / "exercises")
     assert leaks(ROOT / "exercises") == []
 
 
@@ -77,9 +81,10 @@ def test_the_leak_test_ignores_what_git_ignores_and_nothing_else(tmp_path):
     assert leaks(tmp_path) == [f"new.md: {line}"]
 
 
-@pytest.fixture(scope="module")
-def handout(tmp_path_factory):
-    return write_handout(ROOT, tmp_path_factory.mktemp("handout") / "course", archive=True)
+@pytest.fixture(scope="module", params=LANGUAGES)
+def handout(request, tmp_path_factory):
+    return write_handout(ROOT, tmp_path_factory.mktemp("handout") / "course", archive=True,
+                         language=request.param)
 
 
 def test_handout_holds_notebooks_package_readme_and_install_file(handout):
@@ -89,6 +94,30 @@ def test_handout_holds_notebooks_package_readme_and_install_file(handout):
     assert notebooks == {f"notebooks/{s.stem}.ipynb" for s in sources(ROOT)}
     assert not any(f.startswith(("solutions/", "tests/")) for f in files)
     assert handout.archive.exists()
+
+
+def language_of(handout) -> str:
+    first = (handout.folder / "notebooks" / "01_clock_hand.ipynb").read_text(encoding="utf-8")
+    return "fr" if 'use_language(\\"fr\\")' in first else "en"
+
+
+def test_the_handout_is_in_one_language_readme_included(handout):
+    readme = (handout.folder / "README.md").read_text(encoding="utf-8")
+    for name in (f"notebooks/{s.stem}.ipynb" for s in sources(ROOT)):
+        text = (handout.folder / name).read_text(encoding="utf-8")
+        assert ('use_language(\\"fr\\")' in text) == (language_of(handout) == "fr"), name
+    if language_of(handout) == "fr":
+        assert "# VOTRE CODE ICI" in readme and "Les notebooks" in readme
+    else:
+        assert "# YOUR CODE HERE" in readme and "The notebooks" in readme
+
+
+def test_the_handout_command_writes_the_french_edition(tmp_path):
+    done = subprocess.run([sys.executable, "-m", "ccd", "handout", str(tmp_path / "cours"),
+                           "--lang", "fr", "--root", str(ROOT)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    text = (tmp_path / "cours" / "notebooks" / "03_ccd_2d.ipynb").read_text(encoding="utf-8")
+    assert "# VOTRE CODE ICI" in text and "YOUR CODE HERE" not in text
 
 
 def test_no_solution_line_anywhere_in_the_handout(handout):

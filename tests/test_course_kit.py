@@ -4,23 +4,41 @@ from __future__ import annotations
 
 import csv
 import os
+import subprocess
+import sys
 from pathlib import Path
+from string import Template
 
 import nbformat
 import pytest
 from traitlets.config import Config
 
 from ccd.checks.grading import VALIDATING, CheckFailed, validating
-from ccd.course.kit import ASSIGNMENTS, CELL_TIMEOUT, COURSE_ID, points_table, write_kit
-from ccd.course.markers import ANSWER_POINTS, POINTS
+from ccd.course import not_graded
+from ccd.course.handout import in_language
+from ccd.course.kit import (
+    ASSIGNMENTS,
+    CELL_TIMEOUT,
+    COURSE_ID,
+    README,
+    points_table,
+    write_kit,
+)
+from ccd.course.layout import LANGUAGES, edition
+from ccd.course.markers import ANSWER_POINTS, POINTS, STUBS
 from ccd.course.not_graded import NOT_GRADED, main
+from ccd.messages import speaking, template
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-@pytest.fixture(scope="module")
-def kit(tmp_path_factory):
-    return write_kit(ROOT, tmp_path_factory.mktemp("kit") / "course")
+@pytest.fixture(scope="module", params=LANGUAGES)
+def kit(request, tmp_path_factory):
+    return write_kit(ROOT, tmp_path_factory.mktemp("kit") / "course", language=request.param)
+
+
+def language_of(kit) -> str:
+    return "fr" if "Kit de l'enseignant" in (kit.folder / "README.md").read_text() else "en"
 
 
 def test_kit_holds_the_config_the_sources_the_readme_and_the_script(kit):
@@ -41,13 +59,16 @@ def test_config_is_what_nbgrader_reads(kit):
     exec((kit.folder / "nbgrader_config.py").read_text(), {"get_config": lambda: config})
     assert config.CourseDirectory.course_id == COURSE_ID
     assert config.Execute.timeout == CELL_TIMEOUT
-    assert config.ClearSolutions.text_stub == "YOUR ANSWER HERE"
+    code_stub, answer_stub = STUBS[language_of(kit)]
+    assert config.ClearSolutions.text_stub == answer_stub
+    assert config.ClearSolutions.code_stub == {"python": code_stub}
 
 
 def test_sources_are_the_solutions_without_outputs_nor_nbval_tags(kit):
     for name in ASSIGNMENTS["ccd"]:
         source = nbformat.read(kit.folder / "source" / "ccd" / f"{name}.ipynb", 4)
-        solution = nbformat.read(ROOT / "solutions" / f"{name}.ipynb", 4)
+        solution = nbformat.read(edition(ROOT / "solutions", language_of(kit)) / f"{name}.ipynb",
+                                 4)
         assert [c.source for c in source.cells] == [c.source for c in solution.cells]
         for cell in source.cells:
             assert "nbval-check-output" not in cell.metadata.get("tags", [])
@@ -60,7 +81,29 @@ def test_readme_lists_the_points_of_every_graded_cell(kit):
     assert "$" not in readme.replace("$$…$$", "")  # every placeholder filled
     for function, points in POINTS.items():
         assert f"`check_{function}` | {points} | autograde |" in readme
-    assert f"`answer_1` | {ANSWER_POINTS} | hand (0 when untouched) |" in readme
+    by_hand = {"en": "hand (0 when untouched)", "fr": "l'enseignant (0 si laissée telle quelle)"}
+    assert f"`answer_1` | {ANSWER_POINTS} | {by_hand[language_of(kit)]} |" in readme
+
+
+def test_both_readmes_of_the_kit_have_the_same_placeholders():
+    names = {language: sorted(set(Template(in_language(README, language).read_text())
+                                  .get_identifiers()))
+             for language in LANGUAGES}
+    assert names["fr"] == names["en"]
+
+
+def test_the_french_kits_script_speaks_french(kit, tmp_path):
+    done = subprocess.run([sys.executable, str(kit.folder / "not_graded.py")], cwd=tmp_path,
+                          capture_output=True, text=True)
+    expected = {"en": "every submitted notebook was autograded",
+                "fr": "chaque notebook rendu a été noté par autograde"}[language_of(kit)]
+    assert done.stdout.strip() == expected and done.returncode == 0
+
+
+def test_the_scripts_english_words_are_the_catalogues():
+    with speaking("en"):
+        assert {name: template(f"course.not_graded.{name}")
+                for name in not_graded.TEXT} == not_graded.TEXT
 
 
 def test_points_table_skips_cells_that_are_not_graded():

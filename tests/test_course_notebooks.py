@@ -102,7 +102,9 @@ def test_only_builds_the_matching_notebooks(tmp_path):
     for folder in ("notebooks", "exercises", "solutions"):
         shutil.copytree(ROOT / folder, tmp_path / folder)
     report = build(tmp_path, execute=False, only="01_")
-    assert [path.name for path in report.written] == ["01_clock_hand.ipynb"] * 2
+    assert sorted(str(path.relative_to(tmp_path)) for path in report.written) == [
+        "exercises/01_clock_hand.ipynb", "exercises/fr/01_clock_hand.ipynb",
+        "solutions/01_clock_hand.ipynb", "solutions/fr/01_clock_hand.ipynb"]
 
 
 @pytest.mark.parametrize("source", SOURCES, ids=lambda p: p.stem)
@@ -139,19 +141,43 @@ def test_generated_notebooks_are_up_to_date():
         "\nrun `python -m ccd build`")
 
 
-def test_stale_check_notices_an_edited_source(tmp_path):
+def copy_of_the_course(tmp_path: Path) -> Path:
     for folder in ("notebooks", "exercises", "solutions"):
         shutil.copytree(ROOT / folder, tmp_path / folder)
-    source = sorted((tmp_path / "notebooks").glob("01_*.py"))[0]
-    source.write_text(source.read_text() + "\n# %%\nprint('new cell')\n")
-    stale = build(tmp_path, check=True).stale
-    assert any("exercises/01_" in line for line in stale)
-    assert any("solutions/01_" in line for line in stale)
+    return tmp_path
+
+
+def test_stale_check_notices_an_edited_source_in_both_editions(tmp_path):
+    root = copy_of_the_course(tmp_path)
+    for source in (root / "notebooks").glob("**/01_*.py"):
+        source.write_text(source.read_text() + "\n# %%\nprint('new cell')\n")
+    stale = build(root, check=True).stale
+    for folder in ("exercises/01_", "solutions/01_", "exercises/fr/01_", "solutions/fr/01_"):
+        assert any(line.startswith(folder) and "stale" in line for line in stale), folder
+
+
+def test_stale_check_notices_an_edited_translation_only(tmp_path):
+    root = copy_of_the_course(tmp_path)
+    source = root / "notebooks" / "fr" / "02_chains_2d.py"
+    source.write_text(source.read_text().replace("chaîne", "chaine", 1))
+    stale = build(root, check=True).stale
+    assert [line.split(":")[0] for line in stale] == [
+        "exercises/fr/02_chains_2d.ipynb", "solutions/fr/02_chains_2d.ipynb"]
+
+
+def test_a_code_fix_in_one_edition_only_is_reported(tmp_path):
+    root = copy_of_the_course(tmp_path)
+    source = root / "notebooks" / "03_ccd_2d.py"
+    source.write_text(source.read_text().replace("import numpy as np", "import numpy", 1))
+    stale = build(root, check=True).stale
+    assert any(line.startswith("notebooks/fr/03_ccd_2d.py departs from notebooks/03_ccd_2d.py")
+               and "cell 2" in line for line in stale), stale
+    with pytest.raises(CourseError, match="departs"):
+        build(root, execute=False, only="03")
 
 
 def test_stale_check_notices_an_unexecuted_solution(tmp_path):
-    for folder in ("notebooks", "exercises", "solutions"):
-        shutil.copytree(ROOT / folder, tmp_path / folder)
+    copy_of_the_course(tmp_path)
     path = sorted((tmp_path / "solutions").glob("01_*.ipynb"))[0]
     notebook = nbformat.read(path, as_version=4)
     next(c for c in notebook.cells if c.cell_type == "code").execution_count = None

@@ -43,6 +43,7 @@ def test_a_french_message_is_french():
 FRENCH_AS_IN_ENGLISH = {
     # words that French writes as English does (kept here so that a message left in
     # English by mistake still fails the test above)
+    "course.kit.autograde",  # nbgrader's command, named as it is
 }
 
 

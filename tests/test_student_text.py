@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from ccd.course.layout import sources
+from ccd.course.layout import LANGUAGES, edition, sources
 
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "ccd"
@@ -54,16 +54,17 @@ def package_strings(with_docstrings: bool = True) -> list[tuple[str, str]]:
 
 def student_files() -> list[Path]:
     """Every file a student reads that is not Python: notebooks, READMEs, the scenes' assets."""
-    files = [ROOT / "README.md", PACKAGE / "course" / "STUDENT_README.md"]
-    files += sorted((ROOT / "notebooks").glob("*.py"))
-    for generated in ("exercises", "solutions"):
-        files += sorted((ROOT / generated).glob("*.ipynb"))
+    files = [ROOT / "README.md", *sorted((PACKAGE / "course").glob("STUDENT_README*.md"))]
+    for language in LANGUAGES:
+        files += sorted(edition(ROOT / "notebooks", language).glob("*.py"))
+        for generated in ("exercises", "solutions"):
+            files += sorted(edition(ROOT / generated, language).glob("*.ipynb"))
     files += sorted((PACKAGE / "scenes" / "static").glob("*"))
     return [path for path in files if path.is_file()]
 
 
 def test_there_is_text_to_read():
-    assert len(student_files()) >= 15 and len(package_strings()) > 500
+    assert len(student_files()) >= 40 and len(package_strings()) > 500
 
 
 @pytest.mark.parametrize("path", student_files(), ids=lambda p: str(p.relative_to(ROOT)))
@@ -111,7 +112,14 @@ def unrunnable(command: str, argument: str, names: set[str]) -> bool:
     return not all(name in names for name in needs)
 
 
-@pytest.mark.parametrize("source", sources(ROOT), ids=lambda p: p.stem)
+def every_source() -> list[Path]:
+    """The sources of both editions."""
+    return [edition(ROOT / "notebooks", language) / source.name
+            for language in LANGUAGES for source in sources(ROOT)]
+
+
+@pytest.mark.parametrize("source", every_source(),
+                         ids=lambda p: str(p.relative_to(ROOT / "notebooks")))
 def test_every_command_a_notebook_suggests_runs_in_it(source):
     names = defined_and_imported(source)
     text = source.read_text(encoding="utf-8")

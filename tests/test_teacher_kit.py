@@ -4,7 +4,8 @@ The kit (``python -m ccd teacher-kit``) is released with ``nbgrader generate_ass
 (which must give ``exercises/`` again, cell by cell); submissions made here (one per
 typical case) are autograded, validated and given feedback by nbgrader itself. Only the
 assignment ``ccd`` (notebooks 03 and 04) is graded: it has every kind of graded cell, the
-two steps that call a helper, and notebook 04 reading notebook 03.
+two steps that call a helper, and notebook 04 reading notebook 03. The whole class is
+graded in both editions, English and French (``teacher-kit --lang fr``).
 """
 
 from __future__ import annotations
@@ -23,8 +24,10 @@ import pytest
 
 from ccd.checks import check
 from ccd.course.kit import ASSIGNMENTS, OPTIONAL_READS, write_kit
-from ccd.course.layout import CourseError
+from ccd.course.layout import LANGUAGES, CourseError, edition
+from ccd.course.markers import STUBS
 from ccd.course.not_graded import NOT_GRADED, mark_csv, not_graded
+from ccd.messages import speaking
 
 ROOT = Path(__file__).resolve().parents[1]
 ASSIGNMENT = "ccd"
@@ -134,9 +137,16 @@ def submission(release: nbformat.NotebookNode, source: nbformat.NotebookNode,
     return notebook
 
 
+@pytest.fixture(scope="module", params=LANGUAGES)
+def language(request) -> str:
+    """The edition of the kit: the class is graded in English, then in French."""
+    return request.param
+
+
 @pytest.fixture(scope="module")
-def kit(tmp_path_factory) -> Path:
-    course = write_kit(ROOT, tmp_path_factory.mktemp("teacher") / "course").folder
+def kit(tmp_path_factory, language) -> Path:
+    course = write_kit(ROOT, tmp_path_factory.mktemp(f"teacher-{language}") / "course",
+                       language=language).folder
     for assignment in ASSIGNMENTS:
         done = nbgrader(course, "generate_assignment", assignment, "--create")
         assert done.returncode == 0, done.stderr
@@ -216,22 +226,23 @@ def wrong_function(code: str, name: str):
 
 # --- the kit itself ---------------------------------------------------------------------
 
-def test_release_is_exercises_cell_by_cell(kit):
+def test_release_is_exercises_cell_by_cell(kit, language):
     for assignment, names in ASSIGNMENTS.items():
         for name in names:
             released = nbformat.read(kit / "release" / assignment / f"{name}.ipynb", 4)
-            handed_out = nbformat.read(ROOT / "exercises" / f"{name}.ipynb", 4)
+            handed_out = nbformat.read(edition(ROOT / "exercises", language) / f"{name}.ipynb", 4)
             assert len(released.cells) == len(handed_out.cells)
             for ours, theirs in zip(handed_out.cells, released.cells, strict=True):
                 assert ours == theirs, f"{name}, cell {ours.get('id')}"
             assert released.metadata == handed_out.metadata
 
 
-def test_untouched_written_answers_read_nbgraders_stub(kit):
+def test_untouched_written_answers_read_nbgraders_stub(kit, language):
     released = nbformat.read(kit / "release" / ASSIGNMENT / NOTEBOOK_03, 4)
     answers = [cell.source for cell in released.cells if cell.cell_type == "markdown"
                and cell.metadata.get("nbgrader", {}).get("solution")]
-    assert answers and all(text.endswith("\nYOUR ANSWER HERE") for text in answers)
+    stub = STUBS[language][1]
+    assert answers and all(text.endswith(f"\n{stub}") for text in answers)
 
 
 def test_kit_config_sets_the_course_and_the_cell_time_limit(kit):
@@ -297,24 +308,29 @@ def test_autograde_has_no_warning_about_scores_that_are_not_numbers(graded):
     assert "cannot be converted to" not in graded["log"]
 
 
-def test_feedback_shows_the_checks_report_and_the_headline(kit, graded):
-    report = check(wrong_function(ANGLE_SIGN_REVERSED, "compute_angle_2d"))
+def test_feedback_shows_the_checks_report_and_the_headline(kit, graded, language):
+    with speaking(language):
+        report = check(wrong_function(ANGLE_SIGN_REVERSED, "compute_angle_2d"))
     page = feedback_page(kit, "angle_sign", NOTEBOOK_03)
     assert html.escape(report.main_hint.message) in page
     assert page.count(html.escape(report.headline)) >= 2  # the report and the assertion
 
 
-def test_feedback_of_a_right_step_says_which_helper_to_fix_first(kit, graded):
-    page = feedback_page(kit, "angle_sign", NOTEBOOK_03)
-    assert "Your ccd_step_2d is right" in page and "Fix compute_angle_2d first" in page
+FIX_FIRST = {"en": ("Your ccd_step_2d is right", "Fix compute_angle_2d first"),
+             "fr": ("Votre ccd_step_2d est juste", "Corrigez d'abord compute_angle_2d")}
 
 
-def test_validate_names_each_function_that_still_fails(kit, tmp_path):
+def test_feedback_of_a_right_step_says_which_helper_to_fix_first(kit, graded, language):
+    page = html.unescape(feedback_page(kit, "angle_sign", NOTEBOOK_03))
+    assert all(words in page for words in FIX_FIRST[language])
+
+
+def test_validate_names_each_function_that_still_fails(kit, tmp_path, language):
     notebook = tmp_path / NOTEBOOK_03
     shutil.copy(kit / "release" / ASSIGNMENT / NOTEBOOK_03, notebook)
     done = nbgrader(kit, "validate", str(notebook))
     assert "compute_angle_2d" in done.stdout and "ccd_step_2d" in done.stdout
-    assert "YOUR ANSWER HERE" in done.stdout
+    assert STUBS[language][1] in done.stdout
     assert "Success" not in done.stdout
 
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from .handout import write_handout
 from .kit import write_kit
-from .layout import CourseError
+from .layout import ENGLISH, LANGUAGES, CourseError
 
 PROG = "python -m ccd"
 USAGE_ERROR = 2
@@ -55,7 +55,7 @@ def _build(args: argparse.Namespace) -> int:
 
 
 def _handout(args: argparse.Namespace) -> int:
-    handout = write_handout(args.root, args.dest, archive=args.zip)
+    handout = write_handout(args.root, args.dest, archive=args.zip, language=args.lang)
     print(f"wrote the student handout in {handout.folder} ({len(handout.files)} files)")
     if handout.archive:
         print(f"and {handout.archive}")
@@ -63,7 +63,7 @@ def _handout(args: argparse.Namespace) -> int:
 
 
 def _teacher_kit(args: argparse.Namespace) -> int:
-    kit = write_kit(args.root, args.dest)
+    kit = write_kit(args.root, args.dest, language=args.lang)
     print(f"wrote the nbgrader course directory in {kit.folder} ({len(kit.files)} files): "
           f"see {kit.folder / 'README.md'}")
     return 0
@@ -89,6 +89,9 @@ def _parser() -> argparse.ArgumentParser:
                               description="Write an nbgrader course directory, ready to grade.")
     kit.add_argument("dest", type=Path, metavar="DEST",
                      help="a new (or empty) folder outside the repository")
+    for command in (give, kit):
+        command.add_argument("--lang", choices=LANGUAGES, default=ENGLISH,
+                             help="the edition: en (English, the default) or fr (French)")
     for command, run in ((make, _build), (give, _handout), (kit, _teacher_kit)):
         command.add_argument("--root", type=Path, default=Path.cwd(),
                              help="the clone of the course (default: the current folder)")

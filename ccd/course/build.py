@@ -1,8 +1,11 @@
 """Generate ``exercises/`` (students) and ``solutions/`` (teachers) from ``notebooks/``.
 
-``python -m ccd build`` writes both; ``python -m ccd build --check`` writes
-nothing and lists every generated notebook that is stale (its source changed
-since it was built) or, for a solution, not fully executed.
+``python -m ccd build`` writes both, in both editions (English in ``exercises/`` and
+``solutions/``, French in their ``fr/``, from ``notebooks/`` and ``notebooks/fr/``);
+``python -m ccd build --check`` writes nothing and lists every generated notebook that is
+stale (its source changed since it was built) or, for a solution, not fully executed.
+A French source must be its English source cell for cell, with the same code
+(:mod:`ccd.course.editions`): the build refuses it otherwise.
 """
 
 from __future__ import annotations
@@ -15,7 +18,8 @@ import nbformat
 from nbclient import NotebookClient
 from nbconvert.preprocessors import ClearOutputPreprocessor
 
-from .layout import EXERCISES, SOLUTIONS, SOURCES, CourseError, sources
+from .editions import differences
+from .layout import ENGLISH, EXERCISES, LANGUAGES, SOLUTIONS, SOURCES, CourseError, edition, sources
 from .notebooks import read_source, student_version, teacher_version
 
 CELL_TIMEOUT = 300
@@ -59,11 +63,18 @@ def build(root: Path, check: bool = False, execute: bool = True,
     root = Path(root).resolve()
     report = BuildReport()
     for source in chosen_sources(root, only):
-        for path, generated in generated_notebooks(root, source).items():
+        try:
+            made = generated_notebooks(root, source)
+        except CourseError as problem:  # a French source departing from its English one
+            if not check:
+                raise
+            report.stale.append(str(problem))
+            continue
+        for path, generated in made.items():
             if check:
                 report.stale.extend(_problems(path, generated, root))
             else:
-                if execute and path.parent.name == SOLUTIONS:
+                if execute and _is_solution(path, root):
                     generated = execute_notebook(generated, path.parent)
                 _write(path, generated)
                 report.written.append(path)
@@ -79,16 +90,46 @@ def chosen_sources(root: Path, only: str | None) -> list[Path]:
 
 
 def generated_notebooks(root: Path, source: Path) -> dict[Path, nbformat.NotebookNode]:
-    """The student and the teacher notebook made from `source`, by where they go."""
-    notebook = read_source(source)
+    """The student and the teacher notebook of every edition of `source`, by where they go."""
+    english = read_source(source)
+    made = {}
+    for language in LANGUAGES:
+        notebook = english if language == ENGLISH else translation(root, source, english,
+                                                                   language)
+        made.update(_editions_of(root, source, notebook, language))
+    return made
+
+
+def translation(root: Path, source: Path, english: nbformat.NotebookNode,
+                language: str) -> nbformat.NotebookNode:
+    """The source of `source` in `language`, once it is known to match the English one."""
+    path = edition(root / SOURCES, language) / source.name
+    if not path.exists():
+        raise CourseError(f"{path.relative_to(root)} is missing: every notebook of "
+                          f"{SOURCES}/ has its edition in {language}")
+    translated = read_source(path)
+    problems = differences(english, translated, language)
+    if problems:
+        raise CourseError(f"{path.relative_to(root)} departs from {source.relative_to(root)}: "
+                          + "; ".join(problems[:3]))
+    return translated
+
+
+def _editions_of(root: Path, source: Path, notebook: nbformat.NotebookNode,
+                 language: str) -> dict[Path, nbformat.NotebookNode]:
     try:
-        student = student_version(notebook)
+        student = student_version(notebook, language)
     except RuntimeError as error:  # nbgrader's preprocessors on a marker left open or nested
-        raise CourseError(f"{source.relative_to(root)}: {error}") from None
+        raise CourseError(f"{source.relative_to(root)} ({language}): {error}") from None
+    name = f"{source.stem}.ipynb"
     return {
-        root / EXERCISES / f"{source.stem}.ipynb": student,
-        root / SOLUTIONS / f"{source.stem}.ipynb": reference_version(teacher_version(notebook)),
+        edition(root / EXERCISES, language) / name: student,
+        edition(root / SOLUTIONS, language) / name: reference_version(teacher_version(notebook)),
     }
+
+
+def _is_solution(path: Path, root: Path) -> bool:
+    return path.relative_to(root).parts[0] == SOLUTIONS
 
 
 def reference_version(notebook: nbformat.NotebookNode) -> nbformat.NotebookNode:
@@ -128,7 +169,7 @@ def _problems(path: Path, generated: nbformat.NotebookNode, root: Path) -> list[
     on_disk = nbformat.read(path, as_version=4)
     if _text(without_outputs(on_disk)) != _text(without_outputs(generated)):
         return [f"{name}: stale (its source in {SOURCES}/ changed)"]
-    if path.parent.name == SOLUTIONS and not _fully_executed(on_disk):
+    if _is_solution(path, root) and not _fully_executed(on_disk):
         return [f"{name}: not fully executed"]
     return []
 

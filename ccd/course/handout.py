@@ -1,7 +1,9 @@
 """The student handout: what a teacher gives out, with no solution in it.
 
 ``python -m ccd handout DEST`` writes the student notebooks (from ``exercises/``),
-the ``ccd`` package, a student README and the install file (``pyproject.toml``).
+the ``ccd`` package, a student README and the install file (``pyproject.toml``);
+``--lang fr`` writes the French edition (the notebooks of ``exercises/fr/``, the README in
+French), with the same layout.
 It never overwrites nor deletes a file: DEST must be new (or an empty folder) and
 outside the repository and the package, ``DEST.zip`` must not exist. The handout is
 written in a hidden folder beside DEST and renamed DEST once whole.
@@ -17,9 +19,21 @@ from pathlib import Path
 
 import ccd
 
-from .layout import EXERCISES, INSTALL_FILE, PACKAGE, CourseError, course_root
+from .layout import ENGLISH, EXERCISES, INSTALL_FILE, PACKAGE, CourseError, course_root, edition
 
 STUDENT_README = Path(__file__).with_name("STUDENT_README.md")
+
+
+def in_language(document: Path, language: str) -> Path:
+    """The edition of one of the course's documents in `language` (``NAME.fr.md`` beside
+    ``NAME.md``).
+
+    Examples
+    --------
+    >>> in_language(STUDENT_README, "fr").name
+    'STUDENT_README.fr.md'
+    """
+    return document if language == ENGLISH else document.with_suffix(f".{language}.md")
 REFERENCE_CCD = "ccd.py"
 """ccd/solvers/ccd.py, the package's reference CCD: the answer to notebooks 03 and 04, so
 never handed out (nothing a student's notebook runs imports it)."""
@@ -42,7 +56,8 @@ class Handout:
     archive: Path | None = None
 
 
-def write_handout(root: Path, dest: Path, archive: bool = False) -> Handout:
+def write_handout(root: Path, dest: Path, archive: bool = False,
+                  language: str = ENGLISH) -> Handout:
     """Write the student handout of the course found in `root` into the folder `dest`.
 
     Parameters
@@ -53,6 +68,8 @@ def write_handout(root: Path, dest: Path, archive: bool = False) -> Handout:
         A new folder (or an empty one) outside the repository and the package.
     archive : bool
         Also write ``dest.zip``, which must not exist.
+    language : str
+        The edition handed out: ``"en"`` (``exercises/``) or ``"fr"`` (``exercises/fr/``).
 
     Raises
     ------
@@ -62,23 +79,23 @@ def write_handout(root: Path, dest: Path, archive: bool = False) -> Handout:
     root = course_root(root, (EXERCISES, PACKAGE, INSTALL_FILE))
     dest = Path(dest).expanduser().resolve()
     zipped = dest.with_name(dest.name + ".zip") if archive else None
-    notebooks = _student_notebooks(root)
+    notebooks = _student_notebooks(edition(root / EXERCISES, language))
     refuse(dest, zipped, root)
     made: list[Path] = []  # what this call created, and only that, is removed on failure
     try:
-        files = _write_whole(dest, zipped, root, notebooks, made)
+        files = _write_whole(dest, zipped, root, (notebooks, language), made)
     except OSError as error:
         remove_made(made)
         raise CourseError(f"could not write the handout in {dest}: {error}") from error
     return Handout(dest, files, zipped)
 
 
-def _write_whole(dest: Path, zipped: Path | None, root: Path, notebooks: list[Path],
-                 made: list[Path]) -> tuple[str, ...]:
+def _write_whole(dest: Path, zipped: Path | None, root: Path,
+                 chosen: tuple[list[Path], str], made: list[Path]) -> tuple[str, ...]:
     """Write the handout in a hidden folder beside `dest`, zip it, then rename it `dest`."""
     staging = Path(tempfile.mkdtemp(prefix=f".{dest.name}.partial-", dir=dest.parent))
     made.append(staging)
-    _fill(staging, root, notebooks)
+    _fill(staging, root, *chosen)  # the notebooks and their language
     files = tuple(sorted(str(p.relative_to(staging)) for p in staging.rglob("*") if p.is_file()))
     if zipped:
         _zip(staging, files, zipped, made)
@@ -98,10 +115,10 @@ def remove_made(made: list[Path]) -> None:
             path.unlink(missing_ok=True)
 
 
-def _student_notebooks(root: Path) -> list[Path]:
-    found = sorted((root / EXERCISES).glob("*.ipynb"))
+def _student_notebooks(folder: Path) -> list[Path]:
+    found = sorted(folder.glob("*.ipynb"))
     if not found:
-        raise CourseError(f"no student notebooks in {root / EXERCISES}: run `python -m ccd build`")
+        raise CourseError(f"no student notebooks in {folder}: run `python -m ccd build`")
     return found
 
 
@@ -121,13 +138,13 @@ def refuse(dest: Path, zipped: Path | None, root: Path, what: str = "handout") -
         raise CourseError(f"{zipped} exists already: move it away, or choose another DEST")
 
 
-def _fill(folder: Path, root: Path, notebooks: list[Path]) -> None:
+def _fill(folder: Path, root: Path, notebooks: list[Path], language: str) -> None:
     (folder / "notebooks").mkdir()
     for notebook in notebooks:
         shutil.copy2(notebook, folder / "notebooks" / notebook.name)
     shutil.copytree(root / PACKAGE, folder / PACKAGE, ignore=_skip)
     shutil.copy2(root / INSTALL_FILE, folder / INSTALL_FILE)
-    shutil.copy2(STUDENT_README, folder / "README.md")
+    shutil.copy2(in_language(STUDENT_README, language), folder / "README.md")
 
 
 def _zip(folder: Path, files: tuple[str, ...], archive: Path, made: list[Path]) -> None:

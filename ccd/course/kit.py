@@ -1,6 +1,7 @@
 """The teacher kit: an nbgrader course directory, ready to grade the course.
 
-``python -m ccd teacher-kit DEST`` writes::
+``python -m ccd teacher-kit DEST`` writes (``--lang fr``: the French edition, from
+``solutions/fr/``, with French stubs, README and messages)::
 
     DEST/nbgrader_config.py          course id, cell time limit, the course's markers
     DEST/source/<assignment>/*.ipynb nbgrader's source notebooks (the solutions, no outputs)
@@ -18,7 +19,6 @@ an empty folder), outside the repository.
 from __future__ import annotations
 
 import copy
-import shutil
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,9 +26,10 @@ from string import Template
 
 import nbformat
 
-from .handout import refuse, remove_made
-from .layout import SOLUTIONS, CourseError, course_root
-from .markers import NBGRADER_CONFIG
+from ..messages import say, speaking, template
+from .handout import in_language, refuse, remove_made
+from .layout import ENGLISH, SOLUTIONS, CourseError, course_root, edition
+from .markers import nbgrader_config
 
 COURSE_ID = "ccd-course"
 CELL_TIMEOUT = 60
@@ -49,19 +50,14 @@ NBVAL_CHECK = "nbval-check-output"  # the tag build.py puts on the solutions: no
 README = Path(__file__).with_name("KIT_README.md")
 NOT_GRADED = Path(__file__).with_name("not_graded.py")
 
-CONFIG = Template('''"""nbgrader's configuration of the course $course_id (made by the teacher kit).
-
-Run every nbgrader command in this folder (see README.md).
-"""
+CONFIG = Template('''"""$doc"""
 
 c = get_config()  # noqa: F821 - nbgrader defines it
 
 c.CourseDirectory.course_id = "$course_id"
-# The notebooks import the ccd package: install the course where nbgrader runs.
-# Each cell that runs a student's function stops it after a few seconds by itself; this
-# is the limit of any cell, the backstop.
+$timeout_comment
 c.Execute.timeout = $timeout
-# The course's markers and stubs (nbgrader's defaults, written out).
+$markers_comment
 $markers
 ''')
 
@@ -74,8 +70,9 @@ class Kit:
     files: tuple[str, ...]
 
 
-def write_kit(root: Path, dest: Path) -> Kit:
-    """Write the nbgrader course directory of the course found in `root` into `dest`.
+def write_kit(root: Path, dest: Path, language: str = ENGLISH) -> Kit:
+    """Write the nbgrader course directory of the course found in `root` into `dest`, in
+    the edition `language` (``"en"`` or ``"fr"``).
 
     Raises
     ------
@@ -85,13 +82,14 @@ def write_kit(root: Path, dest: Path) -> Kit:
     """
     root = course_root(root, (SOLUTIONS,))
     dest = Path(dest).expanduser().resolve()
-    notebooks = kit_notebooks(root)
+    notebooks = kit_notebooks(root, language)
     refuse(dest, None, root, "teacher kit")
     made: list[Path] = []
     try:
         staging = Path(tempfile.mkdtemp(prefix=f".{dest.name}.partial-", dir=dest.parent))
         made.append(staging)
-        _fill(staging, notebooks)
+        with speaking(language):
+            _fill(staging, notebooks, language)
         files = tuple(sorted(str(p.relative_to(staging))
                              for p in staging.rglob("*") if p.is_file()))
         if dest.exists():
@@ -103,12 +101,12 @@ def write_kit(root: Path, dest: Path) -> Kit:
     return Kit(dest, files)
 
 
-def kit_notebooks(root: Path) -> dict[str, nbformat.NotebookNode]:
+def kit_notebooks(root: Path, language: str = ENGLISH) -> dict[str, nbformat.NotebookNode]:
     """nbgrader's source notebooks, by their path in the kit (``source/<assignment>/…``)."""
     found = {}
     for assignment, names in ASSIGNMENTS.items():
         for name in names:
-            path = root / SOLUTIONS / f"{name}.ipynb"
+            path = edition(root / SOLUTIONS, language) / f"{name}.ipynb"
             if not path.exists():
                 raise CourseError(f"no {path}: run `python -m ccd build`")
             found[f"source/{assignment}/{name}.ipynb"] = source_notebook(
@@ -132,35 +130,55 @@ def source_notebook(solution: nbformat.NotebookNode) -> nbformat.NotebookNode:
 
 def points_table(notebooks: dict[str, nbformat.NotebookNode]) -> str:
     """The kit's Markdown table of the graded cells: assignment, notebook, cell, points."""
-    rows = ["| assignment | notebook | graded cell | points | graded by |", "|---|---|---|---|---|"]
+    rows = [say("course.kit.points_header"), "|---|---|---|---|---|"]
     for path, notebook in notebooks.items():
         _, assignment, name = path.split("/")
         for cell in notebook.cells:
             meta = cell.metadata.get("nbgrader", {})
             if meta.get("grade"):
-                how = "hand (0 when untouched)" if meta["solution"] else "autograde"
+                how = say("course.kit.by_hand" if meta["solution"] else "course.kit.autograde")
                 rows.append(f"| {assignment} | {name} | `{meta['grade_id']}` | "
                             f"{meta['points']:g} | {how} |")
     return "\n".join(rows)
 
 
-def _fill(folder: Path, notebooks: dict[str, nbformat.NotebookNode]) -> None:
+def _fill(folder: Path, notebooks: dict[str, nbformat.NotebookNode], language: str) -> None:
     for path, notebook in notebooks.items():
         (folder / path).parent.mkdir(parents=True, exist_ok=True)
         nbformat.write(notebook, folder / path)
     settings = {"course_id": COURSE_ID, "timeout": CELL_TIMEOUT}
-    config = CONFIG.substitute(settings, markers=_markers())
+    config = CONFIG.substitute(settings, markers=_markers(language), **_config_comments())
     (folder / "nbgrader_config.py").write_text(config, encoding="utf-8")
     assignments = "\n".join(f"- `{name}`: {', '.join(f'`{n}.ipynb`' for n in names)}"
                             for name, names in ASSIGNMENTS.items())
-    readme = Template(README.read_text(encoding="utf-8")).substitute(
+    readme = Template(in_language(README, language).read_text(encoding="utf-8")).substitute(
         settings, assignments=assignments, points=points_table(notebooks))
     (folder / "README.md").write_text(readme, encoding="utf-8")
-    shutil.copy2(NOT_GRADED, folder / "not_graded.py")
+    (folder / "not_graded.py").write_text(not_graded_script(), encoding="utf-8")
 
 
-def _markers() -> str:
-    """The lines of nbgrader_config.py that set :data:`~.notebooks.NBGRADER_CONFIG`."""
+def _config_comments() -> dict[str, str]:
+    """The docstring and comments of nbgrader_config.py, in the current language."""
+    return {"doc": say("course.kit.config_doc", course_id=COURSE_ID),
+            "timeout_comment": say("course.kit.config_timeout"),
+            "markers_comment": say("course.kit.config_markers")}
+
+
+def not_graded_script() -> str:
+    """``not_graded.py`` with its words in the current language (it runs without ccd, so
+    the kit writes them into it)."""
+    from . import not_graded
+
+    source = NOT_GRADED.read_text(encoding="utf-8")
+    english = f"TEXT = {not_graded.TEXT!r}"
+    words = {name: template(f"course.not_graded.{name}") for name in not_graded.TEXT}
+    if english not in source:
+        raise CourseError(f"{NOT_GRADED.name}: its TEXT must be one line of a dict")
+    return source.replace(english, f"TEXT = {words!r}")
+
+
+def _markers(language: str) -> str:
+    """The lines of nbgrader_config.py that set :func:`~.markers.nbgrader_config`."""
     return "\n".join(f"c.{section}.{name} = {value!r}"
-                     for section, values in NBGRADER_CONFIG.items()
+                     for section, values in nbgrader_config(language).items()
                      for name, value in values.items())

@@ -1,7 +1,8 @@
 """Where things are in a clone of the course, and the one error the command line reports.
 
-A clone holds the sources (``notebooks/NN_name.py``), the generated student and
-teacher notebooks (``exercises/``, ``solutions/``), the package (``ccd/``) and its
+A clone holds the sources (``notebooks/NN_name.py``, their French edition in
+``notebooks/fr/``), the generated student and teacher notebooks (``exercises/``,
+``solutions/``, each with its ``fr/``), the package (``ccd/``) and its
 install file (``pyproject.toml``). This module imports nothing heavy, so that
 ``python -m ccd handout`` works without the teacher extra (nbgrader).
 """
@@ -15,6 +16,9 @@ EXERCISES = "exercises"
 SOLUTIONS = "solutions"
 PACKAGE = "ccd"
 INSTALL_FILE = "pyproject.toml"
+ENGLISH = "en"
+LANGUAGES = (ENGLISH, "fr")
+"""The editions of the course; English is the sources' own language."""
 
 
 class CourseError(Exception):
@@ -41,8 +45,23 @@ this in the course's folder, or give --root
 
 
 def sources(root: Path) -> list[Path]:
-    """The source notebooks of the course, in order (``notebooks/NN_name.py``)."""
+    """The source notebooks of the course, in order (``notebooks/NN_name.py``, English)."""
     found = sorted((course_root(root, (SOURCES,)) / SOURCES).glob("[0-9][0-9]_*.py"))
     if not found:
         raise CourseError(f"no source notebooks (NN_name.py) in {Path(root) / SOURCES}")
     return found
+
+
+def edition(folder: Path, language: str) -> Path:
+    """The folder of the edition in `language` inside `folder` (``notebooks/``,
+    ``exercises/`` or ``solutions/``): the folder itself for English, ``fr/`` in it for French.
+
+    Examples
+    --------
+    >>> edition(Path("exercises"), "fr"), edition(Path("exercises"), "en")
+    (PosixPath('exercises/fr'), PosixPath('exercises'))
+    """
+    if language not in LANGUAGES:
+        raise CourseError(f"the course has no edition in {language!r}: choose one of "
+                          f"{', '.join(LANGUAGES)}")
+    return folder if language == ENGLISH else folder / language

@@ -9,6 +9,9 @@ BEGIN_HIDDEN = "### BEGIN HIDDEN TESTS"
 END_HIDDEN = "### END HIDDEN TESTS"
 CODE_STUB = "# YOUR CODE HERE\nraise NotImplementedError()"
 ANSWER_STUB = "YOUR ANSWER HERE"
+STUBS = {"en": (CODE_STUB, ANSWER_STUB),
+         "fr": ("# VOTRE CODE ICI\nraise NotImplementedError()", "VOTRE RÉPONSE ICI")}
+"""What replaces a solution in the student version, by language: (code, written answer)."""
 POINTS = {
     "clock_forward": 1,
     "clock_inverse": 2,
@@ -28,11 +31,26 @@ OTHER_POINTS = 1
 HIDDEN_MARKER = "<!-- {} -->"
 """A marker in a Markdown cell of the teacher version: hidden when shown, read by nbgrader."""
 
-NBGRADER_CONFIG = {
-    "ClearSolutions": {"code_stub": {"python": CODE_STUB}, "text_stub": ANSWER_STUB,
-                       "begin_solution_delimeter": BEGIN_SOLUTION,
-                       "end_solution_delimeter": END_SOLUTION},
-    "ClearHiddenTests": {"begin_test_delimeter": BEGIN_HIDDEN,
-                         "end_test_delimeter": END_HIDDEN},
-}
-"""What the course sets of nbgrader: the build uses it, the teacher kit writes it out."""
+
+
+def nbgrader_config(language: str = "en") -> dict:
+    """What the course sets of nbgrader for the edition in `language`: the build uses it,
+    the teacher kit writes it out.
+
+    Examples
+    --------
+    >>> nbgrader_config("fr")["ClearSolutions"]["text_stub"]
+    'VOTRE RÉPONSE ICI'
+    """
+    code_stub, answer_stub = STUBS[language]
+    return {
+        "ClearSolutions": {"code_stub": {"python": code_stub}, "text_stub": answer_stub,
+                           "begin_solution_delimeter": BEGIN_SOLUTION,
+                           "end_solution_delimeter": END_SOLUTION},
+        "ClearHiddenTests": {"begin_test_delimeter": BEGIN_HIDDEN,
+                             "end_test_delimeter": END_HIDDEN},
+    }
+
+
+NBGRADER_CONFIG = nbgrader_config()
+"""nbgrader's settings for the English edition."""

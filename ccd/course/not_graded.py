@@ -19,7 +19,8 @@ import csv
 import sys
 from pathlib import Path
 
-NOT_GRADED = "not graded"
+TEXT = {'not_graded': 'not graded', 'line': 'NOT GRADED: {student}, {assignment}/{notebook} (autograde failed: see its log; a kernel that died?). Its score in the export is not a grade.', 'wrote': 'wrote {path}', 'all_graded': 'every submitted notebook was autograded'}  # noqa: E501 - the kit writes it in the kit's language
+NOT_GRADED = TEXT["not_graded"]
 SCORE_COLUMNS = ("raw_score", "score")
 
 
@@ -69,12 +70,11 @@ def main(argv: list[str]) -> int:
     """List what was not graded (and mark it in the CSV given); 1 when something was not."""
     missing = not_graded(Path.cwd())
     for student, assignment, notebook in missing:
-        print(f"NOT GRADED: {student}, {assignment}/{notebook} (autograde failed: see its "
-              "log; a kernel that died?). Its score in the export is not a grade.")
+        print(TEXT["line"].format(student=student, assignment=assignment, notebook=notebook))
     if argv:
-        print(f"wrote {mark_csv(Path(argv[0]), missing)}")
+        print(TEXT["wrote"].format(path=mark_csv(Path(argv[0]), missing)))
     if not missing:
-        print("every submitted notebook was autograded")
+        print(TEXT["all_graded"])
     return 1 if missing else 0
 
 

@@ -56,6 +56,7 @@ from .markers import (  # noqa: F401 - the markers are read from here too
     NBGRADER_CONFIG,
     OTHER_POINTS,
     POINTS,
+    nbgrader_config,
 )
 
 _DEF = re.compile(r"^\s*def\s+(\w+)", re.MULTILINE)
@@ -125,7 +126,8 @@ def _hidden(line: str) -> str:
     return line
 
 
-def student_version(source: nbformat.NotebookNode) -> nbformat.NotebookNode:
+def student_version(source: nbformat.NotebookNode, language: str = "en"
+                    ) -> nbformat.NotebookNode:
     """The source as nbgrader's ``generate_assignment`` releases its teacher version: stubs,
     no hidden tests, no outputs, locked graded cells with their checksums.
 
@@ -139,13 +141,14 @@ def student_version(source: nbformat.NotebookNode) -> nbformat.NotebookNode:
         raise NotImplementedError()
     """
     notebook = teacher_version(source)
-    for preprocessor in _release_preprocessors():
+    for preprocessor in _release_preprocessors(language):
         notebook, _ = preprocessor.preprocess(notebook, {})
     return notebook
 
 
-def _release_preprocessors():
-    """nbgrader's preprocessors that make the student version, configured for the course.
+def _release_preprocessors(language: str):
+    """nbgrader's preprocessors that make the student version, configured for the course
+    (its stubs in `language`).
 
     They run in the order of nbgrader's ``generate_assignment``, less ``SaveCells``
     (it fills the gradebook database) and ``IncludeHeaderFooter``, ``InstantiateTests``
@@ -153,7 +156,7 @@ def _release_preprocessors():
     on: a region outside a cell the build marked as a solution or a test is a bug of the
     build, and stops it.
     """
-    config = Config(NBGRADER_CONFIG)
+    config = Config(nbgrader_config(language))
     kinds = (LockCells, ClearSolutions, ClearOutput, CheckCellMetadata, ComputeChecksums,
              ClearHiddenTests, ClearMarkScheme, ComputeChecksums, CheckCellMetadata)
     return tuple(kind(config=config) for kind in kinds)

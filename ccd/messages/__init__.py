@@ -93,10 +93,15 @@ def say(key: str, /, **fields: object) -> str:
     KeyError
         When no catalogue has `key` (a bug of the course, found by the tests).
     """
-    template = catalogue(language()).get(key)
-    if template is None:  # never a crash in front of a student: English stands in
-        template = catalogue(DEFAULT)[key]
-    return template.format(**fields)
+    return template(key).format(**fields)
+
+
+def template(key: str) -> str:
+    """The message `key` in the current language, its ``{fields}`` left to fill."""
+    found = catalogue(language()).get(key)
+    if found is None:  # never a crash in front of a student: English stands in
+        found = catalogue(DEFAULT)[key]
+    return found
 
 
 def fields_of(template: str) -> frozenset[str]:

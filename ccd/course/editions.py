@@ -1,0 +1,134 @@
+"""The French edition beside the English one: where each lives and what may differ.
+
+Each source ``notebooks/NN_name.py`` has its French edition ``notebooks/fr/NN_name.py``,
+cell for cell: the same cells in the same order and of the same kinds, Markdown in French,
+and code cells that are the English code — only their comments and the strings shown to
+the student (docstrings, printed labels) may differ. :func:`differences` says where a
+French source departs from that; the build refuses it (so one fix cannot land in one
+edition only), and the tests run it on every pair.
+"""
+
+from __future__ import annotations
+
+import ast
+import io
+import re
+import tokenize
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from .layout import LANGUAGES
+from .markers import BEGIN_HIDDEN, BEGIN_SOLUTION, END_HIDDEN, END_SOLUTION, POINTS
+
+if TYPE_CHECKING:
+    import nbformat
+
+_MARKERS = (BEGIN_SOLUTION, END_SOLUTION, BEGIN_HIDDEN, END_HIDDEN)
+_NOTEBOOK_NAME = re.compile(r"^\w+\.ipynb$")
+_LANGUAGE_CALL = re.compile(r"""^use_language\((["'])(\w+)\1\)""", re.MULTILINE)
+
+
+@dataclass(frozen=True)
+class Token:
+    """A token of a code cell, as the comparison sees it: its kind and its text."""
+
+    kind: str
+    text: str
+
+
+def differences(english: nbformat.NotebookNode, other: nbformat.NotebookNode,
+                language: str) -> list[str]:
+    """Where the edition `other` (in `language`) departs from the `english` notebook.
+
+    Returns
+    -------
+    list of str
+        One line a difference, naming the cell (1 for the first): a cell of another kind,
+        a missing or extra cell, nbgrader markers moved, code that is not the English
+        code, a first code cell that does not choose `language`. Empty when they match.
+    """
+    if len(english.cells) != len(other.cells):
+        return [f"{len(other.cells)} cells where the English has {len(english.cells)}: "
+                "translate cell for cell"]
+    found = []
+    for number, (mine, theirs) in enumerate(zip(english.cells, other.cells, strict=True), start=1):
+        found += [f"cell {number}: {problem}" for problem in _cell_differences(mine, theirs)]
+    found += _language_choice(other, language)
+    return found
+
+
+def _cell_differences(english, other) -> list[str]:
+    if english.cell_type != other.cell_type:
+        return [f"a {other.cell_type} cell where the English has a {english.cell_type} cell"]
+    if _markers(english.source) != _markers(other.source):
+        return ["its nbgrader markers (### BEGIN SOLUTION …) differ from the English cell's"]
+    if english.cell_type != "code":
+        return []
+    mine, theirs = code_tokens(english.source), code_tokens(other.source)
+    if mine == theirs:
+        return []
+    return [_first_difference(mine, theirs)]
+
+
+def _markers(source: str) -> list[str]:
+    return [marker for line in source.splitlines() for marker in _MARKERS if marker in line]
+
+
+def code_tokens(source: str) -> list[Token]:
+    """The tokens of a code cell that both editions must share: every token but comments
+    and line breaks inside brackets; a string only when it names a notebook file or a
+    function of the course's contract (the text of any other string may be translated).
+
+    Examples
+    --------
+    >>> [t.text for t in code_tokens('print("n =", n)  # the length')]
+    ['print', '(', '<string>', ',', 'n', ')', '', '']
+    >>> code_tokens('f("compute_angle_2d")')[2].text
+    '"compute_angle_2d"'
+    """
+    try:
+        tokens = list(tokenize.generate_tokens(io.StringIO(source).readline))
+    except (tokenize.TokenError, IndentationError, SyntaxError):
+        return [Token("SOURCE", source)]  # not Python (a magic?): then the whole text
+    kept = []
+    for token in tokens:
+        if token.type in (tokenize.COMMENT, tokenize.NL):
+            continue
+        kept.append(Token(tokenize.tok_name[token.type], _shared_text(token)))
+    return kept
+
+
+def _shared_text(token: tokenize.TokenInfo) -> str:
+    """What of a token both editions share: a string's text only when it names code."""
+    if token.type != tokenize.STRING:
+        return token.string
+    value = _value(token.string)
+    if value in LANGUAGES:
+        return "<language>"  # use_language("en") / ("fr"): checked by _language_choice
+    return token.string if value in POINTS or _NOTEBOOK_NAME.match(value) else "<string>"
+
+
+def _value(literal: str) -> str:
+    """The text of a string literal ('' for an f-string: its text is translatable)."""
+    try:
+        value = ast.literal_eval(literal)
+    except (ValueError, SyntaxError):
+        return ""
+    return value if isinstance(value, str) else ""
+
+
+def _first_difference(english: list[Token], other: list[Token]) -> str:
+    for mine, theirs in zip(english, other, strict=False):  # the shorter one ends it
+        if mine != theirs:
+            return (f"its code differs from the English cell's: {theirs.text!r} where the "
+                    f"English has {mine.text!r} (only comments and the text of strings may "
+                    "be translated)")
+    return "its code differs from the English cell's: it is longer or shorter"
+
+
+def _language_choice(notebook: nbformat.NotebookNode, language: str) -> list[str]:
+    code = [cell.source for cell in notebook.cells if cell.cell_type == "code"]
+    chosen = _LANGUAGE_CALL.search(code[0]) if code else None
+    if chosen is None or chosen.group(2) != language:
+        return [f'the first code cell must choose the language: use_language("{language}")']
+    return []
