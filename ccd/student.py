@@ -5,6 +5,7 @@ Both run the student's code through the one guarded call of :mod:`ccd.sandbox`.
 
 from __future__ import annotations
 
+import ast
 import linecache
 import os
 import re
@@ -118,12 +119,28 @@ def _code_cells(notebook: str) -> list[str]:
 
 
 def _wanted_cells(sources: list[str], names: tuple[str, ...]) -> list[tuple[int, str]]:
-    """The cells that only import, then those that define one of `names` (index, text)."""
+    """The imports of every cell, then the cells that define one of `names` (index, text).
+
+    Only the import statements of a cell run (not, say, its ``use_language("fr")``: the
+    notebook that reads keeps its own language).
+    """
     wanted = [(k, text) for k, text in enumerate(sources)
               if any(re.search(rf"^def {n}\(", text, re.M) for n in names)]
-    imports = [(k, text) for k, text in enumerate(sources) if text.strip() and all(
-        line.startswith(("import ", "from ")) or not line.strip() for line in text.splitlines())]
+    imports = [(k, text) for k, text in ((k, _imports_of(text)) for k, text in
+                                         enumerate(sources)) if text]
     return imports + wanted
+
+
+def _imports_of(source: str) -> str:
+    """The top-level import statements of a cell, as text ('' when it has none or is not
+    Python)."""
+    try:
+        tree = ast.parse(source)
+    except SyntaxError:
+        return ""
+    found = [ast.get_source_segment(source, node) for node in tree.body
+             if isinstance(node, (ast.Import, ast.ImportFrom))]
+    return "\n".join(text for text in found if text)
 
 
 def _stand_in(name: str, problem: str, not_written: bool = False) -> Callable:

@@ -75,6 +75,7 @@ def build(root: Path, check: bool = False, execute: bool = True,
                 report.stale.extend(_problems(path, generated, root))
             else:
                 if execute and _is_solution(path, root):
+                    path.parent.mkdir(parents=True, exist_ok=True)  # solutions/fr/, the first time
                     generated = execute_notebook(generated, path.parent)
                 _write(path, generated)
                 report.written.append(path)

@@ -36,8 +36,8 @@ use_language("fr")  # la langue des vérifications, des scènes et des figures
 #    cible).
 # 2. On effectue la rotation de centre $p_i$ et d'angle $\alpha$ qui aligne
 #    $\overrightarrow{q_i p_e}$ et $\overrightarrow{q_i p_t}$ : l'effecteur se retrouve dans
-#    la direction de la cible. (Les barres avant $q_i$ ne bougent pas ; celles qui le suivent
-#    tournent d'un seul bloc.)
+#    la direction de la cible. (Les barres avant $q_i$ ne bougent pas ; celles qui viennent
+#    après tournent d'un seul bloc.)
 # 3. Si la distance $\|\overrightarrow{p_e p_t}\|$ entre l'effecteur et la cible est
 #    inférieure à un nombre $\varepsilon$, on arrête l'algorithme, car l'objectif est
 #    atteint.
@@ -120,7 +120,7 @@ print("après avoir tourné q_1 de π/2 : p_e =", np.round(chain.effector, 3))
 # suffit pas : il est toujours positif, et ne distingue pas un virage à gauche d'un virage à
 # droite.
 #
-# Deux nombres disent tout : le produit scalaire $\vec a \cdot \vec b = a_x b_x + a_y b_y$
+# Deux nombres suffisent : le produit scalaire $\vec a \cdot \vec b = a_x b_x + a_y b_y$
 # (il vaut $\|\vec a\|\,\|\vec b\| \cos\alpha$) et le produit vectoriel en 2D
 # $\vec a \wedge \vec b = a_x b_y - a_y b_x$ (il vaut $\|\vec a\|\,\|\vec b\| \sin\alpha$). À
 # partir du cosinus et du sinus, `np.arctan2(sin, cos)` donne l'angle, dans $[-\pi, \pi]$.
@@ -177,7 +177,7 @@ assert report.passed, report.headline
 # `gameObject` est l'**effecteur** $e$, la dernière sphère de la hiérarchie : le script lui
 # est attaché, le pas part de son parent $q_{n-1}$, l'articulation la plus proche de
 # l'effecteur, et remonte la hiérarchie des parents jusqu'à la racine. Ici, il n'y a pas
-# d'objets de jeu : l'effecteur est `chain.effector`, et l'appel
+# d'objets Unity : l'effecteur est `chain.effector`, et l'appel
 # `ccd_step_2d(chain, target, chain.n_joints - 1)` commence à l'indice de son parent,
 # $q_{n-1}$.
 # ### END SOLUTION
