@@ -26,6 +26,7 @@ No in-process guard stops a long call into C that holds the interpreter (a huge
 
 from __future__ import annotations
 
+import builtins
 import ctypes
 import io
 import linecache
@@ -464,8 +465,10 @@ def _exception_text(exc: BaseException) -> str:
     return _bounded(text, TEXT_LIMIT)
 
 
-_SAFE_STR = (BaseException.__str__, OSError.__str__, KeyError.__str__,
-             UnicodeError.__str__, SyntaxError.__str__)
+_SAFE_STR = frozenset(kind.__str__ for kind in vars(builtins).values()
+                     if isinstance(kind, type) and issubclass(kind, BaseException))
+"""The ``__str__`` of Python's own exceptions (NameError's says which name): safe to call;
+a student's own ``__str__`` is never run outside the guard."""
 
 
 def _bounded(text: str, limit: int) -> str:

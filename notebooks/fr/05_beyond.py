@@ -270,7 +270,7 @@ shapes_figure(ccd_step_2d)
 # amortis (violet) poursuivent **la même** cible, une itération chacun par image. Les mêmes
 # touches et les mêmes curseurs que dans le notebook 03 déplacent la cible ; le panneau
 # indique, pour chaque solveur, la distance $\|\overrightarrow{p_e p_t}\|$ et le nombre d'images qu'il lui a fallu
-# pour atteindre la cible depuis son dernier déplacement.
+# pour atteindre la cible depuis que celle-ci a bougé pour la dernière fois.
 
 # %%
 race = RaceScene2D(ccd_step_2d, lengths=[1.0, 0.8, 0.6, 0.4], target=(1.2, 1.0))
