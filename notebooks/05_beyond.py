@@ -265,15 +265,16 @@ race
 # **Your answer:**
 #
 # ### BEGIN SOLUTION
-# - **CCD** curls the joints near the effector: the last joint turns first and the most, so
-#   the bends pile up at the end of the chain (large angles at $q_4$ and $q_5$ in the figure)
-#   while the root barely moves; after a big move of the target the end of the chain may
-#   fold sharply.
-# - **FABRIK** spreads the bend along the whole chain: every point moves a little toward
-#   its place, so the bends are moderate and similar, the pose looks natural; it is also
-#   the fastest per iteration here, and it keeps the bars' lengths exactly.
+# - **CCD** folds the end of the chain: the last joint turns first and the most, so the
+#   bends pile up near the effector — here its last two joints fold the chain almost back
+#   on itself (about 180°) — and the root turns too (27° here): each rotation only asks
+#   which angle of one joint brings the effector closest, never what shape that leaves.
+# - **FABRIK** moves the points, not the angles: here it leaves the first bar almost where
+#   it was (under 1°) and puts the bend in the middle of the chain (4° to 58°), with no
+#   fold; the pose looks natural. It is also the fastest per iteration here, and it keeps
+#   the bars' lengths exactly.
 # - **Damped least squares** moves all the joints at once, smoothly, by small angles: no
-#   sudden fold, the most even pose; but it needs more iterations (each step is small, by
+#   fold, the most even pose (bends of 20° to 43°, the largest in the middle); but it needs more iterations (each step is small, by
 #   the damping $\lambda$ and the clamp of the error) and more work per step (the Jacobian and a
 #   small linear system), so it is the slowest to reach the target.
 # ### END SOLUTION

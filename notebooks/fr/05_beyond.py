@@ -285,19 +285,21 @@ race
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
-# - **CCD** plie surtout les articulations proches de l'effecteur : la dernière articulation
-#   tourne la première et le plus, donc les pliages s'accumulent au bout de la chaîne
-#   (grands angles en $q_4$ et $q_5$ sur la figure) tandis que la racine bouge à peine ;
-#   après un grand déplacement de la cible, le bout de la chaîne peut se replier brusquement.
-# - **FABRIK** répartit la courbure sur toute la chaîne : chaque point se rapproche un peu de
-#   sa place, donc les pliages sont modérés et semblables, et la pose a l'air naturelle ;
-#   c'est aussi, ici, le plus rapide par itération, et il conserve exactement la longueur des
-#   barres.
+# - **CCD** replie le bout de la chaîne : la dernière articulation tourne la première et le
+#   plus, donc les pliages s'accumulent près de l'effecteur — ici ses deux dernières
+#   articulations replient la chaîne presque sur elle-même (environ 180°) — et la racine
+#   tourne aussi (27° ici) : chaque rotation cherche seulement l'angle d'une articulation
+#   qui rapproche le plus l'effecteur, jamais la forme qu'elle laisse.
+# - **FABRIK** déplace les points, pas les angles : ici il laisse la première barre presque
+#   où elle était (moins de 1°) et met la courbure au milieu de la chaîne (de 4° à 58°),
+#   sans repli ; la pose a l'air naturelle. C'est aussi, ici, le plus rapide par itération,
+#   et il conserve exactement la longueur des barres.
 # - **Les moindres carrés amortis** bougent toutes les articulations à la fois, en douceur, de
-#   petits angles : pas de repli brusque, la pose la plus régulière ; mais il leur faut plus
-#   d'itérations (chaque pas est petit, à cause de l'amortissement $\lambda$ et de la limite
-#   imposée à l'erreur) et plus de calcul par pas (la jacobienne et un petit système
-#   linéaire) : ce sont donc les plus lents à atteindre la cible.
+#   petits angles : pas de repli, la pose la plus régulière (des pliages de 20° à 43°, les
+#   plus grands au milieu) ; mais il leur faut plus d'itérations (chaque pas est petit, à
+#   cause de l'amortissement $\lambda$ et de la limite imposée à l'erreur) et plus de calcul
+#   par pas (la jacobienne et un petit système linéaire) : ce sont donc les plus lents à
+#   atteindre la cible.
 # ### END SOLUTION
 
 # %% [markdown]
