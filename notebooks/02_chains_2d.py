@@ -3,7 +3,7 @@
 #
 # *Practical session, §1.2 — kinematics in two dimensions.*
 #
-# A watch has one hand; an arm has a shoulder, an elbow, a wrist. We now chain several
+# Our watch has one hand; an arm has a shoulder, an elbow, a wrist. We now chain several
 # bars, write their forward kinematics, and see why the inverse problem gets hard.
 
 # %%

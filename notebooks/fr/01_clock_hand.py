@@ -163,7 +163,7 @@ WatchScene(clock_forward, clock_inverse)
 # Sur la montre, le choix se voit : la grande aiguille est au même endroit, mais pas la
 # petite. Essayez sur la montre interactive ci-dessus.
 #
-# ### Exercice 1.3 — une position, deux angles (réponse rédigée)
+# ### Exercice 1.3 — une position, deux angles (réponse écrite)
 #
 # Quels sont les deux angles de $[-2\pi, 2\pi[$ qui placent l'effecteur en $(0, -1)$ ?
 # Quelle heure la montre indique-t-elle pour chacun ? Lequel $f^{-1}$ renvoie-t-elle ?

@@ -139,7 +139,7 @@ figure_5(lengths=(1.6, 0.5, 0.4), target=(-0.45, 0.25))
 figure_6(forward_kinematics_2d)
 
 # %% [markdown]
-# ### Exercice 2.2 — l'espace de travail (une réponse écrite)
+# ### Exercice 2.2 — l'espace de travail (réponse écrite)
 #
 # Une chaîne a des barres de longueurs 3, 1 et 0,5, et sa racine à l'origine. Quelles sont la
 # plus petite et la plus grande distance à la racine que son effecteur peut atteindre ? Le

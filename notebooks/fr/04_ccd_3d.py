@@ -201,7 +201,7 @@ try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d)
 # du signe de l'angle 2D. La version 3D n'a besoin d'aucun signe.
 
 # %% [markdown]
-# ### Exercice 4.4 — la scène 3D en direct *(séance, question 7)*
+# ### Exercice 4.4 — la scène 3D interactive *(séance, question 7)*
 #
 # La scène appelle **votre** `ccd_step_3d` une fois par image. Faites glisser la souris pour
 # tourner la vue. Cliquez sur la scène, puis déplacez la cible : les flèches directionnelles

@@ -57,7 +57,7 @@ compute_angle_2d, ccd_step_2d = mine["compute_angle_2d"], mine["ccd_step_2d"]
 convergence_figure(ccd_step_2d)
 
 # %% [markdown]
-# ### Exercice 5.1 — à quelle vitesse CCD converge (réponse rédigée)
+# ### Exercice 5.1 — à quelle vitesse CCD converge (réponse écrite)
 #
 # Que montrent les trois courbes ? Comment la distance diminue-t-elle pour la cible
 # atteignable, pour celle qui est près du bord de l'espace de travail, et pour celle qui est
@@ -125,7 +125,7 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
       f"{found.largest_gap:.1e}")
 
 # %% [markdown]
-# ### Exercice 5.2 — où CCD converge (réponse rédigée)
+# ### Exercice 5.2 — où CCD converge (réponse écrite)
 #
 # Sur la carte, trouvez le trou, le bord lent, et les endroits où CCD stagne. Pourquoi CCD
 # stagne-t-il sur l'axe $\vec{Ox}$, derrière la racine ?
@@ -213,7 +213,7 @@ limits_scene = LimitsScene2D(ccd_step_2d_limited, lengths=[1.0, 0.8, 0.6, 0.4],
 limits_scene
 
 # %% [markdown]
-# ### Exercice 5.4 — ce que les butées font perdre (réponse rédigée)
+# ### Exercice 5.4 — ce que les butées font perdre (réponse écrite)
 #
 # Que fait perdre l'ajout de butées ? Trouvez une cible que la chaîne pourrait atteindre
 # sans butées et qu'elle n'atteint plus, et expliquez pourquoi CCD y stagne.
@@ -277,7 +277,7 @@ race = RaceScene2D(ccd_step_2d, lengths=[1.0, 0.8, 0.6, 0.4], target=(1.2, 1.0))
 race
 
 # %% [markdown]
-# ### Exercice 5.5 — les formes de la chaîne (réponse rédigée)
+# ### Exercice 5.5 — les formes de la chaîne (réponse écrite)
 #
 # Que fait chaque solveur à la forme de la chaîne ?
 
