@@ -19,6 +19,7 @@
 # | **02 · Kinematic chains in 2D** | bars, joints, angles; reachable points | `forward_kinematics_2d` |
 # | **03 · CCD in 2D** | the CCD algorithm, a live scene | `compute_angle_2d`, `ccd_step_2d` |
 # | **04 · CCD in 3D** | one rotation about an axis $\vec u = \vec a \wedge \vec b$ | `compute_rotation_3d`, `ccd_step_3d` |
+# | **05 · Beyond the session** | how fast and where CCD converges, joint limits, two other solvers | `ccd_step_2d_limited` |
 #
 # The exercises are numbered by notebook: Exercise 3.2 is the second exercise of notebook
 # 03. Some ask for a function, some for a written answer (in the cell *Your answer*), some

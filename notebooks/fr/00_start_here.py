@@ -19,6 +19,7 @@
 # | **02 · Chaînes cinématiques en 2D** | barres, articulations, angles ; points atteignables | `forward_kinematics_2d` |
 # | **03 · CCD en 2D** | l'algorithme CCD, une scène interactive | `compute_angle_2d`, `ccd_step_2d` |
 # | **04 · CCD en 3D** | une seule rotation autour d'un axe $\vec u = \vec a \wedge \vec b$ | `compute_rotation_3d`, `ccd_step_3d` |
+# | **05 · Au-delà de la séance** | à quelle vitesse et où CCD converge, les butées articulaires, deux autres méthodes | `ccd_step_2d_limited` |
 #
 # Les exercices sont numérotés par notebook : l'exercice 3.2 est le deuxième exercice du
 # notebook 03. Certains demandent une fonction, d'autres une réponse rédigée (dans la
