@@ -22,6 +22,7 @@ from .geometry import (
     rotation_matrix_3d,
     short_repr,
 )
+from .messages import say
 
 
 class ChainError(GeometryError):
@@ -68,10 +69,8 @@ class Chain:
         short = np.flatnonzero(lengths < 1e-9)
         if short.size:
             i = int(short[0])
-            raise ValueError(
-                f"bar c_{i} has zero length: points {i} and {i + 1} are equal "
-                f"({points[i].tolist()}); every bar needs a positive length"
-            )
+            raise ValueError(say("model.chain.zero_bar", bar=i, next=i + 1,
+                                 point=points[i].tolist()))
         self._root = points[0].copy()
         self._lengths = lengths
         self._directions = bars / lengths[:, None]
@@ -110,14 +109,14 @@ class Chain:
         array([0., 0., 3.])
         """
         if dim not in DIMENSIONS:
-            raise ValueError(f"dim must be 2 or 3, got {dim!r}")
+            raise ValueError(say("model.chain.dim", dim=repr(dim)))
         lengths = _as_lengths(lengths)
         root = np.zeros(dim) if root is None else as_vector(root, dim, "root")
         ox = np.eye(dim)[0]
         direction = ox if direction is None else as_vector(direction, dim, "direction")
         norm = float(np.linalg.norm(direction))
         if norm < 1e-12:
-            raise ValueError("direction must be a non-zero vector")
+            raise ValueError(say("model.chain.zero_direction"))
         offsets = np.concatenate([[0.0], np.cumsum(lengths)])
         return cls(root + offsets[:, None] * (direction / norm))
 
@@ -213,7 +212,7 @@ class Chain:
         array([0.5, 0.5])
         """
         if self.dim != 2:
-            raise ChainError("relative angles θ_i are defined for 2D chains only")
+            raise ChainError(say("model.chain.thetas_2d_only"))
         z = self._directions[:, 0] + 1j * self._directions[:, 1]
         previous = np.concatenate([[1.0 + 0j], z[:-1]])
         angles = np.angle(z / previous)
@@ -243,13 +242,10 @@ class Chain:
     def _rotation(self, angle: float, axis) -> np.ndarray:
         if self.dim == 2:
             if axis is not None:
-                raise ChainError(
-                    "a 2D chain turns about Oz only: call rotate_around(i, angle) "
-                    f"without an axis (got axis={axis!r})"
-                )
+                raise ChainError(say("model.chain.axis_in_2d", axis=repr(axis)))
             return rotation_matrix_2d(angle)
         if axis is None:
-            raise ChainError("a 3D chain needs an axis: call rotate_around(i, angle, axis)")
+            raise ChainError(say("model.chain.axis_needed"))
         return rotation_matrix_3d(axis, angle)
 
     def _update_points(self, start: int) -> None:
@@ -259,15 +255,13 @@ class Chain:
     def _check_joint(self, i) -> int:
         n = self.n_joints
         if isinstance(i, bool) or not isinstance(i, (int, np.integer)):
-            raise JointIndexError(
-                f"joint index must be an integer from 0 to {n - 1}, got {i!r}")
+            raise JointIndexError(say("model.chain.joint_not_integer", last=n - 1,
+                                      index=short_repr(i)))
         if not 0 <= i < n:
-            hint = (" — the effector is chain.effector, not a joint" if i == n else
-                    " — did the recursion go past the root q_0?" if i < 0 else "")
+            kind = "joint_is_effector" if i == n else "joint_past_root" if i < 0 else \
+                "joint_out_of_range"
             error = PastRootError if i < 0 else JointIndexError
-            raise error(
-                f"joint index {i} out of range: this chain has joints q_0 … q_{n - 1}{hint}"
-            )
+            raise error(say(f"model.chain.{kind}", index=i, last=n - 1))
         return int(i)
 
     def __repr__(self) -> str:
@@ -276,36 +270,30 @@ class Chain:
 
 
 def _as_points(points) -> np.ndarray:
-    array = real_array(points, lambda: "points must be an (n + 1, 2) or (n + 1, 3) array, "
-                       f"got {short_repr(points)}")
+    array = real_array(points, lambda: say("model.chain.points_type", value=short_repr(points)))
     if array.ndim != 2 or array.shape[1] not in DIMENSIONS or array.shape[0] < 2:
-        raise ValueError(
-            "points must be an (n + 1, 2) or (n + 1, 3) array with n ≥ 1 "
-            f"(the joints q_0 … q_{{n−1}} then the effector e), got shape {array.shape}"
-        )
+        raise ValueError(say("model.chain.points_shape", shape=array.shape))
     if not np.all(np.isfinite(array)):
-        raise ValueError("points must be finite: found NaN or infinity")
+        raise ValueError(say("model.chain.points_finite"))
     if np.any(np.abs(array) > LARGEST):
-        raise ValueError(f"points must have coordinates of at most {LARGEST:g} in size")
+        raise ValueError(say("model.chain.points_largest", largest=f"{LARGEST:g}"))
     return array
 
 
 def _as_lengths(lengths) -> np.ndarray:
-    array = real_array(lengths, lambda: "lengths must be a sequence of positive numbers, "
-                       f"got {short_repr(lengths)}")
+    array = real_array(lengths, lambda: say("model.chain.lengths_type", value=short_repr(lengths)))
     if array.ndim != 1 or array.size == 0:
-        raise ValueError(f"lengths must be a non-empty 1-D sequence, got shape {array.shape}")
+        raise ValueError(say("model.chain.lengths_shape", shape=array.shape))
     if not np.all(np.isfinite(array)) or np.any(array <= 0) or np.any(array > LARGEST):
-        raise ValueError(f"every bar length must be a positive finite number, got {array.tolist()}")
+        raise ValueError(say("model.chain.lengths_positive", lengths=array.tolist()))
     return array
 
 
 def _as_thetas(thetas, n: int) -> np.ndarray:
-    array = real_array(thetas, lambda: f"thetas must be a sequence of {n} angles in radians, "
-                       f"got {short_repr(thetas)}")
+    array = real_array(thetas, lambda: say("model.chain.thetas_type", n=n,
+                                           value=short_repr(thetas)))
     if array.shape != (n,):
-        raise ValueError(f"thetas must hold one angle per bar ({n}), got shape {array.shape}")
+        raise ValueError(say("model.chain.thetas_shape", n=n, shape=array.shape))
     if not np.all(np.isfinite(array)):
-        raise ValueError(
-            f"every angle θ_i must be a finite number of radians, got {array.tolist()}")
+        raise ValueError(say("model.chain.thetas_finite", thetas=array.tolist()))
     return array

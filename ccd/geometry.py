@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .messages import catalogue, say
+
 DIMENSIONS = (2, 3)
 LARGEST = 1e150
 """The largest coordinate the course accepts: beyond it, lengths and products overflow."""
@@ -68,21 +70,38 @@ def as_vector(value, dim: int, name: str = "vector") -> np.ndarray:
     ...
     ccd.geometry.GeometryError: target must be a finite 3-vector (x, y, z), got (1, 2) (shape (2,))
     """
-    vector = real_array(value, lambda: f"{_expected(name, dim)}, got {short_repr(value)}")
+    vector = real_array(value, lambda: _refusal("vector", value, name, dim))
     if vector.shape != (dim,):
-        raise GeometryError(f"{_expected(name, dim)}, got {short_repr(value)} "
-                            f"(shape {vector.shape})")
+        raise GeometryError(_refusal("vector_shape", value, name, dim, shape=vector.shape))
     if not np.all(np.isfinite(vector)):
-        raise GeometryError(f"{_expected(name, dim)}, got {short_repr(value)}")
+        raise GeometryError(_refusal("vector", value, name, dim))
     if np.any(np.abs(vector) > LARGEST):
-        raise GeometryError(f"{_expected(name, dim)} with coordinates of at most "
-                            f"{LARGEST:g} in size, got {short_repr(value)}")
+        raise GeometryError(_refusal("vector_largest", value, name, dim, largest=f"{LARGEST:g}"))
     return vector
 
 
-def _expected(name: str, dim: int) -> str:
+def _refusal(kind: str, value, name: str, dim: int, **fields: object) -> str:
+    """Why `value` is not a `dim`-vector, in the language of the notebook."""
     coords = "(x, y)" if dim == 2 else "(x, y, z)"
-    return f"{name} must be a finite {dim}-vector {coords}"
+    return say(f"model.geometry.{kind}", name=called(name), dim=dim, coords=coords,
+               value=short_repr(value), **fields)
+
+
+def called(name: str) -> str:
+    """How an error message calls the value `name` (``"target"``: "la cible" in French);
+    a name the catalogue does not know is shown as it is.
+
+    Examples
+    --------
+    >>> from ccd.messages import speaking
+    >>> with speaking("fr"):
+    ...     called("target"), called("theta")
+    ('la cible', 'theta')
+    >>> called("target")
+    'target'
+    """
+    key = f"model.geometry.name_{name}"
+    return say(key) if key in catalogue("en") else name
 
 
 def real_array(value, message) -> np.ndarray:
@@ -104,7 +123,7 @@ def real_array(value, message) -> np.ndarray:
     try:
         array = np.asarray(value)
         if array.dtype.kind == "c":
-            raise GeometryError(f"{message()}: complex numbers have an imaginary part")
+            raise GeometryError(say("model.geometry.complex", message=message()))
         return array.astype(float)
     except (TypeError, ValueError, OverflowError) as error:
         if isinstance(error, GeometryError):
@@ -137,21 +156,21 @@ def as_angle(value, name: str = "angle") -> float:
                  or (isinstance(value, np.ndarray) and value.shape == ()
                      and value.dtype.kind in "fiu"))
     if isinstance(value, (bool, np.bool_)) or not is_number:
-        why = " (complex numbers have an imaginary part)" if isinstance(
-            value, (complex, np.complexfloating)) else ""
-        raise AngleError(f"{name} must be a finite number of radians, got {short_repr(value)}{why}")
+        kind = "angle_complex" if isinstance(value, (complex, np.complexfloating)) else "angle"
+        raise AngleError(_not_an_angle(kind, value, name))
     try:
         angle = float(value)
     except OverflowError:
-        raise AngleError(f"{name} must be a finite number of radians, got {short_repr(value)}") \
-            from None
+        raise AngleError(_not_an_angle("angle", value, name)) from None
     if np.isnan(angle):
-        raise NanAngleError(f"{name} must be a finite number of radians, got nan: the angle "
-                            "was computed from a NaN, e.g. arccos of a value past ±1 (clip it), "
-                            "or 0/0 for a zero vector")
+        raise NanAngleError(_not_an_angle("angle_nan", value, name))
     if not np.isfinite(angle):
-        raise AngleError(f"{name} must be a finite number of radians, got {short_repr(value)}")
+        raise AngleError(_not_an_angle("angle", value, name))
     return angle
+
+
+def _not_an_angle(kind: str, value, name: str) -> str:
+    return say(f"model.geometry.{kind}", name=called(name), value=short_repr(value))
 
 
 def rotation_matrix_2d(angle: float) -> np.ndarray:
@@ -203,9 +222,6 @@ def unit_axis(axis) -> np.ndarray:
     vector = as_vector(axis, 3, "axis")
     scale = float(np.max(np.abs(vector)))
     if scale < 1e-12:
-        raise ZeroAxisError(
-            f"axis must be a non-zero 3-vector, got {short_repr(axis)}: "
-            "a ∧ b is zero when a and b are parallel or one of them is zero"
-        )
+        raise ZeroAxisError(say("model.geometry.zero_axis", axis=short_repr(axis)))
     scaled = vector / scale  # no overflow nor underflow in the norm, whatever the size
     return scaled / float(np.linalg.norm(scaled))

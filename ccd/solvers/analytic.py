@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..geometry import as_vector
+from ..messages import say
 from ._inputs import as_lengths
 
 SLACK = 1e-12
@@ -74,10 +75,9 @@ def two_bar_solutions(lengths, target) -> TwoBarSolutions:
     (l0, l1), distance = lengths, float(np.hypot(*target))
     inner, outer = two_bar_workspace(lengths)
     if not inner * (1 - SLACK) <= distance <= outer * (1 + SLACK):
-        raise ValueError(
-            f"target {target.tolist()} is out of reach: its distance to the root is "
-            f"{distance:.6g}, but a two-bar chain of lengths {lengths.tolist()} reaches only "
-            f"the annulus {inner:.6g} ≤ |p_t| ≤ {outer:.6g} (its workspace)")
+        raise ValueError(say("model.solvers.out_of_reach", target=target.tolist(),
+                             distance=distance, lengths=lengths.tolist(), inner=inner,
+                             outer=outer))
     elbow = np.arccos(np.clip((distance**2 - l0**2 - l1**2) / (2 * l0 * l1), -1.0, 1.0))
     return TwoBarSolutions(_pose(lengths, target, -elbow), _pose(lengths, target, elbow))
 
@@ -93,5 +93,5 @@ def _pose(lengths: np.ndarray, target: np.ndarray, elbow: float) -> np.ndarray:
 def _two_lengths(lengths) -> np.ndarray:
     lengths = as_lengths(lengths)
     if lengths.size != 2:
-        raise ValueError(f"the analytic solution is for two bars, got {lengths.size} lengths")
+        raise ValueError(say("model.solvers.two_bars", count=lengths.size))
     return lengths

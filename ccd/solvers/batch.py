@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..messages import say
 from ._inputs import as_count, as_lengths, as_order, as_start_thetas, as_targets, joint_order
 from ._turns import turn_angles
 
@@ -215,6 +216,5 @@ def distance_map(lengths, thetas, xs, ys, sweeps: int,
 def _axis(values, name: str) -> np.ndarray:
     array = np.asarray(values, dtype=float)
     if array.ndim != 1 or array.size == 0 or not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must be a non-empty 1-D array of finite coordinates, "
-                         f"got shape {array.shape}")
+        raise ValueError(say("model.solvers.grid_axis", name=name, shape=array.shape))
     return array

@@ -17,6 +17,7 @@ import numpy as np
 
 from ..chain import Chain
 from ..geometry import as_vector
+from ..messages import say
 from ._inputs import as_count, as_positive, as_stall
 from .result import IKSolution, iterate
 
@@ -92,8 +93,7 @@ def solve_dls(chain: Chain, target, *, damping: float = DAMPING, max_error: floa
 def _settings(chain: Chain, target, damping, max_error) -> tuple[np.ndarray, float, float]:
     """The validated p_t, λ and clamp length (Σ l_i / 5 when `max_error` is None)."""
     if chain.dim != 2:
-        raise ValueError("damped least squares here works on 2D chains (relative angles θ_i), "
-                         "got a 3D chain")
+        raise ValueError(say("model.solvers.dls_2d"))
     limit = chain.reach / 5 if max_error is None else as_positive(max_error, "max_error")
     return as_vector(target, 2, "target"), as_positive(damping, "damping"), limit
 

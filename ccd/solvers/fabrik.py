@@ -15,6 +15,7 @@ import numpy as np
 
 from ..chain import Chain
 from ..geometry import as_vector
+from ..messages import say
 from ._inputs import as_count, as_lengths, as_points, as_positive, as_stall
 from ._turns import ZERO
 from .result import IKSolution, iterate
@@ -72,8 +73,7 @@ def fabrik_step(chain: Chain, target) -> float:
     array([0., 2.])
     """
     if chain.dim != 2:
-        raise ValueError("fabrik_step moves 2D chains (by their angles θ_i); in 3D, "
-                         "fabrik_iteration(points, lengths, target) moves the points")
+        raise ValueError(say("model.solvers.fabrik_2d"))
     target = as_vector(target, 2, "target")
     pose = Chain.from_points(_iteration(np.array(chain.points), chain.lengths, target))
     for i, change in enumerate((pose.thetas - chain.thetas).tolist()):
