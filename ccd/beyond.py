@@ -22,6 +22,7 @@ import numpy as np
 
 from .chain import Chain
 from .geometry import as_vector
+from .messages import say
 from .sandbox import call_student
 from .solvers import batch_ccd, solve_dls, solve_fabrik
 
@@ -95,12 +96,12 @@ def broken(chain: Chain, lengths: np.ndarray) -> str:
     try:
         points = np.array(chain.points, dtype=float)
     except Exception:  # a step may have written anything into the chain
-        return "the step left the chain's points unreadable"
+        return say("figures.beyond.points_unreadable")
     if points.shape != (lengths.size + 1, 2) or not np.all(np.isfinite(points)):
-        return "the step left the chain's points NaN, infinite or of the wrong shape"
+        return say("figures.beyond.points_bad")
     if not np.allclose(np.linalg.norm(np.diff(points, axis=0), axis=1), lengths, atol=1e-6):
-        return "the step changed the length of a bar"
-    return "" if np.allclose(points[0], 0.0, atol=1e-6) else "the step moved the root q_0"
+        return say("figures.beyond.bar_length")
+    return "" if np.allclose(points[0], 0.0, atol=1e-6) else say("figures.beyond.root_moved")
 
 
 @dataclass(frozen=True)

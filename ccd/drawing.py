@@ -32,6 +32,7 @@ from matplotlib.transforms import offset_copy
 
 from .chain import Chain
 from .geometry import as_vector
+from .messages import say
 from .palette import PALETTE
 
 #: The colours of :data:`PALETTE` that only the figures use, by name.
@@ -207,7 +208,8 @@ def _draw_mount(ax: Axes, points: np.ndarray) -> None:
 
 def _label_points(ax: Axes, points: np.ndarray, names: Sequence[str], target=None) -> None:
     if len(names) != len(points):
-        raise ValueError(f"labels must give one name per point ({len(points)}), got {len(names)}")
+        raise ValueError(say("figures.drawing.one_name_per_point", points=len(points),
+                             names=len(names)))
     directions = _label_directions(points)
     if target is not None:
         directions[-1] = _dodge(directions[-1], np.asarray(target, float) - points[-1])
@@ -381,7 +383,7 @@ def draw_rotation(ax: Axes, before, after, joint: int, target,
     before, after = as_chain_points(before), as_chain_points(after)
     target = as_vector(target, 2, "target")
     if not 0 <= joint < len(before) - 1:
-        raise ValueError(f"joint must be from 0 to {len(before) - 2}, got {joint}")
+        raise ValueError(say("figures.drawing.joint_range", last=len(before) - 2, joint=joint))
     q = before[joint]
     draw_chain(ax, before, ghost=True)
     names = [f"$q_{{{joint}}}$" if i == joint else "" for i in range(len(after) - 1)]
@@ -409,8 +411,7 @@ def as_chain_points(points, dim: int = 2) -> np.ndarray:
     array = np.asarray(points, dtype=float)
     if array.ndim != 2 or array.shape[1] != dim or array.shape[0] < 2 \
             or not np.all(np.isfinite(array)):
-        raise ValueError(f"points must be a finite (n + 1, {dim}) array with n ≥ 1 "
-                         f"(q_0 … q_{{n−1}}, e), got shape {array.shape}")
+        raise ValueError(say("figures.drawing.chain_points", dim=dim, shape=array.shape))
     return array
 
 

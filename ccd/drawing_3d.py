@@ -21,6 +21,7 @@ import numpy as np
 
 from .drawing import any_perpendicular, arc_directions, as_chain_points, default_labels, unit
 from .geometry import as_vector
+from .messages import say
 from .palette import PALETTE
 
 __all__ = ["draw_arc_3d", "draw_chain_3d", "draw_frame_3d", "draw_turn_3d", "draw_vector_3d",
@@ -125,7 +126,8 @@ def _label_points_3d(ax3d, points: np.ndarray, labels: Sequence[str] | bool) -> 
     """Name the points just above them, by a fixed share of the chain's extent."""
     names = default_labels(len(points)) if labels is True else list(labels)
     if len(names) != len(points):
-        raise ValueError(f"labels must give one name per point ({len(points)}), got {len(names)}")
+        raise ValueError(say("figures.drawing.one_name_per_point", points=len(points),
+                             names=len(names)))
     extent = float(np.ptp(points, axis=0).max())
     for point, name in zip(points, names, strict=True):
         if name:

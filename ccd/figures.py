@@ -49,6 +49,7 @@ from .drawing_3d import (
 )
 from .drawing_labels import spread_labels
 from .drawing_watch import draw_watch
+from .messages import say
 from .palette import PALETTE
 from .recording import RecordingChain
 from .sandbox import call_student
@@ -75,9 +76,10 @@ def figure_1() -> Figure:
     left, right = fig.subplots(1, 2)
     for ax in (left, right):
         reading = draw_watch(ax, 0.0)
-        ax.set_title(f"A watch showing {reading.text}", fontsize=PALETTE.text_size)
+        ax.set_title(say("figures.figures.watch_showing", time=reading.text),
+                     fontsize=PALETTE.text_size)
     draw_frame(right, length=1.75, zorder=3)
-    right.set_title("The same watch with the frame (Ox, Oy)", fontsize=PALETTE.text_size)
+    right.set_title(say("figures.figures.watch_with_frame"), fontsize=PALETTE.text_size)
     tidy_axes(right, [(-1.7, -1.7), (2.0, 2.0)], margin=0.0)
     return fig
 
@@ -96,7 +98,7 @@ def figure_2() -> Figure:
                 textcoords="data", color=PALETTE.effector, fontsize=PALETTE.text_size,
                 ha="center", va="center", zorder=9,
                 arrowprops=dict(arrowstyle="-", color=PALETTE.effector, lw=1.2, shrinkB=6))
-    ax.set_title(rf"$\theta = -\pi/2$: the watch shows {reading.text}",
+    ax.set_title(say("figures.figures.watch_shows", time=reading.text),
                  fontsize=PALETTE.text_size)
     tidy_axes(ax, [(-1.7, -1.9), (2.0, 2.0)], margin=0.0)
     return fig
@@ -109,15 +111,17 @@ def figure_3(theta: float = np.pi / 5) -> Figure:
     ax = fig.subplots()
     effector = draw_watch(ax, theta, hands=False, numbers=False).minute_tip
     draw_chain(ax, [(0.0, 0.0), effector], labels=["", "$e$"], root_mount=False)
-    ax.annotate("root $q_0$", (0, 0), xytext=(-28, -26), textcoords="offset points",
-                ha="center", fontsize=PALETTE.text_size, color=PALETTE.text, zorder=9)
-    ax.annotate("effector", effector, xytext=(-10, 30), textcoords="offset points",
-                ha="center", fontsize=PALETTE.small_text, color=PALETTE.effector, zorder=9)
+    ax.annotate(say("figures.figures.root_q0"), (0, 0), xytext=(-28, -26),
+                textcoords="offset points", ha="center", fontsize=PALETTE.text_size,
+                color=PALETTE.text, zorder=9)
+    ax.annotate(say("figures.figures.effector"), effector, xytext=(-10, 30),
+                textcoords="offset points", ha="center", fontsize=PALETTE.small_text,
+                color=PALETTE.effector, zorder=9)
     ax.plot([0, 1.0], [0, 0], "--", color=PALETTE.ghost, lw=1.5, zorder=2)
     draw_angle(ax, (0, 0), (1, 0), effector, r"$\theta$", radius=0.45)
     ax.text(*(0.5 * effector + 0.16 * np.array([-effector[1], effector[0]])), "$c_0$",
             fontsize=PALETTE.text_size, ha="center", va="center", color=PALETTE.text)
-    ax.set_title("The minute hand: a chain of one bar", fontsize=PALETTE.text_size)
+    ax.set_title(say("figures.figures.one_bar"), fontsize=PALETTE.text_size)
     return fig
 
 
@@ -132,8 +136,7 @@ def figure_4(lengths: Sequence[float] = (1.3, 1.1, 0.9, 0.7),
     for i in range(len(lengths)):
         _annotate_relative_angle(ax, points[i], directions[i], directions[i + 1], i)
         _annotate_bar(ax, points[i], points[i + 1], i, np.sign(thetas[i]) or 1.0)
-    ax.set_title(r"A chain of four bars $c_i$, joints $q_i$, relative angles $\theta_i$",
-                 fontsize=PALETTE.text_size)
+    ax.set_title(say("figures.figures.four_bars"), fontsize=PALETTE.text_size)
     tidy_axes(ax, [points, (-0.3, -0.3)], margin=0.4)
     spread_labels(fig)
     return fig
@@ -164,17 +167,16 @@ def figure_5(lengths: Sequence[float] = (1.0, 0.8, 0.6),
     points = _closest_pose(lengths, target)
     fig = CourseFigure(figsize=(7, 6.5), layout="constrained")
     ax = fig.subplots()
-    draw_workspace(ax, lengths, label="reachable workspace")
+    draw_workspace(ax, lengths, label=say("figures.figures.reachable_workspace"))
     draw_chain(ax, points, target)
     distance = distance_between(points[0], target)
     reachable = radii.inner <= distance <= radii.outer
-    verdict = "can be reached" if reachable else "cannot be reached by e"
-    ax.set_title(f"The target t {verdict}", fontsize=PALETTE.text_size)
-    reach = rf"reach $l_0 + \dots + l_{{n-1}} = {radii.outer:.2f}$"
-    if radii.inner > 0:
-        reach += f",  hole radius {radii.inner:.2f}"
-    ax.text(0.02, 0.02, rf"$|q_0 t| = {distance:.2f}$,  {reach}",
-            transform=ax.transAxes, fontsize=PALETTE.small_text + 1, color=PALETTE.text)
+    verdict = "can_be_reached" if reachable else "cannot_be_reached"
+    ax.set_title(say(f"figures.figures.{verdict}"), fontsize=PALETTE.text_size)
+    reach = say("figures.figures.reach_and_hole" if radii.inner > 0 else "figures.figures.reach",
+                distance=distance, outer=radii.outer, inner=radii.inner)
+    ax.text(0.02, 0.02, reach, transform=ax.transAxes, fontsize=PALETTE.small_text + 1,
+            color=PALETTE.text)
     ax.legend(loc="upper left", fontsize=PALETTE.small_text, frameon=False)
     extent = max(radii.outer, distance) + 0.3
     tidy_axes(ax, [(-extent, -extent), (extent, extent)], margin=0.0)
@@ -185,29 +187,33 @@ def figure_5(lengths: Sequence[float] = (1.0, 0.8, 0.6),
 def figure_6(forward_kinematics_2d: Callable, lengths: Sequence[float] = (1.0, 1.0),
              thetas_list: Sequence[Sequence[float]] = ((0.0, np.pi / 2),
                                                        (np.pi / 2, -np.pi / 2)),
-             names: Sequence[str] = ("elbow down", "elbow up")) -> Figure:
+             names: Sequence[str] | None = None) -> Figure:
     """Figure 6 — several angle combinations give the same effector position.
 
     The chains are drawn with the student's ``forward_kinematics_2d(lengths,
     thetas)``; if it is unwritten, raises, or returns a bad shape, the figure
-    shows why instead. `names` (one per combination, optional) go in the legend.
+    shows why instead. `names` (one per combination, optional) go in the legend; by
+    default "elbow down" and "elbow up", in the notebook's language.
     """
     poses, problem = _student_poses(forward_kinematics_2d, lengths, thetas_list)
     if problem:
         return _message_figure(problem)
+    if names is None:
+        names = (say("figures.figures.elbow_down"), say("figures.figures.elbow_up"))
     fig = CourseFigure(figsize=(7, 6), layout="constrained")
     ax = fig.subplots()
     colors = (PALETTE.bar, *(EXTRA_COLOURS[f"pose_{k}"] for k in (2, 3, 4)))
     for k, (points, thetas) in enumerate(zip(poses, thetas_list, strict=True)):
         joints = ["" if k and i == 0 else f"$q_{{{i}}}$" for i in range(len(points) - 1)]
         degrees = ", ".join(f"{np.degrees(t):.0f}°" for t in thetas)
-        name = f": {names[k]}" if k < len(names) else ""
+        legend = (say("figures.figures.pose_named", degrees=degrees, name=names[k])
+                  if k < len(names) else f"θ = ({degrees})")
         draw_chain(ax, points, labels=joints + ["$e$" if k == 0 else ""],
-                   color=colors[k % len(colors)], legend=f"θ = ({degrees}){name}")
+                   color=colors[k % len(colors)], legend=legend)
     ax.legend(loc="lower right", fontsize=PALETTE.small_text, frameon=False)
     same = all(np.allclose(p[-1], poses[0][-1], atol=1e-6) for p in poses)
-    title = ("Different angles, same effector position e" if same else
-             "Your forward_kinematics_2d puts e at different places for these angles")
+    title = say("figures.figures.same_effector" if same else
+                "figures.figures.different_effectors")
     ax.set_title(title, fontsize=PALETTE.text_size)
     tidy_axes(ax, poses, margin=0.5)
     spread_labels(fig)
@@ -235,8 +241,8 @@ def _student_poses(function: Callable, lengths, thetas_list) -> tuple[list, _Pro
             return [], _Problem(outcome.error.summary, calm=outcome.error.not_implemented)
         reading = read_array(outcome.value, expected, finite=True)
         if not reading.ok:
-            return [], _Problem(f"{name} returned {reading.reason}: the figure needs the "
-                                f"points q_0 … q_{len(lengths) - 1} then e")
+            return [], _Problem(say("figures.figures.student_returned", name=name,
+                                    reason=reading.reason, last=len(lengths) - 1))
         poses.append(reading.array)
     return poses, None
 
@@ -270,7 +276,7 @@ def figure_7() -> Figure:
     names = (r"$\theta_x$", r"$\theta_y$", r"$\theta_z$")
     for axis, name, color in zip(np.eye(3), names, colors, strict=True):
         draw_turn_3d(ax, 0.95 * axis, axis, 0.22, name, color)
-    ax.set_title("A joint in 3D: three rotations", fontsize=PALETTE.text_size)
+    ax.set_title(say("figures.figures.three_rotations"), fontsize=PALETTE.text_size)
     tidy_axes_3d(ax, half_width=1.1)
     return fig
 
@@ -281,7 +287,7 @@ def figure_8(a: Sequence[float] = (1.0, 0.1, 0.0),
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     u = np.cross(a, b)
     if np.linalg.norm(u) < 1e-9:
-        raise ValueError("a and b must be non-zero and not parallel, so that a ∧ b ≠ 0")
+        raise ValueError(say("figures.figures.parallel"))
     u_shown = 0.9 * u / np.linalg.norm(u)
     fig = CourseFigure(figsize=(7, 7), layout="constrained")
     ax = fig.add_subplot(projection="3d")
@@ -291,8 +297,7 @@ def figure_8(a: Sequence[float] = (1.0, 0.1, 0.0),
                    PALETTE.axis_u)
     draw_arc_3d(ax, (0, 0, 0), a, b, r"$\alpha$", radius=0.45)
     draw_turn_3d(ax, 0.75 * u_shown, u_shown, 0.15, "", PALETTE.axis_u)
-    ax.set_title(r"One rotation of angle $\alpha$ about $\vec{u}$ turns $\vec{a}$ onto $\vec{b}$",
-                 fontsize=PALETTE.text_size)
+    ax.set_title(say("figures.figures.one_rotation"), fontsize=PALETTE.text_size)
     tidy_axes_3d(ax, half_width=0.7, center=(0.4, 0.35, 0.3), elev=25, azim=20)
     return fig
 
@@ -321,7 +326,7 @@ def figure_9() -> Figure:
     view = [FIGURE_9_POINTS, target] + [r.after for r in rotations]
     draw_chain(axes[0], FIGURE_9_POINTS, target)
     draw_distance(axes[0], FIGURE_9_POINTS[-1], target)
-    axes[0].set_title("initial pose", fontsize=PALETTE.small_text + 1)
+    axes[0].set_title(say("figures.figures.initial_pose"), fontsize=PALETTE.small_text + 1)
     for k, (ax, rotation) in enumerate(zip(axes[1:], rotations, strict=False), start=1):
         draw_rotation(ax, rotation.before, rotation.after, rotation.joint, target,
                       title=_rotation_title(k, rotation), vector_labels=False)
@@ -340,14 +345,16 @@ def _figure_9_legend(fig: Figure) -> None:
     from matplotlib.lines import Line2D
 
     key = [
-        Line2D([], [], color=PALETTE.ghost, lw=PALETTE.bar_width, label="pose before"),
-        Line2D([], [], color=PALETTE.bar, lw=PALETTE.bar_width, label="pose after"),
-        Line2D([], [], color=PALETTE.effector, lw=2.2, ls="--", label=r"$q_i p_e$ (before)"),
+        Line2D([], [], color=PALETTE.ghost, lw=PALETTE.bar_width,
+               label=say("figures.figures.pose_before")),
+        Line2D([], [], color=PALETTE.bar, lw=PALETTE.bar_width,
+               label=say("figures.figures.pose_after")),
+        Line2D([], [], color=PALETTE.effector, lw=2.2, ls="--",
+               label=say("figures.figures.effector_before")),
         Line2D([], [], color=PALETTE.target, lw=2.2, label=r"$q_i p_t$"),
-        Line2D([], [], color=PALETTE.angle, lw=2.2,
-               label=r"$\alpha$: turns $q_i p_e$ onto $q_i p_t$"),
+        Line2D([], [], color=PALETTE.angle, lw=2.2, label=say("figures.figures.alpha_turns")),
         Line2D([], [], marker="s", ls="", ms=12, mfc=PALETTE.target, mec=PALETTE.target_edge,
-               label="target t"),
+               label=say("figures.figures.target_t")),
     ]
     fig.legend(handles=key, loc="lower right", bbox_to_anchor=(0.99, 0.08),
                fontsize=PALETTE.small_text + 1, frameon=False)
@@ -356,14 +363,14 @@ def _figure_9_legend(fig: Figure) -> None:
 def figure_9_caption(final_distance: float) -> str:
     """The caption of Figure 9, saying whether |p_e p_t| went below ε."""
     verdict = "<" if final_distance < EPSILON else r"\geq"
-    return ("CCD in 2D: 6 rotations ($q_2, q_1, q_0$, twice) bring e to t: "
-            rf"$|p_e p_t| = {final_distance:.5f} {verdict} \varepsilon = {EPSILON}$")
+    return say("figures.figures.ccd_caption", distance=final_distance, verdict=verdict,
+               epsilon=EPSILON)
 
 
 def _rotation_title(k: int, rotation) -> str:
     sweep = 1 + (k - 1) // 3
-    return (f"rotation {k} (sweep {sweep}): $q_{{{rotation.joint}}}$, "
-            rf"$\alpha = {np.degrees(rotation.angle):.1f}°$")
+    return say("figures.figures.rotation", k=k, sweep=sweep, joint=rotation.joint,
+               degrees=float(np.degrees(rotation.angle)))
 
 
 # ---------------------------------------------------------------- helpers

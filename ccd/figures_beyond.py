@@ -35,19 +35,46 @@ from .drawing import (
     tidy_axes,
     workspace_radii,
 )
+from .messages import say
 from .palette import PALETTE
 from .solvers import batch_ccd, distance_map, two_bar_solutions
 
 LENGTHS = (1.0, 0.8, 0.6, 0.4)
 """The chain of notebook 03's live scene (reach 2.8)."""
 TARGETS = {"reachable": (1.2, 1.0), "near the edge": (-1.0, 2.55), "out of reach": (3.0, 1.5)}
-"""Three targets of item 1: well inside, at 0.98 of the reach, beyond it."""
+"""Three targets of item 1: well inside, at 0.98 of the reach, beyond it (the figures show
+their names in the notebook's language: :func:`target_name`)."""
 MAP_LENGTHS = (1.2, 0.6, 0.3)
 """A chain with a hole: bar c_0 is longer than the others together (radius 0.3)."""
 TARGET_COLOURS = (PALETTE.bar, EXTRA_COLOURS["pose_2"], PALETTE.target)
 SOLVER_COLOURS = {"ccd": PALETTE.bar, "fabrik": PALETTE.fabrik, "dls": PALETTE.dls}
-SOLVER_NAMES = {"ccd": "CCD (your step)", "fabrik": "FABRIK", "dls": "damped least squares"}
 MAP_COLOURS = "viridis"
+
+
+def target_name(name: str) -> str:
+    """How a figure names the target `name` of :data:`TARGETS`, in the notebook's language
+    (another name is shown as it is).
+
+    Examples
+    --------
+    >>> from ccd.messages import speaking
+    >>> with speaking("fr"):
+    ...     target_name("out of reach"), target_name("mine")
+    ("hors d'atteinte", 'mine')
+    """
+    key = "figures.figures_beyond.target_" + name.replace(" ", "_")
+    return say(key) if name in TARGETS else name
+
+
+def solver_name(solver: str) -> str:
+    """How a figure names the solver ``"ccd"``, ``"fabrik"`` or ``"dls"``.
+
+    Examples
+    --------
+    >>> solver_name("ccd"), solver_name("fabrik")
+    ('CCD (your step)', 'FABRIK')
+    """
+    return "FABRIK" if solver == "fabrik" else say(f"figures.figures_beyond.solver_{solver}")
 
 
 # ---------------------------------------------------------------- shared pieces
@@ -60,8 +87,9 @@ def show_message(ax: Axes, message: str) -> None:
                       edgecolor=PALETTE.calm))
 
 
-def curve_axes(ax: Axes, ylabel: str = r"$|p_e\,p_t|$", xlabel: str = "sweeps") -> None:
-    """A log-scale axis of distances per sweep (or iteration)."""
+def curve_axes(ax: Axes, ylabel: str = r"$|p_e\,p_t|$", xlabel: str | None = None) -> None:
+    """A log-scale axis of distances per sweep (`xlabel`: "sweeps" unless given)."""
+    xlabel = say("figures.figures_beyond.sweeps") if xlabel is None else xlabel
     ax.set_yscale("log")
     ax.set_ylim(FLOOR / 10, 10)
     ax.set_xlabel(xlabel, fontsize=PALETTE.small_text + 1)
@@ -88,15 +116,15 @@ def draw_workspace_edges(ax: Axes, lengths) -> None:
 
 
 def _targets_panel(ax: Axes, lengths, targets: dict) -> None:
-    draw_workspace(ax, lengths, label="reachable workspace")
+    draw_workspace(ax, lengths, label=say("figures.figures.reachable_workspace"))
     draw_chain(ax, start_chain(lengths).points, labels=False)
     for (name, target), colour in zip(targets.items(), TARGET_COLOURS, strict=False):
         draw_target(ax, target, label="")
-        ax.annotate(name, target, xytext=(0, 14), textcoords="offset points", ha="center",
-                    color=colour, fontsize=PALETTE.small_text)
+        ax.annotate(target_name(name), target, xytext=(0, 14), textcoords="offset points",
+                    ha="center", color=colour, fontsize=PALETTE.small_text)
     reach = workspace_radii(lengths).outer + 0.5
     tidy_axes(ax, [(-reach, -reach), (reach, reach)], margin=0.0)
-    ax.set_title("the start: a straight chain", fontsize=PALETTE.small_text + 1)
+    ax.set_title(say("figures.figures_beyond.the_start"), fontsize=PALETTE.small_text + 1)
 
 
 # ---------------------------------------------------------------- item 1
@@ -115,7 +143,7 @@ def convergence_figure(step: Callable, lengths: Sequence[float] = LENGTHS,
     curve_axes(right)
     reach = workspace_radii(lengths).outer
     for (name, target), run, colour in zip(targets.items(), runs, TARGET_COLOURS, strict=False):
-        plot_curve(right, run.distances, colour, name)
+        plot_curve(right, run.distances, colour, target_name(name))
         gap = float(np.hypot(*target)) - reach
         if gap > 0:
             right.axhline(gap, color=colour, ls=":", lw=1.5)
@@ -123,7 +151,7 @@ def convergence_figure(step: Callable, lengths: Sequence[float] = LENGTHS,
                            textcoords="offset points", ha="right", color=colour,
                            fontsize=PALETTE.small_text)
     right.legend(fontsize=PALETTE.small_text, frameon=False, loc="lower left")
-    right.set_title("your ccd_step_2d, one sweep per frame", fontsize=PALETTE.small_text + 1)
+    right.set_title(say("figures.figures_beyond.your_step"), fontsize=PALETTE.small_text + 1)
     return fig
 
 
@@ -135,14 +163,14 @@ def sweep_order_figure(lengths: Sequence[float] = LENGTHS, targets: dict | None 
     ax = fig.subplots()
     curve_axes(ax)
     points = np.array(list(targets.values()), dtype=float)
-    for order, style, words in (("effector_to_root", "-", "effector → root"),
-                                ("root_to_effector", "--", "root → effector")):
+    for order, style in (("effector_to_root", "-"), ("root_to_effector", "--")):
+        words = say(f"figures.figures_beyond.{order}")
         result = batch_ccd(lengths, np.zeros(len(lengths)), points, sweeps, order)
         for (name, _), distances, colour in zip(targets.items(), result.distances,
                                                  TARGET_COLOURS, strict=False):
-            plot_curve(ax, distances, colour, f"{name}, {words}", style)
+            plot_curve(ax, distances, colour, f"{target_name(name)}, {words}", style)
     ax.legend(fontsize=PALETTE.small_text - 1, frameon=False, loc="lower left", ncols=2)
-    ax.set_title("the order of the joints in a sweep", fontsize=PALETTE.small_text + 1)
+    ax.set_title(say("figures.figures_beyond.joint_order"), fontsize=PALETTE.small_text + 1)
     return fig
 
 
@@ -165,9 +193,10 @@ def distance_map_figure(lengths: Sequence[float] = MAP_LENGTHS, sweeps: Sequence
         ax.set_ylim(-extent, extent)
         ax.set_xticks([])
         ax.set_yticks([])
-        ax.set_title(f"after {k} sweeps", fontsize=PALETTE.small_text + 1)
+        ax.set_title(say("figures.figures_beyond.after_sweeps", sweeps=k),
+                     fontsize=PALETTE.small_text + 1)
     bar = fig.colorbar(image, ax=list(axes), shrink=0.9)
-    bar.set_label(r"$|p_e\,p_t|$ left (log scale)", fontsize=PALETTE.small_text + 1)
+    bar.set_label(say("figures.figures_beyond.distance_left"), fontsize=PALETTE.small_text + 1)
     return fig
 
 
@@ -183,16 +212,16 @@ def rivals_figure(step: Callable, lengths: Sequence[float] = LENGTHS,
         if not run.ok:
             show_message(ax, run.problem)
             continue
-        curve_axes(ax, xlabel="iterations")
+        curve_axes(ax, xlabel=say("figures.figures_beyond.iterations"))
         curves = {"ccd": run.distances, **rival_distances(lengths, target, iterations)}
         for solver, distances in curves.items():
-            plot_curve(ax, distances, SOLVER_COLOURS[solver], SOLVER_NAMES[solver])
-        ax.set_title(f"target {name}", fontsize=PALETTE.small_text + 1)
+            plot_curve(ax, distances, SOLVER_COLOURS[solver], solver_name(solver))
+        ax.set_title(say("figures.figures_beyond.target_named", name=target_name(name)),
+                     fontsize=PALETTE.small_text + 1)
     drawn = [ax for ax in axes if ax.lines]
     if drawn:
         drawn[0].legend(fontsize=PALETTE.small_text, frameon=False, loc="lower left")
-    fig.suptitle("one iteration: a CCD sweep, a FABRIK pass (backward, forward), a DLS step",
-                 fontsize=PALETTE.small_text + 1)
+    fig.suptitle(say("figures.figures_beyond.one_iteration"), fontsize=PALETTE.small_text + 1)
     return fig
 
 
@@ -211,7 +240,8 @@ def shapes_figure(step: Callable, lengths: Sequence[float] = (0.6,) * 6,
         draw_chain(ax, start_chain(lengths).points, ghost=True)
         draw_chain(ax, points, target, labels=False, color=SOLVER_COLOURS[solver])
         bends = np.degrees(np.abs(Chain.from_points(points).thetas[1:]))
-        ax.set_title(f"{SOLVER_NAMES[solver]}\nbends: " + " ".join(f"{b:.0f}°" for b in bends),
+        ax.set_title(say("figures.figures_beyond.bends", solver=solver_name(solver),
+                         bends=" ".join(f"{b:.0f}°" for b in bends)),
                      fontsize=PALETTE.small_text + 1, color=SOLVER_COLOURS[solver])
         tidy_axes(ax, [(-0.4, -0.6), (reach * 0.8, reach * 0.8)], margin=0.1)
     return fig
@@ -225,17 +255,19 @@ def two_bar_figure(step: Callable, lengths: Sequence[float] = (1.0, 1.0),
     fig = CourseFigure(figsize=(7, 6), layout="constrained")
     ax = fig.subplots()
     colours = (PALETTE.bar, EXTRA_COLOURS["pose_2"])
-    for (name, thetas), colour in zip((("elbow up", poses.elbow_up),
-                                       ("elbow down", poses.elbow_down)), colours, strict=True):
+    for (name, thetas), colour in zip((("elbow_up", poses.elbow_up),
+                                       ("elbow_down", poses.elbow_down)), colours, strict=True):
         degrees = ", ".join(f"{np.degrees(t):.0f}°" for t in thetas)
+        legend = say("figures.figures_beyond.exact_pose", name=say(f"figures.figures.{name}"),
+                     degrees=degrees)
         draw_chain(ax, start_chain(lengths, thetas).points, target, labels=False, color=colour,
-                   legend=f"{name}: θ = ({degrees})")
+                   legend=legend)
     run = student_sweeps(step, lengths, target, sweeps)
     if run.ok:
         ax.plot(run.points[:, 0], run.points[:, 1], ":", color=PALETTE.text, lw=2.5,
-                label=f"your CCD after {sweeps} sweeps", zorder=9)
+                label=say("figures.figures_beyond.your_ccd", sweeps=sweeps), zorder=9)
     ax.legend(loc="lower right", fontsize=PALETTE.small_text, frameon=False)
-    title = "The two exact poses (law of cosines)"
+    title = say("figures.figures_beyond.two_exact_poses")
     ax.set_title(title if run.ok else title + "\n" + textwrap.fill(run.problem, 60),
                  fontsize=PALETTE.small_text + 1)
     tidy_axes(ax, [(-0.5, -0.5), (2.0, 2.0)], margin=0.1)
@@ -273,13 +305,15 @@ def limits_figure(limited_step: Callable, lengths: Sequence[float] = LENGTHS,
     draw_chain(left, run.points, target)
     reach = workspace_radii(lengths).outer + 0.3
     tidy_axes(left, [(-reach, -reach), (reach, reach)], margin=0.0)
-    left.set_title(f"after {sweeps} sweeps, each θ_i within its limits",
+    left.set_title(say("figures.figures_beyond.within_limits", sweeps=sweeps),
                    fontsize=PALETTE.small_text + 1)
     curve_axes(right)
-    plot_curve(right, run.distances, PALETTE.limit, "with the limits")
+    plot_curve(right, run.distances, PALETTE.limit, say("figures.figures_beyond.with_limits"))
     free = None if free_step is None else student_sweeps(free_step, lengths, target, sweeps)
     if free is not None and free.ok:
-        plot_curve(right, free.distances, PALETTE.bar, "without limits (ccd_step_2d)", "--")
+        plot_curve(right, free.distances, PALETTE.bar,
+                   say("figures.figures_beyond.without_limits"), "--")
     right.legend(fontsize=PALETTE.small_text, frameon=False, loc="lower left")
-    right.set_title("your ccd_step_2d_limited", fontsize=PALETTE.small_text + 1)
+    right.set_title(say("figures.figures_beyond.your_limited_step"),
+                    fontsize=PALETTE.small_text + 1)
     return fig

@@ -74,7 +74,8 @@ MESSAGES = {
         "les coordonnées des points doivent être d'au plus {largest} en valeur absolue",
     "model.chain.lengths_type":
         "lengths doit être une suite de nombres positifs, reçu : {value}",
-    "model.chain.lengths_shape": "lengths doit être une suite 1-D non vide, reçu : la forme {shape}",
+    "model.chain.lengths_shape":
+        "lengths doit être une suite 1-D non vide, reçu : la forme {shape}",
     "model.chain.lengths_positive":
         "chaque longueur de barre doit être un nombre fini strictement positif, "
         "reçu : {lengths}",
