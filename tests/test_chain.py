@@ -157,3 +157,84 @@ def test_rotation_keeps_every_point_before_the_joint(lengths, joint, angle):
     after = np.linalg.norm(chain.points[joint + 1:] - before[joint], axis=1)
     np.testing.assert_allclose(after, np.linalg.norm(before[joint + 1:] - before[joint], axis=1),
                                atol=1e-9)
+
+
+# ---------------------------------------------------------- the French edition
+def misuses():
+    from ccd.solvers import batch_ccd, distance_map, solve_dls, two_bar_solutions
+    from ccd.solvers.fabrik import fabrik_iteration, fabrik_step
+
+    two, three = Chain.straight([1.0, 1.0]), Chain.straight([1.0], dim=3)
+    return {
+        "past_root": lambda: two.rotate_around(-1, 0.1),
+        "effector": lambda: two.rotate_around(2, 0.1),
+        "out_of_range": lambda: two.joint(5),
+        "not_integer": lambda: two.rotate_around(1.0, 0.1),
+        "nan_angle": lambda: two.rotate_around(0, float("nan")),
+        "axis_in_2d": lambda: two.rotate_around(0, 0.1, [0, 0, 1]),
+        "no_axis_in_3d": lambda: three.rotate_around(0, 0.1),
+        "zero_axis": lambda: three.rotate_around(0, 0.1, [0, 0, 0]),
+        "thetas_in_3d": lambda: three.thetas,
+        "bad_target": lambda: two.distance_to((1.0, 2.0, 3.0)),
+        "zero_bar": lambda: Chain.from_points([[0, 0], [0, 0]]),
+        "points_shape": lambda: Chain.from_points([[0, 0]]),
+        "points_type": lambda: Chain.from_points("ab"),
+        "points_complex": lambda: Chain.from_points([[0, 0], [1j, 0]]),
+        "points_nan": lambda: Chain.from_points([[0, 0], [np.nan, 0]]),
+        "points_huge": lambda: Chain.from_points([[0, 0], [1e200, 0]]),
+        "dim": lambda: Chain.straight([1.0], dim=4),
+        "direction": lambda: Chain.straight([1.0], direction=(0, 0)),
+        "lengths": lambda: Chain.straight([1.0, -1.0]),
+        "lengths_empty": lambda: Chain.straight([]),
+        "lengths_type": lambda: Chain.straight("ab"),
+        "thetas": lambda: Chain.from_angles([1.0, 1.0], [0.1]),
+        "thetas_nan": lambda: Chain.from_angles([1.0], [np.nan]),
+        "thetas_type": lambda: Chain.from_angles([1.0], ["a"]),
+        # the solvers' inputs
+        "sweeps": lambda: batch_ccd([1.0], [0.0], [[1.0, 0.0]], -1),
+        "sweeps_type": lambda: batch_ccd([1.0], [0.0], [[1.0, 0.0]], 1.5),
+        "order": lambda: batch_ccd([1.0], [0.0], [[1.0, 0.0]], 1, "backwards"),
+        "targets": lambda: batch_ccd([1.0], [0.0], [1.0, 0.0], 1),
+        "targets_complex": lambda: batch_ccd([1.0], [0.0], [[1j, 0.0]], 1),
+        "targets_type": lambda: batch_ccd([1.0], [0.0], [["a", 0.0]], 1),
+        "targets_nan": lambda: batch_ccd([1.0], [0.0], [[np.nan, 0.0]], 1),
+        "targets_huge": lambda: batch_ccd([1.0], [0.0], [[1e200, 0.0]], 1),
+        "start_thetas": lambda: batch_ccd([1.0, 1.0], [0.0], [[1.0, 0.0]], 1),
+        "solver_lengths": lambda: batch_ccd([0.0], [0.0], [[1.0, 0.0]], 1),
+        "grid": lambda: distance_map([1.0], [0.0], [], [0.0], 1),
+        "damping": lambda: solve_dls(Chain.straight([1.0]), (1.0, 0.0), damping=-1.0),
+        "stall": lambda: solve_dls(Chain.straight([1.0]), (1.0, 0.0), stall=-1.0),
+        "dls_3d": lambda: solve_dls(three, (1.0, 0.0, 0.0)),
+        "fabrik_3d": lambda: fabrik_step(three, (1.0, 0.0, 0.0)),
+        "fabrik_points": lambda: fabrik_iteration([[0, 0]], [1.0], (1.0, 0.0)),
+        "out_of_reach": lambda: two_bar_solutions([1.0, 0.5], [0.0, 2.0]),
+        "two_bars": lambda: two_bar_solutions([1.0, 1.0, 1.0], [0.0, 2.0]),
+    }
+
+
+def raised_by(make):
+    with pytest.raises(ValueError) as raised:
+        make()
+    return raised.value
+
+
+@pytest.mark.parametrize("name", misuses())
+def test_a_misuse_of_the_model_is_told_in_french_with_the_same_class_and_code(
+        name, english_left):
+    from ccd.messages import speaking
+
+    make = misuses()[name]
+    english = raised_by(make)
+    with speaking("fr"):
+        french = raised_by(make)
+    assert type(french) is type(english)
+    assert getattr(french, "code", None) == getattr(english, "code", None)
+    assert str(french) != str(english) and english_left(str(french)) == []
+
+
+def test_a_joint_index_past_the_root_in_french(french):
+    error = raised_by(lambda: Chain.straight([1.0, 1.0]).rotate_around(-1, 0.1))
+    assert type(error).__name__ == "PastRootError" and error.code == "past_root"
+    assert str(error) == ("indice d'articulation -1 hors limites : cette chaîne a les "
+                          "articulations q_0 … q_1 — la récursion serait-elle allée au-delà "
+                          "de la racine q_0 ?")

@@ -12,6 +12,7 @@ import ccd.figures
 import ccd.replay
 from ccd import drawing_labels, figures
 from ccd.chain import Chain
+from ccd.messages import speaking
 
 
 def all_texts(fig):
@@ -212,3 +213,140 @@ def test_labels_stay_off_one_another_and_off_the_joints(make):
         assert between.min() >= 0.9 * drawing_labels.LABEL_GAP, ax.get_title()
         to_markers = np.linalg.norm(centres[:, None] - markers[None], axis=2) * points
         assert to_markers.min() >= 0.5 * drawing_labels.LABEL_GAP, ax.get_title()
+
+
+# ---------------------------------------------------------- the French edition
+def every_text(fig):
+    """Every text a figure shows (titles, axis labels, legends, annotations), ticks aside."""
+    import matplotlib.text
+
+    ticks = {id(text) for ax in fig.axes
+             for axis in (getattr(ax, name, None) for name in ("xaxis", "yaxis", "zaxis")) if axis
+             for tick in [*axis.get_major_ticks(), *axis.get_minor_ticks()]
+             for text in (tick.label1, tick.label2)}
+    return [t.get_text() for t in fig.findobj(matplotlib.text.Text)
+            if t.get_text().strip() and id(t) not in ticks]
+
+
+FIGURES = {
+    "figure_1": figures.figure_1, "figure_2": figures.figure_2, "figure_3": figures.figure_3,
+    "figure_4": figures.figure_4, "figure_5": figures.figure_5,
+    "figure_5_reached": lambda: figures.figure_5(target=(1.0, 1.0)),
+    "figure_5_hole": lambda: figures.figure_5(lengths=(2.0, 0.5, 0.4), target=(0.3, 0.4)),
+    "figure_6": lambda: figures.figure_6(posed),
+    "figure_6_differ": lambda: figures.figure_6(lambda lengths, thetas: posed(
+        lengths, np.cumsum(thetas))),
+    "figure_7": figures.figure_7, "figure_8": figures.figure_8, "figure_9": figures.figure_9,
+}
+
+
+@pytest.mark.parametrize("name", FIGURES)
+def test_a_figure_drawn_in_french_shows_no_english_word(name, french, english_left):
+    shown = every_text(FIGURES[name]())
+    assert shown and [(text, english_left(text)) for text in shown if english_left(text)] == []
+
+
+@pytest.mark.parametrize("name", FIGURES)
+def test_a_figure_speaks_the_language_of_the_moment_it_is_drawn(name):
+    english = every_text(FIGURES[name]())  # the modules were imported in English
+    with speaking("fr"):
+        french = every_text(FIGURES[name]())
+    assert every_text(FIGURES[name]()) == english  # and English again after
+    worded = [t for t in english if any(w.isalpha() and len(w) > 2 for w in t.split())]
+    assert worded and set(worded).isdisjoint(french), "a worded text left in English"
+
+
+def test_figure_9_in_french_reads_the_sessions_words(french):
+    shown = " ".join(every_text(figures.figure_9()))
+    for words in ("pose initiale", "rotation 1 (balayage 1) :", "deux fois", "cible t",
+                  "pose avant la rotation"):
+        assert words in shown
+    assert "< \\varepsilon" in figures.figure_9()._suptitle.get_text()
+
+
+def test_figures_1_and_2_read_the_time_as_the_session_writes_it(french):
+    assert "Une montre indiquant 2h15" in every_text(figures.figure_1())
+    assert r"$\theta = -\pi/2$ : la montre indique 2h30" in every_text(figures.figure_2())
+
+
+def others_words(function, lengths=(1.0, 1.0), thetas=(0.0, np.pi / 2)):
+    """The sentence another module (the guarded call, the reading of a value) writes about
+    the student's function: its words are that module's to translate, not the figure's."""
+    from ccd.sandbox import call_student
+    from ccd.values import read_array
+
+    outcome = call_student(function, np.asarray(lengths), np.asarray(thetas))
+    if not outcome.ok:
+        return outcome.error.summary
+    return read_array(outcome.value, (len(lengths) + 1, 2), finite=True).reason
+
+
+@pytest.mark.parametrize("function, own", [
+    (unwritten, ""), (crashes, ""), (forgets_return, "a renvoyé"), (wrong_shape, "a renvoyé"),
+])
+def test_figure_6_tells_the_students_mistake_in_french(function, own, french, english_left):
+    shown = " ".join(every_text(figures.figure_6(function))).replace("\n", " ")
+    assert own in shown
+    assert set(english_left(shown)) <= set(english_left(others_words(function)))
+
+
+def test_figure_6_names_the_elbows_in_french_unless_given_names(french):
+    legend = every_text(figures.figure_6(posed))
+    assert any(text.endswith(": coude en bas") for text in legend)
+    assert any(text.endswith(": coude en haut") for text in legend)
+    assert any(text.endswith(": mine") for text in every_text(figures.figure_6(
+        posed, names=("mine", "theirs"))))
+
+
+def test_the_refusal_of_figure_8_speaks_french(french, english_left):
+    with pytest.raises(ValueError, match="non parallèles") as raised:
+        figures.figure_8(a=(1, 0, 0), b=(2, 0, 0))
+    assert english_left(str(raised.value)) == []
+
+
+MY_MODULES = ("figures", "figures_beyond", "beyond", "drawing", "drawing_3d", "drawing_watch",
+              "drawing_labels", "geometry", "chain", "watch", "solvers/_inputs",
+              "solvers/analytic", "solvers/batch", "solvers/dls", "solvers/fabrik")
+
+
+def say_at_import(tree):
+    """The lines where `say()` runs when the module is imported: at its top level, in a
+    class body, a default argument or a decorator (never inside a function's body)."""
+    import ast
+
+    found = []
+
+    def visit(node, in_body):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
+            for default in [*node.args.defaults, *node.args.kw_defaults]:
+                if default is not None:
+                    visit(default, in_body)
+            for decorator in getattr(node, "decorator_list", []):
+                visit(decorator, in_body)
+            body = node.body if isinstance(node.body, list) else [node.body]
+            for child in body:
+                visit(child, True)
+            return
+        if isinstance(node, ast.Call) and getattr(node.func, "id", "") == "say" and not in_body:
+            found.append(node.lineno)
+        for child in ast.iter_child_nodes(node):
+            visit(child, in_body)
+
+    visit(tree, False)
+    return found
+
+
+@pytest.mark.parametrize("module", MY_MODULES)
+def test_no_message_is_formed_when_a_module_is_imported(module):
+    import ast
+    from pathlib import Path
+
+    path = Path(ccd.figures.__file__).parent / f"{module}.py"
+    assert say_at_import(ast.parse(path.read_text())) == []
+
+
+def test_the_import_time_detector_finds_a_constant_and_a_default():
+    import ast
+
+    code = "A = say('x')\ndef f(t=say('y')):\n    return say('z')\nclass C:\n    b = say('w')\n"
+    assert say_at_import(ast.parse(code)) == [1, 2, 5]

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
+import pytest
 from matplotlib.patches import Wedge
 
 from ccd import Chain
@@ -18,6 +21,7 @@ from ccd.figures_beyond import (
     sweep_order_figure,
     two_bar_figure,
 )
+from ccd.messages import speaking
 
 
 def turn(a, b):
@@ -124,3 +128,101 @@ def test_nothing_notebook_05_imports_loads_the_reference_ccd():
     shown = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                            check=True).stdout.strip()
     assert shown == "False"
+
+
+# ---------------------------------------------------------- the French edition
+def every_text(fig):
+    """Every text a figure shows (titles, axis labels, legends, annotations), ticks aside."""
+    import matplotlib.text
+
+    ticks = {id(text) for ax in fig.axes for axis in (ax.xaxis, ax.yaxis)
+             for tick in [*axis.get_major_ticks(), *axis.get_minor_ticks()]
+             for text in (tick.label1, tick.label2)}
+    return [t.get_text() for t in fig.findobj(matplotlib.text.Text)
+            if t.get_text().strip() and id(t) not in ticks]
+
+
+def french_aside(text):
+    """`text` without its words holding an accent: they are French, and the detector of
+    English words cuts them at the accent ("itération" would give "it")."""
+    return re.sub(r"[^\W\d_]*[^\x00-\x7f\W][^\W\d_]*", " ", text)
+
+
+SAME_IN_FRENCH = {"FABRIK"}
+"""A text a French figure writes as the English one does (a name)."""
+
+
+def stretches(chain, target, joint, *limits):
+    """A step that breaks the chain: every bar twice as long (the run's own sentence)."""
+    chain.__init__(2 * np.array(chain.points))
+
+
+def moves_the_root(chain, target, joint, *limits):
+    chain.__init__(np.array(chain.points) + 1.0)
+
+
+FIGURES = {
+    "convergence": lambda step: convergence_figure(step),
+    "sweep_order": lambda step: sweep_order_figure(),
+    "distance_map": lambda step: distance_map_figure(resolution=41),
+    "rivals": lambda step: rivals_figure(step),
+    "shapes": lambda step: shapes_figure(step),
+    "two_bar": lambda step: two_bar_figure(step),
+    "limits": lambda step: limits_figure(step, free_step=ccd_step_2d),
+}
+RIGHT = {"limits": ccd_step_2d_limited}
+
+
+def drawn(name, step=None):
+    return FIGURES[name](step or RIGHT.get(name, ccd_step_2d))
+
+
+@pytest.mark.parametrize("name", FIGURES)
+def test_a_figure_of_05_drawn_in_french_shows_no_english_word(name, french, english_left):
+    shown = [french_aside(text) for text in every_text(drawn(name))]
+    assert shown and [(text, english_left(text)) for text in shown if english_left(text)] == []
+
+
+@pytest.mark.parametrize("name", FIGURES)
+def test_a_figure_of_05_speaks_the_language_of_the_moment_it_is_drawn(name):
+    english = every_text(drawn(name))
+    with speaking("fr"):
+        french = every_text(drawn(name))
+    worded = [t for t in english if any(w.isalpha() and len(w) > 2 for w in t.split())
+              and t not in SAME_IN_FRENCH]
+    assert worded and set(worded).isdisjoint(french), "a worded text left in English"
+
+
+@pytest.mark.parametrize("name", ["convergence", "rivals", "shapes", "two_bar", "limits"])
+@pytest.mark.parametrize("step", [stretches, moves_the_root])
+def test_a_step_that_breaks_the_chain_is_told_in_french(name, step, french, english_left):
+    shown = " ".join(every_text(drawn(name, step))).replace("\n", " ")
+    assert "le pas a " in shown
+    assert english_left(french_aside(shown)) == []
+
+
+@pytest.mark.parametrize("name", ["convergence", "rivals", "shapes", "two_bar", "limits"])
+def test_an_unwritten_step_in_french_leaves_only_the_guarded_calls_words(name, french,
+                                                                        english_left):
+    from ccd.sandbox import StudentError
+
+    shown = french_aside(" ".join(every_text(drawn(name, unwritten))).replace("\n", " "))
+    guard = StudentError("unwritten", "not_implemented", "NotImplementedError").summary
+    assert set(english_left(shown)) <= set(english_left(guard))  # ccd.sandbox's sentence
+
+
+def test_the_runs_sentences_are_french(french):
+    assert broken(Chain.straight([1.0]), np.array([2.0])) == \
+        "le pas a changé la longueur d'une barre"
+    assert student_sweeps(moves_the_root, [1.0], (0.0, 1.0), 2).problem == \
+        "le pas a déplacé la racine q_0"
+
+
+def test_the_targets_and_solvers_keep_their_names_in_the_code_and_change_on_screen(french):
+    from ccd.figures_beyond import solver_name, target_name
+
+    assert list(TARGETS) == ["reachable", "near the edge", "out of reach"]
+    assert [target_name(name) for name in TARGETS] == ["atteignable", "près du bord",
+                                                       "hors d'atteinte"]
+    assert [solver_name(s) for s in ("ccd", "fabrik", "dls")] == [
+        "CCD (votre pas)", "FABRIK", "moindres carrés amortis"]

@@ -4,6 +4,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from ccd.geometry import as_angle, as_vector, rotation_matrix_2d, rotation_matrix_3d, unit_axis
+from ccd.messages import speaking
 
 finite = st.floats(-1e3, 1e3, allow_nan=False)
 angles = st.floats(-10, 10, allow_nan=False)
@@ -52,3 +53,44 @@ def test_3d_rotation_follows_the_right_hand_rule():
 def test_zero_axis_is_refused_with_the_reason(bad):
     with pytest.raises(ValueError, match="non-zero 3-vector.*parallel"):
         unit_axis(bad)
+
+
+# ---------------------------------------------------------- the French edition
+REFUSALS = [
+    (lambda: as_vector((1, 2), 3, "target"), "GeometryError", "bad_value"),
+    (lambda: as_vector((1, float("nan")), 2, "target"), "GeometryError", "bad_value"),
+    (lambda: as_vector([1j, 0], 2, "axis"), "GeometryError", "bad_value"),
+    (lambda: as_vector("xy", 2, "center"), "GeometryError", "bad_value"),
+    (lambda: as_vector((1e200, 0), 2, "effector"), "GeometryError", "bad_value"),
+    (lambda: as_angle(float("inf")), "AngleError", "bad_angle"),
+    (lambda: as_angle(1j, "theta"), "AngleError", "bad_angle"),
+    (lambda: as_angle(None), "AngleError", "bad_angle"),
+    (lambda: as_angle(float("nan")), "NanAngleError", "nan_angle"),
+    (lambda: unit_axis([0, 0, 0]), "ZeroAxisError", "zero_axis"),
+    (lambda: unit_axis([0, 0]), "GeometryError", "bad_value"),
+]
+
+
+def refusal(make):
+    with pytest.raises(ValueError) as raised:
+        make()
+    return raised.value
+
+
+@pytest.mark.parametrize("make, kind, code", REFUSALS)
+def test_a_refusal_of_the_geometry_speaks_french_and_keeps_its_class_and_code(
+        make, kind, code, english_left):
+    english = refusal(make)
+    with speaking("fr"):
+        french = refusal(make)
+    assert type(french).__name__ == type(english).__name__ == kind
+    assert french.code == english.code == code
+    assert str(french) != str(english) and english_left(str(french)) == []
+
+
+def test_a_french_refusal_calls_the_value_by_its_french_name(french):
+    assert str(refusal(lambda: as_vector((1, 2), 3, "target"))) == (
+        "la cible doit être un vecteur (x, y, z) de 3 nombres finis, reçu : (1, 2) "
+        "(de forme (2,))")
+    assert str(refusal(lambda: as_angle(float("inf"), "theta"))).startswith(
+        "theta doit être un nombre fini de radians")

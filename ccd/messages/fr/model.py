@@ -80,7 +80,7 @@ MESSAGES = {
         "chaque longueur de barre doit être un nombre fini strictement positif, "
         "reçu : {lengths}",
     "model.chain.thetas_type":
-        "thetas doit être une suite de {n} angles en radians, reçu : {value}",
+        "thetas doit être une suite d'angles en radians, un par barre ({n}), reçu : {value}",
     "model.chain.thetas_shape":
         "thetas doit contenir un angle par barre ({n}), reçu : la forme {shape}",
     "model.chain.thetas_finite":
@@ -101,8 +101,8 @@ MESSAGES = {
         "thetas doit être une pose de {n} angles, de forme ({n},), ou une pose par cible, "
         "de forme ({m}, {n}), reçu : la forme {shape}",
     "model.solvers.points":
-        "les points doivent former un tableau ({rows}, 2) ou ({rows}, 3) pour {n} barres, "
-        "reçu : la forme {shape}",
+        "les points doivent former un tableau ({rows}, 2) ou ({rows}, 3), un point de plus "
+        "que de barres ({n}), reçu : la forme {shape}",
     "model.solvers.targets":
         "targets doit être un tableau (m, {dim}), une cible par ligne avec m ≥ 1, "
         "reçu : la forme {shape}",
