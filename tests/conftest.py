@@ -26,9 +26,11 @@ def english_words(text: str) -> list[str]:
     --------
     >>> english_words("La cible est atteinte : `check(f)` the end")
     ['end', 'the']
+    >>> english_words("l'itération n'est pas écrite")
+    []
     """
     prose = _CODE.sub(" ", text)
-    words = {w for w in re.findall(r"[A-Za-z']+", prose) if w.lower() in ENGLISH_ONLY}
+    words = {w for w in re.findall(r"[^\W\d_]+", prose) if w.lower() in ENGLISH_ONLY}
     return sorted(words)
 
 

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import re
-
 import numpy as np
 import pytest
 from matplotlib.patches import Wedge
@@ -142,12 +140,6 @@ def every_text(fig):
             if t.get_text().strip() and id(t) not in ticks]
 
 
-def french_aside(text):
-    """`text` without its words holding an accent: they are French, and the detector of
-    English words cuts them at the accent ("itération" would give "it")."""
-    return re.sub(r"[^\W\d_]*[^\x00-\x7f\W][^\W\d_]*", " ", text)
-
-
 SAME_IN_FRENCH = {"FABRIK"}
 """A text a French figure writes as the English one does (a name)."""
 
@@ -179,7 +171,7 @@ def drawn(name, step=None):
 
 @pytest.mark.parametrize("name", FIGURES)
 def test_a_figure_of_05_drawn_in_french_shows_no_english_word(name, french, english_left):
-    shown = [french_aside(text) for text in every_text(drawn(name))]
+    shown = every_text(drawn(name))
     assert shown and [(text, english_left(text)) for text in shown if english_left(text)] == []
 
 
@@ -198,7 +190,7 @@ def test_a_figure_of_05_speaks_the_language_of_the_moment_it_is_drawn(name):
 def test_a_step_that_breaks_the_chain_is_told_in_french(name, step, french, english_left):
     shown = " ".join(every_text(drawn(name, step))).replace("\n", " ")
     assert "le pas a " in shown
-    assert english_left(french_aside(shown)) == []
+    assert english_left(shown) == []
 
 
 @pytest.mark.parametrize("name", ["convergence", "rivals", "shapes", "two_bar", "limits"])
@@ -206,7 +198,7 @@ def test_an_unwritten_step_in_french_leaves_only_the_guarded_calls_words(name, f
                                                                         english_left):
     from ccd.sandbox import StudentError
 
-    shown = french_aside(" ".join(every_text(drawn(name, unwritten))).replace("\n", " "))
+    shown = " ".join(every_text(drawn(name, unwritten))).replace("\n", " ")
     guard = StudentError("unwritten", "not_implemented", "NotImplementedError").summary
     assert set(english_left(shown)) <= set(english_left(guard))  # ccd.sandbox's sentence
 
