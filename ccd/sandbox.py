@@ -42,6 +42,8 @@ from typing import Any
 
 import numpy as np
 
+from .messages import say
+
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 
 CALL_LIMIT = 1.0
@@ -135,15 +137,19 @@ class StudentError:
         >>> StudentError("f", "too_slow", "TimeLimit", 3, "while True:").summary
         'f ran longer than its time limit and was stopped (an endless loop?) at line 3: while True:'
         """
-        where = (f" at line {self.line_number}" + (f": {self.line}" if self.line else "")
-                 if self.line_number else "")
         if self.not_implemented:
-            return (f"{self.function} is not implemented yet: write it in its cell, "
-                    "run the cell, then try again.")
-        if self.code == "too_slow":
-            return (f"{self.function} ran longer than its time limit and was stopped "
-                    f"(an endless loop?){where}")
-        return f"{self.function} raised {self.exception}{where}"
+            return say("checks.sandbox.not_implemented", function=self.function)
+        key = "checks.sandbox.too_slow" if self.code == "too_slow" else "checks.sandbox.raised"
+        return say(key, function=self.function, exception=self.exception, where=self._where())
+
+    def _where(self) -> str:
+        """Where it happened, with a leading space (`` at line 3: x = 1``), or ``""``."""
+        if not self.line_number:
+            return ""
+        if self.line:
+            return " " + say("checks.sandbox.at_line_text", number=self.line_number,
+                             line=self.line)
+        return " " + say("checks.sandbox.at_line", number=self.line_number)
 
 
 @dataclass(frozen=True)
@@ -438,8 +444,9 @@ _CODES = ((NotImplementedError, "not_implemented"), (RecursionError, "endless_re
 def _too_slow(function: Callable, where: tuple[int | None, str] | None) -> StudentError:
     number, text = where or (None, "")
     name = getattr(function, "__name__", None)
-    return StudentError(function=name if isinstance(name, str) else "your function",
-                        code="too_slow", exception="TimeLimit: it ran past its time limit",
+    return StudentError(function=name if isinstance(name, str)
+                        else say("checks.sandbox.your_function"), code="too_slow",
+                        exception=f"TimeLimit: {say('checks.sandbox.time_limit')}",
                         line_number=number, line=text)
 
 
@@ -456,10 +463,11 @@ def _exception_text(exc: BaseException) -> str:
     """
     course_error = type(exc).__module__.startswith("ccd.") and isinstance(exc, ValueError)
     kind = "ValueError" if course_error else type(exc).__name__
+    not_shown = say("checks.sandbox.message_not_shown")
     try:
-        message = str(exc) if type(exc).__str__ in _SAFE_STR else "<message not shown>"
+        message = str(exc) if type(exc).__str__ in _SAFE_STR else not_shown
     except BaseException:  # noqa: B036 — a broken __str__ of the student's exception
-        message = "<message not shown>"
+        message = not_shown
     text = f"{kind}: {message}" if message else kind
     return _bounded(text, TEXT_LIMIT)
 
@@ -476,7 +484,9 @@ def _bounded(text: str, limit: int) -> str:
     >>> _bounded("abcdef", 3)
     'abc… (3 more characters)'
     """
-    return text if len(text) <= limit else f"{text[:limit]}… ({len(text) - limit} more characters)"
+    if len(text) <= limit:
+        return text
+    return f"{text[:limit]}… ({say('checks.sandbox.more_characters', count=len(text) - limit)})"
 
 
 def _deepest_student_line(frames, read: bool = True) -> tuple[int | None, str]:

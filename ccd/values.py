@@ -23,8 +23,19 @@ from typing import Any
 
 import numpy as np
 
-NOTHING_RETURNED = "None: nothing was returned (did you forget the `return` statement?)"
-"""The one wording for a function that returned nothing."""
+from .messages import say
+
+
+def nothing_returned() -> str:
+    """The one wording for a function that returned nothing, in the notebook's language.
+
+    Examples
+    --------
+    >>> nothing_returned()
+    'None: nothing was returned (did you forget the `return` statement?)'
+    """
+    return say("values.nothing_returned")
+
 
 _REAL_KINDS = "biuf"
 _MAX_ITEMS = 10_000
@@ -80,9 +91,10 @@ def read_array(value: Any, shape: tuple[int, ...] | None = None,
     except NotRealError as error:
         return Reading(None, error.reason)
     if shape is not None and array.shape != shape:
-        return Reading(None, f"{describe_value(value)}, expected shape {shape}")
+        return Reading(None, say("values.expected_shape", value=describe_value(value),
+                                 shape=shape))
     if finite and not np.all(np.isfinite(array)):
-        return Reading(None, "an array with NaN (not a number) or infinity in it")
+        return Reading(None, say("values.not_finite"))
     return Reading(array)
 
 
@@ -97,12 +109,13 @@ def read_number(value: Any) -> NumberReading:
     "a str: '1' (not a number)"
     """
     if isinstance(value, (bool, np.bool_)):
-        return NumberReading(None, f"a bool: {value!r} (not a number)")
+        return NumberReading(None, say("values.bool", value=value))
     reading = read_array(value)
     if not reading.ok:
         return NumberReading(None, reading.reason)
     if reading.array.size != 1:
-        return NumberReading(None, f"{describe_value(value)}, expected one number")
+        return NumberReading(None, say("values.expected_one_number",
+                                       value=describe_value(value)))
     return NumberReading(float(reading.array.reshape(())))
 
 
@@ -140,64 +153,64 @@ def describe_value(value: Any) -> str:
 'an array of shape (3, 2)', "a str: 'a' (not a number)")
     """
     if value is None:
-        return NOTHING_RETURNED
+        return nothing_returned()
     if type(value) is np.ndarray:
-        return f"an array of shape {value.shape}"
+        return say("values.array_of_shape", shape=value.shape)
     if type(value) in (list, tuple):
         try:
-            return f"a {type(value).__name__} of shape {_real_array(value).shape}"
+            return say("values.sequence_of_shape", kind=type(value).__name__,
+                       shape=_real_array(value).shape)
         except NotRealError as error:
             return error.reason
     try:
         _real_array(value)
     except NotRealError as error:
         return error.reason
-    return f"a number: {value!r}"
+    return say("values.number", value=value)
 
 
 def _real_array(value: Any) -> np.ndarray:
     """`value` as a float array, read from plain numbers only; else :class:`NotRealError`."""
     if value is None:
-        raise NotRealError(NOTHING_RETURNED)
+        raise NotRealError(nothing_returned())
     if type(value) is np.ndarray or isinstance(value, np.generic):
         return _from_numpy(value)
     if type(value) in (int, float):
         return np.array(float(value))
     if type(value) is complex:
-        raise NotRealError(f"a complex number {value!r}: it has an imaginary part, "
-                           "the course uses real numbers only")
+        raise NotRealError(say("values.complex", value=value))
     if type(value) in (list, tuple):
         return _from_sequence(value)
-    raise NotRealError(f"{_kind(value)} (not a number)")
+    raise NotRealError(say("values.not_a_number", what=_kind(value)))
 
 
 def _from_numpy(value) -> np.ndarray:
     array = np.asarray(value)
+    scalar = array.ndim == 0
     if array.dtype.kind == "c":
-        raise NotRealError(f"{_shape_words(array)} of complex numbers: it has an imaginary "
-                           "part, the course uses real numbers only")
+        raise NotRealError(say("values.complex_scalar") if scalar else
+                           say("values.complex_array", shape=array.shape))
     if array.dtype.kind not in _REAL_KINDS:
-        raise NotRealError(f"{_shape_words(array)} of {array.dtype} (not numbers)")
+        raise NotRealError(say("values.not_numbers_scalar", dtype=array.dtype) if scalar else
+                           say("values.not_numbers_array", shape=array.shape, dtype=array.dtype))
     return array.astype(float)
 
 
 def _from_sequence(value) -> np.ndarray:
     items = list(value)
     if len(items) > _MAX_ITEMS:
-        raise NotRealError(f"a {type(value).__name__} of {len(items)} items (far too many)")
+        raise NotRealError(say("values.too_many", kind=type(value).__name__,
+                               count=len(items)))
     rows = [_real_array(item) for item in items]
     if len({row.shape for row in rows}) > 1:
-        raise NotRealError(f"a {type(value).__name__} whose items have different shapes")
+        raise NotRealError(say("values.ragged", kind=type(value).__name__))
     return np.array(rows, dtype=float).reshape((len(rows), *(rows[0].shape if rows else ())))
-
-
-def _shape_words(array: np.ndarray) -> str:
-    return "a number" if array.ndim == 0 else f"an array of shape {array.shape}"
 
 
 def _kind(value: Any) -> str:
     name = type(value).__name__
     if type(value) in (str, bytes):
         text = repr(value)
-        return f"a {name}: {text if len(text) <= 40 else text[:39] + '…'}"
-    return f"a {name}"
+        return say("values.kind_text", kind=name,
+                   text=text if len(text) <= 40 else text[:39] + "…")
+    return say("values.kind", kind=name)

@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 
 import ccd
 from ccd.checks import CHECKS, CheckReport
-from ccd.checks.render import SAME_AS_MAIN, SHOWN_FAILURES, hint_text
+from ccd.checks.render import SHOWN_FAILURES, hint_text, same_as_main
 
 
 def named(name):
@@ -133,10 +133,10 @@ def test_a_row_points_to_most_likely_only_when_it_is_that_very_hint():
     assert any(main not in r.hints for r in shown)  # a row with another hint is shown
     for result in shown:
         texts = [hint_text(h, main) for h in result.hints]
-        assert (SAME_AS_MAIN in texts) == (main in result.hints)
+        assert (same_as_main() in texts) == (main in result.hints)
         assert all(text == h.message for h, text in zip(result.hints, texts, strict=True)
                    if h != main)
-    assert "Most likely" in SAME_AS_MAIN
+    assert "Most likely" in same_as_main()
 
 
 def test_the_html_table_wraps_long_inputs_in_fixed_columns():

@@ -28,6 +28,7 @@ import traceback
 from collections.abc import Callable
 from typing import Any
 
+from ..messages import say
 from ..sandbox import Budget
 from . import angles, clock, kinematics, limits, steps
 from .dependencies import judged_with_course_helper
@@ -100,20 +101,16 @@ def _name_of(value: Any) -> str:
 
 def _not_callable(value: Any) -> str:
     if isinstance(value, str):
-        return (f"check needs the function itself, without quotes: "
-                f"check({value}), not check({value!r}).")
-    return (f"check needs one of your functions, e.g. check(clock_inverse); "
-            f"it got a {type(value).__name__}, which cannot be called.")
+        return say("checks.call.quoted", name=value, quoted=repr(value))
+    return say("checks.call.not_callable", kind=type(value).__name__)
 
 
 def _unknown(name: str) -> str:
-    names = ", ".join(CHECKS)
-    return (f"There is no check for a function named {name!r}. The functions that can be "
-            f"checked are: {names}. Keep the name given in the exercise.")
+    return say("checks.call.unknown", name=name, names=", ".join(CHECKS))
 
 
 def _internal_error(name: str, exc: Exception) -> str:
     frame = traceback.extract_tb(exc.__traceback__)[-1]
-    where = f"{os.path.basename(frame.filename)}, line {frame.lineno}"
-    return (f"The check of {name} itself failed ({type(exc).__name__}: {exc}, in {where}). "
-            "This is a bug in the course, not in your code: please tell your teacher.")
+    where = say("checks.call.where", file=os.path.basename(frame.filename), line=frame.lineno)
+    return say("checks.call.internal_error", function=name,
+               error=f"{type(exc).__name__}: {exc}", where=where)

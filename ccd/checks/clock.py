@@ -9,42 +9,24 @@ from __future__ import annotations
 import numpy as np
 
 from ..chain import Chain
+from ..messages import say
 from ..values import as_array, as_number, describe_value
 from ..watch import watch_time
 from .formatting import fmt_angle, fmt_call_angle, fmt_number, fmt_vector
 from .framework import Check, Verdict, relabel
 from .judging import close, first_hint, hint_from, kind_hint, not_finite_hint
-from .report import Case, CaseResult
+from .report import Case, CaseResult, random_note
 
 SEED = 2013
 
-FORWARD_HINTS = {
-    "cos_sin_swapped": "x and y are swapped: the hand's end is (cos θ, sin θ), x = cos θ first.",
-    "clockwise": "Your hand turns clockwise: with θ > 0 it must turn counter-clockwise "
-                 "(y = +sin θ).",
-    "degrees": "Degrees and radians are mixed up: θ is in radians, and np.cos / np.sin "
-               "take radians — no conversion is needed.",
-    "wrong_point": "This is not the point of the unit circle at angle θ from Ox.",
-}
+FORWARD_HINTS = "checks.clock.forward"
+"""The catalogue's section of the hints of ``clock_forward`` (``cos_sin_swapped``,
+``clockwise``, ``degrees``, ``wrong_point``)."""
 
-INVERSE_HINTS = {
-    "sign_reversed": "Your angle has the wrong sign: it turns the hand the other way "
-                     "(clockwise instead of counter-clockwise).",
-    "half_circle": "For y < 0 your angle is positive: acos(x) alone only gives angles in "
-                   "[0, π], the upper half of the circle. Multiply it by sgn(y).",
-    "degrees": "Your angle is in degrees: the course uses radians (np.arccos gives radians).",
-    "atan_quadrant": "Your angle is off by π when x < 0: atan(y / x) cannot tell (x, y) from "
-                     "(-x, -y). The course's f⁻¹ uses acos(x) and the sign of y.",
-    "arcsin_left_half": "Your angle is right for x > 0 but wrong for x < 0, the left half of "
-                        "the circle: there it points at (-x, y), the mirror image across Oy. "
-                        "arcsin(y) only gives angles in [-π/2, π/2], the right half of the "
-                        "circle. The course's f⁻¹ uses acos(x) and the sign of y.",
-    "out_of_range": "Your angle points at the right place but is outside [-π, π]: the "
-                    "contract asks for an angle in [-π, π].",
-    "sgn_zero": "For y = 0 the practical session's convention is sgn(0) = 1 (np.sign(0) is 0): "
-                "clock_inverse(-1, 0) must be π and clock_inverse(1, 0) must be 0.",
-    "wrong_angle": "The hand at this angle does not point at (x, y).",
-}
+INVERSE_HINTS = "checks.clock.inverse"
+"""The catalogue's section of the hints of ``clock_inverse`` (``sign_reversed``,
+``half_circle``, ``degrees``, ``atan_quadrant``, ``arcsin_left_half``, ``out_of_range``,
+``sgn_zero``, ``wrong_angle``)."""
 
 
 def hand_point(theta: float) -> np.ndarray:
@@ -63,25 +45,27 @@ def hand_point(theta: float) -> np.ndarray:
 # ------------------------------------------------------------------ clock_forward
 def forward_cases() -> list[Case]:
     """θ = 0 (2h15), −π/2 (2h30), … from the course, then seeded random angles in [−2π, 2π[."""
-    course = [(0.0, "2h15: the minute hand along Ox (Figure 1)"),
-              (-np.pi / 2, "2h30 (Figure 2)"), (np.pi / 2, "2h00: the hand points up"),
-              (np.pi, f"{watch_time(np.pi)}: the hand turned back by half a turn"),
-              (-2 * np.pi, "θ = -2π, the start of the domain [-2π, 2π["),
+    course = [(0.0, say("checks.clock.note_2h15")),
+              (-np.pi / 2, say("checks.clock.note_2h30")),
+              (np.pi / 2, say("checks.clock.note_2h00")),
+              (np.pi, say("checks.clock.note_half_turn_back", time=watch_time(np.pi))),
+              (-2 * np.pi, say("checks.clock.note_domain_start")),
               (3 * np.pi / 4, "θ = 3π/4")]
     rng = np.random.default_rng(SEED)
-    randoms = [(round(float(t), 3), "random") for t in rng.uniform(-2 * np.pi, 2 * np.pi, 30)]
+    randoms = [(round(float(t), 3), random_note())
+               for t in rng.uniform(-2 * np.pi, 2 * np.pi, 30)]
     return [Case(f"clock_forward({fmt_call_angle(t)})", (t,), note) for t, note in course + randoms]
 
 
 def _forward_expected(case: Case) -> str:
-    return f"{fmt_vector(hand_point(case.inputs[0]))}, the point of the unit circle at θ from Ox"
+    return say("checks.clock.forward_expected", point=fmt_vector(hand_point(case.inputs[0])))
 
 
 def _forward_judge(case: Case, args: tuple, value) -> Verdict:
     theta = case.inputs[0]
     point = as_array(value, (2,))
     if point is None:
-        return Verdict(describe_value(value), kind_hint(value, "an array of shape (2,): (x, y)"))
+        return Verdict(describe_value(value), kind_hint(value, say("checks.clock.forward_wanted")))
     if not np.all(np.isfinite(point)):
         return Verdict(fmt_vector(point), not_finite_hint())
     expected = hand_point(theta)
@@ -102,21 +86,21 @@ def forward_check() -> Check:
 def inverse_cases() -> list[Case]:
     """Points of the unit circle: the watch's times, y = 0 (sgn(0) = 1), random angles."""
     s = np.sqrt(0.5)
-    course = [((0.0, -1.0), "set the watch to 2h30 (Figure 2)"),
-              ((1.0, 0.0), "2h15, y = 0: sgn(0) = 1"),
-              ((-1.0, 0.0), f"{watch_time(np.pi)}, y = 0: sgn(0) = 1"),
-              ((0.0, 1.0), "2h00"), ((s, -s), "half-way between 2h15 and 2h30"),
+    course = [((0.0, -1.0), say("checks.clock.note_set_2h30")),
+              ((1.0, 0.0), say("checks.clock.note_y_zero", time="2h15")),
+              ((-1.0, 0.0), say("checks.clock.note_y_zero", time=watch_time(np.pi))),
+              ((0.0, 1.0), "2h00"), ((s, -s), say("checks.clock.note_half_way")),
               ((-s, s), "x < 0, y > 0"), ((-s, -s), "x < 0, y < 0")]
     rng = np.random.default_rng(SEED + 1)
     angles = rng.uniform(-np.pi, np.pi, 30)
-    randoms = [((float(np.cos(t)), float(np.sin(t))), "random") for t in angles]
+    randoms = [((float(np.cos(t)), float(np.sin(t))), random_note()) for t in angles]
     return [Case(f"clock_inverse({fmt_number(x)}, {fmt_number(y)})", (x, y), note)
             for (x, y), note in course + randoms]
 
 
 def _inverse_expected(case: Case) -> str:
     x, y = case.inputs
-    return f"an angle θ in [-π, π] with (cos θ, sin θ) = {fmt_vector((x, y))}"
+    return say("checks.clock.inverse_expected", point=fmt_vector((x, y)))
 
 
 def _points_at(theta: float, x: float, y: float) -> bool:
@@ -127,8 +111,9 @@ def _inverse_judge(case: Case, args: tuple, value) -> Verdict:
     x, y = case.inputs
     theta = as_number(value)
     if theta is None:
-        return Verdict(describe_value(value), kind_hint(value, "one number, the angle θ"))
-    got = f"θ = {fmt_angle(theta)}, which points at {fmt_vector((np.cos(theta), np.sin(theta)))}"
+        return Verdict(describe_value(value), kind_hint(value, say("checks.clock.inverse_wanted")))
+    got = say("checks.clock.inverse_got", angle=fmt_angle(theta),
+              point=fmt_vector((np.cos(theta), np.sin(theta))))
     if not np.isfinite(theta):
         return Verdict(got, not_finite_hint())
     right_point = _points_at(theta, x, y)

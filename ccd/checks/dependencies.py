@@ -16,6 +16,7 @@ from dataclasses import replace
 import numpy as np
 
 from ..geometry import PARALLEL, ZERO_LENGTH
+from ..messages import say
 from .report import CheckReport
 
 Runner = Callable[[Callable, str], CheckReport]
@@ -107,13 +108,13 @@ def judged_with_course_helper(step: Callable, report: CheckReport, run: Runner) 
     if found is None:
         missing = _missing_helper(step)
         return report if missing is None else _judged_again(
-            step, report, run, missing, "is not defined (its cell has an error, or has not run)")
+            step, report, run, missing, say("checks.dependencies.not_defined"))
     helper_name, helper = found
     helper_report = run(helper, helper_name)
     if helper_report.passed:
         return report  # the helper is right: the mistake is the step's own
-    why = ("is not written yet" if helper_report.status == "not_implemented"
-           else f"fails its own check (check({helper_name}) says why)")
+    why = (say("checks.dependencies.not_written") if helper_report.status == "not_implemented"
+           else say("checks.dependencies.fails", helper=helper_name))
     return _judged_again(step, report, run, helper_name, why)
 
 
@@ -130,11 +131,10 @@ def _judged_again(step: Callable, report: CheckReport, run: Runner, helper_name:
                   why: str) -> CheckReport:
     """`step` judged with the course's `helper_name`: its report, saying what to fix first."""
     again = run(with_course_helper(step), step.__name__)
-    fix_first = f"Fix {helper_name} first: it {why}"
+    fix_first = say("checks.dependencies.fix_first", helper=helper_name, why=why)
     if again.passed:
-        note = (f"Your {step.__name__} is right: with the course's {helper_name} in place of "
-                f"yours it passes every case. {fix_first}; until then your chain will not "
-                "reach the target.")
+        note = say("checks.dependencies.right_step", step=step.__name__, helper=helper_name,
+                   fix_first=fix_first)
         return replace(again, notes=(note, *again.notes))
-    return replace(report, notes=(f"{fix_first}, then check {step.__name__} again.",
-                                  *report.notes))
+    return replace(report, notes=(say("checks.dependencies.check_again", fix_first=fix_first,
+                                      step=step.__name__), *report.notes))

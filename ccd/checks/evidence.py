@@ -13,15 +13,19 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..messages import say
 from ..recording import RecordingChain, Rotation, replayed
 from .report import Hint
 
-MOVED_OUTSIDE = Hint("moved_outside", "The chain moved without chain.rotate_around (or "
-                     "something of the chain was written to): move it only with "
-                     "chain.rotate_around.")
-TARGET_CHANGED = Hint("target_changed", "Your step wrote into the target array t: leave it as "
-                      "it is. `v = target; v -= pivot` changes target itself; write "
-                      "`v = target - pivot`, which makes a new array.")
+
+def moved_outside() -> Hint:
+    """The hint for a chain that moved otherwise than by ``chain.rotate_around``."""
+    return Hint("moved_outside", say("checks.evidence.moved_outside"))
+
+
+def target_changed() -> Hint:
+    """The hint for a step that wrote into the target array it was given."""
+    return Hint("target_changed", say("checks.evidence.target_changed"))
 
 
 @dataclass(frozen=True)

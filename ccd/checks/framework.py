@@ -12,6 +12,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
+from ..messages import say
 from ..sandbox import Budget, call_student
 from .errors import error_hints
 from .report import FAILED, NOT_IMPLEMENTED, PASSED, Case, CaseResult, CheckReport, Hint
@@ -88,7 +89,8 @@ def run_check(function: Callable, check: Check,
 
 def _result(case: Case, check: Check, args: tuple, outcome) -> CaseResult:
     verdict = (_judged(check, case, args, outcome.value) if outcome.ok
-               else Verdict(f"an error: {outcome.error.exception}", error_hints(outcome.error)))
+               else Verdict(say("checks.framework.raised", exception=outcome.error.exception),
+                            error_hints(outcome.error)))
     return CaseResult(case, verdict.passed, check.expected(case), verdict.got,
                       verdict.hints, outcome.error, verdict.detail)
 
@@ -100,20 +102,18 @@ def _judged(check: Check, case: Case, args: tuple, value) -> Verdict:
     if outcome.ok:
         return outcome.value
     if outcome.error.code == "too_slow":
-        return Verdict("a value the check could not read in time",
-                       (Hint("unreadable", "What your function returned could not be read."),))
-    raise RuntimeError(f"the judge failed: {outcome.error.exception}")
+        return Verdict(say("checks.framework.unreadable_got"),
+                       (Hint("unreadable", say("checks.framework.unreadable")),))
+    raise RuntimeError(say("checks.framework.judge_failed", exception=outcome.error.exception))
 
 
 def _notes(printed: list[str], results: list[CaseResult], check: Check) -> tuple[str, ...]:
     notes = []
     if len(results) < len(check.cases):
-        notes.append(f"The check stopped after {len(results)} of {len(check.cases)} cases, "
-                     "because your function ran too long.")
+        notes.append(say("checks.framework.stopped", ran=len(results), total=len(check.cases)))
     if printed:
         first = printed[0].strip().splitlines()[0][:80] if printed[0].strip() else ""
-        notes.append(f"Your function printed text {len(printed)} times (hidden during the "
-                     f"check), the first time: {first!r}.")
+        notes.append(say("checks.framework.printed", count=len(printed), first=first))
     return tuple(notes)
 
 

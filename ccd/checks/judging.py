@@ -8,7 +8,8 @@ from typing import Any
 import numpy as np
 
 from ..geometry import ZERO_LENGTH
-from ..values import NOTHING_RETURNED, describe_value
+from ..messages import say
+from ..values import describe_value, nothing_returned
 from .report import Hint
 
 TOLERANCE = 1e-6
@@ -87,25 +88,27 @@ def kind_hint(value: Any, wanted: str) -> tuple[Hint, ...]:
     'returned_none'
     """
     if value is None:
-        return (Hint("returned_none", f"Your function returned {NOTHING_RETURNED}."),)
-    return (Hint("wrong_type", f"Return {wanted}; yours returned {describe_value(value)}."),)
+        return (Hint("returned_none", say("checks.judging.returned_none",
+                                          nothing=nothing_returned())),)
+    return (Hint("wrong_type", say("checks.judging.wrong_type", wanted=wanted,
+                                   got=describe_value(value))),)
 
 
 def not_finite_hint() -> tuple[Hint, ...]:
     """The hint for NaN or infinite values."""
-    return (Hint("not_finite", "Your result contains NaN (not a number) or infinity: look for a "
-                 "division by zero, or acos of a number outside [-1, 1]."),)
+    return (Hint("not_finite", say("checks.judging.not_finite")),)
 
 
-def hint_from(table: dict[str, str], code: str) -> Hint:
-    """The hint `code` of a module's table of hint messages.
+def hint_from(section: str, code: str, **fields: object) -> Hint:
+    """The hint `code` whose message is the catalogue's ``<section>.<code>``, in the
+    notebook's language (formed now, when the case is judged).
 
     Examples
     --------
-    >>> hint_from({"degrees": "Use radians."}, "degrees")
-    Hint(code='degrees', message='Use radians.')
+    >>> hint_from("checks.angles.angle", "degrees")
+    Hint(code='degrees', message='Your angle is in degrees: the course uses radians.')
     """
-    return Hint(code, table[code])
+    return Hint(code, say(f"{section}.{code}", **fields))
 
 
 def cosine_rounds_past_one(a, b) -> bool:

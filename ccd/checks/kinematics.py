@@ -8,29 +8,20 @@ from __future__ import annotations
 import numpy as np
 
 from ..chain import Chain
+from ..messages import say
 from ..values import as_array, describe_value
 from .formatting import fmt_list, fmt_points, fmt_vector
 from .framework import Check, Verdict
 from .judging import close, first_hint, hint_from, kind_hint, not_finite_hint
-from .report import Case, Hint
+from .report import Case, Hint, random_note
 
 SEED = 1113
 
 # ------------------------------------------------------------------ forward_kinematics_2d
-FK_HINTS = {
-    "missing_root": "You returned n points, but a chain of n bars has n + 1 points: the root "
-                    "q_0 = (0, 0) first, then q_1 … q_{n−1}, then the effector e.",
-    "effector_only": "You returned only the effector e: return all n + 1 points q_0, …, e, "
-                     "one row each.",
-    "transposed": "Your array is transposed: one row per point, i.e. shape (n + 1, 2).",
-    "root_not_origin": "The first point must be the root q_0, at the origin (0, 0).",
-    "not_accumulated": "Each bar's direction was taken from Ox alone: θ_i is relative to the "
-                       "previous bar c_{i−1}, so bar c_i points at θ_0 + θ_1 + … + θ_i.",
-    "lengths_ignored": "Every bar has length 1 in your points: use the lengths.",
-    "cos_sin_swapped": "x and y are swapped: a bar at angle φ goes by (cos φ, sin φ).",
-    "clockwise": "Your chain turns clockwise: a positive θ turns counter-clockwise.",
-    "degrees": "Degrees and radians are mixed up: the θ_i are in radians, as np.cos takes them.",
-}
+FK_HINTS = "checks.kinematics.fk"
+"""The catalogue's section of the hints of ``forward_kinematics_2d`` (``missing_root``,
+``effector_only``, ``transposed``, ``root_not_origin``, ``not_accumulated``,
+``lengths_ignored``, ``cos_sin_swapped``, ``clockwise``, ``degrees``)."""
 
 
 def _pose(lengths, thetas) -> np.ndarray:
@@ -40,17 +31,17 @@ def _pose(lengths, thetas) -> np.ndarray:
 
 def forward_kinematics_cases() -> list[Case]:
     """The clock hand, a straight and a folded chain, Figure 4's chain, then random chains."""
-    course = [([1.0], [-np.pi / 2], "the clock hand at 2h30: a chain of one bar"),
-              ([1.0, 1.0, 1.0], [0.0, 0.0, 0.0], "a straight chain along Ox"),
+    course = [([1.0], [-np.pi / 2], say("checks.kinematics.note_clock_hand")),
+              ([1.0, 1.0, 1.0], [0.0, 0.0, 0.0], say("checks.kinematics.note_straight")),
               ([1.0, 0.8, 0.6, 0.4], [np.pi / 6, np.pi / 4, -np.pi / 3, np.pi / 2],
-               "a chain of four bars"),
-              ([1.0, 1.0], [0.0, np.pi], "folded on itself: e back on q_0"),
-              ([2.0, 0.5], [np.pi / 2, -np.pi / 2], "two bars of different lengths")]
+               say("checks.kinematics.note_four_bars")),
+              ([1.0, 1.0], [0.0, np.pi], say("checks.kinematics.note_folded")),
+              ([2.0, 0.5], [np.pi / 2, -np.pi / 2], say("checks.kinematics.note_two_lengths"))]
     rng = np.random.default_rng(SEED)
     for _ in range(20):
         n = int(rng.integers(1, 7))
         course.append((list(rng.uniform(0.3, 2.0, n).round(2)),
-                       list(rng.uniform(-np.pi, np.pi, n).round(3)), "random"))
+                       list(rng.uniform(-np.pi, np.pi, n).round(3)), random_note()))
     return [Case(f"forward_kinematics_2d({fmt_list(ls)}, {fmt_list(ts)})",
                  (np.array(ls, dtype=float), np.array(ts, dtype=float)), note)
             for ls, ts, note in course]
@@ -58,18 +49,18 @@ def forward_kinematics_cases() -> list[Case]:
 
 def _fk_expected(case: Case) -> str:
     lengths, thetas = case.inputs
-    return f"{len(lengths) + 1} points q_0, …, e: {fmt_points(_pose(lengths, thetas))}"
+    return say("checks.kinematics.expected", count=len(lengths) + 1,
+               points=fmt_points(_pose(lengths, thetas)))
 
 
 def _fk_shape_hint(value, points, n: int) -> tuple[Hint, ...]:
     shape = None if points is None else points.shape
     if value is None or shape is None:
-        return kind_hint(value, f"an array of shape ({n + 1}, 2)")
+        return kind_hint(value, say("checks.kinematics.wanted", rows=n + 1))
     table = {(n, 2): "missing_root", (2,): "effector_only", (2, n + 1): "transposed"}
     if shape in table:
         return (hint_from(FK_HINTS, table[shape]),)
-    return (Hint("wrong_shape", f"Return an array of shape (n + 1, 2) = ({n + 1}, 2): one row "
-                 f"(x, y) per point q_0, …, e; yours has shape {shape}."),)
+    return (Hint("wrong_shape", say("checks.kinematics.wrong_shape", rows=n + 1, shape=shape)),)
 
 
 def _fk_judge(case: Case, args: tuple, value) -> Verdict:
@@ -99,15 +90,17 @@ def _fk_judge(case: Case, args: tuple, value) -> Verdict:
 def _fmt_any(value, array) -> str:
     text = describe_value(value)
     if array is not None and 0 < array.ndim <= 2 and array.size <= 24:
-        text += ": " + np.array2string(array, precision=3, separator=", ").replace("\n", "")
+        text = say("checks.kinematics.value_and_array", value=text, array=np.array2string(
+            array, precision=3, separator=", ").replace("\n", ""))
     return text
 
 
 def _first_wrong_point(points, expected) -> Hint:
     k = next(i for i in range(len(points)) if not close(points[i], expected[i]))
-    name = "the effector e" if k == len(points) - 1 else f"q_{k}"
-    return Hint("wrong_point", f"The first wrong point is {name}: expected "
-                f"{fmt_vector(expected[k], 3)}, yours is {fmt_vector(points[k], 3)}.")
+    name = say("checks.kinematics.the_effector") if k == len(points) - 1 else f"q_{k}"
+    return Hint("wrong_point", say("checks.kinematics.wrong_point", name=name,
+                                   expected=fmt_vector(expected[k], 3),
+                                   yours=fmt_vector(points[k], 3)))
 
 
 def forward_kinematics_check() -> Check:

@@ -23,43 +23,27 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..chain import Chain
+from ..messages import say
 from ..recording import RecordingChain, Rotation
 from .dependencies import course_angle_2d
-from .evidence import MOVED_OUTSIDE, TARGET_CHANGED, turns_made, unchanged
+from .evidence import moved_outside, target_changed, turns_made, unchanged
 from .formatting import fmt_list, fmt_number, fmt_points, fmt_vector
 from .framework import Check, Verdict
 from .judging import TOLERANCE
-from .report import Case, Hint
+from .report import Case, Hint, random_note
 
 SEED = 2005
 NAME = "ccd_step_2d_limited"
 TURN_TOLERANCE = 1e-6
 """How far a turn may be from the limited turn (radians, up to a whole turn)."""
 
-HINTS = {
-    "limits_ignored": "q_{i} turned by the whole angle α, past its limits: cut the turn so "
-                      "that θ_{i} stays in [lower[{i}], upper[{i}]]: "
-                      "np.clip(theta + alpha, lower[i], upper[i]) - theta.",
-    "limits_on_alpha": "Your limits cut the rotation α itself (np.clip(alpha, lower[i], "
-                       "upper[i])); they bound the angle θ_{i} of the joint after the turn: "
-                       "clip θ_{i} + α, then turn by the difference with θ_{i}.",
-    "absolute_direction": "Your limits were applied to the direction of bar c_{i} measured "
-                          "from Ox (θ_0 + … + θ_{i}); they bound the relative angle θ_{i} = "
-                          "chain.thetas[{i}], measured from bar c_{i_1}.",
-    "wrong_index": "At q_{i} you used the limits or the angle of another joint: use "
-                   "chain.thetas[i], lower[i] and upper[i] with the same i as the joint turned.",
-    "degrees": "Angles and limits are in radians (chain.thetas, lower, upper, "
-               "chain.rotate_around): no conversion to degrees is needed.",
-    "wrong_turn": "q_{i} did not turn by clip(θ_{i} + α, lower[{i}], upper[{i}]) − θ_{i}, where "
-                  "α turns q_{i} p_e toward q_{i} p_t and θ_{i} = chain.thetas[{i}] before the "
-                  "turn (see what your step did).",
-    "limits_changed": "Your step wrote into lower or upper: leave the limits as they are.",
-}
+HINTS = ("limits_ignored", "limits_on_alpha", "absolute_direction", "wrong_index", "degrees",
+         "wrong_turn", "limits_changed")
+"""The codes of the hints on a limited turn (their messages: ``checks.limits.<code>``)."""
 
 
 def _hint(code: str, i: int = 0) -> Hint:
-    text = HINTS[code].replace("{i_1}", str(i - 1)).replace("{i}", str(i))
-    return Hint(code, text)
+    return Hint(code, say(f"checks.limits.{code}", i=i, i_1=i - 1))
 
 
 # ------------------------------------------------------------------ the turn asked for
@@ -180,21 +164,20 @@ def order_hint(found: Walk, turned: list[int], joint: int) -> Hint | None:
     if not found.missing and not found.extra:
         return None
     wanted = ", ".join(f"q_{j}" for j in range(joint, -1, -1))
-    mine = ", ".join(f"q_{j}" for j in turned) or "nothing"
+    mine = ", ".join(f"q_{j}" for j in turned) or say("checks.steps.nothing")
     if not turned:
-        return Hint("nothing_turned", f"Your step turned no joint: turn {wanted}, in this "
-                    "order, with chain.rotate_around.")
+        return _order("nothing_turned", wanted=wanted)
     if max(turned) > joint:
-        return Hint("joint_ignored", f"Your step started at q_{max(turned)}, but joint = "
-                    f"{joint}: start at the joint you are given.")
+        return _order("joint_ignored", first=max(turned), joint=joint)
     if found.missing == (0,) and not found.extra:
-        return Hint("root_skipped", "The root q_0 never turned (the session's test 'if i > 1' "
-                    "stops one joint too early): go on down to q_0 included.")
+        return _order("root_skipped")
     if joint > 0 and turned == list(range(joint + 1)):
-        return Hint("from_root", f"Your step went from the root up ({mine}): CCD goes from the "
-                    f"joint next to the effector down to the root ({wanted}).")
-    return Hint("wrong_order", f"Your step turned {mine}; it should turn {wanted}, in this "
-                "order, each once (a joint whose limited turn is 0 may be left out).")
+        return _order("from_root", mine=mine, wanted=wanted)
+    return _order("wrong_order", mine=mine, wanted=wanted)
+
+
+def _order(code: str, **fields: object) -> Hint:
+    return Hint(code, say(f"checks.limits.{code}", **fields))
 
 
 # ------------------------------------------------------------------ the judge
@@ -208,8 +191,8 @@ def _judge(case: Case, args: tuple, value) -> Verdict:
     found = walk(start, rotations, target, joint, lower, upper)
     hints = [order_hint(found, [r.joint for r in rotations], joint)]
     hints += [turn_hint(r, target, lower, upper) for r in found.matched]
-    hints += [MOVED_OUTSIDE] if tampered else []
-    hints += [] if unchanged(given_target, target) else [TARGET_CHANGED]
+    hints += [moved_outside()] if tampered else []
+    hints += [] if unchanged(given_target, target) else [target_changed()]
     hints += [] if unchanged(given_lower, lower) and unchanged(given_upper, upper) else [
         _hint("limits_changed")]
     unique = {h.code: h for h in reversed([h for h in hints if h is not None])}
@@ -219,24 +202,25 @@ def _judge(case: Case, args: tuple, value) -> Verdict:
 
 def _describe(rotations: list[Rotation], start, target, shown: int = 5) -> str:
     if not rotations:
-        return "no joint turned"
+        return say("checks.limits.none_turned")
     turns = ", ".join(_describe_turn(r) for r in rotations[:shown])
-    more = f", … ({len(rotations)} turns in all)" if len(rotations) > shown else ""
+    more = (say("checks.steps.more_turns", count=len(rotations)) if len(rotations) > shown
+            else "")
     before = float(np.linalg.norm(start[-1] - target))
     after = float(np.linalg.norm(rotations[-1].after[-1] - target))
-    return f"turned {turns}{more}; |p_e p_t|: {fmt_number(before, 3)} → {fmt_number(after, 3)}"
+    return say("checks.limits.turned", turns=turns, more=more, before=fmt_number(before, 3),
+               after=fmt_number(after, 3))
 
 
 def _describe_turn(r: Rotation) -> str:
     theta = Chain.from_points(r.after).thetas[r.joint]
-    return f"q_{r.joint} by {fmt_number(r.angle, 3)} (θ_{r.joint} then {fmt_number(theta, 3)})"
+    return say("checks.limits.turn", joint=r.joint, angle=fmt_number(r.angle, 3),
+               theta=fmt_number(theta, 3))
 
 
 def _expected(case: Case) -> str:
     joint = case.inputs[2]
-    order = ", ".join(f"q_{i}" for i in range(joint, -1, -1))
-    return (f"{order} turned once each, in this order; each q_i by clip(θ_i + α, lower[i], "
-            "upper[i]) − θ_i, α turning q_i p_e toward q_i p_t")
+    return say("checks.limits.expected", order=", ".join(f"q_{i}" for i in range(joint, -1, -1)))
 
 
 def _prepare(case: Case) -> tuple:
@@ -260,21 +244,21 @@ def _course_cases() -> list[Case]:
     straight, quarter = [[0, 0], [1, 0], [2, 0], [3, 0]], np.full(3, np.pi / 4)
     bent = Chain.from_angles([1.0, 0.8, 0.6], [0.3, 0.5, 0.4]).points
     one_side = ([0.1, 0.2, 0.0], [1.2, 1.0, 0.8])
+    def note(name: str) -> str:
+        return say(f"checks.limits.note_{name}")
+
     return [
-        limits_case(straight, (1.5, 1.5), 2, -quarter, quarter,
-                    "a straight chain of 3 bars, each joint within ±π/4"),
-        limits_case(straight, (1.5, 1.5), 2, [-3.0] * 3, [3.0] * 3,
-                    "limits too wide to cut any turn: the step of ccd_step_2d"),
-        limits_case(straight, (-2.0, 0.5), 2, [-1.5] * 3, [1.5] * 3,
-                    "a target behind the root: the limits stop the chain folding"),
+        limits_case(straight, (1.5, 1.5), 2, -quarter, quarter, note("straight")),
+        limits_case(straight, (1.5, 1.5), 2, [-3.0] * 3, [3.0] * 3, note("wide")),
+        limits_case(straight, (-2.0, 0.5), 2, [-1.5] * 3, [1.5] * 3, note("behind")),
         limits_case(straight, (1.0, 1.8), 2, [-1.0, 0.0, -1.0], [1.0, 0.0, 1.0],
-                    "q_1 locked (lower[1] = upper[1] = 0)"),
-        limits_case(bent, (1.0, -1.5), 2, *one_side, "limits on one side: it bends left only"),
-        limits_case(bent, (-0.5, 1.5), 1, *one_side, "joint = 1: only q_1 and q_0 turn"),
+                    note("locked")),
+        limits_case(bent, (1.0, -1.5), 2, *one_side, note("one_side")),
+        limits_case(bent, (-0.5, 1.5), 1, *one_side, note("joint_one")),
         limits_case(straight, (0.0, 2.5), 2, [-0.3, -2.0, -2.0], [0.3, 2.0, 2.0],
-                    "the root q_0 within ±0.3: it stops at its limit"),
-        limits_case(straight, (1.0, 0.0), 2, -quarter, quarter, "the target on the joint q_1"),
-        limits_case(straight, (3.0, 0.0), 2, -quarter, quarter, "the target already reached"),
+                    note("root_limit")),
+        limits_case(straight, (1.0, 0.0), 2, -quarter, quarter, note("target_on_q1")),
+        limits_case(straight, (3.0, 0.0), 2, -quarter, quarter, note("reached")),
     ]
 
 
@@ -285,7 +269,7 @@ def _random_case(rng: np.random.Generator, k: int) -> Case:
     points = Chain.from_angles(rng.uniform(0.4, 1.5, n), thetas).points
     target = (rng.uniform(-1.2, 1.2, 2) * points.shape[0] * 0.7).round(2)
     joint = n - 1 if k % 4 else int(rng.integers(0, n - 1))
-    return limits_case(points, target, joint, lower, upper, "random")
+    return limits_case(points, target, joint, lower, upper, random_note())
 
 
 def limits_cases() -> list[Case]:

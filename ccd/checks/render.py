@@ -10,6 +10,7 @@ from collections import Counter
 from html import escape
 from typing import TYPE_CHECKING
 
+from ..messages import say
 from .statuses import FAILED, NOT_IMPLEMENTED, PASSED
 
 if TYPE_CHECKING:  # the report imports this module, never the other way round
@@ -35,32 +36,53 @@ def headline(report: CheckReport) -> str:
     icon = _ICONS.get(report.status, "?")
     total, failed = len(report.cases), len(report.failures)
     if report.status == PASSED:
-        return f"{icon} {report.function} passed all {total} checks."
+        return f"{icon} {say('checks.headline.passed', function=report.function, total=total)}"
     if report.status == FAILED:
-        return f"{icon} {report.function} failed {failed} of {total} checks."
+        return f"{icon} " + counted("checks.headline.failed", failed, function=report.function,
+                                    failed=failed, total=total)
     if report.status == NOT_IMPLEMENTED:
-        return (f"{icon} {report.function} is not implemented yet: write the function in its "
-                "cell, run that cell, then run this check again.")
+        return f"{icon} {say('checks.headline.not_implemented', function=report.function)}"
     return f"{icon} {report.message}"
+
+
+def counted(key: str, number: int, /, **fields: object) -> str:
+    """The message `key` for `number` things: its ``_one`` form when `number` is 1.
+
+    Examples
+    --------
+    >>> counted("checks.render.others_passed", 3, count=3)
+    '3 other cases passed.'
+    """
+    return say(f"{key}_one" if number == 1 else key, **fields)
 
 
 def to_text(report: CheckReport) -> str:
     """The report as plain text."""
     lines = [headline(report)]
     if report.main_hint is not None:
-        lines.append(f"Most likely: {report.main_hint.message}")
+        lines.append(f"{say('checks.render.most_likely')} {report.main_hint.message}")
     shown = report.failures[:SHOWN_FAILURES]
+    expected, got = _aligned_labels(say("checks.render.expected"), say("checks.render.got"))
     for result in shown:
         lines += ["", f"✘ {result.case.call}    [{result.case.note}]",
-                  f"    expected: {result.expected}", f"    got:      {result.got}"]
+                  f"    {expected}{result.expected}", f"    {got}{result.got}"]
         if result.error is not None and result.error.line_number:
-            lines.append(f"    at line {result.error.line_number}: {result.error.line}")
-        lines += [f"    hint [{h.code}]: {hint_text(h, report.main_hint)}" for h in result.hints]
+            at_line = say("checks.render.at_line", number=result.error.line_number)
+            lines.append(f"    {at_line} {result.error.line}")
+        lines += ["    " + say("checks.render.hint", code=h.code,
+                                text=hint_text(h, report.main_hint)) for h in result.hints]
     lines += _more_failures(report, len(shown))
     passing = [r for r in report.cases if r.passed]
     if passing and report.failures:
-        lines += ["", f"✔ {len(passing)} other cases passed."]
+        lines += ["", "✔ " + counted("checks.render.others_passed", len(passing),
+                                     count=len(passing))]
     return "\n".join(lines + [""] + list(report.notes)).rstrip()
+
+
+def _aligned_labels(*labels: str) -> list[str]:
+    """The labels padded to one width, a space after the longest (their values line up)."""
+    width = max(len(label) for label in labels) + 1
+    return [label.ljust(width) for label in labels]
 
 
 def _more_failures(report: CheckReport, shown: int) -> list[str]:
@@ -69,7 +91,8 @@ def _more_failures(report: CheckReport, shown: int) -> list[str]:
         return []
     counts = Counter(code for result in rest for code in result.codes)
     detail = ", ".join(f"{code} ×{n}" for code, n in counts.most_common())
-    return ["", f"… and {len(rest)} more failing cases (hints: {detail})."]
+    return ["", counted("checks.render.more_failures", len(rest), count=len(rest),
+                        detail=detail)]
 
 
 def to_html(report: CheckReport) -> str:
@@ -82,8 +105,8 @@ def to_html(report: CheckReport) -> str:
              f'<div style="font-weight:bold;color:{ink};font-size:15px">'
              f'{escape(headline(report))}</div>']
     if report.main_hint is not None:
-        parts.append(f'<div style="margin-top:4px"><b>Most likely:</b> '
-                     f'{escape(report.main_hint.message)}</div>')
+        parts.append(f'<div style="margin-top:4px"><b>{escape(say("checks.render.most_likely"))}'
+                     f'</b> {escape(report.main_hint.message)}</div>')
     shown = report.failures[:SHOWN_FAILURES]
     if shown:
         parts.append(_failure_table(shown, report.main_hint))
@@ -97,9 +120,16 @@ _CELL = ("text-align:left;vertical-align:top;padding:4px 8px;border-top:1px soli
          "white-space:normal;overflow-wrap:anywhere;word-break:break-word")
 _CODE = ("white-space:pre-wrap;overflow-wrap:anywhere;word-break:break-word;font-size:12.5px;"
          "background:#eef0f2;color:#1f2328;padding:0 3px;border-radius:3px")
-_COLUMNS = (("", "1.8em"), ("input", "30%"), ("expected", "21%"), ("what came back", "21%"),
-            ("likely mistake", "auto"))
-"""The columns of the failure table and their widths (fixed layout: long text wraps)."""
+_WIDTHS = (("", "1.8em"), ("input", "30%"), ("expected", "21%"), ("got", "21%"),
+           ("mistake", "auto"))
+"""The columns of the failure table (the keys of their titles) and their widths (fixed
+layout: long text wraps)."""
+
+
+def _columns() -> list[tuple[str, str]]:
+    """(title, width) of each column of the failure table, in the notebook's language."""
+    return [(say(f"checks.render.column_{name}") if name else "", width)
+            for name, width in _WIDTHS]
 
 
 def _code(text: str) -> str:
@@ -107,8 +137,9 @@ def _code(text: str) -> str:
 
 
 def _failure_table(results: tuple[CaseResult, ...], main: Hint | None) -> str:
-    cols = "".join(f'<col style="width:{width}">' for _, width in _COLUMNS)
-    head = "".join(f'<th style="{_CELL}">{title}</th>' for title, _ in _COLUMNS)
+    columns = _columns()
+    cols = "".join(f'<col style="width:{width}">' for _, width in columns)
+    head = "".join(f'<th style="{_CELL}">{escape(title)}</th>' for title, _ in columns)
     rows = "".join(_failure_row(result, main) for result in results)
     return ('<table style="border-collapse:collapse;table-layout:fixed;width:100%;'
             'margin:6px 0 0 0;background:#ffffff;color:#1f2328;font-size:13px">'
@@ -116,8 +147,15 @@ def _failure_table(results: tuple[CaseResult, ...], main: Hint | None) -> str:
             f'<tbody>{rows}</tbody></table>')
 
 
-SAME_AS_MAIN = "Same mistake as “Most likely” at the top."
-"""What a row says instead of repeating the headline's hint."""
+def same_as_main() -> str:
+    """What a row says instead of repeating the headline's hint.
+
+    Examples
+    --------
+    >>> same_as_main()
+    'Same mistake as “Most likely” at the top.'
+    """
+    return say("checks.render.same_as_main")
 
 
 def hint_text(hint: Hint, main: Hint | None) -> str:
@@ -127,12 +165,12 @@ def hint_text(hint: Hint, main: Hint | None) -> str:
     --------
     >>> from ccd.checks.report import Hint
     >>> main = Hint("unsigned", "Your angle is never negative.")
-    >>> hint_text(main, main) == SAME_AS_MAIN
+    >>> hint_text(main, main) == same_as_main()
     True
     >>> hint_text(Hint("zero_vector", "Return 0."), main)
     'Return 0.'
     """
-    return SAME_AS_MAIN if main is not None and hint == main else hint.message
+    return same_as_main() if main is not None and hint == main else hint.message
 
 
 def _failure_row(result: CaseResult, main: Hint | None) -> str:
@@ -140,7 +178,8 @@ def _failure_row(result: CaseResult, main: Hint | None) -> str:
            f'{escape(result.case.note)}</span>'
     got = escape(result.got)
     if result.error is not None and result.error.line_number:
-        got += (f'<br><span style="color:#5a6470">at line {result.error.line_number}:</span> '
+        at_line = say("checks.render.at_line", number=result.error.line_number)
+        got += (f'<br><span style="color:#5a6470">{escape(at_line)}</span> '
                 f'{_code(result.error.line)}')
     hints = "<br>".join(f'{escape(hint_text(h, main))} <span style="color:#8a939c">[{h.code}]'
                         '</span>' for h in result.hints)
@@ -156,8 +195,9 @@ def _passing_block(report: CheckReport) -> str:
     items = "".join(f'<div><span style="color:#1b7f3b">✔</span> {_code(r.case.call)}'
                     f' <span style="color:#5a6470">{escape(r.case.note)}</span></div>'
                     for r in passing)
-    label = "cases passed" if report.failures else "cases, all passed"
+    key = "checks.render.passing" if report.failures else "checks.render.all_passing"
+    label = escape(counted(key, len(passing), count=len(passing)))
     return (f'<details style="margin-top:6px"><summary style="cursor:pointer">'
-            f'<span style="color:#1b7f3b">✔</span> {len(passing)} {label} (click to see them)'
-            f'</summary><div style="max-height:16em;overflow:auto;font-size:13px">{items}</div>'
+            f'<span style="color:#1b7f3b">✔</span> {label}</summary>'
+            f'<div style="max-height:16em;overflow:auto;font-size:13px">{items}</div>'
             "</details>")

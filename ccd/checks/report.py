@@ -7,8 +7,9 @@ HTML (:meth:`CheckReport._repr_html_`); ``print(report)`` gives the same as text
 from __future__ import annotations
 
 from collections import Counter
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
+from ..messages import say
 from ..sandbox import StudentError
 from . import render
 from .statuses import (  # noqa: F401 — the statuses are read from here too
@@ -35,6 +36,17 @@ class Hint:
     message: str
 
 
+def random_note() -> str:
+    """The label of a random case, in the notebook's language.
+
+    Examples
+    --------
+    >>> random_note(), Case("f(0)", (0,)).note
+    ('random', 'random')
+    """
+    return say("checks.case.random")
+
+
 @dataclass(frozen=True)
 class Case:
     """One input of a check.
@@ -46,12 +58,13 @@ class Case:
     inputs : tuple
         The arguments themselves.
     note : str
-        What the case is about, e.g. ``"2h30 (Figure 2)"``; ``"random"`` for random cases.
+        What the case is about, e.g. ``"2h30 (Figure 2)"``; by default ``"random"`` (in the
+        notebook's language, when the case is made) for random cases.
     """
 
     call: str
     inputs: tuple
-    note: str = "random"
+    note: str = field(default_factory=random_note)
 
 
 @dataclass(frozen=True)

@@ -19,12 +19,13 @@ import numpy as np
 
 from ..chain import Chain
 from ..geometry import rotation_matrix_2d, rotation_matrix_3d
+from ..messages import say
 from ..recording import RecordingChain, Rotation
-from .evidence import MOVED_OUTSIDE, TARGET_CHANGED, turns_made, unchanged
+from .evidence import moved_outside, target_changed, turns_made, unchanged
 from .formatting import fmt_number, fmt_points, fmt_vector
 from .framework import Check, Verdict
 from .judging import TINY, aligned, first_hint
-from .report import Case, CaseResult, Hint
+from .report import Case, CaseResult, Hint, random_note
 
 SEED_2D = 1115
 SEED_3D = 1312
@@ -56,8 +57,7 @@ def _prepare(case: Case) -> tuple:
 def _expected(case: Case) -> str:
     joint = case.inputs[2]
     order = ", ".join(f"q_{i}" for i in range(joint, -1, -1))
-    return (f"{order} turned once each, in this order; each turn about q_i makes q_i p_e "
-            "point toward q_i p_t")
+    return say("checks.steps.expected", order=order)
 
 
 def _judge(case: Case, args: tuple, value, dim: int) -> Verdict:
@@ -74,8 +74,8 @@ def _judge(case: Case, args: tuple, value, dim: int) -> Verdict:
     hints = _order_hints(rotations, start, target, joint, dim)
     hints += tuple(h for h in (_turn_hint(r, target, dim, start[-1]) for r in rotations)
                    if h is not None)
-    hints += (MOVED_OUTSIDE,) if tampered else ()
-    hints += () if unchanged(given_target, target) else (TARGET_CHANGED,)
+    hints += (moved_outside(),) if tampered else ()
+    hints += () if unchanged(given_target, target) else (target_changed(),)
     unique = tuple({h.code: h for h in reversed(hints)}.values())[::-1]
     return Verdict(_describe(rotations, start, target), unique,
                    detail=tuple(r.joint for r in rotations))
@@ -117,40 +117,35 @@ def _order_hint(turned, rotations, start, target, joint: int, dim: int) -> Hint:
     wanted = list(range(joint, -1, -1))
     mine, theirs = _joint_list(turned), _joint_list(wanted)
     if not turned:
-        return Hint("nothing_turned", "Your step turned no joint: call chain.rotate_around "
-                    f"for each joint, from q_{joint} down to q_0.")
+        return _step_hint("nothing_turned", joint=joint)
     if max(turned) > joint:
-        return Hint("joint_ignored", f"Your step started at q_{turned[0]}, but joint = {joint}: "
-                    "start at the joint you are given (it is not always n − 1).")
+        return _step_hint("joint_ignored", first=turned[0], joint=joint)
     if len(set(turned)) < len(turned):
-        return Hint("same_joint_twice", f"A joint turned more than once ({mine}): in one step, "
-                    f"each of {theirs} turns exactly once.")
+        return _step_hint("same_joint_twice", mine=mine, wanted=theirs)
     if joint > 0 and turned == wanted[::-1]:
-        return Hint("from_root", f"Your step goes from the root up ({mine}): CCD starts at the "
-                    f"joint next to the effector and goes down to the root ({theirs}).")
+        return _step_hint("from_root", mine=mine, wanted=theirs)
     if turned == wanted[: len(turned)]:
         return _stopped_hint(turned, rotations, joint, name, float(np.sum(_lengths(start))), target)
-    return Hint("wrong_order", f"Your step turned {mine}; it should turn {theirs}, in this order.")
+    return _step_hint("wrong_order", mine=mine, wanted=theirs)
+
+
+def _step_hint(code: str, **fields: object) -> Hint:
+    """The hint `code` of a step, its message the catalogue's ``checks.steps.<code>``."""
+    return Hint(code, say(f"checks.steps.{code}", **fields))
 
 
 def _stopped_hint(turned, rotations, joint, name, reach, target) -> Hint:
     if np.linalg.norm(rotations[-1].after[-1] - target) < 0.05 * reach:
-        return Hint("stopped_early", "Your step stopped before q_0 because the effector was close "
-                    "to the target: here a step always turns every joint down to q_0 (no ε "
-                    "test is needed: see the stop condition ε in notebook 03).")
+        return _step_hint("stopped_early")
     if turned == list(range(joint, 0, -1)):
-        return Hint("root_skipped", "The root q_0 never turned: the practical session's test "
-                    "'if i > 1' stops one joint too early. The course turns q_0 too: go on "
-                    "while joint > 0, with joint − 1.")
+        return _step_hint("root_skipped")
     if len(turned) == 1:
         return _no_recursion_hint(joint, name)
-    return Hint("missing_joints", f"Your step turned only {_joint_list(turned)}; it must go on "
-                "down to q_0.")
+    return _step_hint("missing_joints", mine=_joint_list(turned))
 
 
 def _no_recursion_hint(joint: int, name: str) -> Hint:
-    return Hint("no_recursion", f"Only q_{joint} turned: then go on with joint − 1 "
-                f"({name}(chain, target, joint - 1)), down to q_0.")
+    return _step_hint("no_recursion", joint=joint, name=name)
 
 
 STOPPED = frozenset({"root_skipped", "stopped_early", "missing_joints", "no_recursion"})
@@ -178,7 +173,7 @@ def _as_no_recursion(result: CaseResult, dim: int) -> CaseResult:
 
 
 def _joint_list(joints) -> str:
-    return ", ".join(f"q_{j}" for j in joints) or "nothing"
+    return ", ".join(f"q_{j}" for j in joints) or say("checks.steps.nothing")
 
 
 def _lengths(points) -> np.ndarray:
@@ -186,10 +181,9 @@ def _lengths(points) -> np.ndarray:
 
 
 # ------------------------------------------------------------------ each turn
-STALE_EFFECTOR = Hint("stale_effector", "Your angles were computed with the effector's position "
-                      "from before the step, but each turn moves e. Read chain.effector (and "
-                      "chain.joint(i)) again just before each rotation, not once before the loop.")
-"""The hint for p_e read once before the sweep (see :func:`_stale_effector`)."""
+def stale_effector() -> Hint:
+    """The hint for p_e read once before the sweep (see :func:`_stale_effector`)."""
+    return _step_hint("stale_effector")
 
 
 def _turn_hint(r: Rotation, target, dim: int, start_effector) -> Hint | None:
@@ -205,25 +199,16 @@ def _turn_hint(r: Rotation, target, dim: int, start_effector) -> Hint | None:
         return None
     toward = partial(_aligns, r, target)
     angle_function = "compute_angle_2d" if dim == 2 else "compute_rotation_3d"
-    check_first = f"(Check {angle_function} first: check({angle_function}).)"
+    check_first = say("checks.steps.check_first", function=angle_function)
     found = first_hint([
-        (STALE_EFFECTOR, lambda: _stale_effector(r, target, start_effector)),
-        (Hint("wrong_sign", f"Turning q_{i} moved the effector away from the target: the turn "
-              f"goes the wrong way (it turns q_{i} p_t onto q_{i} p_e instead of q_{i} p_e onto "
-              f"q_{i} p_t). {check_first}"), lambda: toward(-r.angle)),
-        (Hint("degrees", "The angle given to chain.rotate_around seems to be in degrees; it "
-              "takes radians."), lambda: toward(np.deg2rad(r.angle))),
-        (Hint("vector_reversed", f"After turning q_{i}, q_{i} p_e points exactly away from the "
-              f"target: one of your vectors is reversed (q_{i} p_e = p_e − p_{i}, "
-              f"q_{i} p_t = p_t − p_{i})."), lambda: aligned(after[i] - after[-1],
+        (stale_effector(), lambda: _stale_effector(r, target, start_effector)),
+        (_step_hint("wrong_sign", i=i, check_first=check_first), lambda: toward(-r.angle)),
+        (_step_hint("degrees"), lambda: toward(np.deg2rad(r.angle))),
+        (_step_hint("vector_reversed", i=i), lambda: aligned(after[i] - after[-1],
                                                               target - after[i])),
-        (Hint("vectors_from_origin", f"Your angle for q_{i} was computed between the positions "
-              f"p_e and p_t (arrows from the origin), not between the vectors q_{i} p_e and "
-              f"q_{i} p_t (arrows from the joint)."), lambda: _from_origin(r, target)),
-        (Hint("distance_increased", f"Turning q_{i} moved the effector farther from the target: "
-              f"|p_e p_t| must never grow."), lambda: farther),
-        (Hint("not_aligned", f"After turning q_{i}, q_{i} p_e does not point toward q_{i} p_t "
-              f"(see what your step did). {check_first}"), lambda: True)])
+        (_step_hint("vectors_from_origin", i=i), lambda: _from_origin(r, target)),
+        (_step_hint("distance_increased", i=i), lambda: farther),
+        (_step_hint("not_aligned", i=i, check_first=check_first), lambda: True)])
     return found[0]
 
 
@@ -261,23 +246,27 @@ def _from_origin(r: Rotation, target) -> bool:
 # ------------------------------------------------------------------ what the step did
 def _describe(rotations: list[Rotation], start, target, shown: int = 6) -> str:
     if not rotations:
-        return f"no joint turned; |p_e p_t| stayed {fmt_number(_distance(start, target), 3)}"
+        return say("checks.steps.none_turned", distance=fmt_number(_distance(start, target), 3))
     turns = ", ".join(_describe_turn(r) for r in rotations[:shown])
-    more = f", … ({len(rotations)} turns in all)" if len(rotations) > shown else ""
+    more = (say("checks.steps.more_turns", count=len(rotations)) if len(rotations) > shown
+            else "")
     distances = [_distance(start, target)] + [_distance(r.after, target) for r in rotations]
     trail = " → ".join(fmt_number(d, 3) for d in distances[: shown + 1])
-    text = f"turned {turns}{more}; |p_e p_t|: {trail}"
+    text = say("checks.steps.turned", turns=turns, more=more, trail=trail)
     wrong = next((r for r in rotations if _misaligned(r, target)), None)
     if wrong is not None:
         i, after = wrong.joint, wrong.after
-        text += (f"; after turning q_{i}, q_{i} p_e points {_direction(after[-1] - after[i])} "
-                 f"but q_{i} p_t points {_direction(target - after[i])}")
+        text = say("checks.steps.turned_misaligned", described=text, i=i,
+                   effector=_direction(after[-1] - after[i]),
+                   target=_direction(target - after[i]))
     return text
 
 
 def _describe_turn(r: Rotation) -> str:
-    axis = "" if r.axis is None else f" about {fmt_vector(r.axis, 3)}"
-    return f"q_{r.joint} by {fmt_number(r.angle, 3)}{axis}"
+    angle = fmt_number(r.angle, 3)
+    if r.axis is None:
+        return say("checks.steps.turn", joint=r.joint, angle=angle)
+    return say("checks.steps.turn_about", joint=r.joint, angle=angle, axis=fmt_vector(r.axis, 3))
 
 
 def _misaligned(r: Rotation, target) -> bool:
@@ -291,6 +280,11 @@ def _direction(v) -> str:
 
 
 # ------------------------------------------------------------------ ccd_step_2d
+def _note(name: str) -> str:
+    """The label of a case of the step checks (``checks.steps.note_<name>``)."""
+    return say(f"checks.steps.note_{name}")
+
+
 def _random_chain_2d(rng: np.random.Generator, n: int, root) -> np.ndarray:
     lengths, thetas = rng.uniform(0.4, 1.5, n), rng.uniform(-np.pi, np.pi, n)
     return (Chain.from_angles(lengths, thetas).points + root).round(3)
@@ -302,18 +296,18 @@ def step_cases_2d() -> list[Case]:
     straight, four = [[0, 0], [1, 0], [2, 0], [3, 0]], Chain.from_angles(
         [1.0, 0.8, 0.6, 0.4], [np.pi / 6, np.pi / 4, -np.pi / 3, np.pi / 2]).points.round(3)
     folded = [[0, 0], [1, 0], [2, 0], [1, 0]]
-    course = [(straight, (1.5, 1.5), 2, "a straight chain of 3 bars, the target above it"),
-              (four, (-0.5, 1.8), 3, "a bent chain of four bars"),
-              (four, (-0.5, 1.8), 1, "joint = 1: only q_1 and q_0 turn"),
-              ([[0, 0], [1, 0]], (0, -1), 0, "one bar, the clock hand: set it to 2h30"),
-              (straight, (1.0, 0.0), 2, "the target on the joint q_1"),
-              (straight, (0.0, 0.0), 2, "the target on the root q_0"),
-              (folded, (0.5, 1.0), 2, "the effector on the joint q_1 (a folded chain)"),
-              (folded, (0.5, 1.0), 1, "joint = 1 with the effector on q_1"),
-              (straight, (5.0, 3.0), 2, "a target out of reach: the chain stretches toward it"),
-              (straight, (-4.0, 0.0), 2, "a target out of reach, behind the root"),
-              (straight, (3.0, 0.0), 2, "the target already reached"),
-              ([[0, 0], [1, 0], [0.2, 0], [1.2, 0]], (0.5, 1.0), 2, "a chain folded on itself")]
+    course = [(straight, (1.5, 1.5), 2, _note("straight_above")),
+              (four, (-0.5, 1.8), 3, _note("bent_four")),
+              (four, (-0.5, 1.8), 1, _note("joint_one")),
+              ([[0, 0], [1, 0]], (0, -1), 0, _note("clock_hand")),
+              (straight, (1.0, 0.0), 2, _note("target_on_q1")),
+              (straight, (0.0, 0.0), 2, _note("target_on_root")),
+              (folded, (0.5, 1.0), 2, _note("effector_on_q1")),
+              (folded, (0.5, 1.0), 1, _note("joint_one_folded")),
+              (straight, (5.0, 3.0), 2, _note("out_of_reach_stretch")),
+              (straight, (-4.0, 0.0), 2, _note("out_of_reach_behind")),
+              (straight, (3.0, 0.0), 2, _note("reached")),
+              ([[0, 0], [1, 0], [0.2, 0], [1.2, 0]], (0.5, 1.0), 2, _note("folded_on_itself"))]
     rng = np.random.default_rng(SEED_2D)
     for k in range(24):
         n = int(rng.integers(2, 6))
@@ -321,7 +315,7 @@ def step_cases_2d() -> list[Case]:
         points = _random_chain_2d(rng, n, root)
         target = (root + rng.uniform(-1.2, 1.2, 2) * Chain.from_points(points).reach).round(2)
         joint = n - 1 if k % 4 else int(rng.integers(0, n - 1))
-        course.append((points, target, joint, "random"))
+        course.append((points, target, joint, random_note()))
     return [step_case(np.array(p, dtype=float), t, j, note, 2) for p, t, j, note in course]
 
 
@@ -342,16 +336,16 @@ def step_cases_3d() -> list[Case]:
     """A planar chain, targets along Oz, on a joint, on the chain's line, out of reach; random."""
     straight = [[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]]
     bent = [[0, 0, 0], [1, 0, 0], [1.5, 0.8, 0], [1.2, 1.5, 0.5]]
-    course = [([[0, 0, 0], [1, 0, 0], [2, 0, 0]], (1.2, 1.2, 0), 1, "a planar chain, as in 2D"),
-              (straight, (1.5, 1.0, 1.0), 2, "a straight chain, the target above"),
-              (bent, (0.0, 0.5, 1.8), 2, "the target moved along Oz (keys V and B)"),
-              (bent, (0.0, 0.5, 1.8), 1, "joint = 1: only q_1 and q_0 turn"),
-              (straight, (5.0, 0.0, 0.0), 2, "out of reach, on the chain's line: nothing to turn"),
-              (straight, (-4.0, 0.0, 0.0), 2, "out of reach, behind the root: opposite vectors"),
-              (straight, (1.0, 0.0, 0.0), 2, "the target on the joint q_1"),
+    course = [([[0, 0, 0], [1, 0, 0], [2, 0, 0]], (1.2, 1.2, 0), 1, _note("planar")),
+              (straight, (1.5, 1.0, 1.0), 2, _note("straight_3d")),
+              (bent, (0.0, 0.5, 1.8), 2, _note("along_oz")),
+              (bent, (0.0, 0.5, 1.8), 1, _note("joint_one")),
+              (straight, (5.0, 0.0, 0.0), 2, _note("on_line")),
+              (straight, (-4.0, 0.0, 0.0), 2, _note("behind_opposite")),
+              (straight, (1.0, 0.0, 0.0), 2, _note("target_on_q1")),
               ([[0, 0, 0], [1, 0, 0], [2, 0, 0], [1, 0, 0]], (0.5, 1.0, 0.5), 1,
-               "joint = 1 with the effector on q_1 (a folded chain)"),
-              (straight, (2.0, 2.0, 3.0), 2, "a target out of reach")]
+               _note("joint_one_folded_3d")),
+              (straight, (2.0, 2.0, 3.0), 2, _note("out_of_reach"))]
     rng = np.random.default_rng(SEED_3D)
     for k in range(20):
         n = int(rng.integers(2, 6))
@@ -360,7 +354,7 @@ def step_cases_3d() -> list[Case]:
         reach = Chain.from_points(points).reach
         target = (root + rng.uniform(-0.8, 0.8, 3) * reach).round(2)
         joint = n - 1 if k % 4 else int(rng.integers(0, n - 1))
-        course.append((points, target, joint, "random"))
+        course.append((points, target, joint, random_note()))
     return [step_case(np.array(p, dtype=float), t, j, note, 3) for p, t, j, note in course]
 
 
