@@ -156,7 +156,7 @@ MESSAGES = {
                                          "a n + 1 points : d'abord la racine q_0 = (0, 0), puis "
                                          "q_1 … q_{{n−1}}, puis l'effecteur e.",
     "checks.kinematics.fk.effector_only": "Vous n'avez renvoyé que l'effecteur e : renvoyez les "
-                                          "n + 1 points q_0, …, e, une ligne chacun.",
+                                          "n + 1 points q_0, …, e, un par ligne.",
     "checks.kinematics.fk.transposed": "Votre tableau est transposé : une ligne par point, "
                                        "c'est-à-dire la forme (n + 1, 2).",
     "checks.kinematics.fk.root_not_origin": "Le premier point doit être la racine q_0, à "
@@ -200,8 +200,8 @@ MESSAGES = {
     "checks.angles.wanted": "un seul nombre, l'angle",
     "checks.angles.got": "{angle}, qui fait tourner a vers la direction {direction}",
     "checks.angles.angle.unsigned": "Votre angle n'est jamais négatif : l'acos du produit "
-                                    "scalaire donne la taille de l'angle mais pas son signe. Le "
-                                    "signe dit dans quel sens tourner : a ∧ b = "
+                                    "scalaire donne la valeur absolue de l'angle mais pas son "
+                                    "signe. Le signe dit dans quel sens tourner : a ∧ b = "
                                     "a_x b_y − a_y b_x > 0 signifie le sens trigonométrique.",
     "checks.angles.angle.sign_reversed": "Votre angle a le mauvais signe : il amène b sur a au "
                                          "lieu d'amener a sur b.",
@@ -227,7 +227,8 @@ MESSAGES = {
                                         "nouveau le sgn du notebook 01, où sgn(0) = 1. Utilisez "
                                         "`1 if cross >= 0 else -1` au lieu de np.sign, et les "
                                         "vecteurs opposés obtiennent π.",
-    "checks.angles.angle.wrong_angle": "Tourner a de votre angle ne donne pas la direction de b.",
+    "checks.angles.angle.wrong_angle": "Faire tourner a de votre angle ne donne pas la "
+                                       "direction de b.",
 
     # ------------------------------------------------------------ compute_rotation_3d
     "checks.angles.note_3d_quarter": "un quart de tour de Ox vers Oy : u = a ∧ b = Oz",
@@ -268,7 +269,7 @@ MESSAGES = {
     "checks.angles.rotation.axis_reversed": "Votre rotation éloigne a de b : l'axe doit être "
                                             "u = a ∧ b (règle de la main droite), et non b ∧ a.",
     "checks.angles.rotation.angle_out_of_range": "Votre angle sort de [0, π] : s'il est négatif, "
-                                                 "retournez plutôt l'axe (c'est la même "
+                                                 "inversez plutôt l'axe (c'est la même "
                                                  "rotation).",
     "checks.angles.rotation.degrees": "Votre angle est en degrés : le cours utilise des radians.",
     "checks.angles.rotation.nan_parallel": "NaN pour des vecteurs parallèles ou opposés : a ∧ b y "
@@ -295,8 +296,8 @@ MESSAGES = {
                                             "a ∧ b == 0, puis prenez un axe unitaire "
                                             "perpendiculaire à a (a ∧ Ox, ou a ∧ Oy quand a est "
                                             "selon Ox).",
-    "checks.angles.rotation.not_aligned": "Tourner a autour de votre axe, de votre angle, ne "
-                                          "donne pas la direction de b.",
+    "checks.angles.rotation.not_aligned": "Faire tourner a autour de votre axe, de votre "
+                                          "angle, ne donne pas la direction de b.",
 
     # ------------------------------------------------------------ ccd_step_2d, ccd_step_3d
     "checks.steps.note_straight_above": "une chaîne droite de 3 barres, la cible au-dessus",
@@ -354,9 +355,10 @@ MESSAGES = {
                                    "`chain.effector` (et chain.joint(i)) juste avant chaque "
                                    "rotation, et non une seule fois avant la boucle.",
     "checks.steps.check_first": "(Vérifiez d'abord {function} : check({function}).)",
-    "checks.steps.wrong_sign": "Tourner q_{i} a éloigné l'effecteur de la cible : la rotation va "
-                               "dans le mauvais sens (elle amène q_{i} p_t sur q_{i} p_e au lieu "
-                               "d'amener q_{i} p_e sur q_{i} p_t). {check_first}",
+    "checks.steps.wrong_sign": "Faire tourner q_{i} a éloigné l'effecteur de la cible : la "
+                               "rotation va dans le mauvais sens (elle amène q_{i} p_t sur "
+                               "q_{i} p_e au lieu d'amener q_{i} p_e sur q_{i} p_t). "
+                               "{check_first}",
     "checks.steps.degrees": "L'angle donné à chain.rotate_around semble être en degrés ; elle "
                             "attend des radians.",
     "checks.steps.vector_reversed": "Après la rotation de q_{i}, q_{i} p_e pointe exactement à "
@@ -366,7 +368,7 @@ MESSAGES = {
                                         "positions p_e et p_t (des flèches partant de "
                                         "l'origine), et non entre les vecteurs q_{i} p_e et "
                                         "q_{i} p_t (des flèches partant de l'articulation).",
-    "checks.steps.distance_increased": "Tourner q_{i} a éloigné l'effecteur de la cible : "
+    "checks.steps.distance_increased": "Faire tourner q_{i} a éloigné l'effecteur de la cible : "
                                        "|p_e p_t| ne doit jamais augmenter.",
     "checks.steps.not_aligned": "Après la rotation de q_{i}, q_{i} p_e ne pointe pas vers "
                                 "q_{i} p_t (voyez ce qu'a fait votre pas). {check_first}",
@@ -381,9 +383,9 @@ MESSAGES = {
     "checks.steps.turn_about": "q_{joint} de {angle} autour de {axis}",
 
     # ------------------------------------------------------------ what a step did to its chain
-    "checks.evidence.moved_outside": "La chaîne a bougé sans chain.rotate_around (ou quelque "
-                                     "chose de la chaîne a été modifié) : ne la déplacez "
-                                     "qu'avec chain.rotate_around.",
+    "checks.evidence.moved_outside": "La chaîne a bougé sans chain.rotate_around (ou une "
+                                     "partie de la chaîne a été modifiée directement) : ne la "
+                                     "déplacez qu'avec chain.rotate_around.",
     "checks.evidence.target_changed": "Votre pas a écrit dans le tableau de la cible t : "
                                       "laissez-le tel quel. `v = target; v -= pivot` modifie "
                                       "`target` lui-même ; écrivez `v = target - pivot`, qui "
@@ -392,8 +394,8 @@ MESSAGES = {
     # ------------------------------------------------------------ ccd_step_2d_limited
     "checks.limits.note_straight": "une chaîne droite de 3 barres, chaque articulation dans "
                                    "±π/4",
-    "checks.limits.note_wide": "des limites trop larges pour couper une rotation : le pas de "
-                               "ccd_step_2d",
+    "checks.limits.note_wide": "des limites si larges qu'elles ne réduisent aucune rotation : "
+                               "le pas de ccd_step_2d",
     "checks.limits.note_behind": "une cible derrière la racine : les limites empêchent la chaîne "
                                  "de se replier",
     "checks.limits.note_locked": "q_1 bloquée (lower[1] = upper[1] = 0)",
@@ -403,14 +405,14 @@ MESSAGES = {
     "checks.limits.note_target_on_q1": "la cible sur l'articulation q_1",
     "checks.limits.note_reached": "la cible déjà atteinte",
     "checks.limits.limits_ignored": "q_{i} a tourné de tout l'angle α, au-delà de ses limites : "
-                                    "coupez la rotation pour que θ_{i} reste dans "
+                                    "limitez la rotation pour que θ_{i} reste dans "
                                     "[lower[{i}], upper[{i}]] : "
                                     "np.clip(theta + alpha, lower[i], upper[i]) - theta.",
-    "checks.limits.limits_on_alpha": "Vos limites coupent la rotation α elle-même "
+    "checks.limits.limits_on_alpha": "Vos limites s'appliquent à la rotation α elle-même "
                                      "(np.clip(alpha, lower[i], upper[i])) ; elles bornent "
                                      "l'angle θ_{i} de l'articulation après la rotation : "
-                                     "coupez θ_{i} + α, puis tournez de la différence avec "
-                                     "θ_{i}.",
+                                     "ramenez θ_{i} + α dans ses limites, puis tournez "
+                                     "l'articulation de la différence avec θ_{i}.",
     "checks.limits.absolute_direction": "Vos limites ont été appliquées à la direction de la "
                                         "barre c_{i} mesurée depuis Ox (θ_0 + … + θ_{i}) ; "
                                         "elles bornent l'angle relatif θ_{i} = "
@@ -443,9 +445,9 @@ MESSAGES = {
     "checks.limits.none_turned": "aucune articulation n'a tourné",
     "checks.limits.turned": "a fait tourner {turns}{more} ; |p_e p_t| : {before} → {after}",
     "checks.limits.turn": "q_{joint} de {angle} (θ_{joint} vaut alors {theta})",
-    "checks.limits.expected": "{order} tournées une fois chacune, dans cet ordre ; chaque q_i de "
-                              "clip(θ_i + α, lower[i], upper[i]) − θ_i, où α fait tourner q_i p_e "
-                              "vers q_i p_t",
+    "checks.limits.expected": "{order} tournées une fois chacune, dans cet ordre ; chaque q_i "
+                              "tournée de clip(θ_i + α, lower[i], upper[i]) − θ_i, où α fait "
+                              "tourner q_i p_e vers q_i p_t",
 
     # ------------------------------------------------------------ a step and its helper
     "checks.dependencies.not_defined": "n'est pas définie (sa cellule contient une erreur, ou n'a "
