@@ -14,8 +14,8 @@ holds it. Elsewhere it shows something else, and each case gets the same calm no
   notice in place of the error. Live, it does nothing.
 
 It imports neither ipywidgets nor anywidget: the replay (:mod:`ccd.replay`) and the
-live scenes (:mod:`ccd.scenes`) both use it without loading each other. Every sentence
-it shows is in :data:`NOTICE`.
+live scenes (:mod:`ccd.scenes`) both use it without loading each other. Its one sentence
+is the message ``student.offline.notice`` (:func:`notice_text`), in the notebook's language.
 """
 
 from __future__ import annotations
@@ -23,9 +23,10 @@ from __future__ import annotations
 import html
 import json
 
-#: The notice, with the widget's name in ``{name}``: text, then HTML.
-NOTICE = ("[{name}: run the notebook (Run → Run All Cells) to play with it.]",
-          "▶ {name}: run the notebook (<i>Run → Run All Cells</i>) to play with it.")
+from .messages import say
+
+#: JupyterLab's menu that runs every cell (its own words: JupyterLab speaks English).
+RUN_ALL_MENU = "Run → Run All Cells"
 NOTICE_STYLE = "border:1px dashed #9aa5b1;padding:8px 12px;color:#52606d"
 #: The text JupyterLab's widget manager writes where a saved widget has no model.
 MISSING_MODEL = "Error displaying widget"
@@ -56,16 +57,28 @@ _REVIVE = """<div class="ccd-offline-revive" hidden></div><script>
 </script>"""
 
 
+def notice_text(name: str) -> str:
+    """The notice of the widget called `name`, as text.
+
+    Examples
+    --------
+    >>> notice_text("The live scene")
+    '[The live scene: run the notebook (Run → Run All Cells) to play with it.]'
+    """
+    return "[" + say("student.offline.notice", name=name, menu=RUN_ALL_MENU) + "]"
+
+
 def notice_html(name: str) -> str:
     """The calm HTML notice of the widget called `name`.
 
     Examples
     --------
-    >>> "run the notebook" in notice_html("The live scene")
+    >>> "run the notebook (<i>Run" in notice_html("The live scene")
     True
     """
-    text = NOTICE[1].format(name=html.escape(name))
-    return f'<div style="{NOTICE_STYLE}">{text}</div>'
+    text = say("student.offline.notice", name=html.escape(name),
+               menu=f"<i>{html.escape(RUN_ALL_MENU)}</i>")
+    return f'<div style="{NOTICE_STYLE}">▶ {text}</div>'
 
 
 def revive_html(name: str) -> str:
@@ -79,32 +92,39 @@ def revive_html(name: str) -> str:
 class OfflineNotice:
     """Mixin for widgets: a calm notice wherever the widget cannot be drawn.
 
-    Subclasses set `offline_notice`, e.g. ``"The live 2D scene"``.
+    Subclasses set `offline_notice` to the key of their name in the catalogue of messages,
+    e.g. ``"scenes.offline.chain2d"`` ("The live 2D scene"): the name is said when the
+    notice is shown, in the notebook's language.
 
     Examples
     --------
     >>> class Demo(OfflineNotice):
-    ...     offline_notice = "The live scene"
+    ...     offline_notice = "scenes.offline.chain2d"
     >>> repr(Demo())
-    '[The live scene: run the notebook (Run → Run All Cells) to play with it.]'
+    '[The live 2D scene: run the notebook (Run → Run All Cells) to play with it.]'
     """
 
-    offline_notice = "A live widget"
+    offline_notice = "student.offline.widget"
+
+    @property
+    def offline_name(self) -> str:
+        """The widget's name in its notice, in the notebook's language."""
+        return say(self.offline_notice)
 
     def __repr__(self) -> str:
-        return NOTICE[0].format(name=self.offline_notice)
+        return notice_text(self.offline_name)
 
     def _repr_mimebundle_(self, **kwargs):
         bundle = super()._repr_mimebundle_(**kwargs)
         data = bundle[0] if isinstance(bundle, tuple) else bundle
-        data["text/html"] = notice_html(self.offline_notice)
+        data["text/html"] = notice_html(self.offline_name)
         return bundle
 
     def _ipython_display_(self) -> None:
         """Display the widget after its :func:`revive_html` (IPython calls this)."""
         from IPython.display import display
 
-        display({"text/html": revive_html(self.offline_notice)}, raw=True)
+        display({"text/html": revive_html(self.offline_name)}, raw=True)
         bundle = self._repr_mimebundle_()
         data, metadata = bundle if isinstance(bundle, tuple) else (bundle, {})
         display(data, metadata=metadata, raw=True)

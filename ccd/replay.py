@@ -30,9 +30,10 @@ from matplotlib.figure import Figure
 from .chain import Chain
 from .drawing import PALETTE, draw_chain, draw_distance, draw_rotation, tidy_axes, to_png
 from .geometry import as_vector
+from .messages import say
 from .offline import OfflineNotice
 from .recording import RecordingChain, Rotation
-from .student import call_student
+from .student import call_student, error_summary
 
 REPLAY_DPI = 90
 """Resolution of a replay's panel (a little smaller than a figure's)."""
@@ -57,19 +58,22 @@ class RotationReplay(OfflineNotice, widgets.VBox):
     Rotation 0 is the initial pose.
     """
 
-    offline_notice = "A replay of the rotations, one by one"
+    offline_notice = "student.offline.replay"
 
     def __init__(self, rotations: Sequence[Rotation], target, start=None) -> None:
         self.rotations = list(rotations)
         self.target = as_vector(target, 2, "target")
         if not self.rotations and start is None:
-            raise ValueError("give the initial points `start` when there is no rotation")
+            raise ValueError(say("student.replay.no_start"))
         self.start = np.array(self.rotations[0].before if self.rotations else start, float)
         n = len(self.rotations)
-        self.slider = widgets.IntSlider(value=0, min=0, max=n, description="rotation",
+        self.slider = widgets.IntSlider(value=0, min=0, max=n,
+                                        description=say("student.replay.slider"),
                                         continuous_update=True)
-        self.previous = widgets.Button(description="◀ previous", layout={"width": "110px"})
-        self.next = widgets.Button(description="next ▶", layout={"width": "110px"})
+        self.previous = widgets.Button(description=say("student.replay.previous"),
+                                       layout={"width": "110px"})
+        self.next = widgets.Button(description=say("student.replay.next"),
+                                   layout={"width": "110px"})
         self.label = widgets.Label()
         self.output = widgets.Output()
         self.previous.on_click(lambda _: self._step(-1))
@@ -90,7 +94,7 @@ class RotationReplay(OfflineNotice, widgets.VBox):
     def figure(self, k: int) -> Figure:
         """The panel of rotation k (0: the initial pose), as a matplotlib Figure."""
         if not 0 <= k <= self.n_rotations:
-            raise ValueError(f"k must be from 0 to {self.n_rotations}, got {k}")
+            raise ValueError(say("student.replay.k_range", count=self.n_rotations, k=k))
         fig = Figure(figsize=(6.5, 5), layout="constrained")
         ax = fig.subplots()
         view = [self.start, self.target] + [r.after for r in self.rotations]
@@ -106,10 +110,11 @@ class RotationReplay(OfflineNotice, widgets.VBox):
 
     def _caption(self, k: int) -> str:
         if k == 0:
-            return f"initial pose ({self.n_rotations} rotations to replay)"
+            return say("student.replay.initial", count=self.n_rotations)
         r = self.rotations[k - 1]
         joint = str(r.joint).translate(_SUBSCRIPTS)
-        return f"rotation {k} of {self.n_rotations}: q{joint}, α = {np.degrees(r.angle):.1f}°"
+        return say("student.replay.rotation", k=k, count=self.n_rotations, joint=joint,
+                   angle=float(np.degrees(r.angle)))
 
     def show(self, k: int) -> None:
         """Show rotation k in the Output (as a PNG image) and in the label."""
@@ -134,18 +139,18 @@ def replay_step(step: Callable, chain: Chain, target,
     :class:`ReplayMessage` says so instead (calm when it is only not written yet).
     """
     if isinstance(sweeps, bool) or not isinstance(sweeps, int) or sweeps < 1:
-        raise ValueError(f"sweeps must be a positive integer, got {sweeps!r}")
+        raise ValueError(say("student.replay.sweeps", got=repr(sweeps)))
     target = as_vector(target, 2, "target")
     recording = RecordingChain.recording(chain)
     for _ in range(sweeps):
         outcome = call_student(step, recording, target.copy(), recording.n_joints - 1,
                                limit=STEP_LIMIT)
         if not outcome.ok:
-            return ReplayMessage(outcome.error.summary, calm=outcome.error.not_implemented)
+            return ReplayMessage(error_summary(outcome.error),
+                                 calm=outcome.error.not_implemented)
     if not recording.rotations:
-        name = getattr(step, "__name__", "the step")
-        return ReplayMessage(f"{name} made no rotation: it should call "
-                             "chain.rotate_around(joint, angle).")
+        name = getattr(step, "__name__", None) or say("student.replay.the_step")
+        return ReplayMessage(say("student.replay.no_rotation", function=name))
     return RotationReplay(recording.rotations, target, start=chain.points)
 
 

@@ -1,10 +1,12 @@
 """What a notebook shows of the student's functions: ``try_it`` and ``functions_from``.
 
-Both run the student's code through the one guarded call of :mod:`ccd.sandbox`.
+Both run the student's code through the one guarded call of :mod:`ccd.sandbox`; what went
+wrong is said by :func:`error_summary`, in the notebook's language (:mod:`ccd.messages`).
 """
 
 from __future__ import annotations
 
+import functools
 import linecache
 import os
 import re
@@ -16,10 +18,38 @@ from typing import Any
 import nbformat
 import numpy as np
 
+from .messages import say
 from .palette import PALETTE
 from .sandbox import Outcome, StudentError, call_student, describe_error  # noqa: F401
 
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
+
+
+def error_summary(error: StudentError) -> str:
+    """One sentence saying what went wrong, for a status line or a banner, in the
+    notebook's language (in English, :attr:`StudentError.summary`).
+
+    Examples
+    --------
+    >>> error_summary(StudentError("f", "too_slow", "TimeLimit", 3, "while True:"))
+    'f ran longer than its time limit and was stopped (an endless loop?) at line 3: while True:'
+    >>> from ccd.messages import speaking
+    >>> with speaking("fr"):
+    ...     error_summary(StudentError("clock_forward", "not_implemented", "NotImplementedError"))
+    "clock_forward n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la \
+cellule, puis réessayez."
+    """
+    if error.not_implemented:
+        return say("student.error.not_implemented", function=error.function)
+    sentence = (say("student.error.too_slow", function=error.function)
+                if error.code == "too_slow" else
+                say("student.error.raised", function=error.function, exception=error.exception))
+    if not error.line_number:
+        return sentence
+    if not error.line:
+        return say("student.error.at_line", sentence=sentence, number=error.line_number)
+    return say("student.error.at_line_text", sentence=sentence, number=error.line_number,
+               line=error.line)
 
 
 @dataclass(frozen=True)
@@ -65,7 +95,7 @@ def try_it(function: Callable, *args):
         value = outcome.value
         return value.item() if isinstance(value, np.generic) else value
     calm = outcome.error.not_implemented
-    return Status(("✎ " if calm else "✘ ") + outcome.error.summary, calm=calm)
+    return Status(("✎ " if calm else "✘ ") + error_summary(outcome.error), calm=calm)
 
 
 def functions_from(notebook: str, *names: str) -> dict[str, Callable]:
@@ -92,21 +122,25 @@ def functions_from(notebook: str, *names: str) -> dict[str, Callable]:
     ✘ ccd_step_2d raised LookupError: no_such_notebook.ipynb was not found next to this \
 notebook: save that notebook in this folder, then run this cell again.
     """
+    file = os.path.basename(notebook)
     try:
         sources = _code_cells(notebook)
     except (OSError, ValueError) as error:
-        problem = (f"{os.path.basename(notebook)} was not found next to this notebook: save "
-                   "that notebook in this folder, then run this cell again."
+        kind = type(error).__name__
+        problem = (functools.partial(say, "student.functions_from.not_found", notebook=file)
                    if isinstance(error, FileNotFoundError) else
-                   f"{os.path.basename(notebook)} could not be read ({type(error).__name__})")
+                   functools.partial(say, "student.functions_from.unreadable", notebook=file,
+                                     problem=kind))
         return {n: _stand_in(n, problem) for n in names}
     namespace: dict[str, Any] = {}
-    problems = [_run_cell(text, f"{os.path.basename(notebook)}, cell {k + 1}", namespace)
+    problems = [_run_cell(text, say("student.functions_from.cell", notebook=file, number=k + 1),
+                          namespace)
                 for k, text in _wanted_cells(sources, names)]
     problem = next((p for p in problems if p), "")
     return {n: namespace[n] if callable(namespace.get(n)) else _stand_in(
-        n, problem or f"{n} is not written in {os.path.basename(notebook)} yet: write it "
-        "there, save that notebook, then run this cell again.", not_written=not problem)
+        n, (lambda: problem) if problem else functools.partial(
+            say, "student.functions_from.not_written", function=n, notebook=file),
+        not_written=not problem)
         for n in names}
 
 
@@ -126,12 +160,13 @@ def _wanted_cells(sources: list[str], names: tuple[str, ...]) -> list[tuple[int,
     return imports + wanted
 
 
-def _stand_in(name: str, problem: str, not_written: bool = False) -> Callable:
-    """A function called `name` that raises `problem` (as not written, if so)."""
+def _stand_in(name: str, problem: Callable[[], str], not_written: bool = False) -> Callable:
+    """A function called `name` that raises `problem()` (as not written, if so): the
+    sentence is formed when it is called, in the language of that moment."""
     kind = NotImplementedError if not_written else LookupError
 
     def stand_in(*args, **kwargs):
-        raise kind(problem)
+        raise kind(problem())
 
     stand_in.__code__ = stand_in.__code__.replace(co_name=name)  # tracebacks name it so
     stand_in.__name__ = stand_in.__qualname__ = name
@@ -145,7 +180,8 @@ CELL_LIMIT = 10.0
 def _run_cell(source: str, name: str, namespace: dict) -> str:
     """Run a cell of another notebook in the guard; "" or what went wrong, in one line."""
     outcome = call_student(_execute, source, name, namespace, limit=CELL_LIMIT)
-    return "" if outcome.ok else f"{name} could not run: {outcome.error.summary}"
+    return "" if outcome.ok else say("student.functions_from.cell_failed", cell=name,
+                                     problem=error_summary(outcome.error))
 
 
 def _execute(source: str, name: str, namespace: dict) -> None:

@@ -5,6 +5,11 @@ open; so every callback of a scene goes through :func:`guarded`, and the
 student's mistakes are shown *in* the scene, on its banner. A scene keeps one
 error, :attr:`Scene.error`: what went wrong in the student's function (or, for
 the codes of :data:`SCENE_CODES`, what the scene found wrong with its result).
+
+Every word a scene shows is a message of :mod:`ccd.messages`, said when it is shown: the
+banner, the readouts, the buttons and sliders, and the hint lines under the canvas, which
+travel to the browser in the canvas's ``config`` (:func:`scene_texts`) with the palette's
+colours.
 """
 
 from __future__ import annotations
@@ -16,13 +21,18 @@ from typing import Any
 
 import ipywidgets
 
+from ..messages import say
 from ..offline import OfflineNotice
 from ..palette import scene_colours
 from ..sandbox import Outcome, StudentError
+from ..student import error_summary
 from .canvas import SceneCanvas
 
 SCENE_CODES = ("broken_chain", "wrong_value", "wrong_length", "scene")
 """Codes of the errors a scene finds itself (its banner shows their sentence as is)."""
+KEYED_KINDS = ("chain2d", "chain3d")
+"""The kinds of scene whose hint changes with the focus (their keys move JupyterLab's
+cells until the scene is clicked)."""
 
 
 def latest_definition(function: Callable) -> Callable:
@@ -77,9 +87,30 @@ def banner_text(error: StudentError | None) -> str:
     if error is None:
         return ""
     if error.code not in SCENE_CODES:
-        return error.summary
-    where = f" At line {error.line_number}: {error.line}" if error.line_number else ""
-    return error.exception + where
+        return error_summary(error)
+    if not error.line_number:
+        return error.exception
+    return say("scenes.banner.at_line", sentence=error.exception, number=error.line_number,
+               line=error.line)
+
+
+def scene_texts(kind: str) -> dict[str, str]:
+    """The words the browser writes under a scene of `kind`, in the notebook's language:
+    ``hint``, the line under the canvas, and for the scenes driven by the keys
+    ``unfocused``, that line while the keys do not reach the scene.
+
+    Examples
+    --------
+    >>> scene_texts("teach")
+    {'hint': 'move the sliders θ_i'}
+    >>> sorted(scene_texts("chain2d"))
+    ['hint', 'unfocused']
+    """
+    texts = {"hint": say(f"scenes.hint.{kind}")}
+    if kind in KEYED_KINDS:
+        texts["unfocused"] = say(f"scenes.hint.{kind}_unfocused")
+    return texts
+
 
 
 def function_name(function: Callable) -> str:
@@ -90,7 +121,7 @@ def function_name(function: Callable) -> str:
     >>> function_name(abs)
     'abs'
     """
-    return getattr(function, "__name__", "the function")
+    return getattr(function, "__name__", None) or say("scenes.banner.the_function")
 
 
 def checked(outcome: Outcome, validate: Callable[[Any, str], Any],
@@ -116,9 +147,9 @@ def checked(outcome: Outcome, validate: Callable[[Any, str], Any],
     try:
         return validate(outcome.value, function_name(function)), None
     except Exception as exc:  # a value of the student's may raise anything
-        sentence = str(exc) if isinstance(exc, ValueError) else (
-            f"{function_name(function)} returned a value that is not numbers: "
-            f"{type(exc).__name__}: {exc}")
+        sentence = str(exc) if isinstance(exc, ValueError) else say(
+            "scenes.banner.not_numbers", function=function_name(function),
+            problem=f"{type(exc).__name__}: {exc}")
         return None, scene_error(function, "wrong_value", sentence)
 
 
@@ -162,13 +193,13 @@ class Scene(OfflineNotice, ipywidgets.VBox):
     the current frame, and set :attr:`error` when the student's function fails.
     """
 
-    offline_notice = "A live scene"
+    offline_notice = "scenes.offline.scene"
 
     def __init__(self, kind: str, config: dict, controls: list,
                  on_key: Callable[[str], None] | None = None) -> None:
         self.error: StudentError | None = None
-        self.canvas = SceneCanvas(kind, dict(config, colours=scene_colours()),
-                                  on_key=on_key, on_views=self._views_changed)
+        config = dict(config, colours=scene_colours(), texts=scene_texts(kind))
+        self.canvas = SceneCanvas(kind, config, on_key=on_key, on_views=self._views_changed)
         super().__init__(children=[self.canvas, *controls])
         self.add_class("ccd-scene-box")
 
@@ -184,8 +215,9 @@ class Scene(OfflineNotice, ipywidgets.VBox):
         self.canvas.show(frame)
 
     def _internal_error(self, exc: BaseException) -> None:
-        error = scene_error("the scene", "scene", "the scene hit an unexpected problem: "
-                            f"{type(exc).__name__}: {exc}")
+        error = scene_error(say("scenes.banner.the_scene"), "scene",
+                            say("scenes.banner.unexpected",
+                                problem=f"{type(exc).__name__}: {exc}"))
         try:
             self._redraw()
         except Exception:  # drawing itself failed: the banner alone will say it

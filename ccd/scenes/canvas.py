@@ -1,10 +1,10 @@
 """The browser-drawn canvas shared by every live scene (an ``anywidget`` widget).
 
 The kernel syncs ``config`` (what does not change: sizes, extent of the view, the
-palette's colours) and ``first_frame`` (what a view draws when it opens). Every
-later frame (the points q_0 … e, the target t, the readouts, the banner) travels as
-a custom message ``{"type": "frame", "frame": {...}}``, drawn by ``static/scene.js``
-at the next animation frame (the latest frame wins). Key presses come back as
+palette's colours, the words written under the canvas) and ``first_frame`` (what a view
+draws when it opens). Every later frame (the points q_0 … e, the target t, the readouts,
+the banner) travels as a custom message ``{"type": "frame", "frame": {...}}``, drawn by
+``static/scene.js`` at the next animation frame (the latest frame wins). Key presses come back as
 custom messages ``{"type": "key", "key": ..., "seq": n}``; each frame carries
 ``keys``, the sequence number of the last key it answers.
 
@@ -40,7 +40,7 @@ class SceneCanvas(anywidget.AnyWidget):
         The drawing mode: ``"chain2d"``, ``"chain3d"``, ``"watch"`` or ``"teach"``.
     config : dict
         Static settings (``width``, ``height``, ``extent``, ``reach``, ``center``,
-        ``colours``).
+        ``colours``, ``texts``: the hint lines, ``hint`` and ``unfocused``).
     on_key : callable, optional
         Called with ``"left"``, ``"right"``, ``"up"``, ``"down"``, ``"v"`` or ``"b"``
         at each key press on the canvas (auto-repeats included).

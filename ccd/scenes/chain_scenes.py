@@ -26,6 +26,7 @@ import numpy as np
 
 from ..chain import Chain
 from ..geometry import as_vector
+from ..messages import say
 from ..sandbox import StudentError, call_student
 from .base import Scene, function_name, guarded, latest_definition, scene_error
 from .loop import FrameLoop
@@ -47,6 +48,19 @@ STEP_LIMIT = 0.3
 """Seconds one call of the student's step may take, in one frame."""
 
 
+def play_labels() -> tuple[str, str]:
+    """The Play button's two labels, not playing then playing, in the notebook's language:
+    the two sides of its tooltip ``scenes.chain.play_pause``.
+
+    Examples
+    --------
+    >>> play_labels()
+    ('Play', 'Pause')
+    """
+    play, _, pause = say("scenes.chain.play_pause").partition(" / ")
+    return play, pause or play
+
+
 class ChainScene(Scene):
     """A live chain scene in `dim` dimensions (use :class:`ChainScene2D` or
     :class:`ChainScene3D`)."""
@@ -57,8 +71,7 @@ class ChainScene(Scene):
     def __init__(self, step: Callable, lengths=(1.0, 0.8, 0.6, 0.4), target=None,
                  play: bool = True) -> None:
         if not callable(step):
-            raise ValueError(f"step must be the CCD step function, e.g. ccd_step_{self.dim}d, "
-                             f"got {step!r}")
+            raise ValueError(say("scenes.chain.not_a_step", dim=self.dim, got=repr(step)))
         self.chain = Chain.straight(lengths, dim=self.dim)
         self._lengths, self._root = self.chain.lengths, self.chain.root
         self._step = step
@@ -87,7 +100,8 @@ class ChainScene(Scene):
 
     @property
     def sliders(self) -> list[ipywidgets.FloatSlider]:
-        """The sliders "target x", "target y" (and "target z" in 3D)."""
+        """The sliders "target x", "target y" (and "target z" in 3D; "cible x" … in
+        French)."""
         return list(self._sliders.widgets)
 
     @property
@@ -201,8 +215,8 @@ class ChainScene(Scene):
                              limit=STEP_LIMIT)
         number, line = (again.error.line_number, again.error.line) if again.error else (None, "")
         return scene_error(self._step, "broken_chain",
-                           f"{function_name(self._step)} broke the chain: {problem}. The scene "
-                           "shows the chain as it was before this frame.", number, line)
+                           say("scenes.chain.broke", function=function_name(self._step),
+                               problem=problem), number, line)
 
     @guarded
     def _tick(self) -> None:
@@ -261,7 +275,8 @@ class ChainScene(Scene):
                 or float(np.max(np.abs(points - old_points))) > STILL)
 
     def _readout_lines(self) -> list[str]:
-        return [f"|p_e p_t| = {self.distance:.3f}", f"frame {self._frame_count}"]
+        return [f"|p_e p_t| = {self.distance:.3f}",
+                say("scenes.chain.readout_frame", count=self._frame_count)]
 
     def _config(self) -> dict:
         reach = self.chain.reach
@@ -287,14 +302,17 @@ class ChainScene(Scene):
 
     # ------------------------------------------------------------ controls
     def _controls(self) -> list:
-        self._play_button = ipywidgets.ToggleButton(value=False, description="Play",
-                                                    icon="play", tooltip="Play / Pause")
+        self._play_labels = play_labels()
+        self._play_button = ipywidgets.ToggleButton(value=False,
+                                                    description=self._play_labels[0],
+                                                    icon="play",
+                                                    tooltip=say("scenes.chain.play_pause"))
         self._play_button.observe(self._on_play_button, names="value")
-        step = ipywidgets.Button(description="Step", icon="step-forward",
-                                 tooltip="pause, then one frame: one call of the step")
+        step = ipywidgets.Button(description=say("scenes.chain.button_step"),
+                                 icon="step-forward", tooltip=say("scenes.chain.tooltip_step"))
         step.on_click(self._on_step)
-        reset = ipywidgets.Button(description="Reset", icon="undo",
-                                  tooltip="straight chain, frame count 0")
+        reset = ipywidgets.Button(description=say("scenes.chain.button_reset"), icon="undo",
+                                  tooltip=say("scenes.chain.tooltip_reset"))
         reset.on_click(self._on_reset)
         return [ipywidgets.HBox([self._play_button, step, reset]), *self._sliders.widgets]
 
@@ -326,7 +344,7 @@ class ChainScene(Scene):
         self._syncing = True
         try:
             self._play_button.value = self._playing
-            self._play_button.description = "Pause" if self._playing else "Play"
+            self._play_button.description = self._play_labels[self._playing]
             self._play_button.icon = "pause" if self._playing else "play"
         finally:
             self._syncing = False
@@ -373,7 +391,7 @@ class ChainScene2D(ChainScene):
     (array([1.  , 1.05]), 1.05)
     """
 
-    offline_notice = "The live 2D scene"
+    offline_notice = "scenes.offline.chain2d"
 
     dim = 2
     kind = "chain2d"
@@ -398,7 +416,7 @@ class ChainScene3D(ChainScene):
     2.23606797749979
     """
 
-    offline_notice = "The live 3D scene"
+    offline_notice = "scenes.offline.chain3d"
 
     dim = 3
     kind = "chain3d"

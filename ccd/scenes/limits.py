@@ -14,6 +14,7 @@ from collections.abc import Callable
 import numpy as np
 
 from ..chain import Chain
+from ..messages import say
 from ..sandbox import StudentError
 from .base import function_name, scene_error
 from .chain_scenes import ChainScene2D
@@ -37,9 +38,7 @@ def as_limits(lower, upper, n: int) -> tuple[np.ndarray, np.ndarray]:
     low, high = (np.array(v, dtype=float).reshape(-1) for v in (lower, upper))
     if (low.size != n or high.size != n or not np.all(np.isfinite(low) & np.isfinite(high))
             or np.any(low <= -np.pi) or np.any(high >= np.pi) or np.any(low > high)):
-        raise ValueError(f"the limits must be n = {n} angles each, with -π < lower[i] ≤ "
-                         f"upper[i] < π (radians), got lower {low.tolist()}, upper "
-                         f"{high.tolist()}")
+        raise ValueError(say("scenes.limits.bad", n=n, lower=low.tolist(), upper=high.tolist()))
     return low, high
 
 
@@ -60,7 +59,7 @@ class LimitsScene2D(ChainScene2D):
     """
 
     kind = "limits"
-    offline_notice = "The live scene with joint limits"
+    offline_notice = "scenes.offline.limits"
 
     def __init__(self, step: Callable, lengths=(1.0, 0.8, 0.6, 0.4), lower=None, upper=None,
                  target=(1.2, 1.0), play: bool = True) -> None:
@@ -69,8 +68,8 @@ class LimitsScene2D(ChainScene2D):
         upper = np.full(n, np.pi / 3) if upper is None else upper
         self.lower, self.upper = as_limits(lower, upper, n)
         if np.any(self.lower > 0) or np.any(self.upper < 0):
-            raise ValueError("the chain starts straight (every θ_i = 0): the limits must allow "
-                             f"0, got lower {self.lower.tolist()}, upper {self.upper.tolist()}")
+            raise ValueError(say("scenes.limits.not_zero", lower=self.lower.tolist(),
+                                 upper=self.upper.tolist()))
         super().__init__(step, lengths, target, play)
 
     def _step_args(self) -> tuple:
@@ -87,9 +86,9 @@ class LimitsScene2D(ChainScene2D):
             return None
         i = int(outside[0])
         return scene_error(self._step, "broken_chain",
-                           f"{function_name(self._step)} let θ_{i} = {thetas[i]:.3g} leave its "
-                           f"limits [{self.lower[i]:.3g}, {self.upper[i]:.3g}]. The scene "
-                           "shows the chain as it was before this frame.")
+                           say("scenes.limits.outside", function=function_name(self._step),
+                               joint=i, theta=float(thetas[i]), lower=float(self.lower[i]),
+                               upper=float(self.upper[i])))
 
     def _config(self) -> dict:
         return dict(super()._config(), limits=np.column_stack([self.lower, self.upper]).tolist())

@@ -16,13 +16,13 @@ from collections.abc import Callable
 import numpy as np
 
 from ..chain import Chain
+from ..messages import language, say
 from ..solvers import dls_step, fabrik_step
 from .chain_scenes import COUNTER_EVERY, STILL, ChainScene2D
 
 REACHED = 1e-3
 """|p_e p_t| under which a solver has reached the target (the race's finish line)."""
 SOLVERS = ("ccd", "fabrik", "dls")
-NAMES = {"ccd": "CCD (yours)", "fabrik": "FABRIK", "dls": "damped least squares"}
 COLOURS = {"ccd": "bar", "fabrik": "fabrik", "dls": "dls"}
 """The palette's colour of each solver (:mod:`ccd.palette`)."""
 RIVALS: dict[str, Callable] = {"fabrik": fabrik_step, "dls": dls_step}
@@ -56,7 +56,7 @@ class RaceScene2D(ChainScene2D):
     """
 
     kind = "race"
-    offline_notice = "The live race of CCD, FABRIK and damped least squares"
+    offline_notice = "scenes.offline.race"
 
     def __init__(self, step: Callable, lengths=(1.0, 0.8, 0.6, 0.4), target=(1.2, 1.0),
                  play: bool = True) -> None:
@@ -127,25 +127,45 @@ class RaceScene2D(ChainScene2D):
         })
 
     def _racers(self, distances: dict[str, float]) -> list[dict]:
-        return [{"name": NAMES[name], "colour": COLOURS[name], "distance": distances[name],
-                 "frames": self._reached.get(name)} for name in SOLVERS]
+        """One row of the panel per solver; ``text`` is what the row says."""
+        names, rows = solver_names(), []
+        for name in SOLVERS:
+            frames = self._reached.get(name)
+            shown = "…" if frames is None else _frames(frames)
+            rows.append({"name": names[name], "colour": COLOURS[name],
+                         "distance": distances[name], "frames": frames,
+                         "text": f"{names[name]}  {distances[name]:.3f}  {shown}"})
+        return rows
 
     def _readout_lines(self) -> list[str]:
         return self._lines(self.distances())
 
     def _lines(self, distances: dict[str, float]) -> list[str]:
-        frames = self._reached
-        return [f"{NAMES[name]}: {distances[name]:.3f}" + (
-            f" (reached in {_frames(frames[name])})" if name in frames else "")
-            for name in SOLVERS] + [f"frame {self._frame_count}"]
+        frames, names = self._reached, solver_names()
+        return [say("scenes.race.line_reached", name=names[name], distance=distances[name],
+                    frames=_frames(frames[name])) if name in frames else
+                say("scenes.race.line", name=names[name], distance=distances[name])
+                for name in SOLVERS] + [say("scenes.chain.readout_frame", count=self._frame_count)]
+
+
+def solver_names() -> dict[str, str]:
+    """The name of each solver in the race, in the notebook's language.
+
+    Examples
+    --------
+    >>> solver_names()
+    {'ccd': 'CCD (yours)', 'fabrik': 'FABRIK', 'dls': 'damped least squares'}
+    """
+    return {"ccd": say("scenes.race.ccd"), "fabrik": "FABRIK", "dls": say("scenes.race.dls")}
 
 
 def _frames(count: int) -> str:
-    """"1 frame", "3 frames".
+    """"1 frame", "3 frames" (in French, "0 image" and "1 image" are singular).
 
     Examples
     --------
     >>> _frames(1), _frames(0)
     ('1 frame', '0 frames')
     """
-    return f"{count} frame" + ("" if count == 1 else "s")
+    singular = count == 1 or (language() == "fr" and count == 0)
+    return say("scenes.race.frames_one" if singular else "scenes.race.frames_many", count=count)

@@ -3,14 +3,15 @@
 Each helper gives the value as the scene needs it, or raises a ``ValueError`` whose
 message names the function, what it must return and what it returned, in the words
 of :mod:`ccd.values` (which reads the value without calling any of its methods):
-``"<f> must return <what>; it returned <reason>"``. The scenes give the message to
-their banner.
+``"<f> must return <what>; it returned <reason>"`` (``scenes.returns.refused``, in the
+notebook's language). The scenes give the message to their banner.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..messages import say
 from ..values import read_array, read_number
 from ..watch import THETA_MAX, THETA_MIN
 
@@ -23,7 +24,7 @@ def refused(function: str, what: str, reason: str) -> ValueError:
     >>> str(refused("clock_forward", "the point (x, y)", "a str: 'a' (not a number)"))
     "clock_forward must return the point (x, y); it returned a str: 'a' (not a number)"
     """
-    return ValueError(f"{function} must return {what}; it returned {reason}")
+    return ValueError(say("scenes.returns.refused", function=function, what=what, reason=reason))
 
 
 def as_array(value, function: str, what: str, shape: tuple[int, ...]) -> np.ndarray:
@@ -56,7 +57,7 @@ def as_tip(value, function: str) -> np.ndarray:
     >>> as_tip((0.0, 1.0), "clock_forward")
     array([0., 1.])
     """
-    return as_array(value, function, "the point (x, y), an array of 2 numbers", (2,))
+    return as_array(value, function, say("scenes.returns.tip"), (2,))
 
 
 def as_theta(value, function: str) -> float:
@@ -71,7 +72,7 @@ def as_theta(value, function: str) -> float:
     ...
     ValueError: clock_inverse must return an angle θ in radians in [−2π, 2π[; it returned 7.0
     """
-    what = "an angle θ in radians in [−2π, 2π["
+    what = say("scenes.returns.theta")
     reading = read_number(value)
     if not reading.ok:
         raise refused(function, what, reading.reason)
@@ -94,11 +95,11 @@ def as_points(value, lengths: np.ndarray, function: str = "forward_kinematics_2d
     ValueError: forward_kinematics_2d must return ...; it returned q_0 (row 0) at (1, 0): ...
     """
     n = len(lengths)
-    what = f"the {n + 1} points q_0 … e, an array of shape ({n + 1}, 2)"
+    what = say("scenes.returns.points", count=n + 1)
     points = as_array(value, function, what, (n + 1, 2))
     if not np.allclose(points[0], 0.0, atol=1e-9):
-        raise refused(function, what, f"q_0 (row 0) at ({points[0, 0]:g}, {points[0, 1]:g}): "
-                      "the root must be at the origin (0, 0)")
+        raise refused(function, what, say("scenes.returns.root_off", x=float(points[0, 0]),
+                                          y=float(points[0, 1])))
     return points
 
 
@@ -115,4 +116,4 @@ def bar_length_problem(points: np.ndarray, lengths: np.ndarray) -> str:
     if not wrong.size:
         return ""
     i = int(wrong[0])
-    return f"bar c_{i} has length {drawn[i]:.3f} but lengths[{i}] = {lengths[i]:.3f}"
+    return say("scenes.returns.bar_length", i=i, drawn=float(drawn[i]), length=float(lengths[i]))

@@ -16,6 +16,8 @@ from collections.abc import Callable, Sequence
 import ipywidgets
 import numpy as np
 
+from ..messages import say
+
 SLIDER_QUIET = 0.6
 """The sliders follow the keys' target once no key has moved it for this long (seconds):
 with 0.2 s the key → redraw p90 went from 23 to 55 ms (benchmarks/scene_speed.py)."""
@@ -57,7 +59,8 @@ class TargetSliders:
                  clock: Callable[[], float] = time.monotonic) -> None:
         self.widgets = [
             ipywidgets.FloatSlider(value=float(np.clip(v, -bound, bound)), min=-bound,
-                                   max=bound, step=SLIDER_STEP, description=f"target {axis}",
+                                   max=bound, step=SLIDER_STEP,
+                                   description=say("scenes.chain.slider_target", axis=axis),
                                    continuous_update=True, readout_format=".2f")
             for axis, v in zip("xyz", target, strict=False)
         ]

@@ -11,6 +11,7 @@ import ipywidgets
 import numpy as np
 
 from ..chain import Chain
+from ..messages import say
 from ..sandbox import call_student
 from .base import Scene, checked, guarded, latest_definition, scene_error
 from .returns import as_points, bar_length_problem
@@ -42,7 +43,7 @@ class TeachPanel(Scene):
     array([1., 1.])
     """
 
-    offline_notice = "The teach panel (one slider per joint angle)"
+    offline_notice = "scenes.offline.teach"
 
     def __init__(self, forward_kinematics_2d: Callable, lengths, thetas=None) -> None:
         self._function = forward_kinematics_2d
@@ -86,9 +87,9 @@ class TeachPanel(Scene):
         thetas = np.asarray(value, dtype=float)
         n = len(self._lengths)
         if thetas.shape != (n,) or not np.all(np.isfinite(thetas)):
-            raise ValueError(f"thetas must be {n} finite angles θ_0 … θ_{n - 1}, got {value!r}")
+            raise ValueError(say("scenes.teach.thetas", n=n, last=n - 1, got=repr(value)))
         if np.any(np.abs(thetas) > math.pi + 1e-12):
-            raise ValueError(f"every θ_i must be in [−π, π], got {thetas.tolist()}")
+            raise ValueError(say("scenes.teach.range", got=thetas.tolist()))
         return thetas
 
     def _run(self) -> None:

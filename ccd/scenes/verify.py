@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..chain import Chain
+from ..messages import say
 from ..values import read_array
 
 TOLERANCE = 1e-6
@@ -44,45 +45,49 @@ def chain_problem(chain, lengths: np.ndarray, root: np.ndarray) -> str:
     points, said, directions = (read_array(vars(chain).get(name)).array
                                 for name in ("_points", "_lengths", "_directions"))
     if points is None or said is None or directions is None:
-        return "the chain's points are no longer numbers"
+        return say("scenes.verify.not_numbers")
     n, dim = len(lengths), len(root)
     if points.shape != (n + 1, dim) or said.shape != (n,) or directions.shape != (n, dim):
-        return f"the chain no longer has {n} bars in {dim}D"
+        return say("scenes.verify.bars", n=n, dim=dim)
     bars = np.diff(points, axis=0)
     return (_not_finite(points) or _root_moved(points[0], root)
             or _wrong_length(np.linalg.norm(bars, axis=1), lengths)
-            or _wrong_length(said, lengths, "its bar lengths say ")
+            or _wrong_length(said, lengths, "scenes.verify.said_length")
             or _inner_state(bars, directions * said[:, None]))
 
 
 def _name(i: int, n: int) -> str:
-    return "the effector e" if i == n else "the root q_0" if i == 0 else f"the joint q_{i}"
+    if i == n:
+        return say("scenes.verify.effector")
+    return say("scenes.verify.root") if i == 0 else say("scenes.verify.joint", i=i)
 
 
 def _not_finite(points: np.ndarray) -> str:
     bad = np.flatnonzero(~np.all(np.isfinite(points), axis=1))
-    return f"{_name(int(bad[0]), len(points) - 1)} is NaN or infinite" if bad.size else ""
+    if not bad.size:
+        return ""
+    return say("scenes.verify.not_finite", point=_name(int(bad[0]), len(points) - 1))
 
 
 def _root_moved(point: np.ndarray, root: np.ndarray) -> str:
     if np.max(np.abs(point - root)) <= TOLERANCE:
         return ""
-    return f"the root q_0 moved to {np.round(point, 3).tolist()}: it must stay fixed"
+    return say("scenes.verify.root_moved", where=np.round(point, 3).tolist())
 
 
 def _inner_state(bars: np.ndarray, rebuilt: np.ndarray) -> str:
     if np.all(np.abs(bars - rebuilt) <= TOLERANCE):
         return ""
-    return "its bar directions no longer match its points"
+    return say("scenes.verify.directions")
 
 
-def _wrong_length(found: np.ndarray, lengths: np.ndarray, prefix: str = "") -> str:
+def _wrong_length(found: np.ndarray, lengths: np.ndarray,
+                  key: str = "scenes.verify.bar_length") -> str:
     wrong = np.flatnonzero(np.abs(found - lengths) > TOLERANCE)
     if not wrong.size:
         return ""
     i = int(wrong[0])
-    return (f"{prefix}bar c_{i} has length {found[i]:.3f} instead of {lengths[i]:.3f}: "
-            "a rotation keeps every bar's length")
+    return say(key, i=i, found=float(found[i]), length=float(lengths[i]))
 
 
 
@@ -126,8 +131,7 @@ class LockedChain(Chain):
 
     def __setattr__(self, name: str, value) -> None:
         if name in self._ARRAYS and not self.__dict__.get("_open", False):
-            raise AttributeError(f"chain.{name} belongs to the chain: a CCD step only turns "
-                                 "joints, with chain.rotate_around")
+            raise AttributeError(say("scenes.verify.locked", name=name))
         object.__setattr__(self, name, value)
 
     def _writeable(self, open_: bool) -> None:

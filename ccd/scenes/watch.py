@@ -15,6 +15,7 @@ from collections.abc import Callable
 import ipywidgets
 import numpy as np
 
+from ..messages import say
 from ..sandbox import call_student
 from ..watch import (
     THETA_MAX,
@@ -52,7 +53,7 @@ class WatchScene(Scene):
     ('2h30', array([ 0., -1.]))
     """
 
-    offline_notice = "The live watch"
+    offline_notice = "scenes.offline.watch"
 
     def __init__(self, clock_forward: Callable, clock_inverse: Callable | None = None) -> None:
         self._forward = clock_forward
@@ -72,7 +73,7 @@ class WatchScene(Scene):
     def theta(self, value: float) -> None:
         value = float(value)
         if not THETA_MIN <= value < THETA_MAX:
-            raise ValueError(f"θ must be in [−2π, 2π[, got {value!r}")
+            raise ValueError(say("scenes.watch.theta_range", got=repr(value)))
         self._theta = value
         self._slider.value = value
         self.error, self._said = None, ""
@@ -105,7 +106,7 @@ class WatchScene(Scene):
         """
         wanted = WatchTime(int(hours), int(minutes))
         if not (1 <= wanted.hours <= 12 and 0 <= wanted.minutes <= 59):
-            raise ValueError(f"a time is 1 … 12 hours and 0 … 59 minutes, got {hours}h{minutes}")
+            raise ValueError(say("scenes.watch.time_range", hours=hours, minutes=minutes))
         self._hours.value, self._minutes.value = wanted.hours, wanted.minutes
         self.error, self._said = None, ""
         x, y = minute_hand_tip(wanted.minutes)
@@ -128,7 +129,7 @@ class WatchScene(Scene):
 
     def _run_inverse(self, x: float, y: float) -> float | None:
         if self._inverse is None:
-            self._said = "give WatchScene your clock_inverse to set the watch to a time"
+            self._said = say("scenes.watch.no_inverse")
             return None
         self._inverse = latest_definition(self._inverse)
         outcome = call_student(self._inverse, x, y, limit=CALL_LIMIT)
@@ -147,7 +148,7 @@ class WatchScene(Scene):
     def _readout_lines(self) -> list[str]:
         tip = "" if self._tip is None else f"e = ({self._tip[0]:.3f}, {self._tip[1]:.3f})"
         return [line for line in (f"θ = {self._theta:.3f} rad",
-                                  f"the watch reads {self.reading}", tip) if line]
+                                  say("scenes.watch.reads", time=self.reading), tip) if line]
 
     # ------------------------------------------------------------ controls
     def _controls(self) -> list:
@@ -155,12 +156,14 @@ class WatchScene(Scene):
                                               step=SLIDER_STEP, description="θ",
                                               readout_format=".2f", continuous_update=True)
         self._slider.observe(self._on_slider, names="value")
-        self._hours = ipywidgets.BoundedIntText(value=2, min=1, max=12, description="set to",
+        before_hours, before_minutes = set_row_words()
+        self._hours = ipywidgets.BoundedIntText(value=2, min=1, max=12, description=before_hours,
                                                 layout=ipywidgets.Layout(width="150px"))
-        self._minutes = ipywidgets.BoundedIntText(value=30, min=0, max=59, description="h",
+        self._minutes = ipywidgets.BoundedIntText(value=30, min=0, max=59,
+                                                  description=before_minutes,
                                                   layout=ipywidgets.Layout(width="120px"))
         self._minutes.style.description_width = "14px"
-        button = ipywidgets.Button(description="Set the watch", icon="clock")
+        button = ipywidgets.Button(description=say("scenes.watch.button_set"), icon="clock")
         button.on_click(self._on_set)
         self._message = ipywidgets.HTML("")
         row = ipywidgets.HBox([self._hours, self._minutes, button])
@@ -180,18 +183,31 @@ class WatchScene(Scene):
         self.set_time(self._hours.value, self._minutes.value)
 
 
+def set_row_words() -> tuple[str, str]:
+    """The words before the hours box and between the hours and the minutes boxes, from
+    the message ``scenes.watch.set_row`` in the notebook's language.
+
+    Examples
+    --------
+    >>> set_row_words()
+    ('set to', 'h')
+    """
+    row = say("scenes.watch.set_row", hours="\0", minutes="\1")
+    before, _, after = row.partition("\0")
+    between = after.partition("\1")[0]
+    return before.strip(), between.strip()
+
+
 def _set_message(wanted: WatchTime, x: float, y: float, theta: float) -> str:
-    asked = (f"{wanted}: the minute hand's tip is at ({x:.3f}, {y:.3f}); "
-             f"clock_inverse gives θ = {theta:.3f}")
+    asked = say("scenes.watch.asked", time=wanted, x=x, y=y, theta=theta)
     reads = watch_time(theta)
     if reads == wanted:
-        return f"{asked}, and the watch reads {reads}."
+        return say("scenes.watch.right", asked=asked, reads=reads)
     if watch_time(theta).minutes != wanted.minutes:
-        return (f"{asked}: the minute hand is not at ({x:.3f}, {y:.3f}) but at "
-                f"({math.cos(theta):.3f}, {math.sin(theta):.3f}), and the watch reads {reads}. "
-                "Check clock_inverse with check(clock_inverse).")
+        return say("scenes.watch.wrong_minutes", asked=asked, x=x, y=y, cx=math.cos(theta),
+                   cy=math.sin(theta), reads=reads)
     other = angle_for_time(theta, wanted)
-    hint = "" if other is None else (
-        f"; θ {'−' if other < theta else '+'} 2π = {other:.3f} reads {wanted}")
-    return (f"{asked}: the minute hand is right but the watch reads {reads}: "
-            f"f⁻¹ only sees the position, not the hour{hint}.")
+    if other is None:
+        return say("scenes.watch.wrong_hour", asked=asked, reads=reads)
+    return say("scenes.watch.wrong_hour_other", asked=asked, reads=reads,
+               sign="−" if other < theta else "+", other=other, time=wanted)

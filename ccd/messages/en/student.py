@@ -1,4 +1,39 @@
 """Messages of ``student``, in English: every key starts with ``student.``."""
 
 MESSAGES = {
+    # ---------------------------------------------------------------- what went wrong
+    "student.error.not_implemented": "{function} is not implemented yet: write it in its "
+                                     "cell, run the cell, then try again.",
+    "student.error.too_slow": "{function} ran longer than its time limit and was stopped "
+                              "(an endless loop?)",
+    "student.error.raised": "{function} raised {exception}",
+    "student.error.at_line": "{sentence} at line {number}",
+    "student.error.at_line_text": "{sentence} at line {number}: {line}",
+    # ---------------------------------------------------------------- functions_from
+    "student.functions_from.not_found": "{notebook} was not found next to this notebook: save "
+                                        "that notebook in this folder, then run this cell "
+                                        "again.",
+    "student.functions_from.unreadable": "{notebook} could not be read ({problem})",
+    "student.functions_from.not_written": "{function} is not written in {notebook} yet: write "
+                                          "it there, save that notebook, then run this cell "
+                                          "again.",
+    "student.functions_from.cell": "{notebook}, cell {number}",
+    "student.functions_from.cell_failed": "{cell} could not run: {problem}",
+    # ---------------------------------------------------------------- the replay
+    "student.replay.slider": "rotation",
+    "student.replay.previous": "◀ previous",
+    "student.replay.next": "next ▶",
+    "student.replay.initial": "initial pose ({count} rotations to replay)",
+    "student.replay.rotation": "rotation {k} of {count}: q{joint}, α = {angle:.1f}°",
+    "student.replay.no_rotation": "{function} made no rotation: it should call "
+                                  "chain.rotate_around(joint, angle).",
+    "student.replay.the_step": "the step",
+    "student.replay.k_range": "k must be from 0 to {count}, got {k}",
+    "student.replay.sweeps": "sweeps must be a positive integer, got {got}",
+    "student.replay.no_start": "give the initial points `start` when there is no rotation",
+    # ---------------------------------------------------------------- offline
+    # {menu} is JupyterLab's own menu path (its English words)
+    "student.offline.notice": "{name}: run the notebook ({menu}) to play with it.",
+    "student.offline.replay": "A replay of the rotations, one by one",
+    "student.offline.widget": "A live widget",
 }

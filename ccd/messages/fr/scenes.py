@@ -1,4 +1,117 @@
 """Messages of ``scenes``, in French: every key starts with ``scenes.``."""
 
 MESSAGES = {
+    # ---------------------------------------------------------------- the banner
+    "scenes.banner.at_line": "{sentence} À la ligne {number} : {line}",
+    "scenes.banner.not_numbers": "{function} a renvoyé une valeur qui n'est pas faite de "
+                                 "nombres : {problem}",
+    "scenes.banner.unexpected": "la scène a rencontré un problème inattendu : {problem}",
+    "scenes.banner.the_scene": "la scène",
+    "scenes.banner.the_function": "la fonction",
+    # ---------------------------------------------------------------- offline, the names
+    "scenes.offline.scene": "Une scène en direct",
+    "scenes.offline.chain2d": "La scène 2D en direct",
+    "scenes.offline.chain3d": "La scène 3D en direct",
+    "scenes.offline.watch": "La montre en direct",
+    "scenes.offline.teach": "Le panneau d'apprentissage (un curseur par angle d'articulation)",
+    "scenes.offline.race": "La course en direct de CCD, FABRIK et des moindres carrés amortis",
+    "scenes.offline.limits": "La scène en direct avec butées articulaires",
+    # ---------------------------------------------------------------- the hint lines
+    "scenes.hint.chain2d": "← ↑ → ↓ déplacent la cible · cliquez hors de la scène pour rendre "
+                           "les touches",
+    "scenes.hint.chain2d_unfocused": "cliquez sur la scène pour déplacer la cible avec ← ↑ → ↓ "
+                                     "(d'ici là, elles déplacent les cellules de JupyterLab)",
+    "scenes.hint.chain3d": "← ↑ → ↓ déplacent la cible, V / B le long de Oz · faites glisser "
+                           "pour tourner la vue · cliquez hors de la scène pour rendre les "
+                           "touches",
+    "scenes.hint.chain3d_unfocused": "cliquez sur la scène pour déplacer la cible avec "
+                                     "← ↑ → ↓, V / B (d'ici là, elles déplacent les cellules "
+                                     "de JupyterLab) · faites glisser pour tourner la vue",
+    "scenes.hint.teach": "déplacez les curseurs θ_i",
+    "scenes.hint.watch": "faites varier θ avec le curseur, ou réglez la montre à une heure",
+    "scenes.hint.race": "cliquez sur la scène, puis déplacez la cible avec ← ↑ → ↓ : trois "
+                        "solveurs la poursuivent",
+    "scenes.hint.limits": "cliquez sur la scène, puis déplacez la cible avec ← ↑ → ↓ · arcs : "
+                          "les butées des articulations",
+    # ---------------------------------------------------------------- the chain scenes
+    # the Play button's tooltip, which names its two labels (not playing / playing) on
+    # each side of " / "
+    "scenes.chain.play_pause": "Lecture / Pause",
+    "scenes.chain.button_step": "Une image",
+    "scenes.chain.tooltip_step": "pause, puis une image : un appel du pas",
+    "scenes.chain.button_reset": "Réinitialiser",
+    "scenes.chain.tooltip_reset": "chaîne droite, compteur d'images à 0",
+    "scenes.chain.slider_target": "cible {axis}",
+    "scenes.chain.readout_frame": "image {count}",
+    "scenes.chain.broke": "{function} a cassé la chaîne : {problem}. La scène montre la chaîne "
+                          "telle qu'elle était avant cette image.",
+    "scenes.chain.not_a_step": "step doit être la fonction du pas de CCD, par exemple "
+                               "ccd_step_{dim}d, pas {got}",
+    # ---------------------------------------------------------------- what broke a chain
+    "scenes.verify.not_numbers": "les points de la chaîne ne sont plus des nombres",
+    "scenes.verify.bars": "la chaîne n'a plus {n} barres en {dim}D",
+    "scenes.verify.effector": "l'effecteur e",
+    "scenes.verify.root": "la racine q_0",
+    "scenes.verify.joint": "l'articulation q_{i}",
+    "scenes.verify.not_finite": "{point} vaut NaN ou l'infini",
+    "scenes.verify.root_moved": "la racine q_0 a bougé en {where} : elle doit rester fixe",
+    "scenes.verify.directions": "les directions de ses barres ne correspondent plus à ses "
+                                "points",
+    "scenes.verify.bar_length": "la barre c_{i} a pour longueur {found:.3f} au lieu de "
+                                "{length:.3f} : une rotation garde la longueur de chaque barre",
+    "scenes.verify.said_length": "ses longueurs de barres disent que la barre c_{i} a pour "
+                                 "longueur {found:.3f} au lieu de {length:.3f} : une rotation "
+                                 "garde la longueur de chaque barre",
+    "scenes.verify.locked": "chain.{name} appartient à la chaîne : un pas de CCD ne fait que "
+                            "tourner des articulations, avec chain.rotate_around",
+    # ---------------------------------------------------------------- what a function returned
+    "scenes.returns.refused": "{function} doit renvoyer {what} ; elle a renvoyé {reason}",
+    "scenes.returns.tip": "le point (x, y), un tableau de 2 nombres",
+    "scenes.returns.theta": "un angle θ en radians dans [−2π, 2π[",
+    "scenes.returns.points": "les {count} points q_0 … e, un tableau de forme ({count}, 2)",
+    "scenes.returns.root_off": "q_0 (ligne 0) en ({x:g}, {y:g}) : la racine doit être à "
+                               "l'origine (0, 0)",
+    "scenes.returns.bar_length": "la barre c_{i} a pour longueur {drawn:.3f}, mais "
+                                 "lengths[{i}] = {length:.3f}",
+    # ---------------------------------------------------------------- the teach panel
+    "scenes.teach.thetas": "thetas doit contenir {n} angles finis θ_0 … θ_{last}, pas {got}",
+    "scenes.teach.range": "chaque θ_i doit être dans [−π, π], pas {got}",
+    # ---------------------------------------------------------------- the watch
+    "scenes.watch.reads": "la montre indique {time}",
+    "scenes.watch.button_set": "Régler la montre",
+    # the words of the row where a time is typed, around its two boxes (hours, minutes)
+    "scenes.watch.set_row": "régler à {hours} h {minutes}",
+    "scenes.watch.no_inverse": "donnez votre clock_inverse à WatchScene pour régler la montre "
+                               "à une heure",
+    "scenes.watch.asked": "{time} : l'extrémité de l'aiguille des minutes est en "
+                          "({x:.3f}, {y:.3f}) ; clock_inverse donne θ = {theta:.3f}",
+    "scenes.watch.right": "{asked}, et la montre indique {reads}.",
+    "scenes.watch.wrong_minutes": "{asked} : l'aiguille des minutes n'est pas en "
+                                  "({x:.3f}, {y:.3f}) mais en ({cx:.3f}, {cy:.3f}), et la "
+                                  "montre indique {reads}. Vérifiez clock_inverse avec "
+                                  "check(clock_inverse).",
+    "scenes.watch.wrong_hour": "{asked} : l'aiguille des minutes est bien placée, mais la "
+                               "montre indique {reads} : f⁻¹ ne voit que la position, pas "
+                               "l'heure.",
+    "scenes.watch.wrong_hour_other": "{asked} : l'aiguille des minutes est bien placée, mais la "
+                                     "montre indique {reads} : f⁻¹ ne voit que la position, "
+                                     "pas l'heure ; θ {sign} 2π = {other:.3f} indique {time}.",
+    "scenes.watch.theta_range": "θ doit être dans [−2π, 2π[, pas {got}",
+    "scenes.watch.time_range": "une heure va de 1 à 12 heures et de 0 à 59 minutes, pas "
+                               "{hours}h{minutes}",
+    # ---------------------------------------------------------------- the race
+    "scenes.race.ccd": "CCD (le vôtre)",
+    "scenes.race.dls": "moindres carrés amortis",
+    "scenes.race.line": "{name} : {distance:.3f}",
+    "scenes.race.line_reached": "{name} : {distance:.3f} (cible atteinte en {frames})",
+    "scenes.race.frames_one": "{count} image",
+    "scenes.race.frames_many": "{count} images",
+    # ---------------------------------------------------------------- the joint limits
+    "scenes.limits.outside": "{function} a laissé θ_{joint} = {theta:.3g} sortir de ses butées "
+                             "[{lower:.3g}, {upper:.3g}]. La scène montre la chaîne telle "
+                             "qu'elle était avant cette image.",
+    "scenes.limits.bad": "les butées doivent être n = {n} angles chacune, avec -π < lower[i] ≤ "
+                         "upper[i] < π (en radians), pas lower {lower}, upper {upper}",
+    "scenes.limits.not_zero": "la chaîne part droite (chaque θ_i = 0) : les butées doivent "
+                              "permettre 0, pas lower {lower}, upper {upper}",
 }

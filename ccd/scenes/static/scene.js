@@ -1,7 +1,10 @@
 // The one canvas component of the course's live scenes (ccd.scenes).
-// One entry of MODES per drawing mode: its backdrop (drawn once, cached), its frame
-// drawing and its hint. The colours are the course's palette, sent by the kernel in
-// config.colours (ccd.palette.scene_colours): this file holds none of its own.
+// One entry of MODES per drawing mode: its backdrop (drawn once, cached) and its frame
+// drawing. The colours are the course's palette, sent by the kernel in config.colours
+// (ccd.palette.scene_colours), and every word the scene writes comes from the kernel too,
+// in the notebook's language: the hint lines in config.texts (ccd.scenes.base.scene_texts),
+// the readouts, the banner and the race's rows in each frame. This file holds no colour
+// and no sentence of its own.
 // Frames arrive as custom messages and are drawn at the next animation frame, at most
 // once per frame, the latest winning. Keys go back numbered; each frame says which
 // key it answers (data-keys). Each view beats every second so the kernel knows it
@@ -390,10 +393,13 @@ function drawChainIn(pen, screen, colour) {
   disc(ctx, screen[n][0], screen[n][1], 7, colour, c.text, 1.5);
 }
 
-// One row per solver: its colour, its name, |p_e p_t| and the frames it took to reach t.
+// One row per solver: its colour, then its text (its name, |p_e p_t| and the frames it
+// took to reach t, written by the kernel).
 function drawRacers(pen, racers) {
   const { ctx, c } = pen;
-  const row = 22, x = 12, y = 12, width = 300;
+  ctx.font = `13px ${FONT}`;
+  const longest = Math.max(0, ...racers.map((racer) => ctx.measureText(String(racer.text || "")).width));
+  const row = 22, x = 12, y = 12, width = Math.max(300, Math.ceil(longest) + 54);
   faint(ctx, 0.85, () => { ctx.fillStyle = c.paper; ctx.fillRect(x, y, width, row * racers.length + 8); });
   ctx.lineWidth = 1;
   ctx.strokeStyle = c.grid;
@@ -401,13 +407,11 @@ function drawRacers(pen, racers) {
   racers.forEach((racer, k) => {
     const cy = y + 4 + row * k + row / 2;
     segment(ctx, [x + 10, cy], [x + 34, cy], c[racer.colour], 6);
-    const n = racer.frames;
-    const frames = n === null || n === undefined ? "…" : `${n} frame${n === 1 ? "" : "s"}`;
     ctx.fillStyle = c.text;
     ctx.font = `13px ${FONT}`;
     ctx.textAlign = "left";
     ctx.textBaseline = "middle";
-    ctx.fillText(`${racer.name}  ${Number(racer.distance).toFixed(3)}  ${frames}`, x + 42, cy);
+    ctx.fillText(String(racer.text || ""), x + 42, cy);
   });
 }
 
@@ -453,29 +457,12 @@ function drawLimits(pen, frame) {
 
 // ---------------------------------------------------------------- the modes
 const MODES = {
-  chain2d: {
-    backdrop: planeBackdrop, draw: drawPlane, orbits: false,
-    hint: "← ↑ → ↓ move the target · click outside the scene to give the keys back",
-    unfocused: "click the scene to move the target with ← ↑ → ↓ (until then, they move JupyterLab's cells)",
-  },
-  teach: { backdrop: planeBackdrop, draw: drawPlane, orbits: false, hint: "move the sliders θ_i" },
-  chain3d: {
-    backdrop: groundBackdrop, draw: drawSpace, orbits: true,
-    hint: "← ↑ → ↓ move the target, V / B along Oz · drag to orbit · click outside to give the keys back",
-    unfocused: "click the scene to move the target with ← ↑ → ↓, V / B (until then, they move JupyterLab's cells) · drag to orbit",
-  },
-  watch: {
-    backdrop: watchBackdrop, draw: drawWatch, orbits: false,
-    hint: "move θ with the slider, or set the watch to a time",
-  },
-  race: {
-    backdrop: planeBackdrop, draw: drawRace, orbits: false,
-    hint: "click the scene, then use ← ↑ → ↓ to move the target: three solvers chase it",
-  },
-  limits: {
-    backdrop: planeBackdrop, draw: drawLimits, orbits: false,
-    hint: "click the scene, then use ← ↑ → ↓ to move the target · arcs: the joints' limits",
-  },
+  chain2d: { backdrop: planeBackdrop, draw: drawPlane, orbits: false },
+  teach: { backdrop: planeBackdrop, draw: drawPlane, orbits: false },
+  chain3d: { backdrop: groundBackdrop, draw: drawSpace, orbits: true },
+  watch: { backdrop: watchBackdrop, draw: drawWatch, orbits: false },
+  race: { backdrop: planeBackdrop, draw: drawRace, orbits: false },
+  limits: { backdrop: planeBackdrop, draw: drawLimits, orbits: false },
 };
 
 // ---------------------------------------------------------------- the view
@@ -620,7 +607,7 @@ function bannerWriter(banner) {
   };
 }
 
-function elements(el, mode, kind) {
+function elements(el, kind) {
   const root = makeElement("div", "ccd-scene", el);
   root.setAttribute("data-lm-suppress-shortcuts", "true");
   root.setAttribute("data-p-suppress-shortcuts", "true");
@@ -634,16 +621,20 @@ function elements(el, mode, kind) {
 }
 
 // The hint says whether the keys reach the scene: without the focus, the arrow keys move
-// JupyterLab's cell selection, and the scene says so (the modes without keys never change).
-function focusHint(canvas, hint, mode, signal) {
+// JupyterLab's cell selection, and the scene says so (the scenes without keys send no
+// `unfocused` line: their hint never changes). The kernel sends both lines in config.texts.
+function focusHint(model, canvas, hint, signal) {
   const show = () => {
+    const texts = (model.get("config") || {}).texts || {};
     const focused = document.activeElement === canvas;
-    hint.textContent = focused || !mode.unfocused ? mode.hint : mode.unfocused;
-    hint.classList.toggle("ccd-unfocused", !focused && Boolean(mode.unfocused));
+    const text = (focused || !texts.unfocused ? texts.hint : texts.unfocused) || "";
+    if (hint.textContent !== text) hint.textContent = text;
+    hint.classList.toggle("ccd-unfocused", !focused && Boolean(texts.unfocused));
   };
   canvas.addEventListener("focus", show, { signal });
   canvas.addEventListener("blur", show, { signal });
   show();
+  return show;
 }
 
 // Draws the latest frame at the next animation frame, at most once per frame.
@@ -671,7 +662,7 @@ function drawer(model, mode, dom, view, signal) {
 function render({ model, el }) {
   const kind = model.get("kind");
   const mode = MODES[kind] || MODES.chain2d;
-  const dom = elements(el, mode, kind);
+  const dom = elements(el, kind);
   const id = Math.random().toString(36).slice(2);
   const send = (content) => { try { model.send({ ...content, id }); } catch (e) { /* closed */ } };
   const stop = new AbortController();
@@ -680,19 +671,20 @@ function render({ model, el }) {
   const onMessage = (msg) => { if (msg && msg.type === "frame" && msg.frame) scene.show(msg.frame); };
   const onFirstFrame = () => scene.show(model.get("first_frame"));
   keyboard(dom.canvas, send, stop.signal);
-  focusHint(dom.canvas, dom.hint, mode, stop.signal);
+  const showHint = focusHint(model, dom.canvas, dom.hint, stop.signal);
+  const onConfig = () => { showHint(); scene.schedule(); };
   pointer(dom.canvas, mode, view, scene.schedule, stop.signal);
   heartbeat(send, stop.signal);
   model.on("msg:custom", onMessage);
   model.on("change:first_frame", onFirstFrame);
-  model.on("change:config", scene.schedule);
+  model.on("change:config", onConfig);
   scene.schedule();
   send({ type: "view", open: true });
   return () => {
     stop.abort();
     model.off("msg:custom", onMessage);
     model.off("change:first_frame", onFirstFrame);
-    model.off("change:config", scene.schedule);
+    model.off("change:config", onConfig);
     send({ type: "view", open: false });
   };
 }
