@@ -1,9 +1,13 @@
 import json
 
 import numpy as np
+import pytest
 
 from ccd.chain import Chain
-from ccd.student import call_student, functions_from, try_it
+from ccd.messages import speaking
+from ccd.offline import RUN_ALL_MENU, notice_html, notice_text
+from ccd.sandbox import StudentError
+from ccd.student import call_student, error_summary, functions_from, try_it
 
 
 def broken_step(chain, target, joint):
@@ -92,3 +96,76 @@ def test_an_error_in_a_function_from_another_notebook_shows_that_notebooks_line(
     write_notebook(notebook, ["def step(x):\n    y = 2 * x\n    return y / 0"])
     error = call_student(functions_from(str(notebook), "step")["step"], 1).error
     assert error.line == "return y / 0" and error.line_number == 3
+
+
+# ------------------------------------------------------------------ the summary, in French
+ERRORS = [
+    StudentError("f", "not_implemented", "NotImplementedError"),
+    StudentError("f", "too_slow", "TimeLimit"),
+    StudentError("f", "too_slow", "TimeLimit", 3),
+    StudentError("f", "too_slow", "TimeLimit", 3, "while True:"),
+    StudentError("f", "raised", "ZeroDivisionError: division by zero", 2, "return 1 / 0"),
+    StudentError("f", "exit", "SystemExit: 1"),
+]
+
+
+@pytest.mark.parametrize("error", ERRORS, ids=lambda e: f"{e.code}-{e.line_number}")
+def test_the_summary_in_english_is_the_sandboxs(error):
+    assert error_summary(error) == error.summary
+
+
+@pytest.mark.parametrize("error, said", list(zip(ERRORS, [
+    "f n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la cellule, puis "
+    "réessayez.",
+    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin ?)",
+    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin ?) à la ligne 3",
+    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin ?) à la ligne 3 : "
+    "while True:",
+    "f a levé l'exception ZeroDivisionError: division by zero à la ligne 2 : return 1 / 0",
+    "f a levé l'exception SystemExit: 1",
+], strict=True)), ids=lambda e: getattr(e, "code", ""))
+def test_the_summary_in_french(error, said, french, english_left):
+    assert error_summary(error) == said and english_left(said) == []
+
+
+def test_try_it_speaks_french(french, english_left):
+    status = try_it(unwritten_inner, 1)
+    assert status.calm and status.text == (
+        "✎ unwritten_inner n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la "
+        "cellule, puis réessayez.")
+    raised = try_it(lambda: 1 / 0)
+    assert not raised.calm and raised.text.startswith(
+        "✘ <lambda> a levé l'exception ZeroDivisionError: division by zero à la ligne ")
+    assert english_left(status.text) == english_left(raised.text) == []
+
+
+def test_functions_from_speaks_french(tmp_path, french, english_left):
+    missing = functions_from(str(tmp_path / "03_ccd_2d.ipynb"), "ccd_step_2d")["ccd_step_2d"]
+    text = try_it(missing).text
+    assert text == ("✘ ccd_step_2d a levé l'exception LookupError: 03_ccd_2d.ipynb est "
+                    "introuvable à côté de ce notebook : enregistrez-le dans ce dossier, puis "
+                    "exécutez de nouveau cette cellule.")
+    notebook = tmp_path / "other.ipynb"
+    write_notebook(notebook, ["x = 1", "def ccd_step_2d(chain, target, joint):\n    return ("])
+    broken = try_it(functions_from(str(notebook), "ccd_step_2d")["ccd_step_2d"]).text
+    assert "LookupError: other.ipynb, cellule 2 n'a pas pu s'exécuter : " in broken
+    assert english_left(text) == []
+
+
+def test_a_stand_in_says_what_is_missing_in_the_language_it_is_called_in(tmp_path):
+    notebook = tmp_path / "other.ipynb"
+    write_notebook(notebook, ["x = 1"])
+    step = functions_from(str(notebook), "ccd_step_2d")["ccd_step_2d"]  # made in English
+    with speaking("fr"):
+        error = call_student(step).error
+    assert error.exception == ("NotImplementedError: ccd_step_2d n'est pas encore écrite dans "
+                               "other.ipynb : écrivez-la là-bas, enregistrez ce notebook, puis "
+                               "exécutez de nouveau cette cellule.")
+
+
+def test_the_offline_notice_speaks_french(french, english_left):
+    assert notice_text("La montre en direct") == (
+        "[La montre en direct : exécutez le notebook (Run → Run All Cells) pour l'essayer.]")
+    assert "▶ La montre en direct : exécutez le notebook (<i>Run → Run All Cells</i>)" in (
+        notice_html("La montre en direct"))
+    assert english_left(notice_text("La montre").replace(RUN_ALL_MENU, "")) == []
