@@ -203,7 +203,7 @@ def test_the_literal_finder_finds_a_sentence():
 @pytest.mark.parametrize("step, says", [
     (unwritten, "unwritten n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la "
                 "cellule, puis réessayez."),
-    (raises, "raises a levé l'exception ZeroDivisionError: division by zero à la ligne "),
+    (raises, "raises a levé ZeroDivisionError: division by zero à la ligne "),
     (loops, "loops a dépassé son temps limite et a été arrêtée (une boucle sans fin ?) à la "
             "ligne "),
     (breaks_the_root, "breaks_the_root a cassé la chaîne : la racine q_0 vaut NaN ou l'infini. "
@@ -305,7 +305,7 @@ def test_the_watch_says_a_wrong_minute_hand_in_french(french, english_left):
 @pytest.mark.parametrize("forward, says", [
     (lambda theta: None, "<lambda> doit renvoyer le point (x, y), un tableau de 2 nombres ; "
                          "elle a renvoyé "),
-    (lambda theta: 1 / 0, "<lambda> a levé l'exception ZeroDivisionError: division by zero à "
+    (lambda theta: 1 / 0, "<lambda> a levé ZeroDivisionError: division by zero à "
                           "la ligne "),
     (lambda theta: loops(None, None, None), "<lambda> a dépassé son temps limite"),
 ])

@@ -121,8 +121,8 @@ def test_the_summary_in_english_is_the_sandboxs(error):
     "f a dépassé son temps limite et a été arrêtée (une boucle sans fin ?) à la ligne 3",
     "f a dépassé son temps limite et a été arrêtée (une boucle sans fin ?) à la ligne 3 : "
     "while True:",
-    "f a levé l'exception ZeroDivisionError: division by zero à la ligne 2 : return 1 / 0",
-    "f a levé l'exception SystemExit: 1",
+    "f a levé ZeroDivisionError: division by zero à la ligne 2 : return 1 / 0",
+    "f a levé SystemExit: 1",
 ], strict=True)), ids=lambda e: getattr(e, "code", ""))
 def test_the_summary_in_french(error, said, french, english_left):
     assert error_summary(error) == said and english_left(said) == []
@@ -135,14 +135,14 @@ def test_try_it_speaks_french(french, english_left):
         "cellule, puis réessayez.")
     raised = try_it(lambda: 1 / 0)
     assert not raised.calm and raised.text.startswith(
-        "✘ <lambda> a levé l'exception ZeroDivisionError: division by zero à la ligne ")
+        "✘ <lambda> a levé ZeroDivisionError: division by zero à la ligne ")
     assert english_left(status.text) == english_left(raised.text) == []
 
 
 def test_functions_from_speaks_french(tmp_path, french, english_left):
     missing = functions_from(str(tmp_path / "03_ccd_2d.ipynb"), "ccd_step_2d")["ccd_step_2d"]
     text = try_it(missing).text
-    assert text == ("✘ ccd_step_2d a levé l'exception LookupError: 03_ccd_2d.ipynb est "
+    assert text == ("✘ ccd_step_2d a levé LookupError: 03_ccd_2d.ipynb est "
                     "introuvable à côté de ce notebook : enregistrez-le dans ce dossier, puis "
                     "exécutez de nouveau cette cellule.")
     notebook = tmp_path / "other.ipynb"

@@ -6,7 +6,7 @@ MESSAGES = {
                                      "cellule, exécutez la cellule, puis réessayez.",
     "student.error.too_slow": "{function} a dépassé son temps limite et a été arrêtée (une "
                               "boucle sans fin ?)",
-    "student.error.raised": "{function} a levé l'exception {exception}",
+    "student.error.raised": "{function} a levé {exception}",
     "student.error.at_line": "{sentence} à la ligne {number}",
     "student.error.at_line_text": "{sentence} à la ligne {number} : {line}",
     # ---------------------------------------------------------------- functions_from
