@@ -28,7 +28,7 @@ _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 
 def error_summary(error: StudentError) -> str:
     """One sentence saying what went wrong, for a status line or a banner, in the
-    notebook's language (in English, :attr:`StudentError.summary`).
+    notebook's language (:attr:`StudentError.summary`, the one wording of it).
 
     Examples
     --------
@@ -40,17 +40,7 @@ def error_summary(error: StudentError) -> str:
     "clock_forward n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la \
 cellule, puis réessayez."
     """
-    if error.not_implemented:
-        return say("student.error.not_implemented", function=error.function)
-    sentence = (say("student.error.too_slow", function=error.function)
-                if error.code == "too_slow" else
-                say("student.error.raised", function=error.function, exception=error.exception))
-    if not error.line_number:
-        return sentence
-    if not error.line:
-        return say("student.error.at_line", sentence=sentence, number=error.line_number)
-    return say("student.error.at_line_text", sentence=sentence, number=error.line_number,
-               line=error.line)
+    return error.summary
 
 
 @dataclass(frozen=True)

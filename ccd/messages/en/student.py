@@ -2,13 +2,6 @@
 
 MESSAGES = {
     # ---------------------------------------------------------------- what went wrong
-    "student.error.not_implemented": "{function} is not implemented yet: write it in its "
-                                     "cell, run the cell, then try again.",
-    "student.error.too_slow": "{function} ran longer than its time limit and was stopped "
-                              "(an endless loop?)",
-    "student.error.raised": "{function} raised {exception}",
-    "student.error.at_line": "{sentence} at line {number}",
-    "student.error.at_line_text": "{sentence} at line {number}: {line}",
     # ---------------------------------------------------------------- functions_from
     "student.functions_from.not_found": "{notebook} was not found next to this notebook: save "
                                         "that notebook in this folder, then run this cell "

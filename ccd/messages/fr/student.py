@@ -2,13 +2,6 @@
 
 MESSAGES = {
     # ---------------------------------------------------------------- what went wrong
-    "student.error.not_implemented": "{function} n'est pas encore écrite : écrivez-la dans sa "
-                                     "cellule, exécutez la cellule, puis réessayez.",
-    "student.error.too_slow": "{function} a dépassé son temps limite et a été arrêtée (une "
-                              "boucle sans fin ?)",
-    "student.error.raised": "{function} a levé {exception}",
-    "student.error.at_line": "{sentence} à la ligne {number}",
-    "student.error.at_line_text": "{sentence} à la ligne {number} : {line}",
     # ---------------------------------------------------------------- functions_from
     "student.functions_from.not_found": "{notebook} est introuvable à côté de ce notebook : "
                                         "enregistrez-le dans ce dossier, puis exécutez de "
