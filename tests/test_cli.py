@@ -50,8 +50,9 @@ def test_build_only_writes_the_matching_notebooks(capsys, tmp_path):
     status, out, err = run(capsys, "build", "--no-execute", "--only", "02_",
                            "--root", str(tmp_path))
     assert status == 0 and err == ""
-    assert sorted(Path(line.removeprefix("wrote ")).parent.name
-                  for line in out.splitlines()) == ["exercises", "solutions"]
+    assert sorted(str(Path(line.removeprefix("wrote ")).relative_to(tmp_path).parent)
+                  for line in out.splitlines()) == ["exercises", "exercises/fr", "solutions",
+                                                    "solutions/fr"]
 
 
 def test_build_of_a_source_with_an_open_solution_region_is_a_one_line_error(capsys, tmp_path):

@@ -6,6 +6,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import nbformat
 import pytest
 
 import ccd
@@ -96,16 +97,21 @@ def test_handout_holds_notebooks_package_readme_and_install_file(handout):
     assert handout.archive.exists()
 
 
+def chosen_language(notebook: Path) -> str:
+    """The language the notebook's first code cell chooses."""
+    cells = nbformat.read(notebook, as_version=4).cells
+    first = next(cell.source for cell in cells if cell.cell_type == "code")
+    return re.search(r'use_language\("(\w+)"\)', first).group(1)
+
+
 def language_of(handout) -> str:
-    first = (handout.folder / "notebooks" / "01_clock_hand.ipynb").read_text(encoding="utf-8")
-    return "fr" if 'use_language(\\"fr\\")' in first else "en"
+    return chosen_language(handout.folder / "notebooks" / "01_clock_hand.ipynb")
 
 
 def test_the_handout_is_in_one_language_readme_included(handout):
     readme = (handout.folder / "README.md").read_text(encoding="utf-8")
     for name in (f"notebooks/{s.stem}.ipynb" for s in sources(ROOT)):
-        text = (handout.folder / name).read_text(encoding="utf-8")
-        assert ('use_language(\\"fr\\")' in text) == (language_of(handout) == "fr"), name
+        assert chosen_language(handout.folder / name) == language_of(handout), name
     if language_of(handout) == "fr":
         assert "# VOTRE CODE ICI" in readme and "Les notebooks" in readme
     else:

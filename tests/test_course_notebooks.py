@@ -77,7 +77,7 @@ def test_solutions_are_tagged_for_nbval_and_exercises_are_not():
     for path, generated in generated_notebooks(ROOT, SOURCES[1]).items():
         code = [cell for cell in generated.cells if cell.cell_type == "code"]
         tagged = [NBVAL_CHECK in cell.metadata.get("tags", []) for cell in code]
-        assert tagged == [path.parent.name == "solutions"] * len(code)
+        assert tagged == [path.relative_to(ROOT).parts[0] == "solutions"] * len(code)
 
 
 def test_nbval_lax_compares_the_outputs_of_a_reference_notebook_only(tmp_path):

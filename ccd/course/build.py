@@ -28,6 +28,11 @@ CELL_TIMEOUT = 300
 NBVAL_CHECK = "nbval-check-output"
 
 
+class Departure(CourseError):
+    """An edition's source missing, or departing from its English source (``build --check``
+    lists it with the stale notebooks; a build stops on it)."""
+
+
 @dataclass
 class BuildReport:
     """What a build did, or, with ``check=True``, what it found out of date."""
@@ -65,7 +70,7 @@ def build(root: Path, check: bool = False, execute: bool = True,
     for source in chosen_sources(root, only):
         try:
             made = generated_notebooks(root, source)
-        except CourseError as problem:  # a French source departing from its English one
+        except Departure as problem:  # a French source departing from its English one
             if not check:
                 raise
             report.stale.append(str(problem))
@@ -106,12 +111,12 @@ def translation(root: Path, source: Path, english: nbformat.NotebookNode,
     """The source of `source` in `language`, once it is known to match the English one."""
     path = edition(root / SOURCES, language) / source.name
     if not path.exists():
-        raise CourseError(f"{path.relative_to(root)} is missing: every notebook of "
+        raise Departure(f"{path.relative_to(root)} is missing: every notebook of "
                           f"{SOURCES}/ has its edition in {language}")
     translated = read_source(path)
     problems = differences(english, translated, language)
     if problems:
-        raise CourseError(f"{path.relative_to(root)} departs from {source.relative_to(root)}: "
+        raise Departure(f"{path.relative_to(root)} departs from {source.relative_to(root)}: "
                           + "; ".join(problems[:3]))
     return translated
 
