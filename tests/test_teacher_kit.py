@@ -317,7 +317,7 @@ def test_feedback_shows_the_checks_report_and_the_headline(kit, graded, language
 
 
 FIX_FIRST = {"en": ("Your ccd_step_2d is right", "Fix compute_angle_2d first"),
-             "fr": ("Votre ccd_step_2d est juste", "Corrigez d'abord compute_angle_2d")}
+             "fr": ("Votre fonction ccd_step_2d est juste", "Corrigez d'abord compute_angle_2d")}
 
 
 def test_feedback_of_a_right_step_says_which_helper_to_fix_first(kit, graded, language):

@@ -31,6 +31,12 @@ from importlib import import_module
 
 LANGUAGES = ("en", "fr")
 """The languages the course speaks: English (the default) and French."""
+SECTIONS = ("checks", "values", "scenes", "student", "figures", "model", "course")
+"""The modules of a catalogue, one per part of the package: ``checks`` (reports, hints,
+case labels), ``values`` (reading what a function returned), ``scenes`` (banners,
+readouts, buttons, hints), ``student`` (try_it, functions_from, the replay, the offline
+notice), ``figures`` (titles, labels, legends), ``model`` (the errors of the chain and the
+geometry), ``course`` (the teacher kit)."""
 DEFAULT = "en"
 
 
@@ -82,7 +88,7 @@ def catalogue(code: str) -> Mapping[str, str]:
     """Every message of the language `code`, by key."""
     if code not in LANGUAGES:
         raise ValueError(f"no catalogue for {code!r}: the course speaks {', '.join(LANGUAGES)}")
-    return import_module(f"{__name__}.{code}").MESSAGES
+    return merged(*(import_module(f"{__name__}.{code}.{section}") for section in SECTIONS))
 
 
 def say(key: str, /, **fields: object) -> str:

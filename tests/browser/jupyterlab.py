@@ -608,11 +608,20 @@ def scene_cell(page: Any, scene: Any) -> Any:
     return page.locator(".jp-Cell").filter(has=scene).last
 
 
-def ensure_playing(page: Any, scene: Any, timeout: float = 10.0) -> None:
+def label(key: str, language: str = "en", **fields: Any) -> str:
+    """A label the scene shows, in `language`, from the course's catalogue."""
+    from ccd.messages import say, speaking
+
+    with speaking(language):
+        return say(key, **fields)
+
+
+def ensure_playing(page: Any, scene: Any, timeout: float = 10.0, language: str = "en") -> None:
     """Click the Play button of the scene's cell if the scene is not playing."""
     if scene_state(scene).playing:
         return
-    scene_cell(page, scene).locator("button", has_text="Play").first.click()
+    play = label("scenes.chain.play_pause", language).split(" / ")[0]
+    scene_cell(page, scene).locator("button", has_text=play).first.click()
     wait_until(lambda: scene_state(scene).playing, timeout, "the scene to play")
 
 

@@ -37,7 +37,7 @@ def test_the_french_notebook_03_runs_and_its_scene_speaks_french(
         page: Any, console_log: lab.ConsoleLog, open_in_lab: Callable[..., str],
         english_left: Callable[[str], list[str]]) -> None:
     open_in_lab(FRENCH_SOLUTIONS / "03_ccd_2d.ipynb", "solutions/fr/03_ccd_2d.ipynb")
-    drive_chain_scene(page, console_log, "chain2d", "fr-03_ccd_2d-scene")
+    drive_chain_scene(page, console_log, "chain2d", "fr-03_ccd_2d-scene", "fr")
     cell = lab.scene_cell(page, lab.scene_locator(page, "chain2d"))
     scene_text = cell.inner_text()
     for words in ("Pause", "Une image", "Réinitialiser", "cible x", "cible y"):

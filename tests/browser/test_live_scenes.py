@@ -80,11 +80,17 @@ def reachable_goal(effector: list[float]) -> list[float]:
     return [round(0.9 * value, 2) for value in turned]
 
 
-def sliders_show_target(page: Any, scene: Any) -> bool:
+def target_slider(axis: str, language: str) -> str:
+    """The description of the slider of the target's `axis` ("target x", "cible x")."""
+    return lab.label("scenes.chain.slider_target", language, axis=axis)
+
+
+def sliders_show_target(page: Any, scene: Any, language: str = "en") -> bool:
     """True when every "target x/y/z" slider's readout shows the scene's target."""
     target = lab.scene_state(scene).target or []
     for axis, value in zip("xyz", target, strict=False):
-        readout = lab.slider(page, scene, f"target {axis}").locator(".widget-readout")
+        readout = lab.slider(page, scene, target_slider(axis, language)).locator(
+            ".widget-readout")
         try:
             shown = float(readout.inner_text(timeout=2000))
         except ValueError:
@@ -94,16 +100,17 @@ def sliders_show_target(page: Any, scene: Any) -> bool:
     return True
 
 
-def set_target_with_sliders(page: Any, scene: Any, goal: list[float]) -> None:
+def set_target_with_sliders(page: Any, scene: Any, goal: list[float],
+                            language: str = "en") -> None:
     """Type ``goal`` into the "target x/y/z" sliders' readouts; check the scene took it.
 
     The sliders catch up with the keys' target once the keys are still: wait for that
     first, as a student would see them settle, so that typing does not race it.
     """
-    lab.wait_until(lambda: sliders_show_target(page, scene), KEY_TIMEOUT,
+    lab.wait_until(lambda: sliders_show_target(page, scene, language), KEY_TIMEOUT,
                    "the sliders to catch up with the keys")
     for axis, value in zip("xyz", goal, strict=False):
-        lab.set_slider(page, scene, f"target {axis}", value)
+        lab.set_slider(page, scene, target_slider(axis, language), value)
 
     def taken() -> bool:
         target = lab.scene_state(scene).target
@@ -127,11 +134,12 @@ def run_notebook(page: Any) -> None:
     assert result.unexecuted == []
 
 
-def drive_chain_scene(page: Any, console_log: lab.ConsoleLog, kind: str, shot: str) -> None:
+def drive_chain_scene(page: Any, console_log: lab.ConsoleLog, kind: str, shot: str,
+                      language: str = "en") -> None:
     """Play the scene, move the target with keys then sliders; the chain must follow."""
     run_notebook(page)
     scene = lab.scene_locator(page, kind)
-    lab.ensure_playing(page, scene)
+    lab.ensure_playing(page, scene, language=language)
     start = lab.scene_state(scene)
     canvas = scene.locator("canvas").first
     canvas.click()
@@ -141,7 +149,7 @@ def drive_chain_scene(page: Any, console_log: lab.ConsoleLog, kind: str, shot: s
         check_depth_keys(scene, canvas)
     assert active_cell_index(page) == cell, "arrow keys on the canvas moved the notebook"
     goal = reachable_goal(start.effector)
-    set_target_with_sliders(page, scene, goal)
+    set_target_with_sliders(page, scene, goal, language)
     end = lab.wait_converged(scene, goal, EPSILON)
     assert end.frame > start.frame, f"no frame played: {start.frame} -> {end.frame}"
     assert_no_errors(page, scene, console_log)
