@@ -309,11 +309,12 @@ def test_autograde_has_no_warning_about_scores_that_are_not_numbers(graded):
 
 
 def test_feedback_shows_the_checks_report_and_the_headline(kit, graded, language):
-    with speaking(language):
+    with speaking(language):  # the report's words, as the student's notebook said them
         report = check(wrong_function(ANGLE_SIGN_REVERSED, "compute_angle_2d"))
-    page = feedback_page(kit, "angle_sign", NOTEBOOK_03)
-    assert html.escape(report.main_hint.message) in page
-    assert page.count(html.escape(report.headline)) >= 2  # the report and the assertion
+        hint, headline = report.main_hint.message, report.headline
+    page = html.unescape(feedback_page(kit, "angle_sign", NOTEBOOK_03))
+    assert hint in page
+    assert page.count(headline) >= 2  # the report and the assertion
 
 
 FIX_FIRST = {"en": ("Your ccd_step_2d is right", "Fix compute_angle_2d first"),

@@ -42,6 +42,8 @@ def test_the_french_notebook_03_runs_and_its_scene_speaks_french(
     scene_text = cell.inner_text()
     for words in ("Pause", "Une image", "Réinitialiser", "cible x", "cible y"):
         assert words in scene_text, f"{words!r} not in the scene: {scene_text!r}"
+    report = page.locator(".jp-OutputArea-output", has_text="a réussi les").first
+    lab.save_screenshot(lab.centre_in_view(report).page, "fr-03_ccd_2d-check")
     text = shown_text(page)
     assert "a réussi les" in text  # the checks' headlines
     assert english_left(text) == [], text[:2000]
