@@ -5,7 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+from wrong_answers import angle_np_sign
 
+from ccd import check
 from ccd.checks.angles import _angle_judge, _rotation_judge
 from ccd.checks.report import Case
 from ccd.student import functions_from
@@ -50,15 +52,6 @@ def test_the_solution_never_returns_nan_for_tiny_parallel_vectors():
 
 
 def test_np_sign_copied_from_notebook_01_is_linked_back_to_sgn_of_zero():
-    from ccd import check
-
-    def compute_angle_2d(a, b):
-        na, nb = np.linalg.norm(a), np.linalg.norm(b)
-        if na == 0 or nb == 0:
-            return 0.0
-        cosine = np.clip(a @ b / (na * nb), -1, 1)
-        return float(np.arccos(cosine) * np.sign(a[0] * b[1] - a[1] * b[0]))
-
-    report = check(compute_angle_2d)
+    report = check(angle_np_sign)
     assert report.hint_codes == ("sign_of_zero",)
     assert "sgn(0) = 1" in report.main_hint.message

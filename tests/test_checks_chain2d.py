@@ -1,69 +1,48 @@
 """ccd.check on the 2D chain: forward kinematics, compute_angle_2d, ccd_step_2d."""
 
-import math
-
-import numpy as np
 import pytest
+from wrong_answers import (
+    angle_atan2,
+    angle_degrees,
+    angle_nan_for_zero,
+    angle_nonzero_for_zero,
+    angle_not_clipped,
+    angle_not_normalised,
+    angle_reversed,
+    angle_right,
+    angle_two_pi,
+    angle_unsigned,
+    fk_effector_only,
+    fk_lengths_ignored,
+    fk_list_of_points,
+    fk_missing_root,
+    fk_not_accumulated,
+    fk_right,
+    fk_shifted_root,
+    fk_swapped,
+    fk_transposed,
+    step_endless,
+    step_epsilon,
+    step_from_root,
+    step_ignores_joint,
+    step_iterative,
+    step_nan_angle,
+    step_past_root,
+    step_positions,
+    step_recursive,
+    step_seed_slip,
+    step_single,
+    step_skips_zero_turns,
+    step_stale_effector,
+    step_twice,
+    step_unsigned_angle,
+    step_wrong_sign,
+)
 
 import ccd
 
 
-def named(name):
-    def rename(function):
-        function.__name__ = name
-        return function
-    return rename
-
-
 # ------------------------------------------------------------------ forward_kinematics_2d
-@named("forward_kinematics_2d")
-def fk_right(lengths, thetas):
-    angles = np.cumsum(thetas)
-    bars = np.stack([np.cos(angles), np.sin(angles)], axis=1) * np.asarray(lengths)[:, None]
-    return np.vstack([np.zeros((1, 2)), np.cumsum(bars, axis=0)])
-
-
-@named("forward_kinematics_2d")
-def fk_not_accumulated(lengths, thetas):
-    bars = np.stack([np.cos(thetas), np.sin(thetas)], axis=1) * np.asarray(lengths)[:, None]
-    return np.vstack([np.zeros((1, 2)), np.cumsum(bars, axis=0)])
-
-
-@named("forward_kinematics_2d")
-def fk_missing_root(lengths, thetas):
-    return fk_right(lengths, thetas)[1:]
-
-
-@named("forward_kinematics_2d")
-def fk_lengths_ignored(lengths, thetas):
-    return fk_right(np.ones(len(lengths)), thetas)
-
-
-@named("forward_kinematics_2d")
-def fk_transposed(lengths, thetas):
-    return fk_right(lengths, thetas).T
-
-
-@named("forward_kinematics_2d")
-def fk_effector_only(lengths, thetas):
-    return fk_right(lengths, thetas)[-1]
-
-
-@named("forward_kinematics_2d")
-def fk_swapped(lengths, thetas):
-    return fk_right(lengths, thetas)[:, ::-1]
-
-
-@named("forward_kinematics_2d")
-def fk_shifted_root(lengths, thetas):
-    return fk_right(lengths, thetas) + 1.0
-
-
-@named("forward_kinematics_2d")
-def fk_list_of_points(lengths, thetas):
-    return [tuple(p) for p in fk_right(lengths, thetas)]
-
-
 def test_right_forward_kinematics_passes():
     assert ccd.check(fk_right).passed
 
@@ -89,74 +68,6 @@ def test_expected_points_are_shown():
 
 
 # ------------------------------------------------------------------ compute_angle_2d
-@named("compute_angle_2d")
-def angle_right(a, b):
-    na, nb = np.linalg.norm(a), np.linalg.norm(b)
-    if na == 0 or nb == 0:
-        return 0.0
-    cos = np.clip(np.dot(a, b) / (na * nb), -1.0, 1.0)
-    side = a[0] * b[1] - a[1] * b[0]
-    return float(np.arccos(cos) if side >= 0 else -np.arccos(cos))
-
-
-@named("compute_angle_2d")
-def angle_atan2(a, b):
-    if not np.any(a) or not np.any(b):
-        return 0.0
-    return math.atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1])
-
-
-@named("compute_angle_2d")
-def angle_unsigned(a, b):
-    return abs(angle_right(a, b))
-
-
-@named("compute_angle_2d")
-def angle_reversed(a, b):
-    return angle_right(b, a)
-
-
-@named("compute_angle_2d")
-def angle_two_pi(a, b):
-    return angle_right(a, b) % (2 * np.pi)
-
-
-@named("compute_angle_2d")
-def angle_degrees(a, b):
-    return np.degrees(angle_right(a, b))
-
-
-@named("compute_angle_2d")
-def angle_nan_for_zero(a, b):
-    cos = np.clip(np.dot(a, b) / (np.linalg.norm(a) * np.linalg.norm(b)), -1, 1)
-    side = np.sign(a[0] * b[1] - a[1] * b[0]) or 1.0
-    return side * np.arccos(cos)
-
-
-@named("compute_angle_2d")
-def angle_not_clipped(a, b):
-    if not np.any(a) or not np.any(b):
-        return 0.0
-    cos = np.dot(a, b) / (np.linalg.norm(a) * np.linalg.norm(b))
-    side = 1.0 if a[0] * b[1] - a[1] * b[0] >= 0 else -1.0
-    return side * np.arccos(cos)
-
-
-@named("compute_angle_2d")
-def angle_not_normalised(a, b):
-    if not np.any(a) or not np.any(b):
-        return 0.0
-    side = 1.0 if a[0] * b[1] - a[1] * b[0] >= 0 else -1.0
-    return side * np.arccos(np.dot(a, b))
-
-
-@named("compute_angle_2d")
-def angle_nonzero_for_zero(a, b):
-    if not np.any(a) or not np.any(b):
-        return 1.0
-    return angle_right(a, b)
-
-
 @pytest.mark.parametrize("right", [angle_right, angle_atan2])
 def test_right_compute_angle_2d_passes(right):
     assert ccd.check(right).passed
@@ -185,118 +96,6 @@ def test_the_expected_direction_is_b_s():
 
 
 # ------------------------------------------------------------------ ccd_step_2d
-def turn_toward(chain, target, i, angle_function=angle_right, sign=1.0):
-    q = chain.joint(i)
-    chain.rotate_around(i, sign * angle_function(chain.effector - q, np.asarray(target) - q))
-
-
-@named("ccd_step_2d")
-def step_recursive(chain, target, joint):
-    turn_toward(chain, target, joint)
-    if joint > 0:
-        step_recursive(chain, target, joint - 1)
-
-
-@named("ccd_step_2d")
-def step_iterative(chain, target, joint):
-    for i in reversed(range(joint + 1)):
-        turn_toward(chain, target, i)
-    return chain.distance_to(target), "extra values are tolerated"
-
-
-@named("ccd_step_2d")
-def step_skips_zero_turns(chain, target, joint):
-    for i in range(joint, -1, -1):
-        q = chain.joint(i)
-        angle = angle_atan2(chain.effector - q, target - q)
-        if abs(angle) > 1e-12:
-            chain.rotate_around(i, angle)
-
-
-@named("ccd_step_2d")
-def step_seed_slip(chain, target, joint):
-    turn_toward(chain, target, joint)
-    if joint > 1:
-        step_seed_slip(chain, target, joint - 1)
-
-
-@named("ccd_step_2d")
-def step_single(chain, target, joint):
-    turn_toward(chain, target, joint)
-
-
-@named("ccd_step_2d")
-def step_wrong_sign(chain, target, joint):
-    for i in range(joint, -1, -1):
-        turn_toward(chain, target, i, sign=-1.0)
-
-
-@named("ccd_step_2d")
-def step_from_root(chain, target, joint):
-    for i in range(joint + 1):
-        turn_toward(chain, target, i)
-
-
-@named("ccd_step_2d")
-def step_ignores_joint(chain, target, joint):
-    for i in range(chain.n_joints - 1, -1, -1):
-        turn_toward(chain, target, i)
-
-
-@named("ccd_step_2d")
-def step_past_root(chain, target, joint):
-    turn_toward(chain, target, joint)
-    step_past_root(chain, target, joint - 1)
-
-
-@named("ccd_step_2d")
-def step_twice(chain, target, joint):
-    for i in range(joint, -1, -1):
-        turn_toward(chain, target, i)
-        turn_toward(chain, target, i)
-
-
-@named("ccd_step_2d")
-def step_positions(chain, target, joint):
-    for i in range(joint, -1, -1):
-        chain.rotate_around(i, angle_right(chain.effector, np.asarray(target)))
-
-
-@named("ccd_step_2d")
-def step_unsigned_angle(chain, target, joint):
-    for i in range(joint, -1, -1):
-        turn_toward(chain, target, i, angle_unsigned)
-
-
-@named("ccd_step_2d")
-def step_nan_angle(chain, target, joint):
-    for i in range(joint, -1, -1):
-        turn_toward(chain, target, i, angle_nan_for_zero)
-
-
-@named("ccd_step_2d")
-def step_epsilon(chain, target, joint):
-    for i in range(joint, -1, -1):
-        if chain.distance_to(target) < 0.1:
-            return
-        turn_toward(chain, target, i)
-
-
-@named("ccd_step_2d")
-def step_endless(chain, target, joint):
-    while chain.distance_to(target) > 1e-9:
-        for i in range(joint, -1, -1):
-            turn_toward(chain, target, i)
-
-
-@named("ccd_step_2d")
-def step_stale_effector(chain, target, joint):
-    effector = chain.effector  # read once, before the sweep
-    for i in range(joint, -1, -1):
-        q = chain.joint(i)
-        chain.rotate_around(i, angle_right(effector - q, np.asarray(target) - q))
-
-
 @pytest.mark.parametrize("right", [step_recursive, step_iterative, step_skips_zero_turns])
 def test_right_ccd_steps_pass(right):
     report = ccd.check(right)

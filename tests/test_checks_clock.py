@@ -1,50 +1,27 @@
 """ccd.check on the clock hand: a right answer passes, each typical mistake gets its hint."""
 
-import math
-
-import numpy as np
 import pytest
+from wrong_answers import (
+    forward_clockwise,
+    forward_degrees,
+    forward_no_return,
+    forward_right,
+    forward_scalar,
+    forward_swapped,
+    inverse_arcsin,
+    inverse_arctan2,
+    inverse_atan,
+    inverse_degrees,
+    inverse_half_circle,
+    inverse_np_sign,
+    inverse_reversed,
+    inverse_right,
+    inverse_sgn_zero_negative,
+    inverse_two_pi,
+    inverse_wired,
+)
 
 import ccd
-
-
-def named(name):
-    """Give a mutant the contract's name, as the student's cell would."""
-    def rename(function):
-        function.__name__ = name
-        return function
-    return rename
-
-
-# ------------------------------------------------------------------ clock_forward
-@named("clock_forward")
-def forward_right(theta):
-    return np.array([math.cos(theta), math.sin(theta)])
-
-
-@named("clock_forward")
-def forward_swapped(theta):
-    return np.array([np.sin(theta), np.cos(theta)])
-
-
-@named("clock_forward")
-def forward_clockwise(theta):
-    return np.array([np.cos(theta), -np.sin(theta)])
-
-
-@named("clock_forward")
-def forward_degrees(theta):
-    return np.array([np.cos(np.radians(theta)), np.sin(np.radians(theta))])
-
-
-@named("clock_forward")
-def forward_no_return(theta):
-    np.array([np.cos(theta), np.sin(theta)])
-
-
-@named("clock_forward")
-def forward_scalar(theta):
-    return np.cos(theta)
 
 
 def test_right_clock_forward_passes():
@@ -64,61 +41,6 @@ def test_clock_forward_mistakes_get_their_hint(mutant, code):
 
 
 # ------------------------------------------------------------------ clock_inverse
-def sgn(y):
-    return -1.0 if y < 0 else 1.0
-
-
-@named("clock_inverse")
-def inverse_right(x, y):
-    return math.acos(x) * sgn(y)
-
-
-@named("clock_inverse")
-def inverse_arctan2(x, y):
-    theta = math.atan2(y, x)
-    return math.pi if theta == -math.pi else theta
-
-
-@named("clock_inverse")
-def inverse_reversed(x, y):
-    return -math.acos(x) * sgn(y)
-
-
-@named("clock_inverse")
-def inverse_degrees(x, y):
-    return math.degrees(math.acos(x) * sgn(y))
-
-
-@named("clock_inverse")
-def inverse_half_circle(x, y):
-    return math.acos(x)
-
-
-@named("clock_inverse")
-def inverse_np_sign(x, y):
-    return np.arccos(x) * np.sign(y)
-
-
-@named("clock_inverse")
-def inverse_sgn_zero_negative(x, y):
-    return math.acos(x) * (1 if y > 0 else -1)
-
-
-@named("clock_inverse")
-def inverse_atan(x, y):
-    return np.arctan(y / x)
-
-
-@named("clock_inverse")
-def inverse_two_pi(x, y):
-    return math.atan2(y, x) % (2 * math.pi)
-
-
-@named("clock_inverse")
-def inverse_arcsin(x, y):
-    return np.arcsin(y)
-
-
 @pytest.mark.parametrize("right", [inverse_right, inverse_arctan2])
 def test_right_clock_inverse_passes(right):
     assert ccd.check(right).passed
@@ -143,14 +65,7 @@ def test_half_circle_fails_only_below_ox():
 
 
 def test_answers_wired_to_the_course_examples_fail():
-    known = {(0.0, -1.0): -math.pi / 2, (1.0, 0.0): 0.0, (-1.0, 0.0): math.pi,
-             (0.0, 1.0): math.pi / 2}
-
-    @named("clock_inverse")
-    def wired(x, y):
-        return known.get((x, y), 0.0)
-
-    report = ccd.check(wired)
+    report = ccd.check(inverse_wired)
     assert not report.passed
     assert any(result.passed for result in report.cases)
     assert sum(result.case.note == "random" for result in report.failures) >= 20

@@ -3,42 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
+from wrong_answers import RIGHT, UNWRITTEN, notebook
 
 from ccd import check
-
-SOURCE = '''
-def compute_angle_2d(a, b):
-    {angle}
-
-def ccd_step_2d(chain, target, joint):
-    pivot = chain.joint(joint)
-    alpha = compute_angle_2d(chain.effector - pivot, np.asarray(target) - pivot)
-    chain.rotate_around(joint, {turn})
-    if joint > 0:
-        ccd_step_2d(chain, target, joint - 1)
-
-def compute_rotation_3d(a, b):
-    {rotation}
-
-def ccd_step_3d(chain, target, joint):
-    pivot = chain.joint(joint)
-    axis, angle = compute_rotation_3d(chain.effector - pivot, np.asarray(target) - pivot)
-    chain.rotate_around(joint, angle, axis)
-    if joint > 0:
-        ccd_step_3d(chain, target, joint - 1)
-'''
-UNSIGNED = ("return float(np.arccos(np.clip(a @ b / (np.linalg.norm(a) * np.linalg.norm(b)), "
-            "-1, 1)))")
-RIGHT = ("return float(np.arctan2(a[0] * b[1] - a[1] * b[0], a @ b)) "
-         "if min(np.linalg.norm(a), np.linalg.norm(b)) > 1e-9 else 0.0")
-UNWRITTEN = "raise NotImplementedError()"
-NO_AXIS = "return np.cross(a, b), 0.0"
-
-
-def notebook(angle=UNSIGNED, turn="alpha", rotation=NO_AXIS) -> dict:
-    namespace = {"np": np}
-    exec(SOURCE.format(angle=angle, turn=turn, rotation=rotation), namespace)
-    return namespace
 
 
 def test_a_right_step_with_a_wrong_angle_function_passes_and_says_what_to_fix_first():

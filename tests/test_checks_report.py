@@ -4,44 +4,21 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from wrong_answers import (
+    angle_crashes,
+    angle_dot_only,
+    angle_numpy_zero,
+    forward_chatty,
+    forward_right,
+    forward_right_for_positive,
+    forward_swapped,
+    inverse_unwritten,
+    named,
+)
 
 import ccd
 from ccd.checks import CHECKS, CheckReport
 from ccd.checks.render import SHOWN_FAILURES, hint_text, same_as_main
-
-
-def named(name):
-    def rename(function):
-        function.__name__ = name
-        return function
-    return rename
-
-
-@named("clock_inverse")
-def inverse_unwritten(x, y):
-    raise NotImplementedError("write clock_inverse here")
-
-
-@named("compute_angle_2d")
-def angle_crashes(a, b):
-    ratio = float(a[0]) / 0  # a deliberate mistake
-    return ratio
-
-
-@named("clock_forward")
-def forward_right(theta):
-    return np.array([np.cos(theta), np.sin(theta)])
-
-
-@named("clock_forward")
-def forward_swapped(theta):
-    return np.array([np.sin(theta), np.cos(theta)])
-
-
-@named("clock_forward")
-def forward_chatty(theta):
-    print("theta is", theta)
-    return forward_right(theta)
 
 
 def test_an_unwritten_function_is_not_implemented_yet():
@@ -69,10 +46,6 @@ def test_an_exception_shows_the_student_line():
 
 
 def test_numpy_division_by_zero_is_not_an_exception_but_a_result():
-    @named("compute_angle_2d")
-    def angle_numpy_zero(a, b):
-        return np.float64(a[0]) / 0.0
-
     assert ccd.check(angle_numpy_zero).status == "failed"
 
 
@@ -121,11 +94,6 @@ def test_the_html_report_of_a_failure_shows_crosses_and_the_hint():
     assert "more failing cases" in html
 
 
-@named("compute_angle_2d")
-def angle_dot_only(a, b):
-    return np.arccos(np.dot(a, b))  # neither normalised nor signed
-
-
 def test_a_row_points_to_most_likely_only_when_it_is_that_very_hint():
     report = ccd.check(angle_dot_only)
     main, shown = report.main_hint, report.failures[:SHOWN_FAILURES]
@@ -160,11 +128,7 @@ def test_a_passing_report_is_short_and_folds_its_cases():
 
 
 def test_a_mixed_report_folds_passing_cases():
-    @named("clock_forward")
-    def right_for_positive(theta):
-        return forward_right(theta) if theta >= 0 else forward_swapped(theta)
-
-    report = ccd.check(right_for_positive)
+    report = ccd.check(forward_right_for_positive)
     assert report.failures and any(r.passed for r in report.cases)
     assert "<details" in report._repr_html_() and "other cases passed" in str(report)
 
