@@ -28,7 +28,7 @@ CODE_JS = """() => [...document.querySelectorAll(
 def shown_text(page: Any) -> str:
     """Every output of the notebook as the page shows it, code and numbers set aside."""
     text = "\n".join(page.evaluate(OUTPUTS_JS))
-    for code in page.evaluate(CODE_JS):
+    for code in sorted({code for code in page.evaluate(CODE_JS) if code}, key=len, reverse=True):
         text = text.replace(code, " ")
     return re.sub(r"[-+]?\d[\d.e+-]*", " ", text)
 
@@ -43,7 +43,7 @@ def test_the_french_notebook_03_runs_and_its_scene_speaks_french(
     for words in ("Pause", "Une image", "Réinitialiser", "cible x", "cible y"):
         assert words in scene_text, f"{words!r} not in the scene: {scene_text!r}"
     report = page.locator(".jp-OutputArea-output", has_text="a réussi les").first
-    lab.save_screenshot(lab.centre_in_view(report).page, "fr-03_ccd_2d-check")
+    lab.save_screenshot(lab.centre_in_view(report), "fr-03_ccd_2d-check")
     text = shown_text(page)
     assert "a réussi les" in text  # the checks' headlines
     assert english_left(text) == [], text[:2000]
