@@ -74,7 +74,7 @@ figure_4()
 
 # %%
 def forward_kinematics_2d(lengths, thetas):
-    """Points q_0 ... q_{n-1}, e d'une chaîne, pour ces longueurs de barres et ces angles relatifs."""
+    """Points q_0 ... q_{n-1}, e de la chaîne aux longueurs et angles relatifs donnés."""
     ### BEGIN SOLUTION
     directions = np.cumsum(np.asarray(thetas, dtype=float))
     steps = np.asarray(lengths, dtype=float)[:, None] * np.column_stack(
