@@ -94,6 +94,10 @@ class Budget:
         return self.left() <= 0.0
 
 
+NOT_WRITTEN_THERE = "not_written_there"
+"""The code of a function read from another notebook where it is not written yet."""
+
+
 @dataclass(frozen=True)
 class StudentError:
     """What went wrong when the student's function ran.
@@ -103,7 +107,8 @@ class StudentError:
     function : str
         The name of the student's function.
     code : str
-        What kind of problem: ``"not_implemented"``, ``"too_slow"``, ``"endless_recursion"``,
+        What kind of problem: ``"not_implemented"`` (``"not_written_there"`` for a function of
+        another notebook not written there yet), ``"too_slow"``, ``"endless_recursion"``,
         ``"exit"`` (``sys.exit``), ``"interrupted"`` (``KeyboardInterrupt`` raised by the
         code), ``"zero_division"``, ``"raised"`` (any other exception), or the code an error
         of the course carries (e.g. ``"past_root"`` for a joint index below 0).
@@ -125,7 +130,7 @@ class StudentError:
     @property
     def not_implemented(self) -> bool:
         """True when the function still raises ``NotImplementedError`` (unwritten)."""
-        return self.code == "not_implemented"
+        return self.code in ("not_implemented", NOT_WRITTEN_THERE)
 
     @property
     def summary(self) -> str:
@@ -138,6 +143,8 @@ class StudentError:
         >>> StudentError("f", "too_slow", "TimeLimit", 3, "while True:").summary
         'f ran longer than its time limit and was stopped (an endless loop?) at line 3: while True:'
         """
+        if self.code == NOT_WRITTEN_THERE:  # the course's own sentence: which notebook
+            return self.exception.partition(": ")[2] or self.exception
         if self.not_implemented:
             return say("checks.sandbox.not_implemented", function=self.function)
         key = "checks.sandbox.too_slow" if self.code == "too_slow" else "checks.sandbox.raised"
@@ -460,10 +467,12 @@ def _line_of(function: Callable, number: int) -> str:
 def _exception_text(exc: BaseException) -> str:
     """``"Type: message"``, bounded; a message that cannot be made is said so.
 
-    The course's own errors show as the ``ValueError`` they are, the name a student knows.
+    The course's own errors show as the Python exception they are (``ValueError``,
+    ``NotImplementedError``), the name a student knows.
     """
-    course_error = type(exc).__module__.startswith("ccd.") and isinstance(exc, ValueError)
-    kind = "ValueError" if course_error else type(exc).__name__
+    kind = type(exc).__name__
+    if type(exc).__module__.startswith("ccd."):  # the Python exception it is a kind of
+        kind = next(k.__name__ for k in type(exc).__mro__ if k.__module__ == "builtins")
     not_shown = say("checks.sandbox.message_not_shown")
     try:
         message = str(exc) if type(exc).__str__ in _SAFE_STR else not_shown

@@ -21,7 +21,7 @@ import numpy as np
 
 from .messages import say
 from .palette import PALETTE
-from .sandbox import Outcome, StudentError, call_student, describe_error  # noqa: F401
+from .sandbox import NOT_WRITTEN_THERE, Outcome, StudentError, call_student, describe_error  # noqa: F401
 
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 
@@ -128,11 +128,38 @@ notebook: save that notebook in this folder, then run this cell again.
                           namespace)
                 for k, text in _wanted_cells(sources, names)]
     problem = next((p for p in problems if p), "")
-    return {n: namespace[n] if callable(namespace.get(n)) else _stand_in(
-        n, (lambda: problem) if problem else functools.partial(
-            say, "student.functions_from.not_written", function=n, notebook=file),
-        not_written=not problem)
-        for n in names}
+    return {n: _told_where(namespace[n], file, namespace) if callable(namespace.get(n))
+            else _stand_in(n, (lambda: problem) if problem else functools.partial(
+                say, "student.functions_from.not_written", function=n, notebook=file),
+                not_written=not problem)
+            for n in names}
+
+
+def _told_where(function: Callable, notebook: str, namespace: dict) -> Callable:
+    """`function`, read from `notebook`, saying so when a skeleton of that notebook still
+    raises ``NotImplementedError`` (its own cell is in the other notebook, not this one)."""
+    @functools.wraps(function)
+    def from_notebook(*args, **kwargs):
+        try:
+            return function(*args, **kwargs)
+        except NotImplementedError as unwritten:
+            if type(unwritten) is not NotImplementedError:
+                raise
+            name = _raised_in(unwritten, namespace) or function.__name__
+            raise NotWrittenThere(say("student.functions_from.not_written", function=name,
+                                      notebook=notebook)) from None
+    return from_notebook
+
+
+def _raised_in(error: BaseException, namespace: dict) -> str | None:
+    """The name of the function of `namespace` whose frame raised `error` (the deepest)."""
+    frame, found = error.__traceback__, None
+    while frame is not None:
+        name = frame.tb_frame.f_code.co_name
+        if callable(namespace.get(name)):
+            found = name
+        frame = frame.tb_next
+    return found
 
 
 def _code_cells(notebook: str) -> list[str]:
@@ -167,10 +194,17 @@ def _imports_of(source: str) -> str:
     return "\n".join(text for text in found if text)
 
 
+class NotWrittenThere(NotImplementedError):
+    """Raised by the stand-in of a function not written yet in the notebook it is read from:
+    its message names that notebook."""
+
+    code = NOT_WRITTEN_THERE
+
+
 def _stand_in(name: str, problem: Callable[[], str], not_written: bool = False) -> Callable:
     """A function called `name` that raises `problem()` (as not written, if so): the
     sentence is formed when it is called, in the language of that moment."""
-    kind = NotImplementedError if not_written else LookupError
+    kind = NotWrittenThere if not_written else LookupError
 
     def stand_in(*args, **kwargs):
         raise kind(problem())

@@ -73,7 +73,22 @@ def test_functions_from_says_what_is_missing(tmp_path):
     write_notebook(notebook, ["x = 1"])
     step = functions_from(str(notebook), "ccd_step_2d")["ccd_step_2d"]
     status = try_it(step)
-    assert status.calm and "ccd_step_2d is not implemented yet" in status.text
+    assert status.calm and status.text == (
+        "✎ ccd_step_2d is not written in other.ipynb yet: write it there, save that notebook, "
+        "then run this cell again.")
+
+
+def test_a_skeleton_read_from_another_notebook_says_which_notebook_holds_it(tmp_path):
+    notebook = tmp_path / "03_ccd_2d.ipynb"
+    write_notebook(notebook, ["def compute_angle_2d(a, b):\n    raise NotImplementedError()",
+                              "def ccd_step_2d(chain, target, joint):\n"
+                              "    return compute_angle_2d(1, 2)"])
+    found = functions_from(str(notebook), "compute_angle_2d", "ccd_step_2d")
+    for name, function in found.items():  # the step names the helper it calls: that one
+        status = try_it(function, 1, 2) if name.startswith("compute") else try_it(function, 1, 2, 3)
+        assert status.calm and status.text.startswith(
+            "✎ compute_angle_2d is not written in 03_ccd_2d.ipynb yet"), status.text
+    assert found["ccd_step_2d"].__name__ == "ccd_step_2d"
 
 
 def test_functions_from_reports_a_broken_cell_calmly(tmp_path):
