@@ -5,7 +5,8 @@ The kit (``python -m ccd teacher-kit``) is released with ``nbgrader generate_ass
 typical case) are autograded, validated and given feedback by nbgrader itself. Only the
 assignment ``ccd`` (notebooks 03 and 04) is graded: it has every kind of graded cell, the
 two steps that call a helper, and notebook 04 reading notebook 03. The whole class is
-graded in both editions, English and French (``teacher-kit --lang fr``).
+graded in both editions: English here, French (``teacher-kit --lang fr``) by the same tests
+in tests/test_teacher_kit_fr.py.
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ import pytest
 
 from ccd.checks import check
 from ccd.course.kit import ASSIGNMENTS, OPTIONAL_READS, write_kit
-from ccd.course.layout import LANGUAGES, CourseError, edition
+from ccd.course.layout import CourseError, edition
 from ccd.course.markers import STUBS
 from ccd.course.not_graded import NOT_GRADED, mark_csv, not_graded
 from ccd.messages import speaking
@@ -137,10 +138,11 @@ def submission(release: nbformat.NotebookNode, source: nbformat.NotebookNode,
     return notebook
 
 
-@pytest.fixture(scope="module", params=LANGUAGES)
-def language(request) -> str:
-    """The edition of the kit: the class is graded in English, then in French."""
-    return request.param
+@pytest.fixture(scope="module")
+def language() -> str:
+    """The edition of the kit: English here, French in tests/test_teacher_kit_fr.py (its own
+    file, so that the two editions are graded at once on two workers)."""
+    return "en"
 
 
 @pytest.fixture(scope="module")
