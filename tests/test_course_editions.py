@@ -8,7 +8,8 @@ import pytest
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
 
 from ccd.course.editions import code_tokens, differences
-from ccd.course.layout import CourseError, edition, sources
+from ccd.course.layout import CourseError, sources
+from ccd.course.layout import edition as edition_folder
 from ccd.course.notebooks import read_source, student_version
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -19,22 +20,29 @@ STEP = ('def f(theta):\n    """{}"""\n    ### BEGIN SOLUTION\n    return 2 * the
         '    ### END SOLUTION\n')
 
 
-def english(**change):
-    cells = {"title": new_markdown_cell("# The clock"),
-             "first": new_code_cell(FIRST.format("en", "the language")),
-             "step": new_code_cell(STEP.format("Twice theta.", "twice")),
-             "show": new_code_cell('print("n =", f(1), "03_ccd_2d.ipynb", "ccd_step_2d")')}
+WORDS = {"en": ("# The clock", "the language", "Twice theta.", "twice", "n ="),
+         "fr": ("# L'horloge", "la langue", "Le double de theta.", "le double", "n vaut")}
+"""The words of the small notebook below, in each language."""
+
+
+def edition(language, **change):
+    """A small notebook in `language`: a title, the language chosen, a solution, a print;
+    `change` replaces (or, with None, removes) some of its cells."""
+    title, comment, doc, why, label = WORDS[language]
+    cells = {"title": new_markdown_cell(title),
+             "first": new_code_cell(FIRST.format(language, comment)),
+             "step": new_code_cell(STEP.format(doc, why)),
+             "show": new_code_cell(f'print("{label}", f(1), "03_ccd_2d.ipynb", "ccd_step_2d")')}
     cells.update(change)
     return new_notebook(cells=[cell for cell in cells.values() if cell is not None])
 
 
+def english(**change):
+    return edition("en", **change)
+
+
 def french(**change):
-    cells = {"title": new_markdown_cell("# L'horloge"),
-             "first": new_code_cell(FIRST.format("fr", "la langue")),
-             "step": new_code_cell(STEP.format("Le double de theta.", "le double")),
-             "show": new_code_cell('print("n vaut", f(1), "03_ccd_2d.ipynb", "ccd_step_2d")')}
-    cells.update(change)
-    return english(**cells)
+    return edition("fr", **change)
 
 
 def test_prose_comments_and_strings_may_be_translated():
@@ -76,14 +84,15 @@ def test_cell_magic_is_compared_as_text():
 
 @pytest.mark.parametrize("source", SOURCES, ids=lambda p: p.stem)
 def test_every_notebook_has_its_french_edition_with_the_english_code(source):
-    path = edition(ROOT / "notebooks", "fr") / source.name
+    path = edition_folder(ROOT / "notebooks", "fr") / source.name
     assert path.exists(), f"{path.relative_to(ROOT)} is missing"
     assert differences(read_source(source), read_source(path), "fr") == []
 
 
 @pytest.mark.parametrize("source", SOURCES, ids=lambda p: p.stem)
 def test_the_french_student_version_has_french_stubs(source):
-    student = student_version(read_source(edition(ROOT / "notebooks", "fr") / source.name), "fr")
+    student = student_version(read_source(edition_folder(ROOT / "notebooks", "fr") / source.name),
+                              "fr")
     text = "\n".join(cell.source for cell in student.cells)
     assert "YOUR CODE HERE" not in text and "YOUR ANSWER HERE" not in text
     solutions = [c for c in student.cells if c.metadata.get("nbgrader", {}).get("solution")]
@@ -93,4 +102,4 @@ def test_the_french_student_version_has_french_stubs(source):
 
 def test_an_edition_the_course_does_not_have_is_refused():
     with pytest.raises(CourseError, match="no edition in 'de'"):
-        edition(ROOT / "exercises", "de")
+        edition_folder(ROOT / "exercises", "de")
