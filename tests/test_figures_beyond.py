@@ -215,6 +215,6 @@ def test_the_targets_and_solvers_keep_their_names_in_the_code_and_change_on_scre
 
     assert list(TARGETS) == ["reachable", "near the edge", "out of reach"]
     assert [target_name(name) for name in TARGETS] == ["atteignable", "près du bord",
-                                                       "hors d'atteinte"]
+                                                       "inatteignable"]
     assert [solver_name(s) for s in ("ccd", "fabrik", "dls")] == [
         "CCD (votre pas)", "FABRIK", "moindres carrés amortis"]

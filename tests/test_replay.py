@@ -156,7 +156,7 @@ def test_the_replay_notice_is_french(french, english_left):
 @pytest.mark.parametrize("step, expected, calm", [
     (unwritten, "unwritten n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la "
                 "cellule, puis réessayez.", True),
-    (does_nothing, "does_nothing n'a fait aucune rotation : elle devrait appeler "
+    (does_nothing, "does_nothing n'a fait aucune rotation : il faut appeler "
                    "chain.rotate_around(joint, angle).", False),
 ])
 def test_replay_step_says_the_students_mistake_in_french(step, expected, calm, french,
@@ -178,9 +178,9 @@ def test_replay_step_stops_an_endless_step_in_french(french, english_left):
 
 
 def test_replay_refuses_wrong_arguments_in_french(french):
-    with pytest.raises(ValueError, match="sweeps doit être un entier positif, pas 0"):
+    with pytest.raises(ValueError, match="sweeps doit être un entier positif, reçu : 0"):
         replay_step(does_nothing, Chain.straight([1.0]), (1.0, 0.0), sweeps=0)
-    with pytest.raises(ValueError, match="k doit aller de 0 à 6, pas 7"):
+    with pytest.raises(ValueError, match="k doit aller de 0 à 6 ; reçu : 7"):
         replay_figure_9().figure(7)
     with pytest.raises(ValueError, match="donnez les points de départ `start`"):
         RotationReplay([], (1, 1))

@@ -127,7 +127,7 @@ def test_a_chain_scene_made_in_french_has_french_buttons_sliders_and_hints(
     scene.step()
     shown = labels(scene)
     assert shown["Lecture"] == "Lecture / Pause"
-    assert shown["Une image"] == "pause, puis une image : un appel du pas"
+    assert shown["Une image"] == "pause, puis une image : un appel de la fonction de pas"
     assert shown["Réinitialiser"] == "chaîne droite, compteur d'images à 0"
     assert [s.description for s in scene.sliders] == [f"cible {axis}" for axis in axes]
     texts = scene.canvas.config["texts"]
@@ -329,10 +329,10 @@ def test_the_watch_gets_a_french_banner_when_clock_inverse_returns_nothing(frenc
 
 def test_the_watch_refuses_a_wrong_time_in_french(french):
     watch = WatchScene(clock_forward, clock_inverse)
-    with pytest.raises(ValueError, match="une heure va de 1 à 12 heures et de 0 à 59 minutes, "
-                                         "pas 13h0"):
+    with pytest.raises(ValueError, match="l'heure doit être entre 1 et 12 et les minutes entre "
+                                         "0 et 59 ; reçu : 13h0"):
         watch.set_time(13, 0)
-    with pytest.raises(ValueError, match=r"θ doit être dans \[−2π, 2π\[, pas 7\.0"):
+    with pytest.raises(ValueError, match=r"θ doit être dans \[−2π, 2π\[, reçu : 7\.0"):
         watch.theta = 7.0
 
 
@@ -413,7 +413,7 @@ def test_english_counts_only_one_frame_in_the_singular():
 
 # ------------------------------------------------------------------ the joint limits
 def test_wrong_limits_are_refused_in_french(french):
-    with pytest.raises(ValueError, match=r"les butées doivent être n = 4 angles chacune"):
+    with pytest.raises(ValueError, match=r"lower et upper doivent contenir chacun n = 4 angles"):
         LimitsScene2D(ccd_step_2d_limited, lower=[-1.0] * 3, upper=[1.0] * 3, play=False)
     with pytest.raises(ValueError, match=r"la chaîne part droite \(chaque θ_i = 0\)"):
         LimitsScene2D(ccd_step_2d_limited, lower=[0.1] * 4, upper=[1.0] * 4, play=False)
@@ -421,7 +421,7 @@ def test_wrong_limits_are_refused_in_french(french):
 
 def test_a_step_that_is_not_a_function_is_refused_in_french(french):
     with pytest.raises(ValueError, match="step doit être la fonction du pas de CCD, par exemple "
-                                         "ccd_step_3d, pas 42"):
+                                         "ccd_step_3d, reçu : 42"):
         ChainScene3D(42)
 
 
@@ -430,8 +430,8 @@ def test_a_step_that_is_not_a_function_is_refused_in_french(french):
     (lambda: ChainScene2D(ccd_step_2d, play=False), "La scène 2D en direct"),
     (lambda: ChainScene3D(ccd_step_3d, play=False), "La scène 3D en direct"),
     (lambda: WatchScene(clock_forward), "La montre en direct"),
-    (lambda: TeachPanel(fk, [1.0]), "Le panneau d'apprentissage (un curseur par angle "
-                                    "d'articulation)"),
+    (lambda: TeachPanel(fk, [1.0]), "Le panneau des angles θ_i (un curseur par "
+                                    "articulation)"),
     (lambda: RaceScene2D(ccd_step_2d, play=False), "La course en direct de CCD, FABRIK et des "
                                                    "moindres carrés amortis"),
     (lambda: LimitsScene2D(ccd_step_2d_limited, play=False), "La scène en direct avec butées "

@@ -86,7 +86,7 @@ MESSAGES = {
 
     # ------------------------------------------------------------ shared judging
     "checks.judging.returned_none": "Votre fonction a renvoyé {nothing}.",
-    "checks.judging.wrong_type": "Renvoyez {wanted} ; la vôtre a renvoyé {got}.",
+    "checks.judging.wrong_type": "Renvoyez {wanted} ; votre fonction a renvoyé {got}.",
     "checks.judging.not_finite": "Votre résultat contient NaN (pas un nombre) ou l'infini : "
                                  "cherchez une division par zéro, ou l'acos d'un nombre hors de "
                                  "[-1, 1].",
@@ -394,40 +394,41 @@ MESSAGES = {
     # ------------------------------------------------------------ ccd_step_2d_limited
     "checks.limits.note_straight": "une chaîne droite de 3 barres, chaque articulation dans "
                                    "±π/4",
-    "checks.limits.note_wide": "des limites si larges qu'elles ne réduisent aucune rotation : "
+    "checks.limits.note_wide": "des butées si larges qu'elles ne réduisent aucune rotation : "
                                "le pas de ccd_step_2d",
-    "checks.limits.note_behind": "une cible derrière la racine : les limites empêchent la chaîne "
+    "checks.limits.note_behind": "une cible derrière la racine : les butées empêchent la chaîne "
                                  "de se replier",
     "checks.limits.note_locked": "q_1 bloquée (lower[1] = upper[1] = 0)",
-    "checks.limits.note_one_side": "des limites d'un seul côté : elle ne plie que vers la gauche",
+    "checks.limits.note_one_side": "des butées d'un seul côté : la chaîne ne se plie que vers "
+                                   "la gauche",
     "checks.limits.note_joint_one": "avec `joint = 1`, seules q_1 et q_0 tournent",
-    "checks.limits.note_root_limit": "la racine q_0 dans ±0.3 : elle s'arrête à sa limite",
+    "checks.limits.note_root_limit": "la racine q_0 dans ±0.3 : elle s'arrête à sa butée",
     "checks.limits.note_target_on_q1": "la cible sur l'articulation q_1",
     "checks.limits.note_reached": "la cible déjà atteinte",
-    "checks.limits.limits_ignored": "q_{i} a tourné de tout l'angle α, au-delà de ses limites : "
+    "checks.limits.limits_ignored": "q_{i} a tourné de tout l'angle α, au-delà de ses butées : "
                                     "limitez la rotation pour que θ_{i} reste dans "
                                     "[lower[{i}], upper[{i}]] : "
                                     "np.clip(theta + alpha, lower[i], upper[i]) - theta.",
-    "checks.limits.limits_on_alpha": "Vos limites s'appliquent à la rotation α elle-même "
+    "checks.limits.limits_on_alpha": "Vos butées s'appliquent à la rotation α elle-même "
                                      "(np.clip(alpha, lower[i], upper[i])) ; elles bornent "
                                      "l'angle θ_{i} de l'articulation après la rotation : "
-                                     "ramenez θ_{i} + α dans ses limites, puis tournez "
+                                     "ramenez θ_{i} + α entre ses butées, puis tournez "
                                      "l'articulation de la différence avec θ_{i}.",
-    "checks.limits.absolute_direction": "Vos limites ont été appliquées à la direction de la "
+    "checks.limits.absolute_direction": "Vos butées ont été appliquées à la direction de la "
                                         "barre c_{i} mesurée depuis Ox (θ_0 + … + θ_{i}) ; "
                                         "elles bornent l'angle relatif θ_{i} = "
                                         "chain.thetas[{i}], mesuré depuis la barre c_{i_1}.",
-    "checks.limits.wrong_index": "En q_{i}, vous avez utilisé les limites ou l'angle d'une autre "
+    "checks.limits.wrong_index": "En q_{i}, vous avez utilisé les butées ou l'angle d'une autre "
                                  "articulation : utilisez chain.thetas[i], lower[i] et upper[i] "
                                  "avec le même i que l'articulation tournée.",
-    "checks.limits.degrees": "Angles et limites sont en radians (les angles `chain.thetas`, "
+    "checks.limits.degrees": "Angles et butées sont en radians (les angles `chain.thetas`, "
                              "lower, upper et chain.rotate_around) : aucune conversion en "
                              "degrés n'est nécessaire.",
     "checks.limits.wrong_turn": "q_{i} n'a pas tourné de clip(θ_{i} + α, lower[{i}], upper[{i}]) "
                                 "− θ_{i}, où α fait tourner q_{i} p_e vers q_{i} p_t et θ_{i} = "
                                 "chain.thetas[{i}] avant la rotation (voyez ce qu'a fait votre "
                                 "pas).",
-    "checks.limits.limits_changed": "Votre pas a écrit dans lower ou upper : laissez les limites "
+    "checks.limits.limits_changed": "Votre pas a écrit dans lower ou upper : laissez les butées "
                                     "telles quelles.",
     "checks.limits.nothing_turned": "Votre pas n'a fait tourner aucune articulation : faites "
                                     "tourner {wanted}, dans cet ordre, avec chain.rotate_around.",

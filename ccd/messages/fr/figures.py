@@ -53,7 +53,7 @@ MESSAGES = {
     # ----------------------------------------------------- ccd.figures_beyond
     "figures.figures_beyond.target_reachable": "atteignable",
     "figures.figures_beyond.target_near_the_edge": "près du bord",
-    "figures.figures_beyond.target_out_of_reach": "hors d'atteinte",
+    "figures.figures_beyond.target_out_of_reach": "inatteignable",
     "figures.figures_beyond.solver_ccd": "CCD (votre pas)",
     "figures.figures_beyond.solver_dls": "moindres carrés amortis",
     "figures.figures_beyond.sweeps": "balayages",
@@ -75,9 +75,9 @@ MESSAGES = {
     "figures.figures_beyond.your_ccd": "votre CCD après {sweeps} balayages",
     "figures.figures_beyond.two_exact_poses": "Les deux poses exactes (loi des cosinus)",
     "figures.figures_beyond.within_limits":
-        "après {sweeps} balayages, chaque θ_i reste dans ses limites",
-    "figures.figures_beyond.with_limits": "avec les limites",
-    "figures.figures_beyond.without_limits": "sans limites (ccd_step_2d)",
+        "après {sweeps} balayages, chaque θ_i reste entre ses butées",
+    "figures.figures_beyond.with_limits": "avec les butées",
+    "figures.figures_beyond.without_limits": "sans butées (ccd_step_2d)",
     "figures.figures_beyond.your_limited_step": "votre ccd_step_2d_limited",
     # -------------------------------------------------------------- ccd.beyond
     "figures.beyond.points_unreadable": "le pas a rendu illisibles les points de la chaîne",

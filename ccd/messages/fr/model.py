@@ -111,7 +111,7 @@ MESSAGES = {
     "model.solvers.stall": "stall doit être un nombre fini ≥ 0, reçu : {value}",
     "model.solvers.order": "order doit être l'une des valeurs {orders}, reçu : {value}",
     "model.solvers.out_of_reach":
-        "la cible {target} est hors d'atteinte : sa distance à la racine vaut {distance:.6g}, "
+        "la cible {target} est inatteignable : sa distance à la racine vaut {distance:.6g}, "
         "mais une chaîne de deux barres de longueurs {lengths} n'atteint que l'anneau "
         "{inner:.6g} ≤ |p_t| ≤ {outer:.6g} (son espace de travail)",
     "model.solvers.two_bars":

@@ -13,7 +13,7 @@ MESSAGES = {
     "scenes.offline.chain2d": "La scène 2D en direct",
     "scenes.offline.chain3d": "La scène 3D en direct",
     "scenes.offline.watch": "La montre en direct",
-    "scenes.offline.teach": "Le panneau d'apprentissage (un curseur par angle d'articulation)",
+    "scenes.offline.teach": "Le panneau des angles θ_i (un curseur par articulation)",
     "scenes.offline.race": "La course en direct de CCD, FABRIK et des moindres carrés amortis",
     "scenes.offline.limits": "La scène en direct avec butées articulaires",
     # ---------------------------------------------------------------- the hint lines
@@ -38,7 +38,7 @@ MESSAGES = {
     # each side of " / "
     "scenes.chain.play_pause": "Lecture / Pause",
     "scenes.chain.button_step": "Une image",
-    "scenes.chain.tooltip_step": "pause, puis une image : un appel du pas",
+    "scenes.chain.tooltip_step": "pause, puis une image : un appel de la fonction de pas",
     "scenes.chain.button_reset": "Réinitialiser",
     "scenes.chain.tooltip_reset": "chaîne droite, compteur d'images à 0",
     "scenes.chain.slider_target": "cible {axis}",
@@ -46,7 +46,7 @@ MESSAGES = {
     "scenes.chain.broke": "{function} a cassé la chaîne : {problem}. La scène montre la chaîne "
                           "telle qu'elle était avant cette image.",
     "scenes.chain.not_a_step": "step doit être la fonction du pas de CCD, par exemple "
-                               "ccd_step_{dim}d, pas {got}",
+                               "ccd_step_{dim}d, reçu : {got}",
     # ---------------------------------------------------------------- what broke a chain
     "scenes.verify.not_numbers": "les points de la chaîne ne sont plus des nombres",
     "scenes.verify.bars": "la chaîne n'a plus {n} barres en {dim}D",
@@ -74,8 +74,8 @@ MESSAGES = {
     "scenes.returns.bar_length": "la barre c_{i} a pour longueur {drawn:.3f}, mais "
                                  "lengths[{i}] = {length:.3f}",
     # ---------------------------------------------------------------- the teach panel
-    "scenes.teach.thetas": "thetas doit contenir {n} angles finis θ_0 … θ_{last}, pas {got}",
-    "scenes.teach.range": "chaque θ_i doit être dans [−π, π], pas {got}",
+    "scenes.teach.thetas": "thetas doit contenir {n} angles finis θ_0 … θ_{last}, reçu : {got}",
+    "scenes.teach.range": "chaque θ_i doit être dans [−π, π], reçu : {got}",
     # ---------------------------------------------------------------- the watch
     "scenes.watch.reads": "la montre indique {time}",
     "scenes.watch.button_set": "Régler la montre",
@@ -96,9 +96,9 @@ MESSAGES = {
     "scenes.watch.wrong_hour_other": "{asked} : l'aiguille des minutes est bien placée, mais la "
                                      "montre indique {reads} : f⁻¹ ne voit que la position, "
                                      "pas l'heure ; θ {sign} 2π = {other:.3f} indique {time}.",
-    "scenes.watch.theta_range": "θ doit être dans [−2π, 2π[, pas {got}",
-    "scenes.watch.time_range": "une heure va de 1 à 12 heures et de 0 à 59 minutes, pas "
-                               "{hours}h{minutes}",
+    "scenes.watch.theta_range": "θ doit être dans [−2π, 2π[, reçu : {got}",
+    "scenes.watch.time_range": "l'heure doit être entre 1 et 12 et les minutes entre 0 et 59 ; "
+                               "reçu : {hours}h{minutes}",
     # ---------------------------------------------------------------- the race
     "scenes.race.ccd": "CCD (le vôtre)",
     "scenes.race.dls": "moindres carrés amortis",
@@ -110,8 +110,9 @@ MESSAGES = {
     "scenes.limits.outside": "{function} a laissé θ_{joint} = {theta:.3g} sortir de ses butées "
                              "[{lower:.3g}, {upper:.3g}]. La scène montre la chaîne telle "
                              "qu'elle était avant cette image.",
-    "scenes.limits.bad": "les butées doivent être n = {n} angles chacune, avec -π < lower[i] ≤ "
-                         "upper[i] < π (en radians), pas lower {lower}, upper {upper}",
+    "scenes.limits.bad": "lower et upper doivent contenir chacun n = {n} angles, avec "
+                         "-π < lower[i] ≤ upper[i] < π (en radians) ; reçu : lower {lower}, "
+                         "upper {upper}",
     "scenes.limits.not_zero": "la chaîne part droite (chaque θ_i = 0) : les butées doivent "
-                              "permettre 0, pas lower {lower}, upper {upper}",
+                              "permettre 0 ; reçu : lower {lower}, upper {upper}",
 }

@@ -18,11 +18,11 @@ MESSAGES = {
     "student.replay.next": "suivante ▶",
     "student.replay.initial": "position initiale ({count} rotations à rejouer)",
     "student.replay.rotation": "rotation {k} sur {count} : q{joint}, α = {angle:.1f}°",
-    "student.replay.no_rotation": "{function} n'a fait aucune rotation : elle devrait appeler "
+    "student.replay.no_rotation": "{function} n'a fait aucune rotation : il faut appeler "
                                   "chain.rotate_around(joint, angle).",
     "student.replay.the_step": "le pas",
-    "student.replay.k_range": "k doit aller de 0 à {count}, pas {k}",
-    "student.replay.sweeps": "sweeps doit être un entier positif, pas {got}",
+    "student.replay.k_range": "k doit aller de 0 à {count}, reçu : {k}",
+    "student.replay.sweeps": "sweeps doit être un entier positif, reçu : {got}",
     "student.replay.no_start": "donnez les points de départ `start` quand il n'y a aucune "
                                "rotation",
     # ---------------------------------------------------------------- offline
