@@ -51,8 +51,8 @@
 #    target, and your code moves the chain after it, frame after frame.
 #
 # The first code cell of every notebook says which language the checks, scenes and figures
-# speak: `use_language("en")` here. (The French edition of the course, in the folder
-# `exercises/fr/`, says `use_language("fr")`.)
+# speak: `use_language("en")` here. (The French edition of the course says
+# `use_language("fr")`.)
 #
 # Let us see a check on a function that is not written yet: it says so, calmly.
 
@@ -76,7 +76,7 @@ check(clock_forward)
 # with the keyboard, and an `Update()` method called once per frame. The live scenes of
 # this course do the same in the notebook:
 #
-# | you do | the target does |
+# | you do | what happens |
 # |---|---|
 # | click the scene once | the scene listens to the keyboard: a blue outline shows it (until then, the arrow keys move JupyterLab's selection from cell to cell, and the line under the scene says so) |
 # | ← → | moves along $\vec{Ox}$ |
@@ -101,7 +101,7 @@ check(clock_forward)
 # - **Strange results after many edits**: *Kernel → Restart Kernel and Run All Cells…*
 #   starts again from a clean state with your current code.
 # - **Save your work** with *File → Save Notebook* (Ctrl + S), under the notebook's own
-#   name: notebook 04 reads your 2D functions from the file `03_ccd_2d.ipynb`.
+#   name: notebooks 04 and 05 read your 2D functions from the file `03_ccd_2d.ipynb`.
 # - **You want the original notebook back**: the handout your teacher gave out has a fresh
 #   copy of every notebook.
 # - **A check fails and you do not see why**: read the hint, then try your function by

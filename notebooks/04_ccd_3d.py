@@ -165,8 +165,8 @@ assert report.passed, report.headline
 # Question 6 of the session ends with a remark: "in Unity, it is even easier to work in 3D
 # than in 2D". Let us make it concrete. A flat chain (every $z = 0$) and a target in the
 # same plane: the
-# 3D step, which never computed a signed angle, should turn the chain exactly as the 2D
-# step did. The cell below takes **your** `compute_angle_2d` and `ccd_step_2d` from the
+# 3D step, which never computes a signed angle, should turn the chain exactly as the 2D
+# step does. The cell below takes **your** `compute_angle_2d` and `ccd_step_2d` from the
 # file `03_ccd_2d.ipynb` (as you last **saved** it: save notebook 03 first), runs one step
 # of each, and compares. If it says that `ccd_step_2d` or `compute_angle_2d` is not
 # implemented yet, write it in notebook 03, save that notebook, and run this cell again.

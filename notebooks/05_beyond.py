@@ -4,7 +4,7 @@
 # *After the practical session: how well CCD works, joint limits, and its rivals.*
 #
 # The practical session stops once your CCD chases the target in 3D. Game engines and
-# robotics courses go further: they ask **how fast** CCD converges *(converge)*, **where**
+# robotics courses go further: they ask **how fast** CCD converges, **where**
 # it gets stuck, how to give the joints **limits** *(butées articulaires)* as real elbows
 # have, and how CCD compares with other solvers. In this notebook your own `ccd_step_2d`
 # answers these questions, and races two rivals live.
@@ -45,7 +45,7 @@ compute_angle_2d, ccd_step_2d = mine["compute_angle_2d"], mine["ccd_step_2d"]
 # %% [markdown]
 # ## How fast CCD converges
 #
-# One call of your step is one **sweep** *(passe)*: $q_{n-1}, \dots, q_1, q_0$ turn once each.
+# One call of your step is one **sweep**: $q_{n-1}, \dots, q_1, q_0$ turn once each.
 # The figure runs 25 sweeps of your `ccd_step_2d` from the straight chain of notebook 03, for
 # three targets, and draws the distance $\|\overrightarrow{p_e p_t}\|$ after each sweep. The scale of the
 # distances is **logarithmic**: each step down of the grid divides the distance by 100.
@@ -271,7 +271,7 @@ race
 #   which angle of one joint brings the effector closest, never what shape that leaves.
 # - **FABRIK** moves the points, not the angles: here it leaves the first bar almost where
 #   it was (under 1°) and puts the bend in the middle of the chain (4° to 58°), with no
-#   fold; the pose looks natural. It is also the fastest per iteration here, and it keeps
+#   fold; the pose looks natural. It also needs the fewest iterations here, and it keeps
 #   the bars' lengths exactly.
 # - **Damped least squares** moves all the joints at once, smoothly, by small angles: no
 #   fold, the most even pose (bends of 20° to 43°, the largest in the middle); but it needs more iterations (each step is small, by

@@ -135,7 +135,7 @@ def test_replay_step_stops_an_endless_step():
 # ------------------------------------------------------------------ in French
 def test_replay_figure_9_made_in_french_speaks_french(french, english_left):
     replay = replay_figure_9()
-    assert replay.label.value == "position initiale (6 rotations à rejouer)"
+    assert replay.label.value == "pose initiale (6 rotations à rejouer)"
     assert (replay.slider.description, replay.previous.description,
             replay.next.description) == ("rotation n°", "◀ précédente", "suivante ▶")
     replay.next.click()
@@ -180,7 +180,7 @@ def test_replay_step_stops_an_endless_step_in_french(french, english_left):
 def test_replay_refuses_wrong_arguments_in_french(french):
     with pytest.raises(ValueError, match="sweeps doit être un entier positif, reçu : 0"):
         replay_step(does_nothing, Chain.straight([1.0]), (1.0, 0.0), sweeps=0)
-    with pytest.raises(ValueError, match="k doit aller de 0 à 6 ; reçu : 7"):
+    with pytest.raises(ValueError, match="k doit aller de 0 à 6, reçu : 7"):
         replay_figure_9().figure(7)
     with pytest.raises(ValueError, match="donnez les points de départ `start`"):
         RotationReplay([], (1, 1))

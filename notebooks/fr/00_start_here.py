@@ -55,7 +55,7 @@
 #
 # La première cellule de code de chaque notebook indique dans quelle langue parlent les
 # vérifications, les scènes et les figures : ici `use_language("fr")`. (L'édition anglaise
-# du cours, dans le dossier `exercises/`, dit `use_language("en")`.)
+# du cours dit `use_language("en")`.)
 #
 # Voyons une vérification sur une fonction qui n'est pas encore écrite : elle le dit,
 # calmement.
@@ -80,9 +80,9 @@ check(clock_forward)
 # cible (un cube) au clavier, et une méthode `Update()` appelée une fois par image. Les
 # scènes interactives de ce cours font de même dans le notebook :
 #
-# | vous faites | la cible fait |
+# | vous faites | ce qui se passe |
 # |---|---|
-# | un clic sur la scène | la scène écoute le clavier : un contour bleu le montre (avant cela, les flèches déplacent la sélection de JupyterLab d'une cellule à l'autre, et la ligne sous la scène le rappelle) |
+# | cliquer une fois sur la scène | la scène écoute le clavier : un contour bleu le montre (avant cela, les flèches déplacent la sélection de JupyterLab d'une cellule à l'autre, et la ligne sous la scène le rappelle) |
 # | ← → | se déplace le long de $\vec{Ox}$ |
 # | ↑ ↓ | se déplace le long de $\vec{Oy}$ |
 # | V, B | se déplace le long de $\vec{Oz}$ (scène 3D) |
@@ -108,7 +108,7 @@ check(clock_forward)
 # - **Des résultats étranges après de nombreuses modifications** : *Kernel → Restart Kernel
 #   and Run All Cells…* repart d'un état propre avec votre code actuel.
 # - **Enregistrez votre travail** avec *File → Save Notebook* (Ctrl + S), sous le nom du
-#   notebook lui-même : le notebook 04 lit vos fonctions 2D dans le fichier
+#   notebook lui-même : les notebooks 04 et 05 lisent vos fonctions 2D dans le fichier
 #   `03_ccd_2d.ipynb`.
 # - **Vous voulez retrouver le notebook d'origine** : le dossier distribué par votre
 #   enseignant contient une copie neuve de chaque notebook.

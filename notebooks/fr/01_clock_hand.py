@@ -3,8 +3,8 @@
 #
 # *Séance de TP, §1.1 — Exemple introductif : réglage de l'heure.*
 #
-# Avant les chaînes de plusieurs barres, une seule barre : la grande aiguille d'une
-# montre. Elle suffit pour rencontrer les deux problèmes du cours.
+# Avant les chaînes de plusieurs barres, une seule barre : la grande aiguille (l'aiguille
+# des minutes) d'une montre. Elle suffit pour rencontrer les deux problèmes du cours.
 #
 # - **Cinématique directe** *(forward kinematics)* : à partir d'un angle $\theta$, où se
 #   trouve l'extrémité de l'aiguille ?
@@ -115,7 +115,7 @@ WatchScene(clock_forward)
 # ### Exercice 1.2 — `clock_inverse(x, y)`
 #
 # Écrivez `clock_inverse(x, y)` : elle renvoie $f^{-1}(x, y)$, un angle de $[-\pi, \pi]$,
-# pour un point $(x, y)$ du cercle trigonométrique. `np.arccos` est acos.
+# pour un point $(x, y)$ du cercle trigonométrique. `np.arccos` calcule acos.
 
 # %%
 def clock_inverse(x, y):

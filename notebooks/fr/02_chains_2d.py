@@ -124,8 +124,8 @@ figure_5()
 
 # %% [markdown]
 # Ici, la première barre est plus longue que les deux autres réunies, et la cible $t$ est
-# proche de la racine : elle est dans le trou de l'anneau. Le plus près que l'effecteur $e$
-# puisse en venir, c'est la pose repliée ci-dessous.
+# proche de la racine : elle est dans le trou de l'anneau. L'effecteur $e$ s'en
+# approche au plus près dans la pose repliée ci-dessous.
 
 # %%
 figure_5(lengths=(1.6, 0.5, 0.4), target=(-0.45, 0.25))

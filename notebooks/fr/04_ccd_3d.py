@@ -1,5 +1,5 @@
 # %% [markdown]
-# # 4 · Le CCD en 3D
+# # 4 · CCD en 3D
 #
 # *Séance de TP, §1.3, §2 et questions 6 et 7.*
 #
@@ -33,7 +33,7 @@ figure_7()
 # Une autre manière de voir les choses : toute combinaison de ces trois rotations se ramène
 # à **une seule** rotation, d'un certain angle, autour d'un axe $\vec u$ à définir. (La séance
 # appelle cet angle $\theta$ ; nous l'appelons $\alpha$, car c'est l'angle $\alpha$ de la
-# première étape de l'algorithme CCD, désormais en 3D.) Et pour le CCD, nous savons quelle
+# première étape de l'algorithme CCD, désormais en 3D.) Et pour CCD, nous savons quelle
 # rotation nous voulons : celle qui aligne le vecteur $\vec a = \overrightarrow{q_i p_e}$ sur
 # la direction de $\vec b = \overrightarrow{q_i p_t}$. Comme dans le cas 2D, l'axe se calcule
 # grâce au produit vectoriel,
@@ -79,7 +79,7 @@ figure_8()
 #   $\alpha = \pi$, et *n'importe quel* axe unitaire perpendiculaire à $\vec a$ convient —
 #   choisissez-en un, par exemple $\vec a \wedge \vec{Ox}$, ou $\vec a \wedge \vec{Oy}$ si
 #   $\vec a$ est dirigé selon $\vec{Ox}$, divisé par sa longueur ;
-# - $\vec a$ ou $\vec b$ est le **vecteur nul** (plus court que $10^{-9}$ : la cible ou
+# - $\vec a$ ou $\vec b$ est le **vecteur nul** (de norme inférieure à $10^{-9}$ : la cible ou
 #   l'effecteur est sur l'articulation) : pas de direction, $\alpha = 0$ et n'importe quel axe
 #   unitaire, par exemple $\vec{Oz} = (0, 0, 1)$ (l'axe doit tout de même être de longueur 1 :
 #   `rotate_around` refuse un axe nul).
@@ -204,7 +204,7 @@ try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d)
 # ### Exercice 4.4 — la scène 3D interactive *(séance, question 7)*
 #
 # La scène appelle **votre** `ccd_step_3d` une fois par image. Faites glisser la souris pour
-# tourner la vue. Cliquez sur la scène, puis déplacez la cible : les flèches directionnelles
+# faire tourner la vue. Cliquez sur la scène, puis déplacez la cible : les flèches directionnelles
 # la déplacent dans le plan horizontal $(\vec{Ox}, \vec{Oy})$, les touches **V** et **B** le
 # long de l'axe $\vec{Oz}$, comme le faisait `TargetController.cs` dans Unity ; les curseurs
 # « cible x », « cible y » et « cible z » font de même. Vérifiez que votre CCD fonctionne en

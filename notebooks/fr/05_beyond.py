@@ -1,7 +1,7 @@
 # %% [markdown]
 # # 5 · Au-delà de la séance
 #
-# *Après la séance de TP : ce que vaut CCD, les butées articulaires, et ses rivaux.*
+# *Après la séance de TP : ce que vaut CCD, les butées articulaires et les rivaux de CCD.*
 #
 # La séance de TP s'arrête une fois que votre CCD poursuit la cible en 3D. Les moteurs de jeu
 # et les cours de robotique vont plus loin : ils se demandent **à quelle vitesse** CCD
@@ -155,7 +155,7 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
 # angle relatif $\theta_i$ (`chain.thetas[i]`, mesuré depuis la direction de la barre
 # $c_{i-1}$, ou depuis $\vec{Ox}$ pour la racine) doit rester dans
 # $[\text{lower}_i, \text{upper}_i]$. Les moteurs de jeu donnent de telles butées à CCD : à
-# chaque articulation, la rotation $\alpha$ est **tronquée** pour que $\theta_i$ reste entre
+# chaque articulation, la rotation $\alpha$ est **écrêtée** pour que $\theta_i$ reste entre
 # ses butées :
 #
 # $$\theta_i' = \operatorname{clip}(\theta_i + \alpha,\ \text{lower}_i,\ \text{upper}_i),
@@ -168,7 +168,7 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
 # ### Exercice 5.3 — `ccd_step_2d_limited(chain, target, joint, lower, upper)`
 #
 # Écrivez le balayage de votre `ccd_step_2d` (récursif ou avec une boucle, de `joint` jusqu'à
-# $q_0$), à ceci près que chaque rotation est tronquée comme ci-dessus. `lower` et `upper`
+# $q_0$), à ceci près que chaque rotation est écrêtée comme ci-dessus. `lower` et `upper`
 # sont des tableaux numpy de $n$ angles. Utilisez votre `compute_angle_2d` pour $\alpha$. La
 # fonction ne renvoie rien : elle déplace la chaîne.
 
@@ -292,7 +292,7 @@ race
 #   qui rapproche le plus l'effecteur, jamais la forme qu'elle laisse.
 # - **FABRIK** déplace les points, pas les angles : ici il laisse la première barre presque
 #   où elle était (moins de 1°) et met la courbure au milieu de la chaîne (de 4° à 58°),
-#   sans repli ; la pose a l'air naturelle. C'est aussi, ici, le plus rapide par itération,
+#   sans repli ; la pose a l'air naturelle. C'est aussi, ici, celui qui atteint la cible en le moins d'itérations,
 #   et il conserve exactement la longueur des barres.
 # - **Les moindres carrés amortis** bougent toutes les articulations à la fois, en douceur, de
 #   petits angles : pas de repli, la pose la plus régulière (des pliages de 20° à 43°, les

@@ -176,7 +176,7 @@ MESSAGES = {
     "checks.angles.note_same": "same direction: 0",
     "checks.angles.note_opposite_pi": "opposite: π",
     "checks.angles.note_opposite": "opposite",
-    "checks.angles.note_below_pi": "just below -π",
+    "checks.angles.note_below_pi": "just above -π: b just below the negative x-axis",
     "checks.angles.note_a_zero": "a is zero: 0",
     "checks.angles.note_b_zero": "b is zero: 0",
     "checks.angles.note_both_zero": "both zero: 0",

@@ -188,14 +188,14 @@ MESSAGES = {
     "checks.angles.note_same": "même direction : 0",
     "checks.angles.note_opposite_pi": "opposés : π",
     "checks.angles.note_opposite": "opposés",
-    "checks.angles.note_below_pi": "juste en dessous de -π",
+    "checks.angles.note_below_pi": "juste au-dessus de -π : b juste sous l'axe des x négatifs",
     "checks.angles.note_a_zero": "a est nul : 0",
     "checks.angles.note_b_zero": "b est nul : 0",
     "checks.angles.note_both_zero": "les deux sont nuls : 0",
     "checks.angles.note_parallel_rounding": "parallèles : l'arrondi peut donner un cosinus "
                                             "supérieur à 1",
     "checks.angles.expected_zero": "0 (a ou b est le vecteur nul)",
-    "checks.angles.expected": "un angle dans (-π, π] qui fait tourner a vers la direction de b, "
+    "checks.angles.expected": "un angle de ]-π, π] qui fait tourner a vers la direction de b, "
                               "{direction}",
     "checks.angles.wanted": "un seul nombre, l'angle",
     "checks.angles.got": "{angle}, qui fait tourner a vers la direction {direction}",
@@ -207,7 +207,7 @@ MESSAGES = {
                                          "lieu d'amener a sur b.",
     "checks.angles.angle.degrees": "Votre angle est en degrés : le cours utilise des radians.",
     "checks.angles.angle.out_of_range": "Votre angle fait tourner a dans le bon sens mais sort "
-                                        "de (-π, π] : ajoutez ou retranchez 2π (par exemple, "
+                                        "de ]-π, π] : ajoutez ou retranchez 2π (par exemple, "
                                         "3π/2 est la même rotation que -π/2).",
     "checks.angles.angle.zero_vector": "Quand a ou b est le vecteur nul, il n'y a pas de "
                                        "direction vers laquelle tourner : renvoyez 0.",
@@ -316,7 +316,8 @@ MESSAGES = {
     "checks.steps.note_planar": "une chaîne plane, comme en 2D",
     "checks.steps.note_straight_3d": "une chaîne droite, la cible au-dessus",
     "checks.steps.note_along_oz": "la cible déplacée le long de Oz (touches V et B)",
-    "checks.steps.note_on_line": "inatteignable, sur la droite de la chaîne : rien à tourner",
+    "checks.steps.note_on_line": "inatteignable, dans le prolongement de la chaîne : rien à "
+                                 "tourner",
     "checks.steps.note_behind_opposite": "inatteignable, derrière la racine : vecteurs opposés",
     "checks.steps.note_joint_one_folded_3d": "avec `joint = 1` et l'effecteur sur q_1 (une "
                                              "chaîne repliée)",

@@ -48,7 +48,7 @@ MESSAGES = {
     "figures.figures.alpha_turns": r"$\alpha$ : amène $q_i p_e$ sur $q_i p_t$",
     "figures.figures.target_t": "cible t",
     "figures.figures.ccd_caption":
-        r"Le CCD en 2D : 6 rotations ($q_2, q_1, q_0$, deux fois) amènent e jusqu'à t : "
+        r"CCD en 2D : 6 rotations ($q_2, q_1, q_0$, deux fois) amènent e jusqu'à t : "
         r"$|p_e p_t| = {distance:.5f} {verdict} \varepsilon = {epsilon}$",
     # ----------------------------------------------------- ccd.figures_beyond
     "figures.figures_beyond.target_reachable": "atteignable",
@@ -70,7 +70,7 @@ MESSAGES = {
     "figures.figures_beyond.one_iteration":
         "une itération : un balayage de CCD, une passe de FABRIK (arrière puis avant), "
         "un pas des moindres carrés amortis",
-    "figures.figures_beyond.bends": "{solver}\nflexions : {bends}",
+    "figures.figures_beyond.bends": "{solver}\npliages : {bends}",
     "figures.figures_beyond.exact_pose": "{name} : θ = ({degrees})",
     "figures.figures_beyond.your_ccd": "votre CCD après {sweeps} balayages",
     "figures.figures_beyond.two_exact_poses": "Les deux poses exactes (loi des cosinus)",

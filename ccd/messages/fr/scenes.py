@@ -22,11 +22,11 @@ MESSAGES = {
     "scenes.hint.chain2d_unfocused": "cliquez sur la scène pour déplacer la cible avec ← ↑ → ↓ "
                                      "(d'ici là, elles déplacent les cellules de JupyterLab)",
     "scenes.hint.chain3d": "← ↑ → ↓ déplacent la cible, V / B le long de Oz · faites glisser "
-                           "pour tourner la vue · cliquez hors de la scène pour rendre les "
+                           "pour faire tourner la vue · cliquez hors de la scène pour rendre les "
                            "touches",
     "scenes.hint.chain3d_unfocused": "cliquez sur la scène pour déplacer la cible avec "
                                      "← ↑ → ↓, V / B (d'ici là, elles déplacent les cellules "
-                                     "de JupyterLab) · faites glisser pour tourner la vue",
+                                     "de JupyterLab) · faites glisser pour faire tourner la vue",
     "scenes.hint.teach": "déplacez les curseurs θ_i",
     "scenes.hint.watch": "faites varier θ avec le curseur, ou réglez la montre à une heure",
     "scenes.hint.race": "cliquez sur la scène, puis déplacez la cible avec ← ↑ → ↓ : trois "

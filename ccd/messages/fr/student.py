@@ -16,7 +16,7 @@ MESSAGES = {
     "student.replay.slider": "rotation n°",
     "student.replay.previous": "◀ précédente",
     "student.replay.next": "suivante ▶",
-    "student.replay.initial": "position initiale ({count} rotations à rejouer)",
+    "student.replay.initial": "pose initiale ({count} rotations à rejouer)",
     "student.replay.rotation": "rotation {k} sur {count} : q{joint}, α = {angle:.1f}°",
     "student.replay.no_rotation": "{function} n'a fait aucune rotation : il faut appeler "
                                   "chain.rotate_around(joint, angle).",
