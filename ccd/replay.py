@@ -33,7 +33,7 @@ from .geometry import as_vector
 from .messages import say
 from .offline import OfflineNotice
 from .recording import RecordingChain, Rotation
-from .student import call_student, error_summary
+from .student import call_student
 
 REPLAY_DPI = 90
 """Resolution of a replay's panel (a little smaller than a figure's)."""
@@ -146,7 +146,7 @@ def replay_step(step: Callable, chain: Chain, target,
         outcome = call_student(step, recording, target.copy(), recording.n_joints - 1,
                                limit=STEP_LIMIT)
         if not outcome.ok:
-            return ReplayMessage(error_summary(outcome.error),
+            return ReplayMessage(outcome.error.summary,
                                  calm=outcome.error.not_implemented)
     if not recording.rotations:
         name = getattr(step, "__name__", None) or say("student.replay.the_step")

@@ -1,7 +1,7 @@
 """What a notebook shows of the student's functions: ``try_it`` and ``functions_from``.
 
 Both run the student's code through the one guarded call of :mod:`ccd.sandbox`; what went
-wrong is said by :func:`error_summary`, in the notebook's language (:mod:`ccd.messages`).
+wrong is said by :attr:`StudentError.summary`, in the notebook's language (:mod:`ccd.messages`).
 """
 
 from __future__ import annotations
@@ -24,23 +24,6 @@ from .palette import PALETTE
 from .sandbox import NOT_WRITTEN_THERE, Outcome, StudentError, call_student, describe_error  # noqa: F401
 
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
-
-
-def error_summary(error: StudentError) -> str:
-    """One sentence saying what went wrong, for a status line or a banner, in the
-    notebook's language (:attr:`StudentError.summary`, the one wording of it).
-
-    Examples
-    --------
-    >>> error_summary(StudentError("f", "too_slow", "TimeLimit", 3, "while True:"))
-    'f ran longer than its time limit and was stopped (an endless loop?) at line 3: while True:'
-    >>> from ccd.messages import speaking
-    >>> with speaking("fr"):
-    ...     error_summary(StudentError("clock_forward", "not_implemented", "NotImplementedError"))
-    "clock_forward n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la \
-cellule, puis réessayez."
-    """
-    return error.summary
 
 
 @dataclass(frozen=True)
@@ -86,7 +69,7 @@ def try_it(function: Callable, *args):
         value = outcome.value
         return value.item() if isinstance(value, np.generic) else value
     calm = outcome.error.not_implemented
-    return Status(("✎ " if calm else "✘ ") + error_summary(outcome.error), calm=calm)
+    return Status(("✎ " if calm else "✘ ") + outcome.error.summary, calm=calm)
 
 
 def functions_from(notebook: str, *names: str) -> dict[str, Callable]:
@@ -222,7 +205,7 @@ def _run_cell(source: str, name: str, namespace: dict) -> str:
     """Run a cell of another notebook in the guard; "" or what went wrong, in one line."""
     outcome = call_student(_execute, source, name, namespace, limit=CELL_LIMIT)
     return "" if outcome.ok else say("student.functions_from.cell_failed", cell=name,
-                                     problem=error_summary(outcome.error))
+                                     problem=outcome.error.summary)
 
 
 def _execute(source: str, name: str, namespace: dict) -> None:

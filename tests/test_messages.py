@@ -44,6 +44,8 @@ FRENCH_AS_IN_ENGLISH = {
     # words that French writes as English does (kept here so that a message left in
     # English by mistake still fails the test above)
     "course.kit.autograde",  # nbgrader's command, named as it is
+    "scenes.chain.button_pause",  # the same word in French
+    "scenes.watch.hours",  # h, for heures
 }
 
 

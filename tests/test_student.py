@@ -7,7 +7,7 @@ from ccd.chain import Chain
 from ccd.messages import speaking
 from ccd.offline import RUN_ALL_MENU, notice_html, notice_text
 from ccd.sandbox import StudentError
-from ccd.student import call_student, error_summary, functions_from, try_it
+from ccd.student import call_student, functions_from, try_it
 
 
 def broken_step(chain, target, joint):
@@ -124,11 +124,6 @@ ERRORS = [
 ]
 
 
-@pytest.mark.parametrize("error", ERRORS, ids=lambda e: f"{e.code}-{e.line_number}")
-def test_the_summary_in_english_is_the_sandboxs(error):
-    assert error_summary(error) == error.summary
-
-
 @pytest.mark.parametrize("error, said", list(zip(ERRORS, [
     "f n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la cellule, puis "
     "réessayez.",
@@ -140,7 +135,7 @@ def test_the_summary_in_english_is_the_sandboxs(error):
     "f a levé SystemExit: 1",
 ], strict=True)), ids=lambda e: getattr(e, "code", ""))
 def test_the_summary_in_french(error, said, french, english_left):
-    assert error_summary(error) == said and english_left(said) == []
+    assert error.summary == said and english_left(said) == []
 
 
 def test_try_it_speaks_french(french, english_left):

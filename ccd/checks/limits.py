@@ -29,7 +29,7 @@ from .dependencies import course_angle_2d
 from .evidence import moved_outside, target_changed, turns_made, unchanged
 from .formatting import fmt_list, fmt_number, fmt_points, fmt_vector
 from .framework import Check, Verdict
-from .judging import TOLERANCE
+from .judging import TOLERANCE, hint_from
 from .report import Case, Hint, random_note
 
 SEED = 2005
@@ -43,7 +43,8 @@ HINTS = ("limits_ignored", "limits_on_alpha", "absolute_direction", "wrong_index
 
 
 def _hint(code: str, i: int = 0) -> Hint:
-    return Hint(code, say(f"checks.limits.{code}", i=i, i_1=i - 1))
+    """The hint `code` about the joint q_i (its message may name q_i and the bar c_(i-1))."""
+    return hint_from("checks.limits", code, i=i, i_1=i - 1)
 
 
 # ------------------------------------------------------------------ the turn asked for

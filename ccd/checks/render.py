@@ -10,7 +10,7 @@ from collections import Counter
 from html import escape
 from typing import TYPE_CHECKING
 
-from ..messages import say
+from ..messages import counted, say
 from .statuses import FAILED, NOT_IMPLEMENTED, PASSED
 
 if TYPE_CHECKING:  # the report imports this module, never the other way round
@@ -43,17 +43,6 @@ def headline(report: CheckReport) -> str:
     if report.status == NOT_IMPLEMENTED:
         return f"{icon} {say('checks.headline.not_implemented', function=report.function)}"
     return f"{icon} {report.message}"
-
-
-def counted(key: str, number: int, /, **fields: object) -> str:
-    """The message `key` for `number` things: its ``_one`` form when `number` is 1.
-
-    Examples
-    --------
-    >>> counted("checks.render.others_passed", 3, count=3)
-    '3 other cases passed.'
-    """
-    return say(f"{key}_one" if number == 1 else key, **fields)
 
 
 def to_text(report: CheckReport) -> str:

@@ -24,7 +24,7 @@ from ..recording import RecordingChain, Rotation
 from .evidence import moved_outside, target_changed, turns_made, unchanged
 from .formatting import fmt_number, fmt_points, fmt_vector
 from .framework import Check, Verdict
-from .judging import TINY, aligned, first_hint
+from .judging import TINY, aligned, first_hint, hint_from
 from .report import Case, CaseResult, Hint, random_note
 
 SEED_2D = 1115
@@ -129,9 +129,8 @@ def _order_hint(turned, rotations, start, target, joint: int, dim: int) -> Hint:
     return _step_hint("wrong_order", mine=mine, wanted=theirs)
 
 
-def _step_hint(code: str, **fields: object) -> Hint:
-    """The hint `code` of a step, its message the catalogue's ``checks.steps.<code>``."""
-    return Hint(code, say(f"checks.steps.{code}", **fields))
+_step_hint = partial(hint_from, "checks.steps")
+"""The hint `code` of a step, its message the catalogue's ``checks.steps.<code>``."""
 
 
 def _stopped_hint(turned, rotations, joint, name, reach, target) -> Hint:

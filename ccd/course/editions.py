@@ -25,6 +25,9 @@ if TYPE_CHECKING:
 
 _MARKERS = (BEGIN_SOLUTION, END_SOLUTION, BEGIN_HIDDEN, END_HIDDEN)
 _NOTEBOOK_NAME = re.compile(r"^\w+\.ipynb$")
+_FSTRING_TEXT = getattr(tokenize, "FSTRING_MIDDLE", None)
+"""The token of an f-string's text from Python 3.12 on (before, an f-string is one STRING):
+left out, wherever the translation puts it around the ``{expressions}``."""
 _LANGUAGE_CALL = re.compile(r"""^use_language\((["'])(\w+)\1\)""", re.MULTILINE)
 
 
@@ -92,7 +95,7 @@ def code_tokens(source: str) -> list[Token]:
         return [Token("SOURCE", source)]  # not Python (a magic?): then the whole text
     kept = []
     for token in tokens:
-        if token.type in (tokenize.COMMENT, tokenize.NL):
+        if token.type in (tokenize.COMMENT, tokenize.NL, _FSTRING_TEXT):
             continue
         kept.append(Token(tokenize.tok_name[token.type], _shared_text(token)))
     return kept

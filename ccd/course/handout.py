@@ -83,19 +83,19 @@ def write_handout(root: Path, dest: Path, archive: bool = False,
     refuse(dest, zipped, root)
     made: list[Path] = []  # what this call created, and only that, is removed on failure
     try:
-        files = _write_whole(dest, zipped, root, (notebooks, language), made)
+        files = _write_whole(dest, zipped, root, notebooks, language, made)
     except OSError as error:
         remove_made(made)
         raise CourseError(f"could not write the handout in {dest}: {error}") from error
     return Handout(dest, files, zipped)
 
 
-def _write_whole(dest: Path, zipped: Path | None, root: Path,
-                 chosen: tuple[list[Path], str], made: list[Path]) -> tuple[str, ...]:
+def _write_whole(dest: Path, zipped: Path | None, root: Path, notebooks: list[Path],
+                 language: str, made: list[Path]) -> tuple[str, ...]:
     """Write the handout in a hidden folder beside `dest`, zip it, then rename it `dest`."""
     staging = Path(tempfile.mkdtemp(prefix=f".{dest.name}.partial-", dir=dest.parent))
     made.append(staging)
-    _fill(staging, root, *chosen)  # the notebooks and their language
+    _fill(staging, root, notebooks, language)
     files = tuple(sorted(str(p.relative_to(staging)) for p in staging.rglob("*") if p.is_file()))
     if zipped:
         _zip(staging, files, zipped, made)

@@ -11,14 +11,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..messages import DEFAULT, LANGUAGES
+
 SOURCES = "notebooks"
 EXERCISES = "exercises"
 SOLUTIONS = "solutions"
 PACKAGE = "ccd"
 INSTALL_FILE = "pyproject.toml"
-ENGLISH = "en"
-LANGUAGES = (ENGLISH, "fr")
-"""The editions of the course; English is the sources' own language."""
+ENGLISH = DEFAULT
+"""The sources' own language; the editions are the languages of :mod:`ccd.messages`."""
 
 
 class CourseError(Exception):

@@ -51,6 +51,3 @@ def nbgrader_config(language: str = "en") -> dict:
                              "end_test_delimeter": END_HIDDEN},
     }
 
-
-NBGRADER_CONFIG = nbgrader_config()
-"""nbgrader's settings for the English edition."""

@@ -53,7 +53,6 @@ from .markers import (  # noqa: F401 - the markers are read from here too
     END_HIDDEN,
     END_SOLUTION,
     HIDDEN_MARKER,
-    NBGRADER_CONFIG,
     OTHER_POINTS,
     POINTS,
     nbgrader_config,

@@ -102,6 +102,22 @@ def say(key: str, /, **fields: object) -> str:
     return template(key).format(**fields)
 
 
+def counted(key: str, number: int, /, **fields: object) -> str:
+    """The message `key` for `number` things: its ``_one`` form where the language says
+    `number` is singular (English: 1; French: 0 and 1).
+
+    Examples
+    --------
+    >>> counted("scenes.race.frames", 0, count=0)
+    '0 frames'
+    >>> with speaking("fr"):
+    ...     counted("scenes.race.frames", 0, count=0)
+    '0 image'
+    """
+    singular = abs(number) < 2 if language() == "fr" else number == 1
+    return say(f"{key}_one" if singular else key, **fields)
+
+
 def template(key: str) -> str:
     """The message `key` in the current language, its ``{fields}`` left to fill."""
     found = catalogue(language()).get(key)

@@ -25,7 +25,6 @@ from ..messages import say
 from ..offline import OfflineNotice
 from ..palette import scene_colours
 from ..sandbox import Outcome, StudentError
-from ..student import error_summary
 from .canvas import SceneCanvas
 
 SCENE_CODES = ("broken_chain", "wrong_value", "wrong_length", "scene")
@@ -87,7 +86,7 @@ def banner_text(error: StudentError | None) -> str:
     if error is None:
         return ""
     if error.code not in SCENE_CODES:
-        return error_summary(error)
+        return error.summary
     if not error.line_number:
         return error.exception
     return say("scenes.banner.at_line", sentence=error.exception, number=error.line_number,

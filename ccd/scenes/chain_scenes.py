@@ -49,16 +49,14 @@ STEP_LIMIT = 0.3
 
 
 def play_labels() -> tuple[str, str]:
-    """The Play button's two labels, not playing then playing, in the notebook's language:
-    the two sides of its tooltip ``scenes.chain.play_pause``.
+    """The Play button's two labels, not playing then playing, in the notebook's language.
 
     Examples
     --------
     >>> play_labels()
     ('Play', 'Pause')
     """
-    play, _, pause = say("scenes.chain.play_pause").partition(" / ")
-    return play, pause or play
+    return say("scenes.chain.button_play"), say("scenes.chain.button_pause")
 
 
 class ChainScene(Scene):

@@ -16,7 +16,7 @@ from collections.abc import Callable
 import numpy as np
 
 from ..chain import Chain
-from ..messages import language, say
+from ..messages import counted, say
 from ..solvers import dls_step, fabrik_step
 from .chain_scenes import COUNTER_EVERY, STILL, ChainScene2D
 
@@ -167,5 +167,4 @@ def _frames(count: int) -> str:
     >>> _frames(1), _frames(0)
     ('1 frame', '0 frames')
     """
-    singular = count == 1 or (language() == "fr" and count == 0)
-    return say("scenes.race.frames_one" if singular else "scenes.race.frames_many", count=count)
+    return counted("scenes.race.frames", count, count=count)

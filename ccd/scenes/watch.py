@@ -184,18 +184,15 @@ class WatchScene(Scene):
 
 
 def set_row_words() -> tuple[str, str]:
-    """The words before the hours box and between the hours and the minutes boxes, from
-    the message ``scenes.watch.set_row`` in the notebook's language.
+    """The words before the hours box and between the hours and the minutes boxes, in the
+    notebook's language.
 
     Examples
     --------
     >>> set_row_words()
     ('set to', 'h')
     """
-    row = say("scenes.watch.set_row", hours="\0", minutes="\1")
-    before, _, after = row.partition("\0")
-    between = after.partition("\1")[0]
-    return before.strip(), between.strip()
+    return say("scenes.watch.set_to"), say("scenes.watch.hours")
 
 
 def _set_message(wanted: WatchTime, x: float, y: float, theta: float) -> str:

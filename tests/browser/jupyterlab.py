@@ -620,7 +620,7 @@ def ensure_playing(page: Any, scene: Any, timeout: float = 10.0, language: str =
     """Click the Play button of the scene's cell if the scene is not playing."""
     if scene_state(scene).playing:
         return
-    play = label("scenes.chain.play_pause", language).split(" / ")[0]
+    play = label("scenes.chain.button_play", language)
     scene_cell(page, scene).locator("button", has_text=play).first.click()
     wait_until(lambda: scene_state(scene).playing, timeout, "the scene to play")
 

@@ -35,6 +35,8 @@ MESSAGES = {
     # the Play button's tooltip, which names its two labels (not playing / playing) on
     # each side of " / "
     "scenes.chain.play_pause": "Play / Pause",
+    "scenes.chain.button_play": "Play",
+    "scenes.chain.button_pause": "Pause",
     "scenes.chain.button_step": "Step",
     "scenes.chain.tooltip_step": "pause, then one frame: one call of the step",
     "scenes.chain.button_reset": "Reset",
@@ -76,7 +78,8 @@ MESSAGES = {
     "scenes.watch.reads": "the watch reads {time}",
     "scenes.watch.button_set": "Set the watch",
     # the words of the row where a time is typed, around its two boxes (hours, minutes)
-    "scenes.watch.set_row": "set to {hours} h {minutes}",
+    "scenes.watch.set_to": "set to",
+    "scenes.watch.hours": "h",
     "scenes.watch.no_inverse": "give WatchScene your clock_inverse to set the watch to a time",
     "scenes.watch.asked": "{time}: the minute hand's tip is at ({x:.3f}, {y:.3f}); "
                           "clock_inverse gives θ = {theta:.3f}",
@@ -98,7 +101,7 @@ MESSAGES = {
     "scenes.race.line": "{name}: {distance:.3f}",
     "scenes.race.line_reached": "{name}: {distance:.3f} (reached in {frames})",
     "scenes.race.frames_one": "{count} frame",
-    "scenes.race.frames_many": "{count} frames",
+    "scenes.race.frames": "{count} frames",
     # ---------------------------------------------------------------- the joint limits
     "scenes.limits.outside": "{function} let θ_{joint} = {theta:.3g} leave its limits "
                              "[{lower:.3g}, {upper:.3g}]. The scene shows the chain as it was "

@@ -37,6 +37,8 @@ MESSAGES = {
     # the Play button's tooltip, which names its two labels (not playing / playing) on
     # each side of " / "
     "scenes.chain.play_pause": "Lecture / Pause",
+    "scenes.chain.button_play": "Lecture",
+    "scenes.chain.button_pause": "Pause",
     "scenes.chain.button_step": "Une image",
     "scenes.chain.tooltip_step": "pause, puis une image : un appel de la fonction de pas",
     "scenes.chain.button_reset": "Réinitialiser",
@@ -80,7 +82,8 @@ MESSAGES = {
     "scenes.watch.reads": "la montre indique {time}",
     "scenes.watch.button_set": "Régler la montre",
     # the words of the row where a time is typed, around its two boxes (hours, minutes)
-    "scenes.watch.set_row": "régler à {hours} h {minutes}",
+    "scenes.watch.set_to": "régler à",
+    "scenes.watch.hours": "h",
     "scenes.watch.no_inverse": "donnez votre clock_inverse à WatchScene pour régler la montre "
                                "à une heure",
     "scenes.watch.asked": "{time} : l'extrémité de l'aiguille des minutes est en "
@@ -105,7 +108,7 @@ MESSAGES = {
     "scenes.race.line": "{name} : {distance:.3f}",
     "scenes.race.line_reached": "{name} : {distance:.3f} (cible atteinte en {frames})",
     "scenes.race.frames_one": "{count} image",
-    "scenes.race.frames_many": "{count} images",
+    "scenes.race.frames": "{count} images",
     # ---------------------------------------------------------------- the joint limits
     "scenes.limits.outside": "{function} a laissé θ_{joint} = {theta:.3g} sortir de ses butées "
                              "[{lower:.3g}, {upper:.3g}]. La scène montre la chaîne telle "
