@@ -60,7 +60,7 @@ def target_name(name: str) -> str:
     >>> from ccd.messages import speaking
     >>> with speaking("fr"):
     ...     target_name("out of reach"), target_name("mine")
-    ("hors d'atteinte", 'mine')
+    ('inatteignable', 'mine')
     """
     key = "figures.figures_beyond.target_" + name.replace(" ", "_")
     return say(key) if name in TARGETS else name
