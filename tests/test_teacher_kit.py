@@ -146,6 +146,13 @@ def language() -> str:
 
 
 @pytest.fixture(scope="module")
+def students() -> dict:
+    """The class that hands in: every typical case (the French kit's file takes the cases
+    whose outcome goes through the language)."""
+    return CLASS
+
+
+@pytest.fixture(scope="module")
 def kit(tmp_path_factory, language) -> Path:
     course = write_kit(ROOT, tmp_path_factory.mktemp(f"teacher-{language}") / "course",
                        language=language).folder
@@ -156,11 +163,11 @@ def kit(tmp_path_factory, language) -> Path:
 
 
 @pytest.fixture(scope="module")
-def graded(kit):
+def graded(kit, students):
     """The class handed in, autograded one student at a time, given feedback and exported."""
     release = kit / "release" / ASSIGNMENT
     source = kit / "source" / ASSIGNMENT
-    for student, (replaced, answers, _) in CLASS.items():
+    for student, (replaced, answers, _) in students.items():
         folder = kit / "submitted" / student / ASSIGNMENT
         folder.mkdir(parents=True)
         for name in (NOTEBOOK_03, NOTEBOOK_04):
@@ -170,7 +177,7 @@ def graded(kit):
     done = nbgrader(kit, "autograde", ASSIGNMENT, "--create",
                     f"--Application.log_format={STAMPED}")
     seconds = seconds_per_student(done.stderr, time.time())
-    assert set(seconds) == set(CLASS), done.stderr
+    assert set(seconds) == set(students), done.stderr
     feedback = nbgrader(kit, "generate_feedback", ASSIGNMENT)
     assert feedback.returncode == 0, feedback.stderr
     export = nbgrader(kit, "export", "--to", str(kit / "grades.csv"))

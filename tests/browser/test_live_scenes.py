@@ -43,7 +43,12 @@ def press_and_wait_move(scene: Any, canvas: Any, key: str, times: int = 3) -> li
         after = lab.scene_state(scene).target
         delta = [a - b for a, b in zip(after, before, strict=True)]
         return delta if max(map(abs, delta)) > 1e-9 else None
-    return lab.wait_until(moved, KEY_TIMEOUT, f"key {key!r} to move the target")
+
+    def settled() -> list[float] | None:  # every press arrived: under load they trickle in
+        first = moved()
+        time.sleep(0.3)
+        return first if first is not None and moved() == first else None
+    return lab.wait_until(settled, KEY_TIMEOUT, f"key {key!r} to move the target")
 
 
 def assert_moves_along(delta: list[float], axis: int, key: str) -> None:
