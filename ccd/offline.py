@@ -92,24 +92,24 @@ def revive_html(name: str) -> str:
 class OfflineNotice:
     """Mixin for widgets: a calm notice wherever the widget cannot be drawn.
 
-    Subclasses set `offline_notice` to the key of their name in the catalogue of messages,
+    Subclasses set `offline_name_key` to the key of their name in the catalogue of messages,
     e.g. ``"scenes.offline.chain2d"`` ("The live 2D scene"): the name is said when the
     notice is shown, in the notebook's language.
 
     Examples
     --------
     >>> class Demo(OfflineNotice):
-    ...     offline_notice = "scenes.offline.chain2d"
+    ...     offline_name_key = "scenes.offline.chain2d"
     >>> repr(Demo())
     '[The live 2D scene: run the notebook (Run → Run All Cells) to play with it.]'
     """
 
-    offline_notice = "student.offline.widget"
+    offline_name_key = "student.offline.widget"
 
     @property
     def offline_name(self) -> str:
         """The widget's name in its notice, in the notebook's language."""
-        return say(self.offline_notice)
+        return say(self.offline_name_key)
 
     def __repr__(self) -> str:
         return notice_text(self.offline_name)

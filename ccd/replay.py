@@ -58,7 +58,7 @@ class RotationReplay(OfflineNotice, widgets.VBox):
     Rotation 0 is the initial pose.
     """
 
-    offline_notice = "student.offline.replay"
+    offline_name_key = "student.offline.replay"
 
     def __init__(self, rotations: Sequence[Rotation], target, start=None) -> None:
         self.rotations = list(rotations)

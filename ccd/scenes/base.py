@@ -192,7 +192,7 @@ class Scene(OfflineNotice, ipywidgets.VBox):
     the current frame, and set :attr:`error` when the student's function fails.
     """
 
-    offline_notice = "scenes.offline.scene"
+    offline_name_key = "scenes.offline.scene"
 
     def __init__(self, kind: str, config: dict, controls: list,
                  on_key: Callable[[str], None] | None = None) -> None:

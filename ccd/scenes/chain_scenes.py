@@ -389,7 +389,7 @@ class ChainScene2D(ChainScene):
     (array([1.  , 1.05]), 1.05)
     """
 
-    offline_notice = "scenes.offline.chain2d"
+    offline_name_key = "scenes.offline.chain2d"
 
     dim = 2
     kind = "chain2d"
@@ -414,7 +414,7 @@ class ChainScene3D(ChainScene):
     2.23606797749979
     """
 
-    offline_notice = "scenes.offline.chain3d"
+    offline_name_key = "scenes.offline.chain3d"
 
     dim = 3
     kind = "chain3d"

@@ -59,7 +59,7 @@ class LimitsScene2D(ChainScene2D):
     """
 
     kind = "limits"
-    offline_notice = "scenes.offline.limits"
+    offline_name_key = "scenes.offline.limits"
 
     def __init__(self, step: Callable, lengths=(1.0, 0.8, 0.6, 0.4), lower=None, upper=None,
                  target=(1.2, 1.0), play: bool = True) -> None:

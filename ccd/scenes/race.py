@@ -56,7 +56,7 @@ class RaceScene2D(ChainScene2D):
     """
 
     kind = "race"
-    offline_notice = "scenes.offline.race"
+    offline_name_key = "scenes.offline.race"
 
     def __init__(self, step: Callable, lengths=(1.0, 0.8, 0.6, 0.4), target=(1.2, 1.0),
                  play: bool = True) -> None:

@@ -43,7 +43,7 @@ class TeachPanel(Scene):
     array([1., 1.])
     """
 
-    offline_notice = "scenes.offline.teach"
+    offline_name_key = "scenes.offline.teach"
 
     def __init__(self, forward_kinematics_2d: Callable, lengths, thetas=None) -> None:
         self._function = forward_kinematics_2d

@@ -53,7 +53,7 @@ class WatchScene(Scene):
     ('2h30', array([ 0., -1.]))
     """
 
-    offline_notice = "scenes.offline.watch"
+    offline_name_key = "scenes.offline.watch"
 
     def __init__(self, clock_forward: Callable, clock_inverse: Callable | None = None) -> None:
         self._forward = clock_forward
