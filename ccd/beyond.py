@@ -20,14 +20,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import time_policy
 from .chain import Chain
 from .geometry import as_vector
 from .messages import say
 from .sandbox import call_student
 from .solvers import batch_ccd, solve_dls, solve_fabrik
 
-STEP_LIMIT = 1.0
-"""Seconds one call of the student's step may take."""
 FLOOR = 1e-16
 """Distances are drawn on a log scale: 0 is drawn at this floor."""
 
@@ -77,7 +76,7 @@ def student_sweeps(step: Callable, lengths, target, sweeps: int, thetas=None,
     lengths, distances = chain.lengths, [chain.distance_to(target)]
     for _ in range(sweeps):
         outcome = call_student(step, chain, target.copy(), chain.n_joints - 1, *extra,
-                               limit=STEP_LIMIT)
+                               limit=time_policy.BEYOND_STEP)
         problem = outcome.error.summary if outcome.error else broken(chain, lengths)
         if problem:
             return Sweeps(np.array(distances), start_chain(lengths, thetas).points, problem)

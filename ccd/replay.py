@@ -27,6 +27,7 @@ import numpy as np
 from IPython.display import Image
 from matplotlib.figure import Figure
 
+from . import time_policy
 from .chain import Chain
 from .drawing import PALETTE, draw_chain, draw_distance, draw_rotation, tidy_axes, to_png
 from .geometry import as_vector
@@ -37,8 +38,6 @@ from .student import call_student
 
 REPLAY_DPI = 90
 """Resolution of a replay's panel (a little smaller than a figure's)."""
-STEP_LIMIT = 0.5
-"""Seconds one call of the student's step may take in a replay before it is stopped."""
 
 _SUBSCRIPTS = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 
@@ -144,7 +143,7 @@ def replay_step(step: Callable, chain: Chain, target,
     recording = RecordingChain.recording(chain)
     for _ in range(sweeps):
         outcome = call_student(step, recording, target.copy(), recording.n_joints - 1,
-                               limit=STEP_LIMIT)
+                               limit=time_policy.REPLAY_STEP)
         if not outcome.ok:
             return ReplayMessage(outcome.error.summary,
                                  calm=outcome.error.not_implemented)

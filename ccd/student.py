@@ -19,6 +19,7 @@ from typing import Any
 import nbformat
 import numpy as np
 
+from . import time_policy
 from .messages import say
 from .palette import PALETTE
 from .sandbox import NOT_WRITTEN_THERE, Outcome, StudentError, call_student, describe_error  # noqa: F401
@@ -197,13 +198,9 @@ def _stand_in(name: str, problem: Callable[[], str], not_written: bool = False) 
     return stand_in
 
 
-CELL_LIMIT = 10.0
-"""Seconds one cell of another notebook may take (imports included)."""
-
-
 def _run_cell(source: str, name: str, namespace: dict) -> str:
     """Run a cell of another notebook in the guard; "" or what went wrong, in one line."""
-    outcome = call_student(_execute, source, name, namespace, limit=CELL_LIMIT)
+    outcome = call_student(_execute, source, name, namespace, limit=time_policy.OTHER_NOTEBOOK_CELL)
     return "" if outcome.ok else say("student.functions_from.cell_failed", cell=name,
                                      problem=outcome.error.summary)
 

@@ -12,6 +12,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
+from .. import time_policy
 from ..messages import say
 from ..sandbox import Budget, call_student
 from .errors import error_hints
@@ -54,8 +55,8 @@ class Check:
     refine: Callable[[list[CaseResult]], list[CaseResult]] = lambda results: results
 
 
-CHECK_BUDGET = 1.8
-"""Seconds all the calls of one check may take together: a whole check ends within 2 s."""
+CHECK_BUDGET = time_policy.CHECK_BUDGET
+"""Seconds all the calls of one check may take together (:mod:`ccd.time_policy`)."""
 
 
 def run_check(function: Callable, check: Check,
@@ -98,7 +99,7 @@ def _result(case: Case, check: Check, args: tuple, outcome) -> CaseResult:
 def _judged(check: Check, case: Case, args: tuple, value) -> Verdict:
     """The judge's verdict; what came back is judged in the guard too when it is a
     student's object (its methods may loop, print or raise)."""
-    outcome = call_student(check.judge, case, args, value, limit=1.0)
+    outcome = call_student(check.judge, case, args, value, limit=time_policy.JUDGE)
     if outcome.ok:
         return outcome.value
     if outcome.error.code == "too_slow":

@@ -18,11 +18,11 @@ import nbformat
 from nbclient import NotebookClient
 from nbconvert.preprocessors import ClearOutputPreprocessor
 
+from .. import time_policy
 from .editions import differences
 from .layout import ENGLISH, EXERCISES, LANGUAGES, SOLUTIONS, SOURCES, CourseError, edition, sources
 from .notebooks import read_source, student_version, teacher_version
 
-CELL_TIMEOUT = 300
 # nbval's own tag: under --nbval-lax, compare this cell's outputs. The solutions are the
 # reference outputs, so every code cell of them carries it; the exercises have none.
 NBVAL_CHECK = "nbval-check-output"
@@ -151,8 +151,9 @@ def reference_version(notebook: nbformat.NotebookNode) -> nbformat.NotebookNode:
 def execute_notebook(notebook: nbformat.NotebookNode, cwd: Path) -> nbformat.NotebookNode:
     """Run every cell of `notebook` in a fresh kernel, in the folder `cwd` (no timings kept:
     they would change every cell at every build)."""
-    client = NotebookClient(copy.deepcopy(notebook), timeout=CELL_TIMEOUT, kernel_name="python3",
-                            record_timing=False, resources={"metadata": {"path": str(cwd)}})
+    client = NotebookClient(copy.deepcopy(notebook), timeout=time_policy.BUILD_CELL,
+                            kernel_name="python3", record_timing=False,
+                            resources={"metadata": {"path": str(cwd)}})
     executed = client.execute()
     executed.metadata.pop("widgets", None)
     executed.metadata["language_info"] = notebook.metadata.get("language_info", {})

@@ -26,15 +26,15 @@ from string import Template
 
 import nbformat
 
+from .. import time_policy
 from ..messages import say, speaking, template
 from .handout import in_language, refuse, remove_made
 from .layout import ENGLISH, SOLUTIONS, CourseError, course_root, edition
 from .markers import nbgrader_config
 
 COURSE_ID = "ccd-course"
-CELL_TIMEOUT = 60
-"""Seconds nbgrader lets a cell run. Every cell that runs the student's code has its own
-limit of a few seconds (:mod:`ccd.sandbox`); this is the backstop for the rest."""
+CELL_TIMEOUT = time_policy.GRADING_CELL
+"""Seconds nbgrader lets a cell run (:mod:`ccd.time_policy`)."""
 ASSIGNMENTS = {
     "clock_hand": ("01_clock_hand",),
     "chains_2d": ("02_chains_2d",),

@@ -10,14 +10,12 @@ from collections.abc import Callable
 import ipywidgets
 import numpy as np
 
+from .. import time_policy
 from ..chain import Chain
 from ..messages import say
 from ..sandbox import call_student
 from .base import Scene, checked, guarded, latest_definition, scene_error
 from .returns import as_points, bar_length_problem
-
-CALL_LIMIT = 0.5
-"""Seconds one call of forward_kinematics_2d may take."""
 
 
 class TeachPanel(Scene):
@@ -95,7 +93,7 @@ class TeachPanel(Scene):
     def _run(self) -> None:
         self._function = latest_definition(self._function)
         outcome = call_student(self._function, self._lengths.copy(), self._thetas.copy(),
-                               limit=CALL_LIMIT)
+                               limit=time_policy.PANEL_CALL)
         self._points, self.error = checked(
             outcome, lambda value, name: as_points(value, self._lengths, name), self._function)
         wrong = "" if self._points is None else bar_length_problem(self._points, self._lengths)

@@ -15,6 +15,7 @@ from collections.abc import Callable
 import ipywidgets
 import numpy as np
 
+from .. import time_policy
 from ..messages import say
 from ..sandbox import call_student
 from ..watch import (
@@ -29,8 +30,6 @@ from ..watch import (
 from .base import Scene, checked, guarded, latest_definition
 from .returns import as_theta, as_tip
 
-CALL_LIMIT = 0.5
-"""Seconds one call of clock_forward or clock_inverse may take."""
 SLIDER_STEP = 0.01
 """The θ slider moves by 0.01 rad from −6.28 to 6.28: 0 is on its grid."""
 
@@ -122,7 +121,7 @@ class WatchScene(Scene):
     def _run_forward(self, theta: float) -> np.ndarray | None:
         """The tip f(θ); on failure the error goes on the banner (before any other)."""
         self._forward = latest_definition(self._forward)
-        outcome = call_student(self._forward, theta, limit=CALL_LIMIT)
+        outcome = call_student(self._forward, theta, limit=time_policy.PANEL_CALL)
         tip, error = checked(outcome, as_tip, self._forward)
         self.error = error or self.error
         return tip
@@ -132,7 +131,7 @@ class WatchScene(Scene):
             self._said = say("scenes.watch.no_inverse")
             return None
         self._inverse = latest_definition(self._inverse)
-        outcome = call_student(self._inverse, x, y, limit=CALL_LIMIT)
+        outcome = call_student(self._inverse, x, y, limit=time_policy.PANEL_CALL)
         theta, self.error = checked(outcome, as_theta, self._inverse)
         return theta
 
