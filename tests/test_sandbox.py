@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from ccd.sandbox import Budget, TimeLimit, call_student
+from ccd.sandbox.worker import send_time_limit
 
 
 def forever():
@@ -83,7 +84,8 @@ def test_code_that_catches_the_limit_itself_still_returns_in_time():
 
 def test_the_line_where_an_endless_loop_was_stopped_is_named():
     error = call_student(forever, limit=0.1).error
-    assert error.line_number is not None and "pass" in error.line or "while" in error.line
+    first = inspect.getsourcelines(forever)[1]  # the line of `def forever():`
+    assert (error.line_number, error.line) in ((first + 1, "while True:"), (first + 2, "pass"))
     assert "ran longer than its time limit" in error.summary
 
 
@@ -202,3 +204,33 @@ def test_a_worker_left_asleep_does_not_slow_traced_code_elsewhere():
     started = time.monotonic()
     assert call_student(traced, limit=1.0).value == 45  # a crawl would hit the limit
     assert time.monotonic() - started < 0.8
+
+
+def test_the_time_limit_reaches_a_running_thread_and_no_thread_that_has_ended():
+    stopped = threading.Event()
+
+    def spins():
+        try:
+            while True:
+                pass
+        except TimeLimit:
+            stopped.set()
+
+    thread = threading.Thread(target=spins, daemon=True)
+    thread.start()
+    assert send_time_limit(thread.ident) is True
+    assert stopped.wait(5)
+    thread.join(5)
+    assert send_time_limit(thread.ident) is False  # ended: no thread is found
+
+
+def test_a_time_limit_that_reached_several_threads_is_undone_then_fails():
+    calls = []
+
+    def reaches_two(ident, exception):
+        calls.append(exception)
+        return 2 if exception is not None else 0
+
+    with pytest.raises(SystemError, match="reached 2 threads"):
+        send_time_limit(123, reaches_two)
+    assert calls == [TimeLimit, None]
