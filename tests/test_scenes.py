@@ -18,7 +18,7 @@ from ccd.scenes import ChainScene2D, ChainScene3D, TeachPanel, WatchScene
 from ccd.scenes import canvas as canvas_module
 from ccd.scenes.base import latest_definition
 from ccd.scenes.canvas import SceneCanvas
-from ccd.scenes.chain_scenes import COUNTER_EVERY
+from ccd.scenes.frame_diff import COUNTER_EVERY
 from ccd.scenes.returns import as_points
 from ccd.scenes.target_sliders import SLIDER_PERIOD, SLIDER_QUIET, TargetSliders
 from ccd.watch import WatchTime, angle_for_time, minute_hand_tip, watch_time

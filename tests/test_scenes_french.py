@@ -27,7 +27,7 @@ from ccd.scenes import (
     WatchScene,
 )
 from ccd.scenes.base import scene_texts
-from ccd.scenes.chain_scenes import play_labels
+from ccd.scenes.chain_controls import play_labels
 from ccd.scenes.race import _frames
 from ccd.scenes.returns import as_points, as_theta, as_tip
 from ccd.scenes.verify import LockedChain, chain_problem

@@ -162,16 +162,36 @@ def guarded(method: Callable) -> Callable:
 
     @functools.wraps(method)
     def wrapper(self, *args, **kwargs):
-        try:
-            return method(self, *args, **kwargs)
-        except BaseException as exc:  # a callback must never fail silently
-            try:
-                self._internal_error(exc)
-            except BaseException:  # not even the banner can be shown: keep the kernel going
-                pass
-            return None
+        return _contained(self, method, self, *args, **kwargs)
 
     return wrapper
+
+
+def guard(scene: Scene, function: Callable) -> Callable:
+    """`function` as a callback of `scene`'s widgets, guarded as :func:`guarded` says.
+
+    Examples
+    --------
+    >>> guard(None, abs)(-2)
+    2
+    """
+
+    @functools.wraps(function)
+    def wrapper(*args, **kwargs):
+        return _contained(scene, function, *args, **kwargs)
+
+    return wrapper
+
+
+def _contained(scene: Scene, function: Callable, *args, **kwargs):
+    try:
+        return function(*args, **kwargs)
+    except BaseException as exc:  # a callback must never fail silently
+        try:
+            scene._internal_error(exc)
+        except BaseException:  # not even the banner can be shown: keep the kernel going
+            pass
+        return None
 
 
 class Scene(OfflineNotice, ipywidgets.VBox):

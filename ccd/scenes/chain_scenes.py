@@ -7,56 +7,43 @@ student's step ``step(chain, target, chain.n_joints - 1)`` once per frame, so th
 effector e visibly converges on t over the frames.
 
 Each frame runs the step on a copy of the chain through
-:func:`ccd.sandbox.call_student` with a limit of :data:`STEP_LIMIT` seconds, then checks
+:func:`ccd.sandbox.call_student` with a limit of :data:`ccd.time_policy.SCENE_STEP`
+seconds, then checks
 that copy (:mod:`ccd.scenes.verify`): a step that raises, runs too long or breaks the
 chain pauses the scene with a banner saying so, the chain shown as it was before that
 frame. Once nothing moves any more
 (the chain converged, the target still), the frame loop rests until a key, a
 slider, a button or a new definition of the step wakes it; it stops while no view
 of the scene is alive.
+
+Its parts: :mod:`~ccd.scenes.chain_controls` (the keys and the buttons),
+:mod:`~ccd.scenes.target_sliders` (the sliders that follow the target),
+:mod:`~ccd.scenes.frame_diff` (which frames are sent), :mod:`~ccd.scenes.loop` (the frame
+loop) and :mod:`~ccd.scenes.verify` (the chain after each step).
 """
 
 from __future__ import annotations
 
-import asyncio
+import functools
 from collections.abc import Callable
 
 import ipywidgets
 import numpy as np
 
+from .. import time_policy
 from ..chain import Chain
 from ..geometry import as_vector
 from ..messages import say
 from ..sandbox import StudentError, call_student
-from .base import Scene, function_name, guarded, latest_definition, scene_error
+from .base import Scene, function_name, guard, guarded, latest_definition, scene_error
+from .chain_controls import ChainButtons, key_moved
+from .frame_diff import FrameDiff, Picture, moved
 from .loop import FrameLoop
-from .target_sliders import SLIDER_QUIET, TargetSliders
+from .target_sliders import TargetSliders
 from .verify import LockedChain, chain_problem
 
-KEY_STEP = 0.05
-"""How far one key press moves the target."""
-KEY_MOVES = {"left": (0, -1), "right": (0, 1), "down": (1, -1), "up": (1, 1),
-             "b": (2, -1), "v": (2, 1)}
-"""Key → (axis, sign); V moves the target up Oz, B down (as TargetController.cs)."""
-STILL = 1e-6
-"""Points that moved less than this are not sent again."""
-COUNTER_EVERY = 30
-"""While nothing moves, the frame counter is still sent every that many frames."""
 REST_AFTER = 30
 """After that many frames in a row in which nothing moved, the frame loop rests."""
-STEP_LIMIT = 0.3
-"""Seconds one call of the student's step may take, in one frame."""
-
-
-def play_labels() -> tuple[str, str]:
-    """The Play button's two labels, not playing then playing, in the notebook's language.
-
-    Examples
-    --------
-    >>> play_labels()
-    ('Play', 'Pause')
-    """
-    return say("scenes.chain.button_play"), say("scenes.chain.button_pause")
 
 
 class ChainScene(Scene):
@@ -74,12 +61,16 @@ class ChainScene(Scene):
         self._lengths, self._root = self.chain.lengths, self.chain.root
         self._step = step
         self._target = as_vector(target, self.dim, "target")
-        self._frame_count = self._still = self._unsent = 0
-        self._playing = self._syncing = False
-        self._sent: tuple | None = None
+        self._frame_count = self._still = 0
+        self._playing = False
+        self._frames = FrameDiff()
         self._loop = FrameLoop(self._tick)
         self._sliders = TargetSliders(self._target, self._bound(), self._slider_moved)
-        super().__init__(self.kind, self._config(), self._controls(), on_key=self.press)
+        self._buttons = ChainButtons(
+            guard(self, lambda playing: self.play() if playing else self.pause()),
+            guard(self, self.step), guard(self, self.reset))
+        super().__init__(self.kind, self._config(), [self._buttons.row, *self._sliders.widgets],
+                         on_key=self.press)
         self._redraw(force=True)
         if play:
             self.play()
@@ -135,14 +126,14 @@ class ChainScene(Scene):
         self.error = None
         self._playing = True
         self._wake()
-        self._sync_button()
+        self._buttons.show_playing(self._playing)
         self._redraw(force=True)
 
     def pause(self) -> None:
         """Stop the frame loop (the chain stays where it is)."""
         self._playing = False
         self._loop.stop()
-        self._sync_button()
+        self._buttons.show_playing(self._playing)
         self._redraw(force=True)
 
     def step(self) -> float:
@@ -166,13 +157,14 @@ class ChainScene(Scene):
     def press(self, key: str) -> None:
         """A key pressed on the canvas: ``"left"``, ``"right"``, ``"up"``, ``"down"`` (and
         ``"v"``, ``"b"`` along Oz in 3D) move the target by :data:`KEY_STEP`."""
-        if key not in KEY_MOVES or KEY_MOVES[key][0] >= self.dim:
+        target = key_moved(self._target, key, self._bound())
+        if target is None:
             return
-        self._target = self._moved(self._target, key)
+        self._target = target
         self._target_moved()  # the frame is sent now; the sliders follow later
         self._sliders.keys_moved()
         if not self._playing:  # no frame loop to bring the sliders along: a timer does
-            self._follow_later()
+            self._sliders.follow_later(lambda: self._target, functools.partial(guard, self))
 
     # ------------------------------------------------------------ one frame
     def _advance(self) -> None:
@@ -181,16 +173,16 @@ class ChainScene(Scene):
         be running, in its own thread: it never touches the scene's chain)."""
         self._step = latest_definition(self._step)
         work = self.chain.copy()
-        outcome = call_student(self._step, work, *self._step_args(), limit=STEP_LIMIT)
+        outcome = call_student(self._step, work, *self._step_args(), limit=time_policy.SCENE_STEP)
         self._frame_count += 1
         error = outcome.error or self._broken(work) or self._problem(work)
         if error is not None:
             self.error = error
             self.pause()
             return
-        moved = float(np.max(np.abs(work.points - self.chain.points))) > STILL
+        still = not moved(self.chain.points, work.points)
         self.chain = work
-        self._still = 0 if moved else self._still + 1
+        self._still = self._still + 1 if still else 0
         self._redraw()
 
     def _step_args(self) -> tuple:
@@ -210,7 +202,7 @@ class ChainScene(Scene):
         if not problem:
             return None
         again = call_student(self._step, LockedChain.of(self.chain), *self._step_args(),
-                             limit=STEP_LIMIT)
+                             limit=time_policy.SCENE_STEP)
         number, line = (again.error.line_number, again.error.line) if again.error else (None, "")
         return scene_error(self._step, "broken_chain",
                            say("scenes.chain.broke", function=function_name(self._step),
@@ -228,18 +220,12 @@ class ChainScene(Scene):
             if self._still >= REST_AFTER:
                 self._loop.rest()
                 self._redraw(force=True)  # the frame count as it rests
-        self._follow_if_due()
+        self._sliders.follow_if_due(self._target)
 
     def _wake(self) -> None:
         self._still = 0
         if self._playing and self.canvas.views:
             self._loop.start()
-
-    def _moved(self, target: np.ndarray, key: str) -> np.ndarray:
-        target, bound = target.copy(), self._bound()
-        axis, sign = KEY_MOVES[key]
-        target[axis] = float(np.clip(target[axis] + sign * KEY_STEP, -bound, bound))
-        return target
 
     def _target_moved(self) -> None:
         if self._playing:
@@ -251,26 +237,19 @@ class ChainScene(Scene):
     # ------------------------------------------------------------ drawing
     def _redraw(self, force: bool = False) -> None:
         points = np.array(self.chain.points)
-        state = (points, self._target.copy(), self._playing, self.banner, self.canvas.key_seq)
-        self._unsent += 1
-        if not (force or self._changed(state) or self._unsent >= COUNTER_EVERY):
+        if not self._frame_due(points, force):
             return
-        self._sent, self._unsent = state, 0
         self._draw({
             "points": points.tolist(), "target": self._target.tolist(),
             "frame": self._frame_count, "distance": self.distance,
             "playing": self._playing, "lines": self._readout_lines(),
         })
 
-    def _changed(self, state: tuple) -> bool:
-        if self._sent is None:
-            return True
-        points, target, playing, banner, key_seq = state
-        old_points, old_target, old_playing, old_banner, old_key_seq = self._sent
-        return (playing != old_playing or banner != old_banner or key_seq != old_key_seq
-                or not np.array_equal(target, old_target)
-                or points.shape != old_points.shape
-                or float(np.max(np.abs(points - old_points))) > STILL)
+    def _frame_due(self, points: np.ndarray, force: bool = False) -> bool:
+        """True when the frame drawing `points` (and the target) must be sent."""
+        picture = Picture(points, self._target.copy(), self._playing, self.banner,
+                          self.canvas.key_seq)
+        return self._frames.due(picture, force)
 
     def _readout_lines(self) -> list[str]:
         return [f"|p_e p_t| = {self.distance:.3f}",
@@ -289,7 +268,7 @@ class ChainScene(Scene):
         self._playing = False
         self._loop.stop()
         super()._internal_error(exc)
-        self._sync_button()
+        self._buttons.show_playing(self._playing)
 
     def _views_changed(self, views: int) -> None:
         if views:
@@ -298,22 +277,7 @@ class ChainScene(Scene):
         else:
             self._loop.stop()  # no one looks: stop computing (still playing)
 
-    # ------------------------------------------------------------ controls
-    def _controls(self) -> list:
-        self._play_labels = play_labels()
-        self._play_button = ipywidgets.ToggleButton(value=False,
-                                                    description=self._play_labels[0],
-                                                    icon="play",
-                                                    tooltip=say("scenes.chain.play_pause"))
-        self._play_button.observe(self._on_play_button, names="value")
-        step = ipywidgets.Button(description=say("scenes.chain.button_step"),
-                                 icon="step-forward", tooltip=say("scenes.chain.tooltip_step"))
-        step.on_click(self._on_step)
-        reset = ipywidgets.Button(description=say("scenes.chain.button_reset"), icon="undo",
-                                  tooltip=say("scenes.chain.tooltip_reset"))
-        reset.on_click(self._on_reset)
-        return [ipywidgets.HBox([self._play_button, step, reset]), *self._sliders.widgets]
-
+    # ------------------------------------------------------------ the sliders
     @guarded
     def _slider_moved(self, axis: int, value: float) -> None:
         target = self._target.copy()
@@ -324,41 +288,6 @@ class ChainScene(Scene):
             # rather than later, in the middle of the student's use of the sliders.
             self._sliders.follow(self._target, skip=axis)
         self._target_moved()
-
-    @guarded
-    def _follow_if_due(self) -> None:
-        if self._sliders.due():
-            self._sliders.follow(self._target)
-
-    def _follow_later(self) -> None:
-        try:
-            loop = asyncio.get_running_loop()
-        except RuntimeError:  # plain Python, tests: nothing to wait for
-            self._sliders.follow(self._target)
-            return
-        loop.call_later(SLIDER_QUIET, self._follow_if_due)
-
-    def _sync_button(self) -> None:
-        self._syncing = True
-        try:
-            self._play_button.value = self._playing
-            self._play_button.description = self._play_labels[self._playing]
-            self._play_button.icon = "pause" if self._playing else "play"
-        finally:
-            self._syncing = False
-
-    @guarded
-    def _on_play_button(self, change) -> None:
-        if not self._syncing:
-            self.play() if change["new"] else self.pause()
-
-    @guarded
-    def _on_step(self, _button) -> None:
-        self.step()
-
-    @guarded
-    def _on_reset(self, _button) -> None:
-        self.reset()
 
 
 class ChainScene2D(ChainScene):

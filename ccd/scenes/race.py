@@ -18,7 +18,8 @@ import numpy as np
 from ..chain import Chain
 from ..messages import counted, say
 from ..solvers import dls_step, fabrik_step
-from .chain_scenes import COUNTER_EVERY, STILL, ChainScene2D
+from .chain_scenes import ChainScene2D
+from .frame_diff import moved
 
 REACHED = 1e-3
 """|p_e p_t| under which a solver has reached the target (the race's finish line)."""
@@ -90,13 +91,13 @@ class RaceScene2D(ChainScene2D):
     # ------------------------------------------------------------ one frame
     def _advance(self) -> None:
         """One frame: one iteration of each rival, then the student's sweep (the scene's)."""
-        moved = False
+        rivals_moved = False
         for name, iteration in RIVALS.items():
             before = np.array(self.rivals[name].points)
             iteration(self.rivals[name], self._target)
-            moved |= float(np.max(np.abs(self.rivals[name].points - before))) > STILL
+            rivals_moved |= moved(before, self.rivals[name].points)
         super()._advance()
-        if moved:
+        if rivals_moved:
             self._still = 0
 
     def _target_moved(self) -> None:
@@ -113,11 +114,8 @@ class RaceScene2D(ChainScene2D):
         distances = self.distances()
         self._note_reached(distances)
         every = np.concatenate([np.array(chain.points) for chain in self.chains().values()])
-        state = (every, self._target.copy(), self._playing, self.banner, self.canvas.key_seq)
-        self._unsent += 1
-        if not (force or self._changed(state) or self._unsent >= COUNTER_EVERY):
+        if not self._frame_due(every, force):
             return
-        self._sent, self._unsent = state, 0
         self._draw({
             "points": np.array(self.chain.points).tolist(), "target": self._target.tolist(),
             "frame": self._frame_count, "distance": self.distance, "playing": self._playing,

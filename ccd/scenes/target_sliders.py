@@ -10,6 +10,7 @@ to the slider's step) is not taken for the student's move.
 
 from __future__ import annotations
 
+import asyncio
 import time
 from collections.abc import Callable, Sequence
 
@@ -93,6 +94,23 @@ class TargetSliders:
         now = self._clock()
         return (now - self._key_moved_at >= SLIDER_QUIET
                 or now - self._behind_since >= SLIDER_PERIOD)
+
+    def follow_if_due(self, target: Sequence[float]) -> None:
+        """Follow `target` if the sliders should now (see :meth:`due`)."""
+        if self.due():
+            self.follow(target)
+
+    def follow_later(self, target: Callable[[], Sequence[float]],
+                     guard: Callable[[Callable], Callable] = lambda callback: callback) -> None:
+        """Follow the target `target()` gives once the keys are quiet, :data:`SLIDER_QUIET`
+        seconds from now on the running event loop (through `guard`, the scene's guard of
+        its callbacks); at once where no event loop runs (plain Python, tests)."""
+        try:
+            loop = asyncio.get_running_loop()
+        except RuntimeError:  # nothing to wait for
+            self.follow(target())
+            return
+        loop.call_later(SLIDER_QUIET, guard(lambda: self.follow_if_due(target())))
 
     def follow(self, target: Sequence[float], skip: int | None = None) -> None:
         """Set the sliders to `target` (all but the slider `skip`, which the student holds)."""
