@@ -16,7 +16,7 @@ CALL = 1.0
 :func:`ccd.sandbox.call_student`): any exercise's answer takes milliseconds, so a second
 only ever stops an endless loop, and the student is not kept waiting."""
 CHECK_BUDGET = 1.8
-"""Seconds all the calls of one ``check(f)`` may take together: with the report's own
+"""Seconds all the calls of one check of a function may take together: with the report's own
 work, a whole check ends within the 2 s the course promises."""
 JUDGE = 1.0
 """Seconds a check's judge may take to read what the student's function returned (a
