@@ -1,7 +1,6 @@
 """The command line, through ``main(argv)``: options per subcommand, one-line errors."""
 
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -155,13 +154,6 @@ def test_python_dash_m_ccd_is_the_same_command_line():
     import ccd.__main__
 
     assert ccd.__main__.main is main
-
-
-def test_the_handout_and_teacher_kit_commands_do_not_need_nbgrader():
-    loaded = subprocess.run(
-        [sys.executable, "-c", "import sys, ccd.course.__main__; print('nbgrader' in sys.modules)"],
-        capture_output=True, text=True, check=True)
-    assert loaded.stdout.strip() == "False"
 
 
 def test_build_without_nbgrader_is_a_one_line_error(capsys, monkeypatch):

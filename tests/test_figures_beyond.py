@@ -116,18 +116,6 @@ def test_the_rivals_reach_a_reachable_target():
     assert curves["fabrik"][-1] < 1e-6 and curves["dls"][-1] < 1e-6
 
 
-def test_nothing_notebook_05_imports_loads_the_reference_ccd():
-    import subprocess
-    import sys
-
-    code = ("import sys, ccd, ccd.beyond, ccd.figures_beyond, ccd.scenes.race, "
-            "ccd.scenes.limits, ccd.checks.limits, ccd.solvers\n"
-            "print('ccd.solvers.ccd' in sys.modules)")
-    shown = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                           check=True).stdout.strip()
-    assert shown == "False"
-
-
 # ---------------------------------------------------------- the French edition
 def every_text(fig):
     """Every text a figure shows (titles, axis labels, legends, annotations), ticks aside."""

@@ -1,96 +1,67 @@
-"""The package's layers: each module imports only its own layer and those below, no cycle."""
+"""The package's layers, and what importing a module loads.
+
+The layers are mapped once, in pyproject.toml (``[tool.importlinter]``): import-linter's
+contracts say which layer each module is in, that none imports a layer above its own, that
+no modules import each other in a cycle, and that the model, the guarded call and the
+checks import no drawing and no widget. The test below runs ``lint-imports`` on them.
+"""
 
 from __future__ import annotations
 
-import ast
+import json
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from importlinter.cli import lint_imports
 
-PACKAGE = Path(__file__).parent.parent / "ccd"
+ROOT = Path(__file__).parent.parent
 
-LAYERS = [
-    {"messages", "geometry", "chain", "watch", "palette", "values"},  # the model: numpy only
-    {"recording", "sandbox", "solvers", "beyond"},  # chains that record, the guarded call, solvers
-    {"drawing", "drawing_3d", "drawing_watch", "drawing_labels", "figures",
-     "figures_beyond"},  # matplotlib
-    {"student", "offline", "replay"},  # what a notebook shows of the student's functions
-    {"scenes"},  # the live scenes (widgets drawn in the browser)
-    {"checks"},  # ccd.check(f)
-    {"course", "__main__", "__init__"},  # the build of the notebooks, the command line
+
+def test_the_import_contracts_of_pyproject_are_kept(capsys):
+    exit_code = lint_imports(config_filename=str(ROOT / "pyproject.toml"), no_cache=True,
+                             no_logo=True)
+    assert exit_code == 0, capsys.readouterr().out
+
+
+LOADS = [
+    ("import ccd.chain", "matplotlib"),
+    ("import ccd.solvers; ccd.solvers.batch_ccd([1.0], [0.0], [[0.0, 1.0]], 1)",
+     "ccd.solvers.ccd"),  # a handout may omit the reference CCD
+    ("import ccd.checks", "matplotlib"),
+    ("import ccd.checks", "anywidget"),
+    ("import ccd.replay", "anywidget"),
+    ("import ccd.replay", "ccd.scenes"),
+    ("import ccd", "anywidget"),
+    ("import ccd.course.__main__", "nbgrader"),  # the handout and kit commands need none
+    ("import ccd.beyond, ccd.figures_beyond, ccd.scenes.race, ccd.scenes.limits, "
+     "ccd.checks.limits", "ccd.solvers.ccd"),  # what notebook 05 imports
 ]
-"""From the bottom up: a module may import modules of its layer and of the layers below."""
+"""(What a notebook or a command runs, a module it must not load), lightest first.
+
+They run one after the other in one interpreter, so a module found loaded may have been
+loaded by an earlier line: that can only make a case fail, never pass, and the order
+(each line loads no module a later line forbids) keeps every case able to pass."""
+
+_WATCH = """import json, sys
+loaded = []
+for statement, absent in json.loads(sys.argv[1]):
+    exec(statement, {})
+    loaded.append(sorted(m for m in sys.modules if m == absent or m.startswith(absent + ".")))
+print(json.dumps(loaded))
+"""
 
 
-def layer_of(name: str) -> int:
-    top = name.split(".")[0]
-    return next(k for k, layer in enumerate(LAYERS) if top in layer)
+@pytest.fixture(scope="module")
+def loaded() -> list[list[str]]:
+    """For each line of :data:`LOADS`, the forbidden modules loaded once it ran."""
+    result = subprocess.run([sys.executable, "-c", _WATCH, json.dumps(LOADS)],
+                            capture_output=True, text=True, check=True, timeout=300)
+    return json.loads(result.stdout)
 
 
-def modules() -> dict[str, Path]:
-    found = {}
-    for path in PACKAGE.rglob("*.py"):
-        parts = path.relative_to(PACKAGE).with_suffix("").parts
-        name = ".".join(p for p in parts if p != "__init__") or "__init__"
-        found[name] = path
-    return found
-
-
-def imports_of(name: str, path: Path) -> set[str]:
-    """The modules of ccd that `name` imports (relative or absolute), at any depth."""
-    package = name.split(".")[:-1] if path.name != "__init__.py" else name.split(".")
-    found, every = set(), modules()
-    tree = ast.parse(path.read_text())
-    typing_only = {id(n) for block in ast.walk(tree) if isinstance(block, ast.If)
-                   and "TYPE_CHECKING" in ast.unparse(block.test) for n in ast.walk(block)}
-    for node in ast.walk(tree):
-        if id(node) in typing_only:  # imports for type hints only never run
-            continue
-        if isinstance(node, ast.ImportFrom):
-            base = package[: len(package) - node.level + 1] if node.level else []
-            module = [*base, *(node.module.split(".") if node.module else [])]
-            if node.level == 0 and module[:1] != ["ccd"]:
-                continue
-            module = module[1:] if module[:1] == ["ccd"] else module
-            for alias in node.names:  # a submodule by its name, else the module it is in
-                submodule = ".".join([*module, alias.name])
-                found.add(submodule if submodule in every else ".".join(module) or "__init__")
-        elif isinstance(node, ast.Import):
-            found.update(a.name[4:] for a in node.names if a.name.startswith("ccd."))
-    return {m for m in found if m in every and m != name}
-
-
-def test_no_module_imports_a_layer_above_its_own():
-    wrong = [(name, other) for name, path in modules().items()
-             for other in imports_of(name, path) if layer_of(other) > layer_of(name)]
-    assert wrong == []
-
-
-def test_there_is_no_import_cycle():
-    graph = {name: imports_of(name, path) for name, path in modules().items()}
-    state: dict[str, int] = {}
-
-    def visit(node: str, trail: tuple[str, ...]) -> None:
-        if state.get(node) == 1:
-            pytest.fail(f"import cycle: {' → '.join((*trail, node))}")
-        if state.get(node) == 2:
-            return
-        state[node] = 1
-        for other in sorted(graph[node]):
-            visit(other, (*trail, node))
-        state[node] = 2
-
-    for name in sorted(graph):
-        visit(name, ())
-
-
-@pytest.mark.parametrize("module, absent", [
-    ("ccd.checks", "matplotlib"), ("ccd.checks", "anywidget"), ("ccd.chain", "matplotlib"),
-    ("ccd.replay", "anywidget"), ("ccd", "anywidget")])
-def test_importing_a_module_does_not_load_a_heavier_layer(module, absent):
-    code = f"import sys, {module}; print({absent!r} in sys.modules)"
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                            check=True)
-    assert result.stdout.strip() == "False"
+@pytest.mark.parametrize("case", range(len(LOADS)),
+                         ids=[f"{run.split(';')[0]}-{absent}" for run, absent in LOADS])
+def test_importing_a_module_does_not_load_a_heavier_one(loaded, case):
+    assert loaded[case] == []

@@ -1,7 +1,5 @@
 """Tests of ccd.replay: the rotation-by-rotation replay widget."""
 
-import subprocess
-import sys
 
 import ipywidgets as widgets
 import numpy as np
@@ -113,14 +111,6 @@ def test_replay_step_wants_a_positive_number_of_sweeps(sweeps):
 
 def test_the_message_escapes_html():
     assert "&lt;b&gt;" in ReplayMessage("<b>")._repr_html_()
-
-
-def test_importing_the_replay_loads_no_scene_and_no_anywidget():
-    code = ("import sys, ccd.replay; print(sorted(m for m in sys.modules "
-            "if m == 'anywidget' or m.startswith('ccd.scenes')))")
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                            check=True)
-    assert result.stdout.strip() == "[]"
 
 
 def test_replay_step_stops_an_endless_step():

@@ -3,8 +3,6 @@
 import dataclasses
 import importlib
 import pkgutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -58,10 +56,3 @@ def test_the_checks_never_import_the_solvers():
     checks = Path(ccd.__file__).parent / "checks"
     for source in checks.rglob("*.py"):
         assert "solvers" not in source.read_text(encoding="utf-8"), source
-
-
-def test_the_package_runs_without_its_reference_ccd():
-    """``import ccd.solvers`` leaves ccd.solvers.ccd alone, so a handout may omit that file."""
-    code = ("import sys, ccd.solvers; ccd.solvers.batch_ccd([1.0], [0.0], [[0.0, 1.0]], 1); "
-            "assert 'ccd.solvers.ccd' not in sys.modules, sorted(sys.modules)")
-    subprocess.run([sys.executable, "-c", code], check=True, timeout=60)
