@@ -156,7 +156,8 @@ class ChainScene(Scene):
     @guarded
     def press(self, key: str) -> None:
         """A key pressed on the canvas: ``"left"``, ``"right"``, ``"up"``, ``"down"`` (and
-        ``"v"``, ``"b"`` along Oz in 3D) move the target by :data:`KEY_STEP`."""
+        ``"v"``, ``"b"`` along Oz in 3D) move the target by
+        :data:`~ccd.scenes.chain_controls.KEY_STEP`."""
         target = key_moved(self._target, key, self._bound())
         if target is None:
             return
