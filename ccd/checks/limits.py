@@ -6,12 +6,13 @@ replayed from the case's own points on a chain of the check's own
 replayed geometry, the angle α that turns q_i p_e onto q_i p_t and the relative angle θ_i,
 and asks the property of the contract: the turn is ``clip(θ_i + α, lower[i], upper[i]) − θ_i``
 (up to a whole turn), so that θ_i stays within its limits. The joints turn q_joint, …, q_0
-once each, in this order; a joint may be skipped only when its limited turn is 0.
+once each, in this order; a joint may be skipped only when its limited turn is 0 (the
+order is judged by :mod:`ccd.checks.sweep_order`).
 
 A wrong turn is matched against the typical mistakes, each a hint with a stable code:
 ``limits_ignored`` (the turn is α), ``limits_on_alpha`` (clip(α, lower, upper)),
 ``absolute_direction`` (the limits applied to the direction of bar c_i from Ox),
-``wrong_index`` (the limits or the angle of another joint), ``degrees`` and ``root_skipped``.
+``wrong_index`` (the limits or the angle of another joint) and ``degrees``.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 
@@ -31,6 +33,7 @@ from .formatting import fmt_list, fmt_number, fmt_points, fmt_vector
 from .framework import Check, Verdict
 from .judging import TOLERANCE, hint_from
 from .report import Case, Hint, random_note
+from .sweep_order import expected_order, order_hint, walk
 
 SEED = 2005
 NAME = "ccd_step_2d_limited"
@@ -138,47 +141,14 @@ def turn_hint(rotation: Rotation, target, lower, upper) -> Hint | None:
 
 
 # ------------------------------------------------------------------ the order of the turns
-@dataclass(frozen=True)
-class Walk:
-    """The recorded turns matched with the sweep q_joint, …, q_0."""
-
-    matched: tuple[Rotation, ...]
-    missing: tuple[int, ...]
-    extra: tuple[Rotation, ...]
+RECURSION = f"{NAME}(chain, target, joint - 1, lower, upper)"
+"""The call that goes on with joint − 1, as the student writes it."""
 
 
-def walk(start, rotations: list[Rotation], target, joint: int, lower, upper) -> Walk:
-    """Match the turns with q_joint, …, q_0; a joint whose limited turn is 0 may be missing."""
-    matched, missing, points, k = [], [], np.asarray(start, dtype=float), 0
-    for j in range(joint, -1, -1):
-        if k < len(rotations) and rotations[k].joint == j:
-            matched.append(rotations[k])
-            points, k = rotations[k].after, k + 1
-        elif not any(same_turn(0.0, t) for t in allowed_turns(
-                limited_turn(points, target, j, lower, upper), lower, upper)):
-            missing.append(j)
-    return Walk(tuple(matched), tuple(missing), tuple(rotations[k:]))
-
-
-def order_hint(found: Walk, turned: list[int], joint: int) -> Hint | None:
-    """The hint for turns in the wrong order, or None when the order is right."""
-    if not found.missing and not found.extra:
-        return None
-    wanted = ", ".join(f"q_{j}" for j in range(joint, -1, -1))
-    mine = ", ".join(f"q_{j}" for j in turned) or say("checks.steps.nothing")
-    if not turned:
-        return _order("nothing_turned", wanted=wanted)
-    if max(turned) > joint:
-        return _order("joint_ignored", first=max(turned), joint=joint)
-    if found.missing == (0,) and not found.extra:
-        return _order("root_skipped")
-    if joint > 0 and turned == list(range(joint + 1)):
-        return _order("from_root", mine=mine, wanted=wanted)
-    return _order("wrong_order", mine=mine, wanted=wanted)
-
-
-def _order(code: str, **fields: object) -> Hint:
-    return Hint(code, say(f"checks.limits.{code}", **fields))
+def needs_no_turn(points, j: int, target, lower, upper) -> bool:
+    """True when q_j's limited turn is 0 on `points`: the step may leave q_j out."""
+    turn = limited_turn(points, target, j, lower, upper)
+    return any(same_turn(0.0, t) for t in allowed_turns(turn, lower, upper))
 
 
 # ------------------------------------------------------------------ the judge
@@ -189,8 +159,9 @@ def _judge(case: Case, args: tuple, value) -> Verdict:
                                       for k, x in enumerate(case.inputs))
     turns = turns_made(chain, start)
     rotations, tampered = list(turns.rotations), turns.tampered
-    found = walk(start, rotations, target, joint, lower, upper)
-    hints = [order_hint(found, [r.joint for r in rotations], joint)]
+    found = walk(start, rotations, joint,
+                 partial(needs_no_turn, target=target, lower=lower, upper=upper))
+    hints = [order_hint(found, start, target, RECURSION)]
     hints += [turn_hint(r, target, lower, upper) for r in found.matched]
     hints += [moved_outside()] if tampered else []
     hints += [] if unchanged(given_target, target) else [target_changed()]
@@ -220,8 +191,7 @@ def _describe_turn(r: Rotation) -> str:
 
 
 def _expected(case: Case) -> str:
-    joint = case.inputs[2]
-    return say("checks.limits.expected", order=", ".join(f"q_{i}" for i in range(joint, -1, -1)))
+    return say("checks.limits.expected", order=expected_order(case.inputs[2]))
 
 
 def _prepare(case: Case) -> tuple:
@@ -284,5 +254,5 @@ def limits_check() -> Check:
     return Check(limits_cases(), _expected, _judge, prepare=_prepare)
 
 
-__all__ = ["HINTS", "Turn", "Walk", "allowed_turns", "limited_turn", "limits_cases",
-           "limits_check", "order_hint", "same_turn", "turn_hint", "walk", "TOLERANCE"]
+__all__ = ["HINTS", "Turn", "allowed_turns", "limited_turn", "limits_cases", "limits_check",
+           "needs_no_turn", "same_turn", "turn_hint", "TOLERANCE"]

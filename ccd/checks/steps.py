@@ -4,7 +4,8 @@ The student's ``ccd_step_2d`` / ``ccd_step_3d`` runs on a
 :class:`~ccd.recording.RecordingChain`; the recorded rotations must turn
 q_joint, q_joint−1, …, q_0 once each, in that order, each leaving q_i p_e
 pointing toward q_i p_t (unless a vector is zero), never moving the effector
-away from the target. A joint may be skipped only when it needed no turn.
+away from the target. A joint may be skipped only when it needed no turn; the order is
+judged by :mod:`ccd.checks.sweep_order`.
 
 Some mistakes only show on all the cases together (:func:`_refine`): a step
 that never recurses turns only the joint it is given, whatever that joint is.
@@ -26,6 +27,7 @@ from .formatting import fmt_number, fmt_points, fmt_vector
 from .framework import Check, Verdict
 from .judging import TINY, aligned, first_hint, hint_from
 from .report import Case, CaseResult, Hint, random_note
+from .sweep_order import STOPPED, expected_order, no_recursion_hint, order_hint, walk
 
 SEED_2D = 1115
 SEED_3D = 1312
@@ -55,9 +57,7 @@ def _prepare(case: Case) -> tuple:
 
 
 def _expected(case: Case) -> str:
-    joint = case.inputs[2]
-    order = ", ".join(f"q_{i}" for i in range(joint, -1, -1))
-    return say("checks.steps.expected", order=order)
+    return say("checks.steps.expected", order=expected_order(case.inputs[2]))
 
 
 def _judge(case: Case, args: tuple, value, dim: int) -> Verdict:
@@ -83,23 +83,13 @@ def _judge(case: Case, args: tuple, value, dim: int) -> Verdict:
 
 # ------------------------------------------------------------------ order of the turns
 def _order_hints(rotations: list[Rotation], start, target, joint: int, dim: int) -> tuple:
-    turned = [r.joint for r in rotations]
-    wanted = list(range(joint, -1, -1))
-    if turned == wanted or _skips_harmless(rotations, start, target, wanted):
-        return ()
-    return (_order_hint(turned, rotations, start, target, joint, dim),)
+    sweep = walk(start, rotations, joint, partial(_needs_no_turn, target=target))
+    hint = order_hint(sweep, start, target, _recursion(dim))
+    return () if hint is None else (hint,)
 
 
-def _skips_harmless(rotations: list[Rotation], start, target, wanted: list[int]) -> bool:
-    turned = [r.joint for r in rotations]
-    if any(j not in wanted for j in turned) or turned != sorted(set(turned), reverse=True):
-        return False
-    for j in set(wanted) - set(turned):
-        earlier = [r for r in rotations if r.joint > j]
-        points = earlier[-1].after if earlier else start
-        if not _needs_no_turn(points, j, target):
-            return False
-    return True
+def _recursion(dim: int) -> str:
+    return f"ccd_step_{dim}d(chain, target, joint - 1)"
 
 
 def _needs_no_turn(points, i: int, target) -> bool:
@@ -112,43 +102,8 @@ def _degenerate(points, i: int, target) -> bool:
     return min(np.linalg.norm(points[-1] - points[i]), np.linalg.norm(target - points[i])) < TINY
 
 
-def _order_hint(turned, rotations, start, target, joint: int, dim: int) -> Hint:
-    name = f"ccd_step_{dim}d"
-    wanted = list(range(joint, -1, -1))
-    mine, theirs = _joint_list(turned), _joint_list(wanted)
-    if not turned:
-        return _step_hint("nothing_turned", joint=joint)
-    if max(turned) > joint:
-        return _step_hint("joint_ignored", first=turned[0], joint=joint)
-    if len(set(turned)) < len(turned):
-        return _step_hint("same_joint_twice", mine=mine, wanted=theirs)
-    if joint > 0 and turned == wanted[::-1]:
-        return _step_hint("from_root", mine=mine, wanted=theirs)
-    if turned == wanted[: len(turned)]:
-        return _stopped_hint(turned, rotations, joint, name, float(np.sum(_lengths(start))), target)
-    return _step_hint("wrong_order", mine=mine, wanted=theirs)
-
-
 _step_hint = partial(hint_from, "checks.steps")
 """The hint `code` of a step, its message the catalogue's ``checks.steps.<code>``."""
-
-
-def _stopped_hint(turned, rotations, joint, name, reach, target) -> Hint:
-    if np.linalg.norm(rotations[-1].after[-1] - target) < 0.05 * reach:
-        return _step_hint("stopped_early")
-    if turned == list(range(joint, 0, -1)):
-        return _step_hint("root_skipped")
-    if len(turned) == 1:
-        return _no_recursion_hint(joint, name)
-    return _step_hint("missing_joints", mine=_joint_list(turned))
-
-
-def _no_recursion_hint(joint: int, name: str) -> Hint:
-    return _step_hint("no_recursion", joint=joint, name=name)
-
-
-STOPPED = frozenset({"root_skipped", "stopped_early", "missing_joints", "no_recursion"})
-"""The codes of a step that turned q_joint, q_joint−1, … but stopped before q_0."""
 
 
 def _refine(results: list[CaseResult], dim: int) -> list[CaseResult]:
@@ -166,17 +121,9 @@ def _refine(results: list[CaseResult], dim: int) -> list[CaseResult]:
 
 
 def _as_no_recursion(result: CaseResult, dim: int) -> CaseResult:
-    hint = _no_recursion_hint(result.case.inputs[2], f"ccd_step_{dim}d")
+    hint = no_recursion_hint(result.case.inputs[2], _recursion(dim))
     hints = tuple(hint if h.code in STOPPED else h for h in result.hints)
     return replace(result, hints=tuple({h.code: h for h in hints}.values()))
-
-
-def _joint_list(joints) -> str:
-    return ", ".join(f"q_{j}" for j in joints) or say("checks.steps.nothing")
-
-
-def _lengths(points) -> np.ndarray:
-    return np.linalg.norm(np.diff(np.asarray(points), axis=0), axis=1)
 
 
 # ------------------------------------------------------------------ each turn

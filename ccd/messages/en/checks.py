@@ -300,26 +300,30 @@ MESSAGES = {
     "checks.steps.note_out_of_reach": "a target out of reach",
     "checks.steps.expected": "{order} turned once each, in this order; each turn about q_i makes "
                              "q_i p_e point toward q_i p_t",
-    "checks.steps.nothing": "nothing",
-    "checks.steps.nothing_turned": "Your step turned no joint: call chain.rotate_around for each "
-                                   "joint, from q_{joint} down to q_0.",
-    "checks.steps.joint_ignored": "Your step started at q_{first}, but joint = {joint}: start at "
-                                  "the joint you are given (it is not always n − 1).",
-    "checks.steps.same_joint_twice": "A joint turned more than once ({mine}): in one step, each "
-                                     "of {wanted} turns exactly once.",
-    "checks.steps.from_root": "Your step goes from the root up ({mine}): CCD starts at the joint "
-                              "next to the effector and goes down to the root ({wanted}).",
-    "checks.steps.wrong_order": "Your step turned {mine}; it should turn {wanted}, in this order.",
-    "checks.steps.stopped_early": "Your step stopped before q_0 because the effector was close "
-                                  "to the target: here a step always turns every joint down to "
-                                  "q_0 (no ε test is needed: see the stop condition ε in "
-                                  "notebook 03).",
-    "checks.steps.root_skipped": "The root q_0 never turned: the practical session's test "
-                                 "'if i > 1' stops one joint too early. The course turns q_0 "
-                                 "too: go on while joint > 0, with joint − 1.",
-    "checks.steps.missing_joints": "Your step turned only {mine}; it must go on down to q_0.",
-    "checks.steps.no_recursion": "Only q_{joint} turned: then go on with joint − 1 "
-                                 "({name}(chain, target, joint - 1)), down to q_0.",
+    "checks.sweep_order.nothing": "nothing",
+    "checks.sweep_order.nothing_turned": "Your step turned no joint: call chain.rotate_around "
+                                         "for each joint, from q_{joint} down to q_0.",
+    "checks.sweep_order.joint_ignored": "Your step turned q_{first}, but joint = {joint}: start "
+                                        "at the joint you are given (it is not always n − 1).",
+    "checks.sweep_order.same_joint_twice": "A joint turned more than once ({mine}): in one "
+                                           "step, each of {wanted} turns exactly once.",
+    "checks.sweep_order.from_root": "Your step goes from the root up ({mine}): CCD starts at "
+                                    "the joint next to the effector and goes down to the root "
+                                    "({wanted}).",
+    "checks.sweep_order.wrong_order": "Your step turned {mine}; it should turn {wanted}, in this "
+                                      "order, each once (a joint that needs no turn may be left "
+                                      "out).",
+    "checks.sweep_order.stopped_early": "Your step stopped before q_0 because the effector was "
+                                        "close to the target: here a step always turns every "
+                                        "joint down to q_0 (no ε test is needed: see the stop "
+                                        "condition ε in notebook 03).",
+    "checks.sweep_order.root_skipped": "The root q_0 never turned: the practical session's test "
+                                       "'if i > 1' stops one joint too early. The course turns "
+                                       "q_0 too: go on while joint > 0, with joint − 1.",
+    "checks.sweep_order.missing_joints": "Your step turned only {mine}; it must go on down to "
+                                         "q_0.",
+    "checks.sweep_order.no_recursion": "Only q_{joint} turned: then go on with joint − 1 "
+                                       "({recursion}), down to q_0.",
     "checks.steps.stale_effector": "Your angles were computed with the effector's position from "
                                    "before the step, but each turn moves e. Read chain.effector "
                                    "(and chain.joint(i)) again just before each rotation, not "
@@ -388,17 +392,6 @@ MESSAGES = {
                                 "chain.thetas[{i}] before the turn (see what your step did).",
     "checks.limits.limits_changed": "Your step wrote into lower or upper: leave the limits as "
                                     "they are.",
-    "checks.limits.nothing_turned": "Your step turned no joint: turn {wanted}, in this order, "
-                                    "with chain.rotate_around.",
-    "checks.limits.joint_ignored": "Your step started at q_{first}, but joint = {joint}: start "
-                                   "at the joint you are given.",
-    "checks.limits.root_skipped": "The root q_0 never turned (the session's test 'if i > 1' "
-                                  "stops one joint too early): go on down to q_0 included.",
-    "checks.limits.from_root": "Your step went from the root up ({mine}): CCD goes from the "
-                               "joint next to the effector down to the root ({wanted}).",
-    "checks.limits.wrong_order": "Your step turned {mine}; it should turn {wanted}, in this "
-                                 "order, each once (a joint whose limited turn is 0 may be left "
-                                 "out).",
     "checks.limits.none_turned": "no joint turned",
     "checks.limits.turned": "turned {turns}{more}; |p_e p_t|: {before} → {after}",
     "checks.limits.turn": "q_{joint} by {angle} (θ_{joint} then {theta})",

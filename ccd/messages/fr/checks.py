@@ -324,33 +324,36 @@ MESSAGES = {
     "checks.steps.note_out_of_reach": "une cible inatteignable",
     "checks.steps.expected": "{order} tournées une fois chacune, dans cet ordre ; chaque rotation "
                              "autour de q_i fait pointer q_i p_e vers q_i p_t",
-    "checks.steps.nothing": "rien",
-    "checks.steps.nothing_turned": "Votre pas n'a fait tourner aucune articulation : appelez "
-                                   "chain.rotate_around pour chaque articulation, de q_{joint} "
-                                   "jusqu'à q_0.",
-    "checks.steps.joint_ignored": "Votre pas a commencé à q_{first}, mais `joint = {joint}` : "
-                                  "commencez à l'articulation qui vous est donnée (ce n'est pas "
-                                  "toujours n − 1).",
-    "checks.steps.same_joint_twice": "Une articulation a tourné plus d'une fois ({mine}) : en un "
-                                     "pas, chacune de {wanted} tourne exactement une fois.",
-    "checks.steps.from_root": "Votre pas part de la racine et remonte ({mine}) : CCD commence à "
-                              "l'articulation voisine de l'effecteur et descend jusqu'à la "
-                              "racine ({wanted}).",
-    "checks.steps.wrong_order": "Votre pas a fait tourner {mine} ; il doit faire tourner "
-                                "{wanted}, dans cet ordre.",
-    "checks.steps.stopped_early": "Votre pas s'est arrêté avant q_0 parce que l'effecteur était "
-                                  "proche de la cible : ici, un pas fait toujours tourner toutes "
-                                  "les articulations jusqu'à q_0 (aucun test sur ε n'est "
-                                  "nécessaire : voir la condition d'arrêt ε dans le notebook "
-                                  "03).",
-    "checks.steps.root_skipped": "La racine q_0 n'a jamais tourné : le test 'if i > 1' de la "
-                                 "séance de TP s'arrête une articulation trop tôt. Le cours fait "
-                                 "aussi tourner q_0 : continuez tant que `joint > 0`, avec "
-                                 "`joint − 1`.",
-    "checks.steps.missing_joints": "Votre pas n'a fait tourner que {mine} ; il doit continuer "
-                                   "jusqu'à q_0.",
-    "checks.steps.no_recursion": "Seule q_{joint} a tourné : continuez ensuite avec `joint − 1`, "
-                                 "en appelant `{name}(chain, target, joint - 1)`, jusqu'à q_0.",
+    "checks.sweep_order.nothing": "rien",
+    "checks.sweep_order.nothing_turned": "Votre pas n'a fait tourner aucune articulation : "
+                                         "appelez chain.rotate_around pour chaque articulation, "
+                                         "de q_{joint} jusqu'à q_0.",
+    "checks.sweep_order.joint_ignored": "Votre pas a fait tourner q_{first}, mais "
+                                        "`joint = {joint}` : commencez à l'articulation qui vous "
+                                        "est donnée (ce n'est pas toujours n − 1).",
+    "checks.sweep_order.same_joint_twice": "Une articulation a tourné plus d'une fois ({mine}) : "
+                                           "en un pas, chacune de {wanted} tourne exactement "
+                                           "une fois.",
+    "checks.sweep_order.from_root": "Votre pas part de la racine et remonte ({mine}) : CCD "
+                                    "commence à l'articulation voisine de l'effecteur et "
+                                    "descend jusqu'à la racine ({wanted}).",
+    "checks.sweep_order.wrong_order": "Votre pas a fait tourner {mine} ; il doit faire tourner "
+                                      "{wanted}, dans cet ordre, chacune une fois (une "
+                                      "articulation qui n'a pas besoin de tourner peut être "
+                                      "omise).",
+    "checks.sweep_order.stopped_early": "Votre pas s'est arrêté avant q_0 parce que l'effecteur "
+                                        "était proche de la cible : ici, un pas fait toujours "
+                                        "tourner toutes les articulations jusqu'à q_0 (aucun "
+                                        "test sur ε n'est nécessaire : voir la condition "
+                                        "d'arrêt ε dans le notebook 03).",
+    "checks.sweep_order.root_skipped": "La racine q_0 n'a jamais tourné : le test 'if i > 1' de "
+                                       "la séance de TP s'arrête une articulation trop tôt. Le "
+                                       "cours fait aussi tourner q_0 : continuez tant que "
+                                       "`joint > 0`, avec `joint − 1`.",
+    "checks.sweep_order.missing_joints": "Votre pas n'a fait tourner que {mine} ; il doit "
+                                         "continuer jusqu'à q_0.",
+    "checks.sweep_order.no_recursion": "Seule q_{joint} a tourné : continuez ensuite avec "
+                                       "`joint − 1`, en appelant `{recursion}`, jusqu'à q_0.",
     "checks.steps.stale_effector": "Vos angles ont été calculés avec la position de l'effecteur "
                                    "d'avant le pas, mais chaque rotation déplace e. Relisez "
                                    "`chain.effector` (et chain.joint(i)) juste avant chaque "
@@ -431,19 +434,6 @@ MESSAGES = {
                                 "pas).",
     "checks.limits.limits_changed": "Votre pas a écrit dans lower ou upper : laissez les butées "
                                     "telles quelles.",
-    "checks.limits.nothing_turned": "Votre pas n'a fait tourner aucune articulation : faites "
-                                    "tourner {wanted}, dans cet ordre, avec chain.rotate_around.",
-    "checks.limits.joint_ignored": "Votre pas a commencé à q_{first}, mais `joint = {joint}` : "
-                                   "commencez à l'articulation qui vous est donnée.",
-    "checks.limits.root_skipped": "La racine q_0 n'a jamais tourné (le test 'if i > 1' de la "
-                                  "séance s'arrête une articulation trop tôt) : continuez "
-                                  "jusqu'à q_0 incluse.",
-    "checks.limits.from_root": "Votre pas est parti de la racine en remontant ({mine}) : CCD va "
-                               "de l'articulation voisine de l'effecteur jusqu'à la racine "
-                               "({wanted}).",
-    "checks.limits.wrong_order": "Votre pas a fait tourner {mine} ; il doit faire tourner "
-                                 "{wanted}, dans cet ordre, chacune une fois (une articulation "
-                                 "dont la rotation limitée vaut 0 peut être omise).",
     "checks.limits.none_turned": "aucune articulation n'a tourné",
     "checks.limits.turned": "a fait tourner {turns}{more} ; |p_e p_t| : {before} → {after}",
     "checks.limits.turn": "q_{joint} de {angle} (θ_{joint} vaut alors {theta})",
