@@ -25,6 +25,7 @@ from .geometry import as_vector
 from .messages import say
 from .sandbox import call_student
 from .solvers import batch_ccd, solve_dls, solve_fabrik
+from .soundness import chain_problem
 
 STEP_LIMIT = 1.0
 """Seconds one call of the student's step may take."""
@@ -78,30 +79,17 @@ def student_sweeps(step: Callable, lengths, target, sweeps: int, thetas=None,
     for _ in range(sweeps):
         outcome = call_student(step, chain, target.copy(), chain.n_joints - 1, *extra,
                                limit=STEP_LIMIT)
-        problem = outcome.error.summary if outcome.error else broken(chain, lengths)
+        problem = outcome.error.summary if outcome.error else _broken(chain, lengths)
         if problem:
             return Sweeps(np.array(distances), start_chain(lengths, thetas).points, problem)
         distances.append(chain.distance_to(target))
     return Sweeps(np.array(distances), np.array(chain.points))
 
 
-def broken(chain: Chain, lengths: np.ndarray) -> str:
-    """Why `chain` is no longer a sound chain of bars `lengths` rooted at 0, or "".
-
-    Examples
-    --------
-    >>> broken(Chain.straight([1.0]), np.array([2.0]))
-    'the step changed the length of a bar'
-    """
-    try:
-        points = np.array(chain.points, dtype=float)
-    except Exception:  # a step may have written anything into the chain
-        return say("figures.beyond.points_unreadable")
-    if points.shape != (lengths.size + 1, 2) or not np.all(np.isfinite(points)):
-        return say("figures.beyond.points_bad")
-    if not np.allclose(np.linalg.norm(np.diff(points, axis=0), axis=1), lengths, atol=1e-6):
-        return say("figures.beyond.bar_length")
-    return "" if np.allclose(points[0], 0.0, atol=1e-6) else say("figures.beyond.root_moved")
+def _broken(chain: Chain, lengths: np.ndarray) -> str:
+    """Why the step left `chain` (rooted at the origin) unsound, or ""."""
+    problem = chain_problem(chain, lengths, np.zeros(2))
+    return say("figures.beyond.broken", problem=problem) if problem else ""
 
 
 @dataclass(frozen=True)

@@ -24,10 +24,12 @@ import html
 import json
 
 from .messages import say
+from .palette import PALETTE
 
 #: JupyterLab's menu that runs every cell (its own words: JupyterLab speaks English).
 RUN_ALL_MENU = "Run → Run All Cells"
-NOTICE_STYLE = "border:1px dashed #9aa5b1;padding:8px 12px;color:#52606d"
+NOTICE_STYLE = (f"border:1px dashed {PALETTE.notice_edge};padding:8px 12px;"
+                f"color:{PALETTE.notice_text}")
 #: The text JupyterLab's widget manager writes where a saved widget has no model.
 MISSING_MODEL = "Error displaying widget"
 #: How long (ms) the script watches the widget's output for that text.

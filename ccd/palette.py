@@ -20,7 +20,10 @@ class Palette:
     """Colours (CSS strings) and sizes shared by every picture of the course.
 
     Readable on a projector; the same bar, joint, effector and target colours in a
-    figure and in a scene.
+    figure and in a scene. A check's report (its ink and paper: `passed`, `error`, `calm`
+    for a function not written yet; `muted` and `faint` text, `rule` lines, `code_paper`)
+    and the notice of a widget read without its kernel (`notice_edge`, `notice_text`)
+    take theirs from here too.
     """
 
     paper: str = "#ffffff"
@@ -59,6 +62,17 @@ class Palette:
     fabrik: str = "#d9822b"
     dls: str = "#8e44ad"
     limit: str = "#e0a526"
+    passed: str = "#1b7f3b"
+    passed_paper: str = "#eef8f0"
+    error_paper: str = "#fdf0ee"
+    calm_paper: str = "#eef3f9"
+    neutral_paper: str = "#f3f4f6"
+    muted: str = "#5a6470"
+    faint: str = "#8a939c"
+    rule: str = "#d8dce0"
+    code_paper: str = "#eef0f2"
+    notice_edge: str = "#9aa5b1"
+    notice_text: str = "#52606d"
     text_size: float = 15.0
     small_text: float = 12.0
     bar_width: float = 5.0

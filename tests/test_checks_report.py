@@ -19,6 +19,7 @@ from wrong_answers import (
 import ccd
 from ccd.checks import CHECKS, CheckReport
 from ccd.checks.render import SHOWN_FAILURES, hint_text, same_as_main
+from ccd.palette import PALETTE
 
 
 def test_an_unwritten_function_is_not_implemented_yet():
@@ -34,7 +35,7 @@ def test_the_not_implemented_report_is_calm_and_says_what_to_do():
     for step in ("write the function in its cell", "run that cell", "run this check again"):
         assert step in report.headline
     html = report._repr_html_()
-    assert "✎" in html and "#b03a2e" not in html  # not the red of a failure
+    assert "✎" in html and PALETTE.error not in html and PALETTE.calm in html  # not red
 
 
 def test_an_exception_shows_the_student_line():

@@ -289,10 +289,23 @@ def test_the_watch_takes_its_hands_colours_from_the_palette():
     assert hands == {PALETTE.hour_hand, PALETTE.minute_hand}
 
 
-@pytest.mark.parametrize("module", ["drawing", "drawing_3d", "drawing_watch", "drawing_labels",
-                                    "figures"])
+PACKAGE = Path(drawing.__file__).parent
+SHOWN = sorted(str(path.relative_to(PACKAGE)) for path in PACKAGE.rglob("*")
+               if path.suffix in (".py", ".js") and path.name != "palette.py")
+"""Every module of the package that may show something (all but the palette itself)."""
+
+
+@pytest.mark.parametrize("module", SHOWN)
 def test_no_colour_is_written_outside_the_palette(module):
-    source = (Path(drawing.__file__).parent / f"{module}.py").read_text()
-    written = re.findall(r"#[0-9a-fA-F]{6}\b", source)
-    assert written == []
-    assert "rgb(" not in source and "rgba(" not in source
+    source = (PACKAGE / module).read_text(encoding="utf-8")
+    assert colours_written(source) == []
+
+
+def test_a_colour_written_in_a_module_is_found():
+    assert colours_written('style="color:#3d6a99" fill="#fff" c = "rgba(0, 0, 0, 0.1)"') == [
+        "#3d6a99", "#fff", "rgba("]
+
+
+def colours_written(source: str) -> list[str]:
+    """The CSS colours written as literals in `source` (#rgb, #rrggbb, rgb(…), rgba(…))."""
+    return re.findall(r"#[0-9a-fA-F]{6}\b|#[0-9a-fA-F]{3}\b|rgba?\(", source)

@@ -7,7 +7,7 @@ import pytest
 from matplotlib.patches import Wedge
 
 from ccd import Chain
-from ccd.beyond import agreement, broken, rival_distances, student_sweeps
+from ccd.beyond import agreement, rival_distances, student_sweeps
 from ccd.drawing import to_png
 from ccd.figures_beyond import (
     TARGETS,
@@ -20,6 +20,7 @@ from ccd.figures_beyond import (
     two_bar_figure,
 )
 from ccd.messages import speaking
+from ccd.soundness import chain_problem
 
 
 def turn(a, b):
@@ -73,7 +74,7 @@ def test_a_step_that_breaks_the_chain_stops_the_run_with_a_sentence():
 
     run = student_sweeps(ccd_step_2d, (1.0, 1.0), (1.0, 1.0), 3)
     assert not run.ok and "NaN" in run.problem
-    assert broken(Chain.straight([1.0]), np.array([1.0])) == ""
+    assert chain_problem(Chain.straight([1.0]), np.array([1.0]), np.zeros(2)) == ""
 
 
 def test_every_figure_draws_with_a_right_step():
@@ -204,10 +205,12 @@ def test_an_unwritten_step_in_french_leaves_only_the_guarded_calls_words(name, f
 
 
 def test_the_runs_sentences_are_french(french):
-    assert broken(Chain.straight([1.0]), np.array([2.0])) == \
-        "le pas a changé la longueur d'une barre"
-    assert student_sweeps(moves_the_root, [1.0], (0.0, 1.0), 2).problem == \
-        "le pas a déplacé la racine q_0"
+    assert student_sweeps(stretches, [1.0], (0.0, 1.0), 2).problem == (
+        "le pas a cassé la chaîne : la barre c_0 a pour longueur 2.000 au lieu de 1.000 : "
+        "une rotation garde la longueur de chaque barre")
+    assert student_sweeps(moves_the_root, [1.0], (0.0, 1.0), 2).problem == (
+        "le pas a cassé la chaîne : la racine q_0 a bougé en [1.0, 1.0] : elle doit rester "
+        "fixe")
 
 
 def test_the_targets_and_solvers_keep_their_names_in_the_code_and_change_on_screen(french):

@@ -3,8 +3,9 @@
 The student's step gets a :class:`~ccd.recording.RecordingChain`. Its record of turns is
 only the student's claim: :func:`turns_made` replays the joints, angles and axes of the
 record from the case's own points on a chain of the check's own, and the student's chain
-must end where that replay ends. Anything else written into the chain (its points, its
-lengths, fake records, another class) shows as tampering.
+must end where that replay ends, still sound (:func:`ccd.soundness.chain_problem`).
+Anything else written into the chain (its points, its lengths, its directions, fake
+records, another class) shows as tampering.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import numpy as np
 
 from ..messages import say
 from ..recording import RecordingChain, Rotation, replayed
+from ..soundness import chain_problem, stored
 from .report import Hint
 
 
@@ -51,7 +53,8 @@ def turns_made(chain, start: np.ndarray) -> Turns:
     if rotations is None:
         return Turns((), True)
     end = rotations[-1].after if rotations else start
-    return Turns(tuple(rotations), not _same_points(_final_points(chain), end))
+    tampered = type(chain) is not RecordingChain or _moved_otherwise(chain, end)
+    return Turns(tuple(rotations), tampered)
 
 
 def unchanged(given, original: np.ndarray) -> bool:
@@ -63,13 +66,15 @@ def unchanged(given, original: np.ndarray) -> bool:
 def _records(chain) -> list:
     if type(chain) is not RecordingChain:
         return []
-    records = chain.__dict__.get("rotations")
+    records = vars(chain).get("rotations")
     return list(records)[:1000] if type(records) is list else []
 
 
-def _final_points(chain) -> np.ndarray | None:
-    points = chain.__dict__.get("_points") if type(chain) is RecordingChain else None
-    return np.array(points, dtype=float) if type(points) is np.ndarray else None
+def _moved_otherwise(chain, end: np.ndarray) -> bool:
+    """True unless `chain` is sound and stands where the replay ended (`end`)."""
+    lengths = np.linalg.norm(np.diff(end, axis=0), axis=1)
+    return bool(chain_problem(chain, lengths, end[0])) or not _same_points(
+        stored(chain, "_points"), end)
 
 
 def _same_points(points, wanted: np.ndarray) -> bool:

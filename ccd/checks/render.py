@@ -11,6 +11,7 @@ from html import escape
 from typing import TYPE_CHECKING
 
 from ..messages import counted, say
+from ..palette import PALETTE, Palette
 from .statuses import FAILED, NOT_IMPLEMENTED, PASSED
 
 if TYPE_CHECKING:  # the report imports this module, never the other way round
@@ -19,8 +20,6 @@ if TYPE_CHECKING:  # the report imports this module, never the other way round
 SHOWN_FAILURES = 5
 """At most this many failing cases are shown in full."""
 
-_COLOURS = {PASSED: ("#1b7f3b", "#eef8f0"), FAILED: ("#b03a2e", "#fdf0ee"),
-            NOT_IMPLEMENTED: ("#3d6a99", "#eef3f9")}
 _ICONS = {PASSED: "✔", FAILED: "✘", NOT_IMPLEMENTED: "✎"}
 
 
@@ -84,10 +83,24 @@ def _more_failures(report: CheckReport, shown: int) -> list[str]:
                         detail=detail)]
 
 
+def colours(status: str, palette: Palette = PALETTE) -> tuple[str, str]:
+    """(ink, paper) of a report of `status`: green passed, red failed, calm blue not written.
+
+    Examples
+    --------
+    >>> colours("not_implemented") == (PALETTE.calm, PALETTE.calm_paper)
+    True
+    """
+    return {PASSED: (palette.passed, palette.passed_paper),
+            FAILED: (palette.error, palette.error_paper),
+            NOT_IMPLEMENTED: (palette.calm, palette.calm_paper)}.get(
+        status, (palette.muted, palette.neutral_paper))
+
+
 def to_html(report: CheckReport) -> str:
     """The report as a compact HTML block (inline styles, readable in light and dark themes)."""
-    ink, paper = _COLOURS.get(report.status, ("#5a6470", "#f3f4f6"))
-    parts = [f'<div style="border-left:5px solid {ink};background:{paper};color:#1f2328;'
+    ink, paper = colours(report.status)
+    parts = [f'<div style="border-left:5px solid {ink};background:{paper};color:{_TEXT};'
              'padding:8px 12px;margin:4px 0;font-family:sans-serif;font-size:14px;'
              'line-height:1.45;border-radius:4px;box-sizing:border-box;max-width:100%;'
              'overflow-x:auto;overflow-wrap:anywhere">',
@@ -101,14 +114,18 @@ def to_html(report: CheckReport) -> str:
         parts.append(_failure_table(shown, report.main_hint))
     parts += [f"<div>{escape(line)}</div>" for line in _more_failures(report, len(shown)) if line]
     parts.append(_passing_block(report))
-    parts += [f'<div style="color:#5a6470;margin-top:4px">{escape(n)}</div>' for n in report.notes]
+    parts += [f'<div style="color:{_MUTED};margin-top:4px">{escape(n)}</div>'
+              for n in report.notes]
     return "".join(parts) + "</div>"
 
 
-_CELL = ("text-align:left;vertical-align:top;padding:4px 8px;border-top:1px solid #d8dce0;"
+_TEXT, _MUTED, _FAINT = PALETTE.text, PALETTE.muted, PALETTE.faint
+_PASSED, _FAILED = PALETTE.passed, PALETTE.error
+_CELL = ("text-align:left;vertical-align:top;padding:4px 8px;"
+         f"border-top:1px solid {PALETTE.rule};"
          "white-space:normal;overflow-wrap:anywhere;word-break:break-word")
 _CODE = ("white-space:pre-wrap;overflow-wrap:anywhere;word-break:break-word;font-size:12.5px;"
-         "background:#eef0f2;color:#1f2328;padding:0 3px;border-radius:3px")
+         f"background:{PALETTE.code_paper};color:{_TEXT};padding:0 3px;border-radius:3px")
 _WIDTHS = (("", "1.8em"), ("input", "30%"), ("expected", "21%"), ("got", "21%"),
            ("mistake", "auto"))
 """The columns of the failure table (the keys of their titles) and their widths (fixed
@@ -131,7 +148,7 @@ def _failure_table(results: tuple[CaseResult, ...], main: Hint | None) -> str:
     head = "".join(f'<th style="{_CELL}">{escape(title)}</th>' for title, _ in columns)
     rows = "".join(_failure_row(result, main) for result in results)
     return ('<table style="border-collapse:collapse;table-layout:fixed;width:100%;'
-            'margin:6px 0 0 0;background:#ffffff;color:#1f2328;font-size:13px">'
+            f'margin:6px 0 0 0;background:{PALETTE.paper};color:{_TEXT};font-size:13px">'
             f'<colgroup>{cols}</colgroup><thead><tr>{head}</tr></thead>'
             f'<tbody>{rows}</tbody></table>')
 
@@ -163,16 +180,16 @@ def hint_text(hint: Hint, main: Hint | None) -> str:
 
 
 def _failure_row(result: CaseResult, main: Hint | None) -> str:
-    call = f'{_code(result.case.call)}<br><span style="color:#5a6470">' \
+    call = f'{_code(result.case.call)}<br><span style="color:{_MUTED}">' \
            f'{escape(result.case.note)}</span>'
     got = escape(result.got)
     if result.error is not None and result.error.line_number:
         at_line = say("checks.render.at_line", number=result.error.line_number)
-        got += (f'<br><span style="color:#5a6470">{escape(at_line)}</span> '
+        got += (f'<br><span style="color:{_MUTED}">{escape(at_line)}</span> '
                 f'{_code(result.error.line)}')
-    hints = "<br>".join(f'{escape(hint_text(h, main))} <span style="color:#8a939c">[{h.code}]'
+    hints = "<br>".join(f'{escape(hint_text(h, main))} <span style="color:{_FAINT}">[{h.code}]'
                         '</span>' for h in result.hints)
-    cells = ['<span style="color:#b03a2e;font-weight:bold">✘</span>', call,
+    cells = [f'<span style="color:{_FAILED};font-weight:bold">✘</span>', call,
              escape(result.expected), got, hints]
     return "<tr>" + "".join(f'<td style="{_CELL}">{cell}</td>' for cell in cells) + "</tr>"
 
@@ -181,12 +198,12 @@ def _passing_block(report: CheckReport) -> str:
     passing = [r for r in report.cases if r.passed]
     if not passing:
         return ""
-    items = "".join(f'<div><span style="color:#1b7f3b">✔</span> {_code(r.case.call)}'
-                    f' <span style="color:#5a6470">{escape(r.case.note)}</span></div>'
+    items = "".join(f'<div><span style="color:{_PASSED}">✔</span> {_code(r.case.call)}'
+                    f' <span style="color:{_MUTED}">{escape(r.case.note)}</span></div>'
                     for r in passing)
     key = "checks.render.passing" if report.failures else "checks.render.all_passing"
     label = escape(counted(key, len(passing), count=len(passing)))
     return (f'<details style="margin-top:6px"><summary style="cursor:pointer">'
-            f'<span style="color:#1b7f3b">✔</span> {label}</summary>'
+            f'<span style="color:{_PASSED}">✔</span> {label}</summary>'
             f'<div style="max-height:16em;overflow:auto;font-size:13px">{items}</div>'
             "</details>")

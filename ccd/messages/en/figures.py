@@ -74,11 +74,7 @@ MESSAGES = {
     "figures.figures_beyond.without_limits": "without limits (ccd_step_2d)",
     "figures.figures_beyond.your_limited_step": "your ccd_step_2d_limited",
     # -------------------------------------------------------------- ccd.beyond
-    "figures.beyond.points_unreadable": "the step left the chain's points unreadable",
-    "figures.beyond.points_bad":
-        "the step left the chain's points NaN, infinite or of the wrong shape",
-    "figures.beyond.bar_length": "the step changed the length of a bar",
-    "figures.beyond.root_moved": "the step moved the root q_0",
+    "figures.beyond.broken": "the step broke the chain: {problem}",
     # ------------------------------------------------------------- ccd.drawing
     "figures.drawing.one_name_per_point":
         "labels must give one name per point ({points}), got {names}",

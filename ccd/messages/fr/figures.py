@@ -80,11 +80,7 @@ MESSAGES = {
     "figures.figures_beyond.without_limits": "sans butées (ccd_step_2d)",
     "figures.figures_beyond.your_limited_step": "votre ccd_step_2d_limited",
     # -------------------------------------------------------------- ccd.beyond
-    "figures.beyond.points_unreadable": "le pas a rendu illisibles les points de la chaîne",
-    "figures.beyond.points_bad":
-        "le pas a laissé dans la chaîne des points NaN, infinis ou de la mauvaise forme",
-    "figures.beyond.bar_length": "le pas a changé la longueur d'une barre",
-    "figures.beyond.root_moved": "le pas a déplacé la racine q_0",
+    "figures.beyond.broken": "le pas a cassé la chaîne : {problem}",
     # ------------------------------------------------------------- ccd.drawing
     "figures.drawing.one_name_per_point":
         "labels doit donner un nom par point ({points}), reçu : {names}",
