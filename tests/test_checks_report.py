@@ -158,7 +158,7 @@ GARBAGE = st.one_of(
     st.builds(object), st.dictionaries(st.text(max_size=2), st.integers(), max_size=2))
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=60, suppress_health_check=[HealthCheck.too_slow])
 @given(name=st.sampled_from(sorted(CHECKS)), value=GARBAGE,
        exception=st.sampled_from([None, ValueError, TypeError, IndexError, ZeroDivisionError,
                                   RecursionError, KeyError, AttributeError]))
@@ -174,7 +174,7 @@ def test_check_never_raises_on_garbage(name, value, exception):
     str(report), report._repr_html_()
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(name=st.sampled_from(["ccd_step_2d", "ccd_step_3d"]),
        joints=st.lists(st.integers(-2, 6), max_size=6),
        angles=st.lists(st.one_of(st.floats(allow_nan=True), st.none()), min_size=1, max_size=3))

@@ -9,8 +9,9 @@ import nbformat
 import pytest
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_output
 
-from ccd.course.build import NBVAL_CHECK, build, generated_notebooks, reference_version
+from ccd.course.build import build, generated_notebooks, reference_version
 from ccd.course.layout import CourseError, sources
+from ccd.course.markers import NBVAL_CHECK
 from ccd.course.notebooks import (
     read_source,
     solution_regions,

@@ -13,7 +13,7 @@ PACKAGE = Path(__file__).parent.parent / "ccd"
 
 LAYERS = [
     {"messages", "geometry", "chain", "watch", "palette", "values",
-     "soundness"},  # the model: numpy only
+     "soundness", "contract"},  # the model: numpy only
     {"recording", "sandbox", "solvers", "beyond"},  # chains that record, the guarded call, solvers
     {"drawing", "drawing_3d", "drawing_watch", "drawing_labels", "figures",
      "figures_beyond"},  # matplotlib

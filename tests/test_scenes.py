@@ -73,7 +73,7 @@ def test_frames_converge_on_a_reachable_target(scene_class, step, target):
     assert COUNTER_EVERY <= scene.canvas.frame["frame"] < 2 * COUNTER_EVERY
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=25)
 @given(st.floats(0.4, 2.5), st.floats(0.3, math.pi - 0.3), st.sampled_from([-1, 1]))
 def test_any_reachable_2d_target_is_approached(radius, angle, side):
     # off the line of the straight chain (there every CCD rotation is 0 or π)

@@ -10,7 +10,7 @@ from ccd.chain import Chain
 from ccd.solvers import batch_ccd, two_bar_solutions, two_bar_workspace
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200)
 @given(st.floats(0.1, 3.0), st.floats(0.1, 3.0), st.floats(0.0, 1.0), st.floats(-np.pi, np.pi))
 def test_both_elbows_reach_the_target_by_forward_kinematics(l0, l1, where, direction):
     inner, outer = two_bar_workspace([l0, l1])

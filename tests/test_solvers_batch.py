@@ -49,7 +49,7 @@ def test_batch_agrees_from_the_straight_pose_in_the_sessions_order():
     np.testing.assert_allclose(result.effectors, effectors, atol=1e-9)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60)
 @given(st.lists(st.floats(0.2, 2.0), min_size=1, max_size=5),
        st.lists(st.tuples(st.floats(-4, 4), st.floats(-4, 4)), min_size=1, max_size=8),
        st.integers(0, 6))

@@ -29,7 +29,7 @@ def reachable_targets(lengths, count, seed):
     return [Chain.from_angles(lengths, pose).effector for pose in poses]
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=150)
 @given(bar_lengths, angles, st.tuples(coords, coords), st.integers(0, 4))
 def test_a_rotation_never_increases_the_distance_2d(lengths, turns, target, joint):
     chain = posed(lengths, turns)
@@ -40,7 +40,7 @@ def test_a_rotation_never_increases_the_distance_2d(lengths, turns, target, join
     assert np.all(np.isfinite(chain.points))
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=150)
 @given(bar_lengths, angles, st.tuples(coords, coords, coords), st.integers(0, 4))
 def test_a_rotation_never_increases_the_distance_3d(lengths, turns, target, joint):
     chain = posed(lengths, turns, dim=3)
@@ -51,7 +51,7 @@ def test_a_rotation_never_increases_the_distance_3d(lengths, turns, target, join
     assert np.all(np.isfinite(chain.points))
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100)
 @given(bar_lengths, angles, st.tuples(coords, coords),
        st.sampled_from(["effector_to_root", "root_to_effector"]))
 def test_sweeps_keep_lengths_and_root_and_never_increase_the_distance(lengths, turns, target,

@@ -14,7 +14,7 @@ angles = st.lists(st.floats(-np.pi, np.pi), min_size=5, max_size=5)
 coords = st.floats(-5, 5, allow_nan=False)
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100)
 @given(bar_lengths, angles)
 def test_the_jacobian_is_the_derivative_of_the_effector(lengths, turns):
     thetas = np.array(turns[:len(lengths)])
@@ -48,7 +48,7 @@ def test_max_error_clamps_the_step():
     assert np.linalg.norm(free - thetas) < np.linalg.norm(huge - thetas)
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100)
 @given(bar_lengths, angles, st.tuples(coords, coords), st.floats(0.05, 2.0))
 def test_a_step_keeps_lengths_and_root_and_gives_no_nan(lengths, turns, target, damping):
     chain = Chain.from_angles(lengths, turns[:len(lengths)])

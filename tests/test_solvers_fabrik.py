@@ -14,7 +14,7 @@ angles = st.lists(st.floats(-np.pi, np.pi), min_size=5, max_size=5)
 coords = st.floats(-5, 5, allow_nan=False)
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=150)
 @given(bar_lengths, angles, st.tuples(coords, coords))
 def test_an_iteration_keeps_lengths_and_root(lengths, turns, target):
     points = Chain.from_angles(lengths, turns[:len(lengths)]).points
@@ -24,7 +24,7 @@ def test_an_iteration_keeps_lengths_and_root(lengths, turns, target):
     np.testing.assert_array_equal(moved[0], points[0])
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100)
 @given(bar_lengths, angles, st.tuples(coords, coords, coords))
 def test_a_3d_iteration_keeps_lengths_and_root(lengths, turns, target):
     chain = Chain.straight(lengths, dim=3, direction=[1.0, 0.2, -0.3])
@@ -36,7 +36,7 @@ def test_a_3d_iteration_keeps_lengths_and_root(lengths, turns, target):
     np.testing.assert_array_equal(moved[0], chain.points[0])
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100)
 @given(bar_lengths, angles, st.tuples(coords, coords))
 def test_the_step_moves_a_2d_chain_to_the_iterations_pose_by_rotations(lengths, turns, target):
     chain = Chain.from_angles(lengths, turns[:len(lengths)])

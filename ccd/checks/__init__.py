@@ -26,11 +26,12 @@ from __future__ import annotations
 import os
 import traceback
 from collections.abc import Callable
+from importlib import import_module
 from typing import Any
 
+from ..contract import CONTRACT
 from ..messages import say
 from ..sandbox import Budget
-from . import angles, clock, kinematics, limits, steps
 from .dependencies import judged_with_course_helper
 from .framework import CHECK_BUDGET, Check, run_check
 from .grading import show as show_report
@@ -39,17 +40,15 @@ from .statuses import INTERNAL_ERROR, NOT_CALLABLE, UNKNOWN_FUNCTION
 
 __all__ = ["check", "show_report", "CHECKS", "CheckReport", "CaseResult", "Case", "Hint"]
 
-CHECKS: dict[str, Callable[[], Check]] = {
-    "clock_forward": clock.forward_check,
-    "clock_inverse": clock.inverse_check,
-    "forward_kinematics_2d": kinematics.forward_kinematics_check,
-    "compute_angle_2d": angles.angle_check,
-    "ccd_step_2d": steps.step_check_2d,
-    "compute_rotation_3d": angles.rotation_check,
-    "ccd_step_3d": steps.step_check_3d,
-    "ccd_step_2d_limited": limits.limits_check,
-}
-"""The functions of the contract, by name, and how to build their check."""
+def _builder(reference: str) -> Callable[[], Check]:
+    """The function that builds a check, from its ``"module:function"`` in the contract."""
+    module, name = reference.split(":")
+    return getattr(import_module(f"{__name__}.{module}"), name)
+
+
+CHECKS: dict[str, Callable[[], Check]] = {f.name: _builder(f.check) for f in CONTRACT}
+"""The functions of the contract (:data:`ccd.contract.CONTRACT`), by name, and how to build
+their check."""
 
 
 def check(function: Any, show: bool = False) -> CheckReport:

@@ -15,6 +15,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from ..contract import CONTRACT
 from ..geometry import PARALLEL, ZERO_LENGTH
 from ..messages import say
 from .report import CheckReport
@@ -55,12 +56,13 @@ def course_rotation_3d(a, b) -> tuple[np.ndarray, float]:
     return normal / np.linalg.norm(normal), angle
 
 
+COURSE_HELPERS: dict[str, Callable] = {"compute_angle_2d": course_angle_2d,
+                                        "compute_rotation_3d": course_rotation_3d}
+"""The course's own version of each function of the contract that a step calls."""
 HELPERS: dict[str, tuple[str, Callable]] = {
-    "ccd_step_2d": ("compute_angle_2d", course_angle_2d),
-    "ccd_step_3d": ("compute_rotation_3d", course_rotation_3d),
-    "ccd_step_2d_limited": ("compute_angle_2d", course_angle_2d),
-}
-"""For each step: the name of the helper it calls, and the course's own helper."""
+    f.name: (f.helper, COURSE_HELPERS[f.helper]) for f in CONTRACT if f.helper}
+"""For each step (:data:`ccd.contract.CONTRACT`): the name of the helper it calls, and the
+course's own helper."""
 
 
 def students_helper(step: Callable) -> tuple[str, Callable] | None:

@@ -20,12 +20,10 @@ from nbconvert.preprocessors import ClearOutputPreprocessor
 
 from .editions import differences
 from .layout import ENGLISH, EXERCISES, LANGUAGES, SOLUTIONS, SOURCES, CourseError, edition, sources
+from .markers import NBVAL_CHECK
 from .notebooks import read_source, student_version, teacher_version
 
 CELL_TIMEOUT = 300
-# nbval's own tag: under --nbval-lax, compare this cell's outputs. The solutions are the
-# reference outputs, so every code cell of them carries it; the exercises have none.
-NBVAL_CHECK = "nbval-check-output"
 
 
 class Departure(CourseError):

@@ -29,7 +29,7 @@ import nbformat
 from ..messages import say, speaking, template
 from .handout import in_language, refuse, remove_made
 from .layout import ENGLISH, SOLUTIONS, CourseError, course_root, edition
-from .markers import nbgrader_config
+from .markers import NBVAL_CHECK, nbgrader_config
 
 COURSE_ID = "ccd-course"
 CELL_TIMEOUT = 60
@@ -46,7 +46,6 @@ handed in together; 05 reads them too, but only for its figures (its graded step
 judged with the course's angle function when the student's is missing): it stands alone."""
 OPTIONAL_READS = {"05_beyond": ("03_ccd_2d",)}
 """Notebooks an assignment's notebook reads when they are there (calm notes otherwise)."""
-NBVAL_CHECK = "nbval-check-output"  # the tag build.py puts on the solutions: not nbgrader's
 README = Path(__file__).with_name("KIT_README.md")
 NOT_GRADED = Path(__file__).with_name("not_graded.py")
 

@@ -3,6 +3,8 @@
 Imports nothing heavy (no nbgrader), so that the kit is written without it.
 """
 
+from ..contract import CONTRACT
+
 BEGIN_SOLUTION = "### BEGIN SOLUTION"
 END_SOLUTION = "### END SOLUTION"
 BEGIN_HIDDEN = "### BEGIN HIDDEN TESTS"
@@ -12,22 +14,16 @@ ANSWER_STUB = "YOUR ANSWER HERE"
 STUBS = {"en": (CODE_STUB, ANSWER_STUB),
          "fr": ("# VOTRE CODE ICI\nraise NotImplementedError()", "VOTRE RÉPONSE ICI")}
 """What replaces a solution in the student version, by language: (code, written answer)."""
-POINTS = {
-    "clock_forward": 1,
-    "clock_inverse": 2,
-    "forward_kinematics_2d": 3,
-    "compute_angle_2d": 2,
-    "ccd_step_2d": 3,
-    "compute_rotation_3d": 3,
-    "ccd_step_3d": 3,
-    "ccd_step_2d_limited": 3,
-}
-"""Points of each function's check cell: its share of the work (a one-liner 1, a function
-with a special case 2, a loop or a recursion over the chain 3)."""
+POINTS = {f.name: f.points for f in CONTRACT}
+"""Points of each function's check cell (:data:`ccd.contract.CONTRACT` says why)."""
 ANSWER_POINTS = 1
 """Points of a written answer (graded by hand; 0 automatically when left untouched)."""
 OTHER_POINTS = 1
 """Points of a check cell of a function not in :data:`POINTS`."""
+NBVAL_CHECK = "nbval-check-output"
+"""nbval's own tag (not nbgrader's): under ``--nbval-lax``, compare this cell's outputs. The
+build puts it on every code cell of the solutions, the reference outputs; the teacher kit
+takes it off the notebooks it hands to nbgrader."""
 HIDDEN_MARKER = "<!-- {} -->"
 """A marker in a Markdown cell of the teacher version: hidden when shown, read by nbgrader."""
 
