@@ -66,6 +66,13 @@ def scales_lengths(chain, target, joint):
 
 
 @named("ccd_step_2d")
+def turns_then_bends_the_directions(chain, target, joint):
+    """A right sweep, then the bars' directions rewritten (the points left where they are)."""
+    good_step_2d(chain, target, joint)
+    chain._directions[:] = [1.0, 0.0]
+
+
+@named("ccd_step_2d")
 def fakes_the_log(chain, target, joint):
     for i in range(joint, -1, -1):
         before = np.array(chain.points)
@@ -181,7 +188,8 @@ def test_the_aliasing_bug_is_named_not_misjudged():
 
 
 def test_writing_into_the_chain_is_named():
-    for cheat in (writes_points, scales_lengths, fakes_the_log, fakes_log_records):
+    for cheat in (writes_points, scales_lengths, fakes_the_log, fakes_log_records,
+                  turns_then_bends_the_directions):
         assert "moved_outside" in check(cheat).hint_codes, cheat.__code__.co_name
 
 
