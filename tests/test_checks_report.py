@@ -19,6 +19,7 @@ from wrong_answers import (
 import ccd
 from ccd.checks import CHECKS, CheckReport
 from ccd.checks.render import SHOWN_FAILURES, hint_text, same_as_main
+from ccd.palette import PALETTE
 
 
 def test_an_unwritten_function_is_not_implemented_yet():
@@ -34,7 +35,7 @@ def test_the_not_implemented_report_is_calm_and_says_what_to_do():
     for step in ("write the function in its cell", "run that cell", "run this check again"):
         assert step in report.headline
     html = report._repr_html_()
-    assert "✎" in html and "#b03a2e" not in html  # not the red of a failure
+    assert "✎" in html and PALETTE.error not in html and PALETTE.calm in html  # not red
 
 
 def test_an_exception_shows_the_student_line():
@@ -157,7 +158,7 @@ GARBAGE = st.one_of(
     st.builds(object), st.dictionaries(st.text(max_size=2), st.integers(), max_size=2))
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=60, suppress_health_check=[HealthCheck.too_slow])
 @given(name=st.sampled_from(sorted(CHECKS)), value=GARBAGE,
        exception=st.sampled_from([None, ValueError, TypeError, IndexError, ZeroDivisionError,
                                   RecursionError, KeyError, AttributeError]))
@@ -173,7 +174,7 @@ def test_check_never_raises_on_garbage(name, value, exception):
     str(report), report._repr_html_()
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40)
 @given(name=st.sampled_from(["ccd_step_2d", "ccd_step_3d"]),
        joints=st.lists(st.integers(-2, 6), max_size=6),
        angles=st.lists(st.one_of(st.floats(allow_nan=True), st.none()), min_size=1, max_size=3))

@@ -21,11 +21,8 @@ from nbconvert.preprocessors import ClearOutputPreprocessor
 from .. import time_policy
 from .editions import differences
 from .layout import ENGLISH, EXERCISES, LANGUAGES, SOLUTIONS, SOURCES, CourseError, edition, sources
+from .markers import NBVAL_CHECK
 from .notebooks import read_source, student_version, teacher_version
-
-# nbval's own tag: under --nbval-lax, compare this cell's outputs. The solutions are the
-# reference outputs, so every code cell of them carries it; the exercises have none.
-NBVAL_CHECK = "nbval-check-output"
 
 
 class Departure(CourseError):
