@@ -8,7 +8,7 @@ Examples
 --------
 >>> from matplotlib.figure import Figure
 >>> draw_watch(Figure().subplots(), np.pi).text
-'1h45'
+'1:45'
 """
 
 from __future__ import annotations
@@ -40,7 +40,7 @@ class WatchReading:
 
     @property
     def text(self) -> str:
-        """The time as the session writes it, e.g. ``"2h15"``."""
+        """The time as the session writes it, e.g. ``"2:15"`` (``"2 h 15"`` in French)."""
         return str(self.time)
 
 
@@ -49,7 +49,7 @@ def draw_watch(ax: Axes, theta: float, center=(0.0, 0.0), hands: bool = True,
     """Draw a watch whose minute hand, of length 1, makes the angle θ with Ox.
 
     The dial has 12 marks and numbers; the time and the hour hand are those of
-    :func:`ccd.watch.watch_time` and :func:`ccd.watch.hour_hand_tip` (at 2h30 the
+    :func:`ccd.watch.watch_time` and :func:`ccd.watch.hour_hand_tip` (at 2:30 the
     hour hand is half-way between 2 and 3; θ and θ − 2π read times one hour apart).
 
     Returns
@@ -62,7 +62,7 @@ def draw_watch(ax: Axes, theta: float, center=(0.0, 0.0), hands: bool = True,
     >>> from matplotlib.figure import Figure
     >>> reading = draw_watch(Figure().subplots(), -np.pi / 2)
     >>> reading.text, np.round(reading.minute_tip, 12)
-    ('2h30', array([ 0., -1.]))
+    ('2:30', array([ 0., -1.]))
     """
     theta = as_angle(theta, "theta")
     center = as_vector(center, 2, "center")

@@ -71,7 +71,7 @@ EPSILON = 0.01
 
 # ------------------------------------------------------------- 1.1 watch
 def figure_1() -> Figure:
-    """Figure 1 — left: a watch showing 2h15; right: the same watch with the frame (Ox, Oy)."""
+    """Figure 1 — left: a watch showing 2:15; right: the same watch with the frame (Ox, Oy)."""
     fig = CourseFigure(figsize=(10, 5), layout="constrained")
     left, right = fig.subplots(1, 2)
     for ax in (left, right):
@@ -85,7 +85,7 @@ def figure_1() -> Figure:
 
 
 def figure_2() -> Figure:
-    """Figure 2 — θ = −π/2: the watch shows 2h30 and the effector is at (0, −1)."""
+    """Figure 2 — θ = −π/2: the watch shows 2:30 and the effector is at (0, −1)."""
     fig = CourseFigure(figsize=(5.5, 5.5), layout="constrained")
     ax = fig.subplots()
     reading = draw_watch(ax, -np.pi / 2)

@@ -26,7 +26,7 @@ use_language("en")  # the language of the checks, scenes and figures
 # %% [markdown]
 # ## The watch and its frame
 #
-# Figure 1 shows a watch reading 2h15 (left), then the same watch with a Cartesian frame
+# Figure 1 shows a watch reading 2:15 (left), then the same watch with a Cartesian frame
 # *(repère cartésien)* $(\vec{Ox}, \vec{Oy})$ whose origin $O$ is the centre of the watch
 # (right). The unit of length is the length of the minute hand: the hand has length 1.
 #
@@ -45,11 +45,11 @@ figure_1()
 # effector is at
 #
 # $$f(\theta) = \begin{pmatrix} \cos\theta \\ \sin\theta \end{pmatrix},
-# \qquad \theta \in [-2\pi, 2\pi[.$$
+# \qquad \theta \in [-2\pi, 2\pi).$$
 #
 # At $\theta = 0$ the hand points along $\vec{Ox}$, to the 3 of the dial: the watch reads
-# 2h15. Turning the other way, $\theta = -\pi/2$ puts the effector at $(0, -1)$: the watch
-# reads 2h30 (Figure 2).
+# 2:15. Turning the other way, $\theta = -\pi/2$ puts the effector at $(0, -1)$: the watch
+# reads 2:30 (Figure 2).
 
 # %%
 figure_2()
@@ -87,7 +87,7 @@ WatchScene(clock_forward)
 # %% [markdown]
 # ## Inverse kinematics
 #
-# Now the other way round: we want to set the watch to 2h30, that is, to put the
+# Now the other way round: we want to set the watch to 2:30, that is, to put the
 # effector at $(0, -1)$. Which angle $\theta$ does it?
 #
 # The session defines
@@ -100,7 +100,8 @@ WatchScene(clock_forward)
 # of the circle, where $y \ge 0$. A point of the lower half ($y < 0$) has the same $x$ as its
 # mirror image in $\vec{Ox}$, at the opposite angle: multiplying by $\operatorname{sgn}(y) =
 # -1$ gives it. Note the convention $\operatorname{sgn}(0) = 1$: the point $(-1, 0)$ gets
-# $\theta = \pi$, not $-\pi$. (So `np.sign` is not $\operatorname{sgn}$: `np.sign(0)` is 0.)
+# $\theta = \pi$, not $-\pi$. So $f^{-1}$ answers in $(-\pi, \pi]$: $\pi$ is in, $-\pi$ is
+# not, and every point of the circle gets exactly one angle. (So `np.sign` is not $\operatorname{sgn}$: `np.sign(0)` is 0.)
 #
 # ⚠ This formula holds **for points of the unit circle only** (the only points the hand
 # can reach). For another point, $\operatorname{acos}(x)$ ignores how far the point is:
@@ -109,12 +110,12 @@ WatchScene(clock_forward)
 #
 # ### Exercise 1.2 — `clock_inverse(x, y)`
 #
-# Write `clock_inverse(x, y)`: it returns $f^{-1}(x, y)$, an angle in $[-\pi, \pi]$, for a
-# point $(x, y)$ of the unit circle. `np.arccos` is acos.
+# Write `clock_inverse(x, y)`: it returns $f^{-1}(x, y)$, the angle in $(-\pi, \pi]$, for a
+# point $(x, y)$ of the unit circle (so $\pi$ at $(-1, 0)$, not $-\pi$). `np.arccos` is acos.
 
 # %%
 def clock_inverse(x, y):
-    """The angle theta, in [-pi, pi], that puts the minute hand's tip at (x, y)."""
+    """The angle theta, in (-pi, pi], that puts the minute hand's tip at (x, y)."""
     ### BEGIN SOLUTION
     sign = -1.0 if y < 0 else 1.0
     return float(np.arccos(np.clip(x, -1.0, 1.0)) * sign)
@@ -130,7 +131,7 @@ assert report.passed, report.headline
 # %% [markdown]
 # ## Setting the watch
 #
-# With your `clock_inverse`, setting the watch to 2h30 is one call: the effector must go to
+# With your `clock_inverse`, setting the watch to 2:30 is one call: the effector must go to
 # $(0, -1)$.
 
 # %%
@@ -149,18 +150,18 @@ WatchScene(clock_forward, clock_inverse)
 # %% [markdown]
 # ## One position, two angles
 #
-# The session lets $\theta$ range over $[-2\pi, 2\pi[$, two full turns, while $f^{-1}$
-# answers in $[-\pi, \pi]$, one turn. Over two turns, every position of the effector is
+# The session lets $\theta$ range over $[-2\pi, 2\pi)$, two full turns, while $f^{-1}$
+# answers in $(-\pi, \pi]$, one turn. Over two turns, every position of the effector is
 # reached by **two** angles, $\theta$ and $\theta + 2\pi$ (or $\theta - 2\pi$): $f$ is not
 # one-to-one, and an inverse has to *choose* one of them. $f^{-1}$ chooses the one in
-# $[-\pi, \pi]$.
+# $(-\pi, \pi]$.
 #
 # On the watch the choice shows: the minute hand is at the same place, but the hour hand
 # is not. Try it on the live watch above.
 #
 # ### Exercise 1.3 — one position, two angles (a written answer)
 #
-# Which two angles of $[-2\pi, 2\pi[$ put the effector at $(0, -1)$? Which times does the
+# Which two angles of $[-2\pi, 2\pi)$ put the effector at $(0, -1)$? Which times does the
 # watch read for each? Which one does $f^{-1}$ return? Write your answer in the cell below
 # (double-click it to edit it).
 
@@ -170,10 +171,10 @@ WatchScene(clock_forward, clock_inverse)
 # ### BEGIN SOLUTION
 # $\theta = -\pi/2$ and $\theta = -\pi/2 + 2\pi = 3\pi/2$ both put the effector at
 # $(0, -1)$: cos and sin do not change when $2\pi$ is added to the angle. With $\theta = 0$
-# reading 2h15 and a quarter turn clockwise ($-\pi/2$) being 15 minutes, $\theta = -\pi/2$
-# reads **2h30** and $\theta = 3\pi/2$ (three quarter turns counter-clockwise, 45 minutes
-# back) reads **1h30**. $f^{-1}(0, -1) = \operatorname{acos}(0) \cdot \operatorname{sgn}(-1)
-# = -\pi/2$: it returns the angle in $[-\pi, \pi]$, the 2h30 one. The position of the minute hand
+# reading 2:15 and a quarter turn clockwise ($-\pi/2$) being 15 minutes, $\theta = -\pi/2$
+# reads **2:30** and $\theta = 3\pi/2$ (three quarter turns counter-clockwise, 45 minutes
+# back) reads **1:30**. $f^{-1}(0, -1) = \operatorname{acos}(0) \cdot \operatorname{sgn}(-1)
+# = -\pi/2$: it returns the angle in $(-\pi, \pi]$, the 2:30 one. The position of the minute hand
 # alone cannot tell the two times apart; that is why inverse kinematics can have several
 # solutions.
 # ### END SOLUTION

@@ -78,7 +78,7 @@ replay_figure_9()
 # Turning a sphere turns all its children with it, as turning the joint $q_i$ turns the
 # bars after it. The script `TargetController.cs` moved `target` with the keyboard.
 #
-# ### Exercise 3.1 — what the step receives *(session, question 1)*
+# ### Exercise 3.1 — what the step receives, and what a rotation moves *(session, question 1; a written answer)*
 #
 # In Unity, the script `CCD2d.cs` received the scene's objects. Here, your step receives:
 #
@@ -91,34 +91,77 @@ replay_figure_9()
 # `chain.rotate_around(i, angle)` turns everything after $q_i$ ($q_{i+1}, \dots, e$) about
 # $p_i$ by `angle` radians, counter-clockwise, as Unity's `Transform.RotateAround` turns the
 # children of a joint. Positions are numpy arrays, so `chain.effector - chain.joint(i)`
-# is the vector $\overrightarrow{q_i p_e}$. Run the cell below and read what it prints:
-# which point moved, and where to?
+# is the vector $\overrightarrow{q_i p_e}$.
+#
+# The cell below makes a straight chain of three bars of length 1, $p_0 = (0, 0)$,
+# $p_1 = (1, 0)$, $p_2 = (2, 0)$, $p_e = (3, 0)$, and turns it about $q_1$ by $\pi/2$.
+# **Before you run it**, write down where you expect each point to be afterwards: which
+# points move, which stay, and why? Then run it, compare, and explain any difference.
 
 # %%
 chain = Chain.straight([1.0, 1.0, 1.0])
-print("n =", chain.n_joints, " p_1 =", chain.joint(1), " p_e =", chain.effector)
+print("n =", chain.n_joints, " points:", chain.points.tolist())
 chain.rotate_around(1, np.pi / 2)
-print("after turning q_1 by π/2: p_e =", np.round(chain.effector, 3))
+print("after turning q_1 by π/2:", (np.round(chain.points, 3) + 0.0).tolist())
+
+# %% [markdown]
+# **Your answer:**
+#
+# ### BEGIN SOLUTION
+# $p_0 = (0, 0)$ and $p_1 = (1, 0)$ stay: the root, and $q_1$, the centre of the rotation
+# (the bar $c_0$ comes before $q_1$). Everything after $q_1$ turns by a quarter turn,
+# counter-clockwise, about $p_1$: $p_2$ goes from $(2, 0)$ to $(1, 1)$ and $p_e$ from
+# $(3, 0)$ to $(1, 2)$. The bars $c_1$ and $c_2$ turn as one block: they still make a
+# straight line, now along $\vec{Oy}$; only the angle $\theta_1$ has changed, by $\pi/2$.
+# ### END SOLUTION
 
 # %% [markdown]
 # ## The signed angle
 #
 # Step 1 of the algorithm needs the angle that turns the vector $\vec a$ onto the direction
 # of the vector $\vec b$. It must be **signed**: positive when the turn is counter-clockwise,
-# negative when it is clockwise, in $]-\pi, \pi]$. The angle between the two vectors,
+# negative when it is clockwise, in $(-\pi, \pi]$. The angle between the two vectors,
 # $\operatorname{acos}\left(\frac{\vec a \cdot \vec b}{\|\vec a\|\,\|\vec b\|}\right)$, is not
 # enough: it is always positive, and cannot tell a left turn from a right turn.
 #
-# Two numbers tell all: the dot product $\vec a \cdot \vec b = a_x b_x + a_y b_y$ (it is
-# $\|\vec a\|\,\|\vec b\| \cos\alpha$) and the 2D cross product *(produit vectoriel)*
-# $\vec a \wedge \vec b = a_x b_y - a_y b_x$ (it is $\|\vec a\|\,\|\vec b\| \sin\alpha$). From
-# the cosine and the sine, `np.arctan2(sin, cos)` gives the angle, in $[-\pi, \pi]$. For
-# opposite vectors, turning by $-\pi$ or by $\pi$ is the same: the course returns $\pi$
-# (the check accepts both). When
-# $\vec a$ or $\vec b$ is the zero vector (shorter than $10^{-9}$), there is no direction:
-# return 0 (no rotation).
+# Two conventions: for opposite vectors, turning by $-\pi$ or by $\pi$ is the same, and the
+# course returns $\pi$ (the check accepts both); when $\vec a$ or $\vec b$ is the zero vector
+# (shorter than $10^{-9}$), there is no direction: return 0 (no rotation).
 #
 # ### Exercise 3.2 — `compute_angle_2d(a, b)` *(session, question 2)*
+#
+# Find the angle from the coordinates $a_x, a_y, b_x, b_y$. If you are stuck, open the hints
+# one at a time, and try again after each one.
+#
+# <details><summary>Hint 1: a question</summary>
+#
+# An angle is fixed by its cosine **and** its sine; either one alone leaves two angles. Which
+# two numbers, computed from $a_x, a_y, b_x, b_y$ with products and sums only, are
+# $\|\vec a\|\,\|\vec b\| \cos\alpha$ and $\|\vec a\|\,\|\vec b\| \sin\alpha$? Test your
+# guess on $\vec a = (1, 0)$, $\vec b = (0, 1)$, where $\alpha = \pi/2$, and on
+# $\vec b = (0, -1)$, where $\alpha = -\pi/2$.
+#
+# </details>
+#
+# <details><summary>Hint 2: the idea</summary>
+#
+# The first is the dot product $\vec a \cdot \vec b$. The second is the determinant of the
+# two vectors, $\det(\vec a, \vec b)$, the one that tells at the lycée whether two vectors
+# are collinear: it is 0 when they are, positive when $\vec b$ is to the left of $\vec a$
+# (a counter-clockwise turn), negative when it is to the right. Its sign is the sign of
+# $\alpha$. Both numbers carry the same positive factor $\|\vec a\|\,\|\vec b\|$, and numpy
+# has a function that gives the angle of a point $(x, y)$ whatever its distance to $O$.
+#
+# </details>
+#
+# <details><summary>Hint 3: the formula</summary>
+#
+# $\vec a \cdot \vec b = a_x b_x + a_y b_y$ and $\det(\vec a, \vec b) = a_x b_y - a_y b_x$
+# (the 2D cross product $\vec a \wedge \vec b$). `np.arctan2(y, x)` is the angle of the point
+# $(x, y)$, in $[-\pi, \pi]$, so $\alpha$ = `np.arctan2(det, dot)`. For opposite vectors it
+# can give $-\pi$: the check accepts it, the course turns it into $\pi$.
+#
+# </details>
 
 # %%
 def compute_angle_2d(a, b):
@@ -142,32 +185,32 @@ assert report.passed, report.headline
 # %% [markdown]
 # ## A recursive step, once per frame
 #
-# In Unity, the method `Update()` of the script `CCD2d.cs` is called once per frame, and
-# calls `CCDStep2D`. The step is **recursive**: after turning the joint it was given, it
-# calls itself with the *parent* of that joint in the hierarchy, and so on. In the script,
-# `gameObject` is the object of the scene the script is attached to. Here the live scene
-# plays the role of `Update()`: at every frame it calls
+# In the session's Unity project, the method `Update()` of the script `CCD2d.cs` is called
+# once per frame, and calls `CCDStep2D`. The step is **recursive**: after turning the joint
+# it was given, it calls itself with the *parent* of that joint in the hierarchy, and so on.
+# Here the live scene of Exercise 3.6 plays the role of `Update()`: it is the **frame loop**.
+# At every frame it calls your step once, `ccd_step_2d(chain, target, joint)`, always with
+# the same value of `joint`.
 #
-# ```python
-# ccd_step_2d(chain, target, chain.n_joints - 1)
-# ```
+# ### Exercise 3.3 — the frame loop *(session, question 3; a written answer)*
 #
-# ### Exercise 3.3 — `gameObject` *(session, question 3; a written answer)*
-#
-# Look at the hierarchy of the scene above and at the algorithm. To which object of the
-# scene must the script `CCD2d.cs` be attached, that is, what does `gameObject` represent?
-# Why? What plays its role here, in the call above?
+# With which value of `joint` must the scene call your step, so that one call is one sweep
+# of the algorithm above? Which joint does the step then turn first, and which last? What
+# would a call with `joint = 0` do? (The session asks the same about its Unity scene: which
+# object `gameObject`, the object the script is attached to, must be.)
 
 # %% [markdown]
 # **Your answer:**
 #
 # ### BEGIN SOLUTION
-# `gameObject` is the **effector** $e$, the last sphere of the hierarchy: the script is
-# attached to it, the step starts from its parent $q_{n-1}$, the joint closest to the
-# effector, and climbs the hierarchy of parents up to the root. Here there are no game
-# objects: the effector is `chain.effector`, and the call
-# `ccd_step_2d(chain, target, chain.n_joints - 1)` starts at the index of its parent,
-# $q_{n-1}$.
+# `joint = chain.n_joints - 1`, that is $n - 1$: the step first turns $q_{n-1}$, the joint
+# closest to the effector (the effector's parent), then calls itself with $q_{n-2}$, and so
+# on; it turns the root $q_0$ last, and the recursion stops there, since the root has no
+# parent. One call, $n$ rotations: one sweep. A call with `joint = 0` would turn the root
+# only, once, and stop. The scene of Exercise 3.6 calls
+# `ccd_step_2d(chain, target, chain.n_joints - 1)`. In the session's scene, `gameObject` is
+# the effector $e$, the last sphere: the script is attached to it, and the step starts from
+# its parent.
 # ### END SOLUTION
 
 # %% [markdown]
@@ -212,11 +255,12 @@ replay_step(ccd_step_2d, Chain.from_points(FIGURE_9_POINTS), FIGURE_9_TARGET, sw
 # ## The stop condition $\varepsilon$
 #
 # The algorithm stops when $\|\overrightarrow{p_e p_t}\| < \varepsilon$, but your step does
-# not test it: it sweeps once, from $q_{n-1}$ to $q_0$, and returns.
+# not test it.
 #
 # ### Exercise 3.5 — no stop condition *(session, question 4; a written answer)*
 #
-# Why is dropping this stop condition not dangerous here?
+# Why is dropping this stop condition not dangerous here? Think of what one call of your
+# step does, and of what calls it.
 
 # %% [markdown]
 # **Your answer:**

@@ -4,8 +4,10 @@
 # *Practical session, §1.3, §2 and questions 6 and 7.*
 #
 # In 2D every joint turns about the same axis, $\vec{Oz}$. In 3D a joint can turn about any
-# axis. That sounds like three times more work; with one good idea — a single rotation
-# about a well-chosen axis — it is even simpler than 2D.
+# axis. That sounds like three times more work; one good idea — a single rotation about a
+# well-chosen axis — keeps it to one rotation per joint, as in 2D. The CCD step hardly
+# changes; computing that one rotation, special cases included, is the hardest function of
+# the course.
 
 # %%
 import numpy as np
@@ -33,7 +35,7 @@ figure_7()
 # $\alpha$, because it is the angle $\alpha$ of step 1 of the CCD algorithm, now in 3D.) And
 # for CCD we know which rotation we want: the one that turns the vector
 # $\vec a = \overrightarrow{q_i p_e}$ onto the direction of $\vec b = \overrightarrow{q_i p_t}$.
-# As in 2D, the cross product gives the axis,
+# The cross product gives the axis,
 #
 # $$\vec u = \vec a \wedge \vec b,$$
 #
@@ -51,34 +53,59 @@ figure_7()
 figure_8()
 
 # %% [markdown]
-# ### Computing the angle without traps
+# ### Where the formula breaks
 #
-# With rounding, $\frac{\vec a \cdot \vec b}{\|\vec a\|\,\|\vec b\|}$ can come out as
-# 1.0000000000000002 for almost parallel vectors, and `np.arccos` of it is NaN. As in 2D,
-# two numbers give the angle with no such trap: $\|\vec a \wedge \vec b\| =
-# \|\vec a\|\,\|\vec b\| \sin\alpha$ and $\vec a \cdot \vec b = \|\vec a\|\,\|\vec b\|
-# \cos\alpha$, so that `np.arctan2(np.linalg.norm(np.cross(a, b)), np.dot(a, b))` is
-# $\alpha$, in $[0, \pi]$. (`np.arccos` of the quotient works too, if you clip it into
-# $[-1, 1]$ first with `np.clip`.)
+# Code that only transcribes these two formulas breaks on three kinds of input, and the
+# check tries all three:
 #
-# ### When $\vec a \wedge \vec b$ is (almost) zero
+# - **almost parallel** vectors: with rounding, the quotient
+#   $\frac{\vec a \cdot \vec b}{\|\vec a\|\,\|\vec b\|}$ can come out as
+#   `1.0000000000000002`, and `np.arccos` of it is NaN;
+# - **parallel or opposite** vectors: $\vec a \wedge \vec b$ is zero, and $\vec u$ has no
+#   direction; with rounding it is often not exactly zero but a tiny vector pointing
+#   anywhere: for $\vec a = (-2.8, -1.88, 1.05)$ and $\vec b = -2.4\,\vec a$,
+#   `np.cross(a, b)` has a length of about $2 \cdot 10^{-15}$;
+# - a **zero vector** (the target or the effector on the joint): no direction at all.
 #
-# The cross product is zero when $\vec a$ and $\vec b$ are **parallel**, and then $\vec u$
-# has no direction. With rounding, it is often not exactly zero: for
-# $\vec a = (-2.8, -1.88, 1.05)$ and $\vec b = -2.4\,\vec a$, `np.cross(a, b)` is a vector of
-# length about $2 \cdot 10^{-15}$, pointing anywhere. So do not test `== 0`: treat $\vec a$ and $\vec b$ as parallel when
-# $\|\vec a \wedge \vec b\| \le 10^{-9}\, \|\vec a\|\,\|\vec b\|$. Three cases:
+# Whatever the input, the function must return an axis of length 1 (`rotate_around` refuses
+# a zero axis) and an angle in $[0, \pi]$. Work out each case yourself; if you are stuck,
+# open the hints one at a time.
 #
-# - $\vec a$ and $\vec b$ point the **same way** ($\vec a \cdot \vec b > 0$): $\alpha = 0$,
-#   nothing to turn (any unit axis will do);
-# - $\vec a$ and $\vec b$ point **opposite ways** ($\vec a \cdot \vec b < 0$): $\alpha = \pi$,
-#   and *any* unit axis perpendicular to $\vec a$ works — pick one, for example
-#   $\vec a \wedge \vec{Ox}$, or $\vec a \wedge \vec{Oy}$ if $\vec a$ is along $\vec{Ox}$,
-#   divided by its length;
-# - $\vec a$ or $\vec b$ is the **zero vector** (shorter than $10^{-9}$: the target or the
-#   effector on the joint): no direction, $\alpha = 0$ and any unit axis, for example
-#   $\vec{Oz} = (0, 0, 1)$ (the axis must still have length 1: `rotate_around` refuses a
-#   zero axis).
+# <details><summary>Hint 1: a question</summary>
+#
+# In 2D, `compute_angle_2d` found $\alpha$ from two numbers, without a quotient and without
+# acos. Which two numbers play that role in 3D, now that $\vec a \wedge \vec b$ is a vector?
+# And when $\vec a \wedge \vec b$ is (almost) zero: what is the right answer if $\vec a$ and
+# $\vec b$ point the same way? If they point opposite ways, how many axes can a half turn
+# take $\vec a$ onto $\vec b$ about? How small must $\vec a \wedge \vec b$ be before you
+# treat it as zero, if the answer must not depend on the lengths of the bars?
+#
+# </details>
+#
+# <details><summary>Hint 2: the idea</summary>
+#
+# $\|\vec a \wedge \vec b\| = \|\vec a\|\,\|\vec b\| \sin\alpha$ and
+# $\vec a \cdot \vec b = \|\vec a\|\,\|\vec b\| \cos\alpha$: the same numpy function as in
+# 2D gives $\alpha$ from them, with nothing to round past 1 (or keep acos, but bring the
+# quotient back into $[-1, 1]$ first). Same way: $\alpha = 0$, and any unit axis will do.
+# Opposite ways: $\alpha = \pi$, and *every* axis perpendicular to $\vec a$ works: build one
+# with a cross product of $\vec a$ and a vector that is not parallel to it. A zero vector:
+# nothing to align, $\alpha = 0$ and any unit axis. Never test `== 0`: compare
+# $\|\vec a \wedge \vec b\|$ with a small fraction of $\|\vec a\|\,\|\vec b\|$.
+#
+# </details>
+#
+# <details><summary>Hint 3: the formula</summary>
+#
+# - the angle: `np.arctan2(np.linalg.norm(np.cross(a, b)), np.dot(a, b))`, in $[0, \pi]$
+#   (or `np.arccos` of the quotient passed through `np.clip(..., -1, 1)`);
+# - a zero vector, $\|\vec a\| < 10^{-9}$ or $\|\vec b\| < 10^{-9}$: return the axis
+#   $\vec{Oz} = (0, 0, 1)$ and the angle 0;
+# - parallel or opposite, $\|\vec a \wedge \vec b\| \le 10^{-9}\, \|\vec a\|\,\|\vec b\|$:
+#   take $\vec a \wedge \vec{Ox}$, or $\vec a \wedge \vec{Oy}$ if $\vec a$ is along $\vec{Ox}$,
+#   divided by its length; the angle above is then 0 or $\pi$ by itself.
+#
+# </details>
 #
 # ### Exercise 4.1 — `compute_rotation_3d(a, b)` *(session, question 6)*
 #
@@ -113,25 +140,33 @@ assert report.passed, report.headline
 # %% [markdown]
 # ## The step in 3D
 #
-# In Unity, the session now disables the script `CCD2d.cs` (in the **Inspector**) and adds
-# the script `CCD3d.cs` to an object of the same scene, whose hierarchy has not changed.
+# The 3D scene of Exercise 4.4 is the frame loop, as in 2D: at every frame it calls
+# `ccd_step_3d(chain, target, chain.n_joints - 1)` once, on a chain whose points have three
+# coordinates. (In the session's Unity project, this is where `CCD2d.cs` is switched off and
+# `CCD3d.cs` attached to the same object of the scene as before.)
 #
-# ### Exercise 4.2 — where the 3D script goes *(session, question 6; a written answer)*
+# ### Exercise 4.2 — the first rotation of a sweep *(session, question 6; a written answer)*
 #
-# To which object of the scene must `CCD3d.cs` be added, and why? What plays the role of
-# disabling `CCD2d.cs` and adding `CCD3d.cs` in this notebook?
+# A straight chain of three bars of length 1 lies along $\vec{Ox}$: $p_0 = (0, 0, 0)$,
+# $p_1 = (1, 0, 0)$, $p_2 = (2, 0, 0)$, $p_e = (3, 0, 0)$, and the target is
+# $p_t = (2, 0, 1)$. Which joint does one call of the 3D step turn first? About which axis
+# $\vec u = \vec a \wedge \vec b$, by which angle $\alpha$, and where is $p_e$ after that
+# rotation? What do the other rotations of the sweep then do? (You may compute with
+# `np.cross` in a code cell of your own, or run your step on this chain once you have
+# written it.)
 
 # %% [markdown]
 # **Your answer:**
 #
 # ### BEGIN SOLUTION
-# To the **effector**, the last sphere of the hierarchy, as `CCD2d.cs` was: the 3D step
-# starts, like the 2D one, from the parent of `gameObject`, the joint $q_{n-1}$ closest to
-# the effector, and climbs the parents up to the root $q_0$. Attached to another sphere, the
-# script would leave the joints after it still, and the effector would not be the point
-# aimed at the target. Here, we give the scene `ChainScene3D` our `ccd_step_3d` instead of
-# giving `ChainScene2D` our `ccd_step_2d`; the scene calls it with
-# `joint = chain.n_joints - 1`, the index of the effector's parent.
+# First $q_2$, the effector's parent (`joint` $= n - 1 = 2$). There
+# $\vec a = p_e - p_2 = (1, 0, 0)$ and $\vec b = p_t - p_2 = (0, 0, 1)$:
+# $\vec u = \vec a \wedge \vec b = (0, -1, 0)$, that is $-\vec{Oy}$, and $\alpha = \pi/2$
+# ($\vec a \cdot \vec b = 0$). A quarter turn about $-\vec{Oy}$ through $p_2$ (right-hand
+# rule) takes $p_e$ to $p_2 + (0, 0, 1) = (2, 0, 1)$: the effector is on the target after the
+# first rotation. Then $q_1$ sees $\vec a = \vec b = (1, 0, 1)$ and $q_0$ sees
+# $\vec a = \vec b = (2, 0, 1)$: $\alpha = 0$, they do not turn. The sweep ends with the
+# chain bent at $q_2$, its last bar pointing straight up.
 # ### END SOLUTION
 
 # %% [markdown]
@@ -160,38 +195,62 @@ assert report.passed, report.headline
 ### END HIDDEN TESTS
 
 # %% [markdown]
-# ## 3D is even easier than 2D
+# ## "Even easier in 3D"?
 #
-# Question 6 of the session ends with a remark: "in Unity, it is even easier to work in 3D
-# than in 2D". Let us make it concrete. A flat chain (every $z = 0$) and a target in the
-# same plane: the
-# 3D step, which never computes a signed angle, should turn the chain exactly as the 2D
-# step does. The cell below takes **your** `compute_angle_2d` and `ccd_step_2d` from the
-# file `03_ccd_2d.ipynb` (as you last **saved** it: save notebook 03 first), runs one step
-# of each, and compares. If it says that `ccd_step_2d` or `compute_angle_2d` is not
-# implemented yet, write it in notebook 03, save that notebook, and run this cell again.
+# Question 6 of the session ends with a joke: "in Unity, it is even easier to work in 3D than
+# in 2D". In Unity it is: `Vector3.Cross`, `Vector3.Angle` and `Quaternion.AngleAxis` hand
+# you the axis, the angle and the rotation, special cases included. In numpy you wrote them
+# yourself, and `compute_rotation_3d` is the hardest function of the course.
+#
+# What is true is that the 3D step never needs a signed angle. On a flat chain (every
+# $z = 0$) with a target in the same plane, $\vec a \wedge \vec b$ points along $+\vec{Oz}$
+# when the turn from $\vec a$ to $\vec b$ is counter-clockwise and along $-\vec{Oz}$ when it
+# is clockwise: the direction of the axis plays the role of the sign of the 2D angle. The
+# cell below takes **your** `compute_angle_2d` and `ccd_step_2d` from the file
+# `03_ccd_2d.ipynb` (as you last **saved** it: save notebook 03 first), runs one sweep of
+# each on the same flat chain, prints the points after it, and compares. If it says that
+# `ccd_step_2d` or `compute_angle_2d` is not implemented yet, write it in notebook 03, save
+# that notebook, and run this cell again.
 
 # %%
-def compare_2d_and_3d(step_2d, step_3d, lengths=(1.0, 0.8, 0.6), target=(0.4, 1.5)):
-    """Points after one 2D step and after one 3D step on the same flat chain."""
-    flat = Chain.straight(lengths)
-    space = Chain.straight(lengths, dim=3)
-    step_2d(flat, np.array(target), flat.n_joints - 1)
-    step_3d(space, np.array([*target, 0.0]), space.n_joints - 1)
-    print("2D step, effector:", np.round(flat.effector, 6))
-    print("3D step, effector:", np.round(space.effector, 6))
+def compare_2d_and_3d(step_2d, step_3d, points, target, joint):
+    """Points after one 2D sweep and after one 3D sweep, from `joint`, on the same flat chain."""
+    flat = Chain.from_points(points)
+    space = Chain.from_points([[x, y, 0.0] for x, y in points])
+    step_2d(flat, np.array(target, dtype=float), joint)
+    step_3d(space, np.array([*target, 0.0]), joint)
+    print("2D step:", (np.round(flat.points, 3) + 0.0).tolist())
+    print("3D step:", (np.round(space.points, 3) + 0.0).tolist())
     return bool(np.allclose(space.points[:, :2], flat.points, atol=1e-9)
                 and np.allclose(space.points[:, 2], 0, atol=1e-9))
 
 
 mine = functions_from("03_ccd_2d.ipynb", "compute_angle_2d", "ccd_step_2d")
-try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d)
+straight = [[0.0, 0.0], [1.0, 0.0], [1.8, 0.0], [2.4, 0.0]]
+try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, straight, (0.4, 1.5), 2)
 
 # %% [markdown]
-# You should read `True`: the same chain. In the plane $z = 0$, $\vec a \wedge \vec b$ points
-# along $+\vec{Oz}$ when the turn from $\vec a$ to $\vec b$ is counter-clockwise and along
-# $-\vec{Oz}$ when it is clockwise: the direction of the axis plays the role of the sign of
-# the 2D angle. The 3D version needs no sign at all.
+# You should read `True`: the same pose.
+#
+# Not for opposite vectors, though. On the chain $(0, 0)$, $(1, 0)$, $(1, 1)$, $(2, 1)$, a
+# sweep from $q_1$ toward the target $p_t = (0, -1)$ starts with opposite vectors:
+# $\overrightarrow{q_1 p_e} = (1, 1)$ and $\overrightarrow{q_1 p_t} = (-1, -1)$. The 2D step
+# turns by $\pi$ about $\vec{Oz}$; the 3D step turns by $\pi$ about the axis **your**
+# `compute_rotation_3d` picked, and every axis perpendicular to $\vec a$ is a right answer.
+
+# %%
+bent = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [2.0, 1.0]]
+try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, bent, (0.0, -1.0), 1)
+
+# %% [markdown]
+# Both steps put the effector on the target, at $(0, -1)$. If your axis is $\pm\vec{Oz}$,
+# the two poses are the same and you read `True`. With any other axis perpendicular to
+# $\vec a$ (the course's solution picks $\vec a \wedge \vec{Oz}$, that is
+# $(1, -1, 0)/\sqrt 2$, in the plane), the half turn flips the bars after $q_1$ over,
+# through space, back into the plane: $q_2$ lands at $(0, 0)$ instead of $(1, -1)$, its
+# mirror image across the line from $q_1$ to the target, and you read `False`. Both poses
+# reach the target: the 3D step turns the chain as the 2D step does, except where the 2D
+# step turns by $\pi$.
 
 # %% [markdown]
 # ### Exercise 4.4 — the live 3D scene *(session, question 7)*

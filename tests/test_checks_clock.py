@@ -1,5 +1,9 @@
 """ccd.check on the clock hand: a right answer passes, each typical mistake gets its hint."""
 
+import re
+from pathlib import Path
+
+import numpy as np
 import pytest
 from wrong_answers import (
     forward_clockwise,
@@ -13,6 +17,7 @@ from wrong_answers import (
     inverse_atan,
     inverse_degrees,
     inverse_half_circle,
+    inverse_minus_pi,
     inverse_np_sign,
     inverse_reversed,
     inverse_right,
@@ -22,6 +27,11 @@ from wrong_answers import (
 )
 
 import ccd
+from ccd.checks.clock import in_inverse_range
+from ccd.course.notebooks import read_source
+from ccd.messages import speaking
+
+NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 
 
 def test_right_clock_forward_passes():
@@ -73,7 +83,7 @@ def test_answers_wired_to_the_course_examples_fail():
 
 def test_the_2h30_case_shows_input_expected_and_got():
     report = ccd.check(inverse_reversed)
-    case = next(r for r in report.failures if "2h30" in r.case.note)
+    case = next(r for r in report.failures if "2:30" in r.case.note)
     assert case.case.inputs == (0.0, -1.0)
     assert "(0, -1)" in case.expected
     assert "π/2" in case.got  # the student's θ = +π/2
@@ -89,3 +99,38 @@ def test_an_arcsin_answer_is_named_on_the_whole_left_half_and_only_there():
 def test_np_sign_alone_still_gets_the_sgn_zero_hint_at_minus_one():
     result = next(r for r in ccd.check(inverse_np_sign).failures if r.case.inputs == (-1.0, 0.0))
     assert result.codes == ("sgn_zero",)
+
+
+# ------------------------------------------------------------------ one rule: (-π, π]
+RANGE = {"en": (r"(-\pi, \pi]", "(-π, π]", "(-pi, pi]"),
+         "fr": (r"]-\pi, \pi]", "]-π, π]", "]-pi, pi]")}
+"""How each edition writes the range of f⁻¹: in the notebook's maths, in a report, in code."""
+
+
+def _clock_notebook(language):
+    folder = NOTEBOOKS if language == "en" else NOTEBOOKS / language
+    return "\n".join(cell.source for cell in read_source(folder / "01_clock_hand.py").cells)
+
+
+@pytest.mark.parametrize("language", ["en", "fr"])
+def test_clock_inverse_range_is_one_rule_in_the_text_the_check_and_the_report(language):
+    maths, report_notation, code_notation = RANGE[language]
+    text = _clock_notebook(language)
+    # the text and the docstring: (-π, π] (]-π, π] in French), never the closed [-π, π]
+    assert maths in text and code_notation in text
+    assert not re.search(r"\[-\\pi, \\pi\]|\[-pi, pi\]", text)
+    # the check: π is in, -π is not, at the one point where they are the same
+    assert in_inverse_range(np.pi) and not in_inverse_range(-np.pi)
+    with speaking(language):
+        report = ccd.check(inverse_minus_pi)
+    (only,) = report.failures
+    assert only.case.inputs == (-1.0, 0.0) and only.codes == ("sgn_zero",)
+    # the report's "expected" column says what the check requires
+    assert report_notation in only.expected
+    assert all(report_notation in result.expected for result in report.cases)
+
+
+def test_pi_at_minus_one_passes_and_the_sgn_hint_says_not_minus_pi():
+    assert ccd.check(inverse_right).passed  # acos(-1)·sgn(0) = π
+    hint = ccd.check(inverse_minus_pi).main_hint.message
+    assert "π, not -π" in hint

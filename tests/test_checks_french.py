@@ -101,8 +101,8 @@ def test_the_words_around_the_cases_are_french(french):
     text = str(check(inverse_half_circle))
     assert text.startswith("✘ clock_inverse a échoué à 17 vérifications sur 37.")
     assert "\nLe plus probable : Pour y < 0, votre angle est positif" in text
-    assert "    attendu : un angle θ dans [-π, π]" in text and "    obtenu :  θ = " in text
-    assert "[régler la montre à 2h30 (figure 2)]" in text and "[aléatoire]" in text
+    assert "    attendu : l'angle θ de ]-π, π]" in text and "    obtenu :  θ = " in text
+    assert "[régler la montre à 2\u00a0h\u00a030 (figure 2)]" in text and "[aléatoire]" in text
     assert "indice [half_circle] : Même erreur que « Le plus probable » en haut." in text
     assert "… et 12 autres cas en échec (indices : half_circle ×12)." in text
     assert "✔ 20 autres cas réussis." in text

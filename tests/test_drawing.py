@@ -35,9 +35,9 @@ def hour_hand_at(hours, minutes):
 
 
 @pytest.mark.parametrize("theta, reading, minute_tip", [
-    (0.0, "2h15", (1.0, 0.0)),
-    (-np.pi / 2, "2h30", (0.0, -1.0)),
-    (np.pi / 2, "2h00", (0.0, 1.0)),
+    (0.0, "2:15", (1.0, 0.0)),
+    (-np.pi / 2, "2:30", (0.0, -1.0)),
+    (np.pi / 2, "2:00", (0.0, 1.0)),
 ])
 def test_draw_watch_puts_the_hands_where_the_time_says(theta, reading, minute_tip):
     shown = draw_watch(new_axes(), theta)
@@ -48,8 +48,8 @@ def test_draw_watch_puts_the_hands_where_the_time_says(theta, reading, minute_ti
 
 
 @pytest.mark.parametrize("theta, reading", [
-    (np.pi, "1h45"), (-np.pi, "2h45"), (-2 * np.pi, "3h15"),
-    (np.nextafter(2 * np.pi, 0.0), "1h15"),
+    (np.pi, "1:45"), (-np.pi, "2:45"), (-2 * np.pi, "3:15"),
+    (np.nextafter(2 * np.pi, 0.0), "1:15"),
 ])
 def test_the_figure_reads_the_time_of_the_watch_model_past_one_turn(theta, reading):
     shown = draw_watch(new_axes(), theta)

@@ -38,13 +38,13 @@ def test_figure_1_two_watches_at_2h15_the_second_with_the_frame():
     fig = figures.figure_1()
     assert isinstance(fig, Figure) and len(fig.axes) == 2
     left, right = ([t.get_text() for t in ax.texts] for ax in fig.axes)
-    assert "2h15" in fig.axes[0].get_title()
+    assert "2:15" in fig.axes[0].get_title()
     assert r"$\overrightarrow{Ox}$" in right and r"$\overrightarrow{Ox}$" not in left
 
 
 def test_figure_2_reads_2h30_with_the_effector_at_0_minus_1():
     text = joined(figures.figure_2())
-    assert "2h30" in text and "$e = (0, -1)$" in text and r"\theta = -\pi/2" in text
+    assert "2:30" in text and "$e = (0, -1)$" in text and r"\theta = -\pi/2" in text
 
 
 def test_figure_3_names_the_root_and_the_effector():
@@ -265,8 +265,9 @@ def test_figure_9_in_french_reads_the_sessions_words(french):
 
 
 def test_figures_1_and_2_read_the_time_as_the_session_writes_it(french):
-    assert "Une montre indiquant 2h15" in every_text(figures.figure_1())
-    assert r"$\theta = -\pi/2$ : la montre indique 2h30" in every_text(figures.figure_2())
+    assert "Une montre indiquant 2\u00a0h\u00a015" in every_text(figures.figure_1())
+    shows = r"$\theta = -\pi/2$ : la montre indique " "2\u00a0h\u00a030"
+    assert shows in every_text(figures.figure_2())
 
 
 def others_words(function, lengths=(1.0, 1.0), thetas=(0.0, np.pi / 2)):

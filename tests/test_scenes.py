@@ -276,8 +276,8 @@ def test_the_canvas_is_given_the_palette():
 
 
 # ------------------------------------------------------------------ watch
-@pytest.mark.parametrize("theta, reads", [(0.0, "2h15"), (-math.pi / 2, "2h30"),
-                                          (math.pi, "1h45"), (-2 * math.pi, "3h15")])
+@pytest.mark.parametrize("theta, reads", [(0.0, "2:15"), (-math.pi / 2, "2:30"),
+                                          (math.pi, "1:45"), (-2 * math.pi, "3:15")])
 def test_the_watch_scene_reads_the_watch_models_time(theta, reads):
     watch = WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]))
     watch.theta = theta
@@ -294,9 +294,9 @@ def test_the_watch_scene_has_no_copy_of_the_watch_model():
 
 def test_watch_scene_reads_the_time_from_the_slider():
     watch = WatchScene(lambda theta: np.array([np.cos(theta), np.sin(theta)]))
-    assert str(watch.reading) == "2h15"
+    assert str(watch.reading) == "2:15"
     watch.slider.value = -math.pi / 2
-    assert str(watch.reading) == "2h30"
+    assert str(watch.reading) == "2:30"
     np.testing.assert_allclose(watch.canvas.frame["points"][1], [0.0, -1.0], atol=1e-12)
 
 
@@ -306,10 +306,10 @@ def test_set_the_watch_uses_clock_inverse():
 
     watch = WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]), clock_inverse)
     assert watch.set_time(2, 30) == pytest.approx(-math.pi / 2)
-    assert str(watch.reading) == "2h30"
+    assert str(watch.reading) == "2:30"
     watch.set_time(2, 50)  # f⁻¹ gives 5π/6: the right minute hand, one hour early
-    assert str(watch.reading) == "1h50"
-    assert "reads 2h50" in watch.message
+    assert str(watch.reading) == "1:50"
+    assert "reads 2:50" in watch.message
     assert round(angle_for_time(math.pi, WatchTime(2, 45)), 6) == round(-math.pi, 6)
     np.testing.assert_allclose(minute_hand_tip(15), [1.0, 0.0], atol=1e-12)
 

@@ -276,15 +276,15 @@ def test_the_watch_made_in_french_speaks_french(french, english_left):
     shown = labels(watch)
     assert {"θ", "régler à", "h", "Régler la montre"} <= set(shown)
     assert set_row_words() == ("régler à", "h")
-    assert "la montre indique 2h15" in watch.canvas.frame["lines"]
+    assert "la montre indique 2\u00a0h\u00a015" in watch.canvas.frame["lines"]
     assert watch.canvas.config["texts"] == {"hint": say("scenes.hint.watch")}
     watch.set_time(2, 30)
-    assert watch.message == ("2h30 : l'extrémité de l'aiguille des minutes est en "
+    assert watch.message == ("2\u00a0h\u00a030 : l'extrémité de l'aiguille des minutes est en "
                              "(0.000, -1.000) ; clock_inverse donne θ = -1.571, et la montre "
-                             "indique 2h30.")
+                             "indique 2\u00a0h\u00a030.")
     watch.set_time(2, 50)  # f⁻¹ gives 5π/6: the right minute hand, one hour early
-    assert ("l'aiguille des minutes est bien placée, mais la montre indique 1h50 : f⁻¹ ne "
-            "voit que la position, pas l'heure ; θ − 2π") in watch.message
+    assert ("l'aiguille des minutes est bien placée, mais la montre indique "
+            "1\u00a0h\u00a050 : f⁻¹ ne voit que la position, pas l'heure ; θ − 2π") in watch.message
     assert [(text, english_left(text)) for text in words_shown(watch) + [watch.message]
             if english_left(text)] == []
 
@@ -427,14 +427,14 @@ def test_a_step_that_is_not_a_function_is_refused_in_french(french):
 
 # ------------------------------------------------------------------ where the scene cannot run
 @pytest.mark.parametrize("make, name", [
-    (lambda: ChainScene2D(ccd_step_2d, play=False), "La scène 2D en direct"),
-    (lambda: ChainScene3D(ccd_step_3d, play=False), "La scène 3D en direct"),
-    (lambda: WatchScene(clock_forward), "La montre en direct"),
+    (lambda: ChainScene2D(ccd_step_2d, play=False), "La scène 2D interactive"),
+    (lambda: ChainScene3D(ccd_step_3d, play=False), "La scène 3D interactive"),
+    (lambda: WatchScene(clock_forward), "La montre interactive"),
     (lambda: TeachPanel(fk, [1.0]), "Le panneau des angles θ_i (un curseur par "
                                     "articulation)"),
-    (lambda: RaceScene2D(ccd_step_2d, play=False), "La course en direct de CCD, FABRIK et des "
+    (lambda: RaceScene2D(ccd_step_2d, play=False), "La course interactive de CCD, FABRIK et des "
                                                    "moindres carrés amortis"),
-    (lambda: LimitsScene2D(ccd_step_2d_limited, play=False), "La scène en direct avec butées "
+    (lambda: LimitsScene2D(ccd_step_2d_limited, play=False), "La scène interactive avec butées "
                                                              "articulaires"),
 ])
 def test_the_offline_notice_of_each_scene_is_french(make, name, french, english_left):
@@ -450,7 +450,7 @@ def test_a_scene_made_in_english_says_its_notice_in_the_language_it_is_shown_in(
     scene = ChainScene2D(ccd_step_2d, play=False)
     assert repr(scene).startswith("[The live 2D scene: run the notebook")
     with speaking("fr"):
-        assert repr(scene).startswith("[La scène 2D en direct : exécutez le notebook")
+        assert repr(scene).startswith("[La scène 2D interactive : exécutez le notebook")
 
 
 # ------------------------------------------------------------------ said when shown

@@ -174,8 +174,8 @@ def test_a_stand_in_says_what_is_missing_in_the_language_it_is_called_in(tmp_pat
 
 
 def test_the_offline_notice_speaks_french(french, english_left):
-    assert notice_text("La montre en direct") == (
-        "[La montre en direct : exécutez le notebook (Run → Run All Cells) pour l'essayer.]")
-    assert "▶ La montre en direct : exécutez le notebook (<i>Run → Run All Cells</i>)" in (
-        notice_html("La montre en direct"))
+    assert notice_text("La montre interactive") == (
+        "[La montre interactive : exécutez le notebook (Run → Run All Cells) pour l'essayer.]")
+    assert "▶ La montre interactive : exécutez le notebook (<i>Run → Run All Cells</i>)" in (
+        notice_html("La montre interactive"))
     assert english_left(notice_text("La montre").replace(RUN_ALL_MENU, "")) == []

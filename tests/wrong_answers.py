@@ -159,10 +159,16 @@ def inverse_atan(x, y):
     return np.arctan(y / x)
 
 
-# Mistake: θ in [0, 2π) instead of [-π, π].
+# Mistake: θ in [0, 2π) instead of (-π, π].
 @wrong("clock_inverse")
 def inverse_two_pi(x, y):
     return math.atan2(y, x) % (2 * math.pi)
+
+
+# Mistake: -π at (-1, 0), the one point where -π and π are the same; f⁻¹ gives π there.
+@wrong("clock_inverse")
+def inverse_minus_pi(x, y):
+    return -math.pi if y == 0 and x < 0 else math.atan2(y, x)
 
 
 # Mistake: arcsin(y), wrong on the whole left half.
@@ -293,7 +299,7 @@ def angle_reversed(a, b):
     return angle_right(b, a)
 
 
-# Mistake: the angle in [0, 2π) instead of [-π, π].
+# Mistake: the angle in [0, 2π) instead of (-π, π].
 @wrong("compute_angle_2d")
 def angle_two_pi(a, b):
     return angle_right(a, b) % (2 * np.pi)

@@ -1,7 +1,8 @@
 """Checks of the clock hand (the session's §1.1): ``clock_forward`` and ``clock_inverse``.
 
 The expected points come from the chain engine (a one-bar chain turned by θ),
-the expected angles from properties: f(f⁻¹(p)) = p, θ ∈ [−π, π], sgn(0) = 1.
+the expected angles from properties: f(f⁻¹(p)) = p, θ ∈ (−π, π], sgn(0) = 1: one
+angle per point, π (not −π) at (−1, 0).
 """
 
 from __future__ import annotations
@@ -44,7 +45,7 @@ def hand_point(theta: float) -> np.ndarray:
 
 # ------------------------------------------------------------------ clock_forward
 def forward_cases() -> list[Case]:
-    """θ = 0 (2h15), −π/2 (2h30), … from the course, then seeded random angles in [−2π, 2π[."""
+    """θ = 0 (2:15), −π/2 (2:30), … from the course, then seeded random angles in [−2π, 2π)."""
     course = [(0.0, say("checks.clock.note_2h15")),
               (-np.pi / 2, say("checks.clock.note_2h30")),
               (np.pi / 2, say("checks.clock.note_2h00")),
@@ -87,9 +88,10 @@ def inverse_cases() -> list[Case]:
     """Points of the unit circle: the watch's times, y = 0 (sgn(0) = 1), random angles."""
     s = np.sqrt(0.5)
     course = [((0.0, -1.0), say("checks.clock.note_set_2h30")),
-              ((1.0, 0.0), say("checks.clock.note_y_zero", time="2h15")),
+              ((1.0, 0.0), say("checks.clock.note_y_zero", time=watch_time(0.0))),
               ((-1.0, 0.0), say("checks.clock.note_y_zero", time=watch_time(np.pi))),
-              ((0.0, 1.0), "2h00"), ((s, -s), say("checks.clock.note_half_way")),
+              ((0.0, 1.0), str(watch_time(np.pi / 2))),
+              ((s, -s), say("checks.clock.note_half_way")),
               ((-s, s), "x < 0, y > 0"), ((-s, -s), "x < 0, y < 0")]
     rng = np.random.default_rng(SEED + 1)
     angles = rng.uniform(-np.pi, np.pi, 30)
@@ -101,6 +103,24 @@ def inverse_cases() -> list[Case]:
 def _inverse_expected(case: Case) -> str:
     x, y = case.inputs
     return say("checks.clock.inverse_expected", point=fmt_vector((x, y)))
+
+
+ROUNDING = 1e-9
+"""How far past π an angle may come back by rounding (``np.arccos(-1)`` is π exactly)."""
+
+
+def in_inverse_range(theta: float) -> bool:
+    """Whether `theta` is in (−π, π], the range of the session's f⁻¹ = acos(x)·sgn(y).
+
+    With sgn(0) = 1, f⁻¹ gives π at (−1, 0), never −π: one angle per point of the circle,
+    the same rule as ``compute_angle_2d``'s (−π, π]. An angle within rounding of −π is −π.
+
+    Examples
+    --------
+    >>> in_inverse_range(np.pi), in_inverse_range(-np.pi), in_inverse_range(-3.14)
+    (True, False, True)
+    """
+    return -np.pi + ROUNDING < theta <= np.pi + ROUNDING
 
 
 def _points_at(theta: float, x: float, y: float) -> bool:
@@ -117,12 +137,11 @@ def _inverse_judge(case: Case, args: tuple, value) -> Verdict:
     if not np.isfinite(theta):
         return Verdict(got, not_finite_hint())
     right_point = _points_at(theta, x, y)
-    in_range = -np.pi - 1e-9 <= theta <= np.pi + 1e-9
-    sgn_ok = y != 0 or theta >= 0
-    if right_point and in_range and sgn_ok:
+    if right_point and in_inverse_range(theta):
         return Verdict(got)
     return Verdict(got, first_hint([
-        (hint_from(INVERSE_HINTS, "out_of_range"), lambda: right_point and not in_range),
+        (hint_from(INVERSE_HINTS, "out_of_range"), lambda: right_point and not (
+            -np.pi - ROUNDING <= theta <= np.pi + ROUNDING)),
         (hint_from(INVERSE_HINTS, "sgn_zero"), lambda: y == 0 and (right_point or theta == 0)),
         (hint_from(INVERSE_HINTS, "sign_reversed"), lambda: _points_at(-theta, x, y)),
         (hint_from(INVERSE_HINTS, "degrees"), lambda: _points_at(np.deg2rad(theta), x, y)),

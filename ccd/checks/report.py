@@ -58,7 +58,7 @@ class Case:
     inputs : tuple
         The arguments themselves.
     note : str
-        What the case is about, e.g. ``"2h30 (Figure 2)"``; by default ``"random"`` (in the
+        What the case is about, e.g. ``"2:30 (Figure 2)"``; by default ``"random"`` (in the
         notebook's language, when the case is made) for random cases.
     """
 

@@ -3,8 +3,8 @@ of one bar.
 
 The student's ``clock_forward(θ)`` places the tip e of the minute hand; the
 student's ``clock_inverse(x, y)`` finds θ to set the watch to a given time. Which
-time the watch reads is the watch model's, :mod:`ccd.watch` (θ = 0 reads 2h15,
-Figure 1; θ = −π/2 reads 2h30, Figure 2).
+time the watch reads is the watch model's, :mod:`ccd.watch` (θ = 0 reads 2:15,
+Figure 1; θ = −π/2 reads 2:30, Figure 2).
 """
 
 from __future__ import annotations
@@ -50,7 +50,7 @@ class WatchScene(Scene):
     >>> watch = WatchScene(lambda theta: np.array([np.cos(theta), np.sin(theta)]))
     >>> watch.theta = -np.pi / 2
     >>> str(watch.reading), np.round(watch.tip, 12)
-    ('2h30', array([ 0., -1.]))
+    ('2:30', array([ 0., -1.]))
     """
 
     offline_name_key = "scenes.offline.watch"
@@ -66,7 +66,7 @@ class WatchScene(Scene):
 
     @property
     def theta(self) -> float:
-        """θ, the angle of the minute hand (radians, in [−2π, 2π[)."""
+        """θ, the angle of the minute hand (radians, in [−2π, 2π))."""
         return self._theta
 
     @theta.setter

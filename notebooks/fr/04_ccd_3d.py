@@ -5,8 +5,9 @@
 #
 # En 2D, toutes les articulations tournent autour du même axe, $\vec{Oz}$. En 3D, une
 # articulation peut tourner autour de n'importe quel axe. Cela ressemble à trois fois plus de
-# travail ; avec une seule bonne idée — une seule rotation autour d'un axe bien choisi —,
-# c'est même plus simple qu'en 2D.
+# travail ; une seule bonne idée — une seule rotation autour d'un axe bien choisi — s'en
+# tient à une rotation par articulation, comme en 2D. Le pas de CCD change à peine ; calculer
+# cette rotation, cas particuliers compris, est la fonction la plus difficile du cours.
 
 # %%
 import numpy as np
@@ -23,19 +24,19 @@ use_language("fr")  # la langue des vérifications, des scènes et des figures
 #
 # En 2D, nous ne considérions que des rotations autour de l'axe
 # $\vec{Oz} = \vec{Ox} \wedge \vec{Oy}$. En 3D, il nous faut également considérer des
-# rotations autour des axes $\vec{Ox}$ et $\vec{Oy}$ (figure 7) : en théorie, trois angles par
+# rotations autour des axes $\vec{Ox}$ et $\vec{Oy}$ (figure 7) : en théorie, trois angles par
 # articulation, trois fois plus d'inconnues.
 
 # %%
 figure_7()
 
 # %% [markdown]
-# Une autre manière de voir les choses : toute combinaison de ces trois rotations se ramène
+# Une autre manière de voir les choses : toute combinaison de ces trois rotations se ramène
 # à **une seule** rotation, d'un certain angle, autour d'un axe $\vec u$ à définir. (La séance
-# appelle cet angle $\theta$ ; nous l'appelons $\alpha$, car c'est l'angle $\alpha$ de la
+# appelle cet angle $\theta$ ; nous l'appelons $\alpha$, car c'est l'angle $\alpha$ de la
 # première étape de l'algorithme CCD, désormais en 3D.) Et pour CCD, nous savons quelle
-# rotation nous voulons : celle qui aligne le vecteur $\vec a = \overrightarrow{q_i p_e}$ sur
-# la direction de $\vec b = \overrightarrow{q_i p_t}$. Comme dans le cas 2D, l'axe se calcule
+# rotation nous voulons : celle qui aligne le vecteur $\vec a = \overrightarrow{q_i p_e}$ sur
+# la direction de $\vec b = \overrightarrow{q_i p_t}$. L'axe se calcule
 # grâce au produit vectoriel,
 #
 # $$\vec u = \vec a \wedge \vec b,$$
@@ -46,49 +47,76 @@ figure_7()
 # $$\alpha = \operatorname{acos}\left(\frac{\vec a \cdot \vec b}{\|\vec a\|\,\|\vec b\|}\right)
 # \in [0, \pi].$$
 #
-# Cette fois, pas de signe à surveiller : c'est le sens de $\vec u$ qui le porte (règle de la
-# main droite : tourner de $\alpha$ autour de $\vec u$ aligne $\vec a$ sur $\vec b$ ; tourner
-# autour de $-\vec u$ l'écarterait de $\vec b$). La figure 8 l'illustre.
+# Cette fois, pas de signe à surveiller : c'est le sens de $\vec u$ qui le porte (règle de la
+# main droite : faire tourner $\vec a$ de $\alpha$ autour de $\vec u$ l'aligne sur $\vec b$ ; le
+# faire tourner autour de $-\vec u$ l'écarterait de $\vec b$). La figure 8 l'illustre.
 
 # %%
 figure_8()
 
 # %% [markdown]
-# ### Calculer l'angle sans piège
+# ### Là où la formule casse
 #
-# Avec les arrondis, $\frac{\vec a \cdot \vec b}{\|\vec a\|\,\|\vec b\|}$ peut valoir
-# 1.0000000000000002 pour des vecteurs presque colinéaires, et `np.arccos` de ce nombre donne
-# NaN. Comme en 2D, deux nombres donnent l'angle sans ce piège : $\|\vec a \wedge \vec b\| =
-# \|\vec a\|\,\|\vec b\| \sin\alpha$ et $\vec a \cdot \vec b = \|\vec a\|\,\|\vec b\|
-# \cos\alpha$, si bien que `np.arctan2(np.linalg.norm(np.cross(a, b)), np.dot(a, b))` vaut
-# $\alpha$, dans $[0, \pi]$. (`np.arccos` du quotient convient aussi, si vous le ramenez
-# d'abord dans $[-1, 1]$ avec `np.clip`.)
+# Un code qui se contente de recopier ces deux formules casse sur trois sortes d'entrées, et
+# la vérification essaie les trois :
 #
-# ### Quand $\vec a \wedge \vec b$ est (presque) nul
+# - des vecteurs **presque colinéaires** : avec les arrondis, le quotient
+#   $\frac{\vec a \cdot \vec b}{\|\vec a\|\,\|\vec b\|}$ peut valoir `1.0000000000000002`,
+#   et `np.arccos` de ce nombre donne NaN ;
+# - des vecteurs **colinéaires**, de même sens ou de sens contraires : $\vec a \wedge \vec b$
+#   est nul, et $\vec u$ n'a pas de direction ; avec les arrondis, il est souvent non pas nul
+#   mais tout petit, orienté n'importe comment : pour $\vec a = (-2{,}8 ; -1{,}88 ; 1{,}05)$
+#   et $\vec b = -2{,}4\,\vec a$, `np.cross(a, b)` a une longueur d'environ
+#   $2 \cdot 10^{-15}$ ;
+# - un **vecteur nul** (la cible ou l'effecteur sur l'articulation) : aucune direction.
 #
-# Le produit vectoriel est nul quand $\vec a$ et $\vec b$ sont **colinéaires**, et $\vec u$
-# n'a alors pas de direction. Avec les arrondis, il est souvent non nul, mais tout petit : pour
-# $\vec a = (-2.8, -1.88, 1.05)$ et $\vec b = -2.4\,\vec a$, `np.cross(a, b)` est un vecteur
-# de longueur environ $2 \cdot 10^{-15}$, orienté n'importe comment. Ne testez donc pas `== 0` :
-# considérez $\vec a$ et $\vec b$ comme colinéaires quand
-# $\|\vec a \wedge \vec b\| \le 10^{-9}\, \|\vec a\|\,\|\vec b\|$. Trois cas :
+# Quelle que soit l'entrée, la fonction doit renvoyer un axe de longueur 1 (`rotate_around`
+# refuse un axe nul) et un angle dans $[0, \pi]$. Cherchez chaque cas vous-même ; si vous
+# êtes bloqué, ouvrez les indices un par un.
 #
-# - $\vec a$ et $\vec b$ sont de **même sens** ($\vec a \cdot \vec b > 0$) : $\alpha = 0$,
-#   rien à tourner (n'importe quel axe unitaire convient) ;
-# - $\vec a$ et $\vec b$ sont de **sens contraires** ($\vec a \cdot \vec b < 0$) :
-#   $\alpha = \pi$, et *n'importe quel* axe unitaire perpendiculaire à $\vec a$ convient —
-#   choisissez-en un, par exemple $\vec a \wedge \vec{Ox}$, ou $\vec a \wedge \vec{Oy}$ si
-#   $\vec a$ est dirigé selon $\vec{Ox}$, divisé par sa longueur ;
-# - $\vec a$ ou $\vec b$ est le **vecteur nul** (de norme inférieure à $10^{-9}$ : la cible ou
-#   l'effecteur est sur l'articulation) : pas de direction, $\alpha = 0$ et n'importe quel axe
-#   unitaire, par exemple $\vec{Oz} = (0, 0, 1)$ (l'axe doit tout de même être de longueur 1 :
-#   `rotate_around` refuse un axe nul).
+# <details><summary>Indice 1 : une question</summary>
+#
+# En 2D, `compute_angle_2d` trouvait $\alpha$ à partir de deux nombres, sans quotient et
+# sans acos. Quels deux nombres jouent ce rôle en 3D, maintenant que $\vec a \wedge \vec b$
+# est un vecteur ? Et quand $\vec a \wedge \vec b$ est (presque) nul : quelle est la bonne
+# réponse si $\vec a$ et $\vec b$ sont de même sens ? S'ils sont de sens contraires, autour
+# de combien d'axes un demi-tour amène-t-il $\vec a$ sur $\vec b$ ? À partir de quelle
+# petitesse faut-il traiter $\vec a \wedge \vec b$ comme nul, si la réponse ne doit pas
+# dépendre de la longueur des barres ?
+#
+# </details>
+#
+# <details><summary>Indice 2 : l'idée</summary>
+#
+# $\|\vec a \wedge \vec b\| = \|\vec a\|\,\|\vec b\| \sin\alpha$ et
+# $\vec a \cdot \vec b = \|\vec a\|\,\|\vec b\| \cos\alpha$ : la même fonction de numpy
+# qu'en 2D donne $\alpha$ à partir d'eux, sans rien qui puisse dépasser 1 par arrondi (ou
+# gardez acos, mais ramenez d'abord le quotient dans $[-1, 1]$). Même sens : $\alpha = 0$,
+# et n'importe quel axe unitaire convient. Sens contraires : $\alpha = \pi$, et *tout* axe
+# perpendiculaire à $\vec a$ convient : construisez-en un par un produit vectoriel de
+# $\vec a$ avec un vecteur qui ne lui est pas colinéaire. Un vecteur nul : rien à aligner,
+# $\alpha = 0$ et n'importe quel axe unitaire. Ne testez jamais `== 0` : comparez
+# $\|\vec a \wedge \vec b\|$ à une petite fraction de $\|\vec a\|\,\|\vec b\|$.
+#
+# </details>
+#
+# <details><summary>Indice 3 : la formule</summary>
+#
+# - l'angle : `np.arctan2(np.linalg.norm(np.cross(a, b)), np.dot(a, b))`, dans $[0, \pi]$
+#   (ou `np.arccos` du quotient passé par `np.clip(..., -1, 1)`) ;
+# - un vecteur nul, $\|\vec a\| < 10^{-9}$ ou $\|\vec b\| < 10^{-9}$ : renvoyez l'axe
+#   $\vec{Oz} = (0, 0, 1)$ et l'angle 0 ;
+# - colinéaires, $\|\vec a \wedge \vec b\| \le 10^{-9}\, \|\vec a\|\,\|\vec b\|$ : prenez
+#   $\vec a \wedge \vec{Ox}$, ou $\vec a \wedge \vec{Oy}$ si $\vec a$ est dirigé selon
+#   $\vec{Ox}$, divisé par sa longueur ; l'angle ci-dessus vaut alors 0 ou $\pi$ de lui-même.
+#
+# </details>
 #
 # ### Exercice 4.1 — `compute_rotation_3d(a, b)` *(séance, question 6)*
 #
-# Renvoyez le couple `(axis, angle)` : un vecteur unitaire `axis` (tableau numpy de 3 nombres)
-# et un angle `angle` dans $[0, \pi]$, tels que tourner $\vec a$ de `angle` autour de `axis`
-# l'aligne sur $\vec b$.
+# Renvoyez le couple `(axis, angle)` : un vecteur unitaire `axis` (tableau numpy de 3 nombres)
+# et un angle `angle` dans $[0, \pi]$, tels que faire tourner $\vec a$ de `angle` autour de
+# `axis` l'aligne sur $\vec b$.
 
 # %%
 def compute_rotation_3d(a, b):
@@ -117,32 +145,40 @@ assert report.passed, report.headline
 # %% [markdown]
 # ## Le pas en 3D
 #
-# Dans Unity, la séance désactive maintenant le script `CCD2d.cs` (depuis l'**Inspector**) et
-# ajoute le script `CCD3d.cs` « au bon objet de la scène » : la même scène, dont la hiérarchie
-# n'a pas changé.
+# La scène 3D de l'exercice 4.4 est la boucle des images, comme en 2D : à chaque image, elle
+# appelle une fois `ccd_step_3d(chain, target, chain.n_joints - 1)`, sur une chaîne dont les
+# points ont trois coordonnées. (Dans le projet Unity de la séance, c'est le moment où l'on
+# désactive `CCD2d.cs` et où l'on attache `CCD3d.cs` au même objet de la scène qu'avant.)
 #
-# ### Exercice 4.2 — où placer le script 3D *(séance, question 6 ; réponse écrite)*
+# ### Exercice 4.2 — la première rotation d'un balayage *(séance, question 6 ; réponse écrite)*
 #
-# À quel objet de la scène faut-il ajouter `CCD3d.cs`, et pourquoi ? Dans ce notebook,
-# qu'est-ce qui joue le rôle de la désactivation de `CCD2d.cs` et de l'ajout de `CCD3d.cs` ?
+# Une chaîne droite de trois barres de longueur 1 est posée le long de $\vec{Ox}$ :
+# $p_0 = (0, 0, 0)$, $p_1 = (1, 0, 0)$, $p_2 = (2, 0, 0)$, $p_e = (3, 0, 0)$, et la cible est
+# $p_t = (2, 0, 1)$. Quelle articulation un appel du pas 3D fait-il tourner en premier ?
+# Autour de quel axe $\vec u = \vec a \wedge \vec b$, de quel angle $\alpha$, et où est
+# $p_e$ après cette rotation ? Que font ensuite les autres rotations du balayage ? (Vous
+# pouvez calculer avec `np.cross` dans une cellule de code à vous, ou lancer votre pas sur
+# cette chaîne une fois écrit.)
 
 # %% [markdown]
-# **Votre réponse :**
+# **Votre réponse :**
 #
 # ### BEGIN SOLUTION
-# À l'**effecteur**, la dernière sphère de la hiérarchie, comme `CCD2d.cs` : le pas 3D part,
-# comme le pas 2D, du parent de `gameObject`, l'articulation $q_{n-1}$ la plus proche de
-# l'effecteur, et remonte les parents jusqu'à la racine $q_0$. Attaché à une autre sphère, le
-# script laisserait immobiles les articulations qui la suivent, et l'effecteur ne serait pas
-# le point dirigé vers la cible. Ici, nous donnons notre `ccd_step_3d` à la scène
-# `ChainScene3D` au lieu de donner notre `ccd_step_2d` à `ChainScene2D` ; la scène l'appelle
-# avec `joint = chain.n_joints - 1`, l'indice du parent de l'effecteur.
+# D'abord $q_2$, le parent de l'effecteur (`joint` $= n - 1 = 2$). Là,
+# $\vec a = p_e - p_2 = (1, 0, 0)$ et $\vec b = p_t - p_2 = (0, 0, 1)$ :
+# $\vec u = \vec a \wedge \vec b = (0, -1, 0)$, c'est-à-dire $-\vec{Oy}$, et
+# $\alpha = \pi/2$ ($\vec a \cdot \vec b = 0$). Un quart de tour autour de $-\vec{Oy}$ passant
+# par $p_2$ (règle de la main droite) amène $p_e$ en $p_2 + (0, 0, 1) = (2, 0, 1)$ :
+# l'effecteur est sur la cible dès la première rotation. Ensuite, $q_1$ voit
+# $\vec a = \vec b = (1, 0, 1)$ et $q_0$ voit $\vec a = \vec b = (2, 0, 1)$ : $\alpha = 0$,
+# elles ne tournent pas. Le balayage se termine avec la chaîne pliée en $q_2$, sa dernière
+# barre dressée à la verticale.
 # ### END SOLUTION
 
 # %% [markdown]
 # ### Exercice 4.3 — `ccd_step_3d(chain, target, joint)` *(séance, question 6)*
 #
-# Le pas est celui de la 2D, à un changement près : la rotation autour de $q_i$ est donnée
+# Le pas est celui de la 2D, à un changement près : la rotation autour de $q_i$ est donnée
 # par votre `compute_rotation_3d`, et `chain.rotate_around(i, angle, axis)` prend l'axe en
 # troisième argument (elle tourne selon la règle de la main droite, autour de l'axe qui passe
 # par $p_i$).
@@ -166,49 +202,75 @@ assert report.passed, report.headline
 ### END HIDDEN TESTS
 
 # %% [markdown]
-# ## En 3D, c'est encore plus facile qu'en 2D
+# ## « Encore plus facile en 3D » ?
 #
-# La question 6 de la séance se termine sur une remarque : « sous Unity il est encore plus
-# facile de travailler en 3d qu'en 2d ». Vérifions-le concrètement. Prenons une chaîne plane
-# (partout $z = 0$) et une cible dans le même plan : le pas 3D, qui ne calcule jamais d'angle
-# signé, devrait tourner la chaîne exactement comme le pas 2D. La cellule ci-dessous prend
-# **vos** `compute_angle_2d` et `ccd_step_2d` dans le fichier `03_ccd_2d.ipynb` (tel que vous
-# l'avez **enregistré** la dernière fois : enregistrez d'abord le notebook 03), exécute un pas
-# de chacun et compare. Si elle indique que `ccd_step_2d` ou `compute_angle_2d` n'est pas
-# encore écrite, écrivez-la dans le notebook 03, enregistrez ce notebook et exécutez de
-# nouveau cette cellule.
+# La question 6 de la séance se termine sur une plaisanterie : « sous Unity il est encore
+# plus facile de travailler en 3d qu'en 2d ». Dans Unity, c'est vrai : `Vector3.Cross`,
+# `Vector3.Angle` et `Quaternion.AngleAxis` donnent l'axe, l'angle et la rotation, cas
+# particuliers compris. Avec numpy, vous les avez écrits vous-même, et `compute_rotation_3d`
+# est la fonction la plus difficile du cours.
+#
+# Ce qui est vrai, c'est que le pas 3D n'a jamais besoin d'un angle signé. Sur une chaîne
+# plane (partout $z = 0$) avec une cible dans le même plan, $\vec a \wedge \vec b$ est
+# dirigé selon $+\vec{Oz}$ quand on passe de $\vec a$ à $\vec b$ dans le sens
+# trigonométrique, et selon $-\vec{Oz}$ dans le sens horaire : le sens de l'axe joue le rôle
+# du signe de l'angle 2D. La cellule ci-dessous prend **vos** `compute_angle_2d` et
+# `ccd_step_2d` dans le fichier `03_ccd_2d.ipynb` (tel que vous l'avez **enregistré** la
+# dernière fois : enregistrez d'abord le notebook 03), exécute un balayage de chacun sur la
+# même chaîne plane, affiche les points obtenus et compare. Si elle indique que
+# `ccd_step_2d` ou `compute_angle_2d` n'est pas encore écrite, écrivez-la dans le
+# notebook 03, enregistrez ce notebook et exécutez de nouveau cette cellule.
 
 # %%
-def compare_2d_and_3d(step_2d, step_3d, lengths=(1.0, 0.8, 0.6), target=(0.4, 1.5)):
-    """Points après un pas 2D et après un pas 3D sur la même chaîne plane."""
-    flat = Chain.straight(lengths)
-    space = Chain.straight(lengths, dim=3)
-    step_2d(flat, np.array(target), flat.n_joints - 1)
-    step_3d(space, np.array([*target, 0.0]), space.n_joints - 1)
-    print("Pas 2D, effecteur :", np.round(flat.effector, 6))
-    print("Pas 3D, effecteur :", np.round(space.effector, 6))
+def compare_2d_and_3d(step_2d, step_3d, points, target, joint):
+    """Points après un balayage 2D et un balayage 3D, depuis `joint`, sur la même chaîne plane."""
+    flat = Chain.from_points(points)
+    space = Chain.from_points([[x, y, 0.0] for x, y in points])
+    step_2d(flat, np.array(target, dtype=float), joint)
+    step_3d(space, np.array([*target, 0.0]), joint)
+    print("Pas 2D :", (np.round(flat.points, 3) + 0.0).tolist())
+    print("Pas 3D :", (np.round(space.points, 3) + 0.0).tolist())
     return bool(np.allclose(space.points[:, :2], flat.points, atol=1e-9)
                 and np.allclose(space.points[:, 2], 0, atol=1e-9))
 
 
 mine = functions_from("03_ccd_2d.ipynb", "compute_angle_2d", "ccd_step_2d")
-try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d)
+straight = [[0.0, 0.0], [1.0, 0.0], [1.8, 0.0], [2.4, 0.0]]
+try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, straight, (0.4, 1.5), 2)
 
 # %% [markdown]
-# Vous devriez lire `True` : la même chaîne. Dans le plan $z = 0$, $\vec a \wedge \vec b$ est
-# dirigé selon $+\vec{Oz}$ quand on passe de $\vec a$ à $\vec b$ dans le sens
-# trigonométrique, et selon $-\vec{Oz}$ dans le sens horaire : le sens de l'axe joue le rôle
-# du signe de l'angle 2D. La version 3D n'a besoin d'aucun signe.
+# Vous devriez lire `True` : la même pose.
+#
+# Mais pas pour des vecteurs de sens contraires. Sur la chaîne $(0, 0)$, $(1, 0)$, $(1, 1)$,
+# $(2, 1)$, un balayage depuis $q_1$ vers la cible $p_t = (0, -1)$ commence par des vecteurs
+# de sens contraires : $\overrightarrow{q_1 p_e} = (1, 1)$ et
+# $\overrightarrow{q_1 p_t} = (-1, -1)$. Le pas 2D tourne de $\pi$ autour de $\vec{Oz}$ ; le
+# pas 3D tourne de $\pi$ autour de l'axe choisi par **votre** `compute_rotation_3d`, et tout
+# axe perpendiculaire à $\vec a$ est une bonne réponse.
+
+# %%
+bent = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [2.0, 1.0]]
+try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, bent, (0.0, -1.0), 1)
+
+# %% [markdown]
+# Les deux pas amènent l'effecteur sur la cible, en $(0, -1)$. Si votre axe est
+# $\pm\vec{Oz}$, les deux poses sont les mêmes et vous lisez `True`. Avec tout autre axe
+# perpendiculaire à $\vec a$ (la solution du cours choisit $\vec a \wedge \vec{Oz}$,
+# c'est-à-dire $(1, -1, 0)/\sqrt 2$, dans le plan), le demi-tour retourne les barres qui
+# suivent $q_1$, en passant par l'espace, pour les ramener dans le plan : $q_2$ arrive en
+# $(0, 0)$ au lieu de $(1, -1)$, son symétrique par rapport à la droite qui va de $q_1$ à la
+# cible, et vous lisez `False`. Les deux poses atteignent la cible : le pas 3D fait tourner
+# la chaîne comme le pas 2D, sauf là où le pas 2D tourne de $\pi$.
 
 # %% [markdown]
 # ### Exercice 4.4 — la scène 3D interactive *(séance, question 7)*
 #
 # La scène appelle **votre** `ccd_step_3d` une fois par image. Faites glisser la souris pour
-# faire tourner la vue. Cliquez sur la scène, puis déplacez la cible : les flèches directionnelles
+# faire tourner la vue. Cliquez sur la scène, puis déplacez la cible : les flèches directionnelles
 # la déplacent dans le plan horizontal $(\vec{Ox}, \vec{Oy})$, les touches **V** et **B** le
-# long de l'axe $\vec{Oz}$, comme le faisait `TargetController.cs` dans Unity ; les curseurs
-# « cible x », « cible y » et « cible z » font de même. Vérifiez que votre CCD fonctionne en
-# 3D : placez la cible au-dessus de la chaîne, en dessous, derrière la racine.
+# long de l'axe $\vec{Oz}$, comme le faisait `TargetController.cs` dans Unity ; les curseurs
+# « cible x », « cible y » et « cible z » font de même. Vérifiez que votre CCD fonctionne en
+# 3D : placez la cible au-dessus de la chaîne, en dessous, derrière la racine.
 
 # %%
 scene = ChainScene3D(ccd_step_3d, lengths=[1.0, 0.8, 0.6, 0.4], target=(1.0, 0.8, 0.6))
@@ -220,9 +282,8 @@ scene
 # - En 3D, les trois rotations d'une articulation peuvent être remplacées par une seule
 #   rotation autour de l'axe $\vec u = \vec a \wedge \vec b$, d'angle $\alpha$, l'angle formé
 #   entre $\vec a$ et $\vec b$.
-# - Les vecteurs de même sens ou de sens contraires, les vecteurs nuls et les arrondis
-#   demandent du soin : c'est là que le code 3D casse.
-# - Le pas de CCD lui-même ne change pas : un balayage par image, du parent de l'effecteur
+# - Les vecteurs colinéaires, les vecteurs nuls et les arrondis demandent du soin : c'est là que le code 3D casse.
+# - Le pas de CCD lui-même ne change pas : un balayage par image, du parent de l'effecteur
 #   jusqu'à la racine.
 #
 # Vous avez écrit un solveur de cinématique inverse complet, du type de ceux qu'utilisent

@@ -87,11 +87,11 @@ MESSAGES = {
                                  "a division by zero, or acos of a number outside [-1, 1].",
 
     # ------------------------------------------------------------ clock_forward
-    "checks.clock.note_2h15": "2h15: the minute hand along Ox (Figure 1)",
-    "checks.clock.note_2h30": "2h30 (Figure 2)",
-    "checks.clock.note_2h00": "2h00: the hand points up",
+    "checks.clock.note_2h15": "2:15, the minute hand along Ox (Figure 1)",
+    "checks.clock.note_2h30": "2:30 (Figure 2)",
+    "checks.clock.note_2h00": "2:00, the hand points up",
     "checks.clock.note_half_turn_back": "{time}: the hand turned back by half a turn",
-    "checks.clock.note_domain_start": "θ = -2π, the start of the domain [-2π, 2π[",
+    "checks.clock.note_domain_start": "θ = -2π, the start of the domain [-2π, 2π)",
     "checks.clock.forward_expected": "{point}, the point of the unit circle at θ from Ox",
     "checks.clock.forward_wanted": "an array of shape (2,): (x, y)",
     "checks.clock.forward.cos_sin_swapped": "x and y are swapped: the hand's end is "
@@ -104,10 +104,10 @@ MESSAGES = {
                                         "from Ox.",
 
     # ------------------------------------------------------------ clock_inverse
-    "checks.clock.note_set_2h30": "set the watch to 2h30 (Figure 2)",
+    "checks.clock.note_set_2h30": "set the watch to 2:30 (Figure 2)",
     "checks.clock.note_y_zero": "{time}, y = 0: sgn(0) = 1",
-    "checks.clock.note_half_way": "half-way between 2h15 and 2h30",
-    "checks.clock.inverse_expected": "an angle θ in [-π, π] with (cos θ, sin θ) = {point}",
+    "checks.clock.note_half_way": "half-way between 2:15 and 2:30",
+    "checks.clock.inverse_expected": "the angle θ in (-π, π] with (cos θ, sin θ) = {point}",
     "checks.clock.inverse_wanted": "one number, the angle θ",
     "checks.clock.inverse_got": "θ = {angle}, which points at {point}",
     "checks.clock.inverse.sign_reversed": "Your angle has the wrong sign: it turns the hand the "
@@ -127,14 +127,15 @@ MESSAGES = {
                                              "circle. The course's f⁻¹ uses acos(x) and the sign "
                                              "of y.",
     "checks.clock.inverse.out_of_range": "Your angle points at the right place but is outside "
-                                         "[-π, π]: the contract asks for an angle in [-π, π].",
+                                         "(-π, π]: the contract asks for the angle in (-π, π] "
+                                         "(π is in, -π is not).",
     "checks.clock.inverse.sgn_zero": "For y = 0 the practical session's convention is "
                                      "sgn(0) = 1 (np.sign(0) is 0): clock_inverse(-1, 0) must be "
-                                     "π and clock_inverse(1, 0) must be 0.",
+                                     "π, not -π, and clock_inverse(1, 0) must be 0.",
     "checks.clock.inverse.wrong_angle": "The hand at this angle does not point at (x, y).",
 
     # ------------------------------------------------------------ forward_kinematics_2d
-    "checks.kinematics.note_clock_hand": "the clock hand at 2h30: a chain of one bar",
+    "checks.kinematics.note_clock_hand": "the clock hand at 2:30: a chain of one bar",
     "checks.kinematics.note_straight": "a straight chain along Ox",
     "checks.kinematics.note_four_bars": "a chain of four bars",
     "checks.kinematics.note_folded": "folded on itself: e back on q_0",
@@ -280,7 +281,7 @@ MESSAGES = {
     "checks.steps.note_straight_above": "a straight chain of 3 bars, the target above it",
     "checks.steps.note_bent_four": "a bent chain of four bars",
     "checks.steps.note_joint_one": "joint = 1: only q_1 and q_0 turn",
-    "checks.steps.note_clock_hand": "one bar, the clock hand: set it to 2h30",
+    "checks.steps.note_clock_hand": "one bar, the clock hand: set it to 2:30",
     "checks.steps.note_target_on_q1": "the target on the joint q_1",
     "checks.steps.note_target_on_root": "the target on the root q_0",
     "checks.steps.note_effector_on_q1": "the effector on the joint q_1 (a folded chain)",

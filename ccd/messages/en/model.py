@@ -100,4 +100,6 @@ MESSAGES = {
     "model.solvers.fabrik_2d":
         "fabrik_step moves 2D chains (by their angles θ_i); in 3D, "
         "fabrik_iteration(points, lengths, target) moves the points",
+    # ------------------------------------------------------------ ccd.watch
+    "model.watch.time": "{hours}:{minutes:02d}",
 }

@@ -65,7 +65,7 @@ MESSAGES = {
     # ---------------------------------------------------------------- what a function returned
     "scenes.returns.refused": "{function} must return {what}; it returned {reason}",
     "scenes.returns.tip": "the point (x, y), an array of 2 numbers",
-    "scenes.returns.theta": "an angle θ in radians in [−2π, 2π[",
+    "scenes.returns.theta": "an angle θ in radians in [−2π, 2π)",
     "scenes.returns.points": "the {count} points q_0 … e, an array of shape ({count}, 2)",
     "scenes.returns.root_off": "q_0 (row 0) at ({x:g}, {y:g}): the root must be at the "
                                "origin (0, 0)",
@@ -92,7 +92,7 @@ MESSAGES = {
     "scenes.watch.wrong_hour_other": "{asked}: the minute hand is right but the watch reads "
                                      "{reads}: f⁻¹ only sees the position, not the hour; "
                                      "θ {sign} 2π = {other:.3f} reads {time}.",
-    "scenes.watch.theta_range": "θ must be in [−2π, 2π[, got {got}",
+    "scenes.watch.theta_range": "θ must be in [−2π, 2π), got {got}",
     "scenes.watch.time_range": "a time is 1 … 12 hours and 0 … 59 minutes, got "
                                "{hours}h{minutes}",
     # ---------------------------------------------------------------- the race

@@ -92,10 +92,11 @@ MESSAGES = {
                                  "[-1, 1].",
 
     # ------------------------------------------------------------ clock_forward
-    "checks.clock.note_2h15": "2h15 : l'aiguille des minutes le long de Ox (figure 1)",
-    "checks.clock.note_2h30": "2h30 (figure 2)",
-    "checks.clock.note_2h00": "2h00 : l'aiguille pointe vers le haut",
-    "checks.clock.note_half_turn_back": "{time} : l'aiguille a reculé d'un demi-tour",
+    "checks.clock.note_2h15": "2\u00a0h\u00a015\u202f: l'aiguille des minutes le long de Ox "
+                              "(figure 1)",
+    "checks.clock.note_2h30": "2\u00a0h\u00a030 (figure 2)",
+    "checks.clock.note_2h00": "2\u00a0h\u00a000\u202f: l'aiguille pointe vers le haut",
+    "checks.clock.note_half_turn_back": "{time}\u202f: l'aiguille a reculé d'un demi-tour",
     "checks.clock.note_domain_start": "θ = -2π, le début du domaine [-2π, 2π[",
     "checks.clock.forward_expected": "{point}, le point du cercle trigonométrique à l'angle θ "
                                      "depuis Ox",
@@ -112,10 +113,10 @@ MESSAGES = {
                                         "l'angle θ depuis Ox.",
 
     # ------------------------------------------------------------ clock_inverse
-    "checks.clock.note_set_2h30": "régler la montre à 2h30 (figure 2)",
-    "checks.clock.note_y_zero": "{time}, y = 0 : sgn(0) = 1",
-    "checks.clock.note_half_way": "à mi-chemin entre 2h15 et 2h30",
-    "checks.clock.inverse_expected": "un angle θ dans [-π, π] tel que (cos θ, sin θ) = {point}",
+    "checks.clock.note_set_2h30": "régler la montre à 2\u00a0h\u00a030 (figure 2)",
+    "checks.clock.note_y_zero": "{time}, y = 0\u202f: sgn(0) = 1",
+    "checks.clock.note_half_way": "à mi-chemin entre 2\u00a0h\u00a015 et 2\u00a0h\u00a030",
+    "checks.clock.inverse_expected": "l'angle θ de ]-π, π] tel que (cos θ, sin θ) = {point}",
     "checks.clock.inverse_wanted": "un seul nombre, l'angle θ",
     "checks.clock.inverse_got": "θ = {angle}, qui pointe vers {point}",
     "checks.clock.inverse.sign_reversed": "Votre angle a le mauvais signe : il fait tourner "
@@ -136,15 +137,17 @@ MESSAGES = {
                                              "[-π/2, π/2], la moitié droite du cercle. La f⁻¹ du "
                                              "cours utilise acos(x) et le signe de y.",
     "checks.clock.inverse.out_of_range": "Votre angle pointe au bon endroit mais sort de "
-                                         "[-π, π] : le contrat demande un angle dans [-π, π].",
+                                         "]-π, π]\u202f: le contrat demande l'angle de ]-π, π] "
+                                         "(π en fait partie, -π non).",
     "checks.clock.inverse.sgn_zero": "Pour y = 0, la convention de la séance de TP est "
-                                     "sgn(0) = 1 (np.sign(0) vaut 0) : clock_inverse(-1, 0) doit "
-                                     "valoir π et clock_inverse(1, 0) doit valoir 0.",
+                                     "sgn(0) = 1 (np.sign(0) vaut 0)\u202f: clock_inverse(-1, 0) "
+                                     "doit valoir π, et non -π, et clock_inverse(1, 0) doit "
+                                     "valoir 0.",
     "checks.clock.inverse.wrong_angle": "L'aiguille à cet angle ne pointe pas vers (x, y).",
 
     # ------------------------------------------------------------ forward_kinematics_2d
-    "checks.kinematics.note_clock_hand": "l'aiguille de la montre à 2h30 : une chaîne d'une "
-                                         "seule barre",
+    "checks.kinematics.note_clock_hand": "l'aiguille de la montre à 2\u00a0h\u00a030\u202f: "
+                                         "une chaîne d'une seule barre",
     "checks.kinematics.note_straight": "une chaîne droite le long de Ox",
     "checks.kinematics.note_four_bars": "une chaîne de quatre barres",
     "checks.kinematics.note_folded": "repliée sur elle-même : e revient sur q_0",
@@ -240,7 +243,7 @@ MESSAGES = {
     "checks.angles.note_3d_a_zero": "a est nul : angle 0",
     "checks.angles.note_3d_b_zero": "b est nul",
     "checks.angles.note_3d_both_zero": "les deux sont nuls",
-    "checks.angles.note_3d_rounding": "parallèles ou opposés : l'arrondi peut dépasser ±1",
+    "checks.angles.note_3d_rounding": "colinéaires : l'arrondi peut dépasser ±1",
     "checks.angles.rotation_expected_zero": "angle 0 (a ou b est le vecteur nul), avec n'importe "
                                             "quel axe unitaire",
     "checks.angles.rotation_expected_parallel": "angle 0 (a et b pointent déjà dans la même "
@@ -263,7 +266,7 @@ MESSAGES = {
     "checks.angles.rotation.axis_not_unit": "Votre axe n'est pas de longueur 1 : divisez a ∧ b "
                                             "par sa longueur.",
     "checks.angles.rotation.axis_zero": "Votre axe est le vecteur nul (a ∧ b = 0 quand a et b "
-                                        "sont parallèles ou que l'un est nul) : renvoyez quand "
+                                        "sont colinéaires ou que l'un est nul) : renvoyez quand "
                                         "même un axe unitaire, n'importe lequel convient quand "
                                         "l'angle vaut 0.",
     "checks.angles.rotation.axis_reversed": "Votre rotation éloigne a de b : l'axe doit être "
@@ -272,10 +275,10 @@ MESSAGES = {
                                                  "inversez plutôt l'axe (c'est la même "
                                                  "rotation).",
     "checks.angles.rotation.degrees": "Votre angle est en degrés : le cours utilise des radians.",
-    "checks.angles.rotation.nan_parallel": "NaN pour des vecteurs parallèles ou opposés : a ∧ b y "
-                                           "est nul, et diviser par sa longueur donne 0 / 0. "
-                                           "Parallèles : renvoyez l'angle 0 avec n'importe quel "
-                                           "axe unitaire. Opposés : l'angle π autour de "
+    "checks.angles.rotation.nan_parallel": "NaN pour des vecteurs colinéaires : a ∧ b y est nul, "
+                                           "et diviser par sa longueur donne 0 / 0. De même "
+                                           "sens : renvoyez l'angle 0 avec n'importe quel axe "
+                                           "unitaire. De sens contraires : l'angle π autour de "
                                            "n'importe quel axe unitaire perpendiculaire à a.",
     "checks.angles.rotation.rounding_past_one": "NaN pour des vecteurs (presque) parallèles : "
                                                 "a · b / (|a| |b|) a donné 1.0000000000000002 "
@@ -303,7 +306,8 @@ MESSAGES = {
     "checks.steps.note_straight_above": "une chaîne droite de 3 barres, la cible au-dessus",
     "checks.steps.note_bent_four": "une chaîne pliée de quatre barres",
     "checks.steps.note_joint_one": "avec `joint = 1`, seules q_1 et q_0 tournent",
-    "checks.steps.note_clock_hand": "une barre, l'aiguille de la montre : la régler à 2h30",
+    "checks.steps.note_clock_hand": "une barre, l'aiguille de la montre\u202f: la régler à "
+                                    "2\u00a0h\u00a030",
     "checks.steps.note_target_on_q1": "la cible sur l'articulation q_1",
     "checks.steps.note_target_on_root": "la cible sur la racine q_0",
     "checks.steps.note_effector_on_q1": "l'effecteur sur l'articulation q_1 (une chaîne repliée)",

@@ -3,7 +3,7 @@
 The titles, labels, legends and captions of the figures (:mod:`ccd.figures`,
 :mod:`ccd.figures_beyond`), the errors of the drawing layer (:mod:`ccd.drawing`) and the
 sentences of notebook 05's runs (:mod:`ccd.beyond`), in the words of the session's
-captions (« Une montre indiquant 2h15 », « Le point t ne peut être atteint par
+captions (« Une montre indiquant 2 h 15 », « Le point t ne peut être atteint par
 l'effecteur e »). The notation (θ_i, q_i, p_e, α) stays as the session writes it.
 """
 

@@ -39,7 +39,7 @@ MESSAGES = {
         "np.clip), ou 0/0 pour un vecteur nul",
     "model.geometry.zero_axis":
         "l'axe doit être un vecteur non nul de 3 nombres, reçu : {axis} ; a ∧ b est nul "
-        "quand a et b sont parallèles ou que l'un des deux est nul",
+        "quand a et b sont colinéaires ou que l'un des deux est nul",
     # --------------------------------------------------------------- ccd.chain
     "model.chain.zero_bar":
         "la barre c_{bar} est de longueur nulle : les points {bar} et {next} sont confondus "
@@ -124,4 +124,7 @@ MESSAGES = {
     "model.solvers.fabrik_2d":
         "fabrik_step déplace des chaînes en 2D (par leurs angles θ_i) ; en 3D, "
         "`fabrik_iteration(points, lengths, target)` déplace les points",
+    # ------------------------------------------------------------ ccd.watch
+    # « 2 h 15 » : une espace insécable de part et d'autre de « h »
+    "model.watch.time": "{hours}\u00a0h\u00a0{minutes:02d}",
 }

@@ -9,21 +9,21 @@ MESSAGES = {
     "scenes.banner.the_scene": "la scène",
     "scenes.banner.the_function": "la fonction",
     # ---------------------------------------------------------------- offline, the names
-    "scenes.offline.scene": "Une scène en direct",
-    "scenes.offline.chain2d": "La scène 2D en direct",
-    "scenes.offline.chain3d": "La scène 3D en direct",
-    "scenes.offline.watch": "La montre en direct",
+    "scenes.offline.scene": "Une scène interactive",
+    "scenes.offline.chain2d": "La scène 2D interactive",
+    "scenes.offline.chain3d": "La scène 3D interactive",
+    "scenes.offline.watch": "La montre interactive",
     "scenes.offline.teach": "Le panneau des angles θ_i (un curseur par articulation)",
-    "scenes.offline.race": "La course en direct de CCD, FABRIK et des moindres carrés amortis",
-    "scenes.offline.limits": "La scène en direct avec butées articulaires",
+    "scenes.offline.race": "La course interactive de CCD, FABRIK et des moindres carrés amortis",
+    "scenes.offline.limits": "La scène interactive avec butées articulaires",
     # ---------------------------------------------------------------- the hint lines
     "scenes.hint.chain2d": "← ↑ → ↓ déplacent la cible · cliquez hors de la scène pour rendre "
-                           "les touches",
+                           "le clavier à JupyterLab",
     "scenes.hint.chain2d_unfocused": "cliquez sur la scène pour déplacer la cible avec ← ↑ → ↓ "
                                      "(d'ici là, elles déplacent les cellules de JupyterLab)",
     "scenes.hint.chain3d": "← ↑ → ↓ déplacent la cible, V / B le long de Oz · faites glisser "
-                           "pour faire tourner la vue · cliquez hors de la scène pour rendre les "
-                           "touches",
+                           "pour faire tourner la vue · cliquez hors de la scène pour rendre le "
+                           "clavier à JupyterLab",
     "scenes.hint.chain3d_unfocused": "cliquez sur la scène pour déplacer la cible avec "
                                      "← ↑ → ↓, V / B (d'ici là, elles déplacent les cellules "
                                      "de JupyterLab) · faites glisser pour faire tourner la vue",

@@ -29,5 +29,5 @@ MESSAGES = {
     # {menu} is JupyterLab's own menu path (its English words)
     "student.offline.notice": "{name} : exécutez le notebook ({menu}) pour l'essayer.",
     "student.offline.replay": "Les rotations, rejouées une par une",
-    "student.offline.widget": "Un widget en direct",
+    "student.offline.widget": "Un widget interactif",
 }
