@@ -4,9 +4,9 @@
 # *Practical session, §2 and questions 1 to 5.*
 #
 # **CCD** (*Cyclic Coordinate Descent*) solves inverse kinematics one joint at a time.
-# It is simple and fast, which is why video games use it so much. (It has its faults: near
-# the target it can jitter, and it tends to bend the joints close to the effector much more
-# than those near the root.) You will write it in two functions, then watch it chase a
+# It is simple and fast, which is why video games use it so much. (It has its faults: it
+# tends to bend the joints close to the effector much more than those near the root, since
+# they turn first, and the pose it ends in depends on the pose it started from.) You will write it in two functions, then watch it chase a
 # target you move with the keyboard.
 
 # %%

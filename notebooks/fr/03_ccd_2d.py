@@ -5,9 +5,9 @@
 #
 # L'algorithme **CCD** (pour *Cyclic Coordinate Descent*) résout le problème de cinématique
 # inverse une articulation à la fois. Simple et rapide, il est très utilisé, en particulier
-# dans le domaine du jeu vidéo. (Il a ses défauts : près de la cible, il peut trembler, et il
-# a tendance à plier les articulations proches de l'effecteur bien plus que celles proches
-# de la racine.) Vous allez l'écrire en deux fonctions, puis le regarder poursuivre une cible
+# dans le domaine du jeu vidéo. (Il a ses défauts : il a tendance à plier les articulations
+# proches de l'effecteur bien plus que celles proches de la racine, puisqu'elles tournent en
+# premier, et la pose à laquelle il aboutit dépend de la pose de départ.) Vous allez l'écrire en deux fonctions, puis le regarder poursuivre une cible
 # que vous déplacez au clavier.
 
 # %%
