@@ -57,8 +57,8 @@
 # vérifications, les scènes et les figures : ici `use_language("fr")`. (L'édition anglaise
 # du cours dit `use_language("en")`.)
 #
-# Voyons une vérification sur une fonction qui n'est pas encore écrite : elle le dit,
-# calmement.
+# Voyons une vérification sur une fonction qui n'est pas encore écrite : elle le signale
+# simplement, sans message d'erreur.
 
 # %%
 from ccd import check, use_language
@@ -76,7 +76,7 @@ check(clock_forward)
 # %% [markdown]
 # ## Les scènes interactives et le clavier
 #
-# La séance de TP sous Unity avait un script, `TargetController.cs`, qui déplaçait la
+# La séance de TP dans Unity avait un script, `TargetController.cs`, qui déplaçait la
 # cible (un cube) au clavier, et une méthode `Update()` appelée une fois par image. Les
 # scènes interactives de ce cours font de même dans le notebook :
 #
