@@ -45,7 +45,6 @@ FRENCH_AS_IN_ENGLISH = {
     # English by mistake still fails the test above)
     "course.kit.autograde",  # nbgrader's command, named as it is
     "scenes.chain.button_pause",  # the same word in French
-    "scenes.watch.hours",  # h, for heures
 }
 
 

@@ -733,3 +733,9 @@ def test_a_callback_that_fails_pauses_the_scene_with_a_banner_and_raises_nothing
     assert not scene.playing and scene.error.code == "scene"
     assert scene.banner == ("the scene hit an unexpected problem: "
                             "RuntimeError: the comm is gone")
+
+
+def test_the_english_watch_row_writes_the_time_as_english_does():
+    from ccd.scenes.watch import set_row_words
+
+    assert set_row_words() == ("set to", ":")  # 2 : 30, never the French 2 h 30

@@ -79,7 +79,7 @@ MESSAGES = {
     "scenes.watch.button_set": "Set the watch",
     # the words of the row where a time is typed, around its two boxes (hours, minutes)
     "scenes.watch.set_to": "set to",
-    "scenes.watch.hours": "h",
+    "scenes.watch.hours": ":",  # set to 2 : 30, as English writes 2:30
     "scenes.watch.no_inverse": "give WatchScene your clock_inverse to set the watch to a time",
     "scenes.watch.asked": "{time}: the minute hand's tip is at ({x:.3f}, {y:.3f}); "
                           "clock_inverse gives θ = {theta:.3f}",
