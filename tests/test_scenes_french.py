@@ -279,12 +279,13 @@ def test_the_watch_made_in_french_speaks_french(french, english_left):
     assert "la montre indique 2\u00a0h\u00a015" in watch.canvas.frame["lines"]
     assert watch.canvas.config["texts"] == {"hint": say("scenes.hint.watch")}
     watch.set_time(2, 30)
-    assert watch.message == ("2\u00a0h\u00a030 : l'extrémité de l'aiguille des minutes est en "
-                             "(0.000, -1.000) ; clock_inverse donne θ = -1.571, et la montre "
-                             "indique 2\u00a0h\u00a030.")
+    assert watch.message == ("2\u00a0h\u00a030\u202f: l'extrémité de l'aiguille des minutes est "
+                             "en (0.000, -1.000)\u202f; clock_inverse donne θ = -1.571, et la "
+                             "montre indique 2\u00a0h\u00a030.")
     watch.set_time(2, 50)  # f⁻¹ gives 5π/6: the right minute hand, one hour early
     assert ("l'aiguille des minutes est bien placée, mais la montre indique "
-            "1\u00a0h\u00a050 : f⁻¹ ne voit que la position, pas l'heure ; θ − 2π") in watch.message
+            "1\u00a0h\u00a050\u202f: f⁻¹ ne voit que la position, pas l'heure\u202f; "
+            "θ − 2π") in watch.message
     assert [(text, english_left(text)) for text in words_shown(watch) + [watch.message]
             if english_left(text)] == []
 
@@ -330,9 +331,9 @@ def test_the_watch_gets_a_french_banner_when_clock_inverse_returns_nothing(frenc
 def test_the_watch_refuses_a_wrong_time_in_french(french):
     watch = WatchScene(clock_forward, clock_inverse)
     with pytest.raises(ValueError, match="l'heure doit être entre 1 et 12 et les minutes entre "
-                                         "0 et 59 ; reçu : 13h0"):
+                                         "0 et 59\u202f; reçu\u202f: 13\u00a0h\u00a00"):
         watch.set_time(13, 0)
-    with pytest.raises(ValueError, match=r"θ doit être dans \[−2π, 2π\[, reçu : 7\.0"):
+    with pytest.raises(ValueError, match="θ doit être dans \\[−2π, 2π\\[, reçu\u202f: 7\\.0"):
         watch.theta = 7.0
 
 

@@ -94,7 +94,7 @@ MESSAGES = {
                                      "θ {sign} 2π = {other:.3f} reads {time}.",
     "scenes.watch.theta_range": "θ must be in [−2π, 2π), got {got}",
     "scenes.watch.time_range": "a time is 1 … 12 hours and 0 … 59 minutes, got "
-                               "{hours}h{minutes}",
+                               "{hours}:{minutes}",
     # ---------------------------------------------------------------- the race
     "scenes.race.ccd": "CCD (yours)",
     "scenes.race.dls": "damped least squares",

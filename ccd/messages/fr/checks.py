@@ -100,13 +100,13 @@ MESSAGES = {
     "checks.clock.note_domain_start": "θ = -2π, le début du domaine [-2π, 2π[",
     "checks.clock.forward_expected": "{point}, le point du cercle trigonométrique à l'angle θ "
                                      "depuis Ox",
-    "checks.clock.forward_wanted": "un tableau de forme (2,) : (x, y)",
-    "checks.clock.forward.cos_sin_swapped": "x et y sont inversés : le bout de l'aiguille est "
+    "checks.clock.forward_wanted": "un tableau de forme (2,)\u202f: (x, y)",
+    "checks.clock.forward.cos_sin_swapped": "x et y sont inversés\u202f: le bout de l'aiguille est "
                                             "(cos θ, sin θ), x = cos θ en premier.",
-    "checks.clock.forward.clockwise": "Votre aiguille tourne dans le sens horaire : pour θ > 0, "
-                                      "elle doit tourner dans le sens trigonométrique "
+    "checks.clock.forward.clockwise": "Votre aiguille tourne dans le sens horaire\u202f: pour θ > "
+                                      "0, elle doit tourner dans le sens trigonométrique "
                                       "(y = +sin θ).",
-    "checks.clock.forward.degrees": "Degrés et radians sont mélangés : θ est en radians, et "
+    "checks.clock.forward.degrees": "Degrés et radians sont mélangés\u202f: θ est en radians, et "
                                     "np.cos / np.sin prennent des radians — aucune conversion "
                                     "n'est nécessaire.",
     "checks.clock.forward.wrong_point": "Ce n'est pas le point du cercle trigonométrique à "
@@ -119,19 +119,19 @@ MESSAGES = {
     "checks.clock.inverse_expected": "l'angle θ de ]-π, π] tel que (cos θ, sin θ) = {point}",
     "checks.clock.inverse_wanted": "un seul nombre, l'angle θ",
     "checks.clock.inverse_got": "θ = {angle}, qui pointe vers {point}",
-    "checks.clock.inverse.sign_reversed": "Votre angle a le mauvais signe : il fait tourner "
+    "checks.clock.inverse.sign_reversed": "Votre angle a le mauvais signe\u202f: il fait tourner "
                                           "l'aiguille dans l'autre sens (le sens horaire au lieu "
                                           "du sens trigonométrique).",
-    "checks.clock.inverse.half_circle": "Pour y < 0, votre angle est positif : acos(x) seul ne "
-                                        "donne que des angles dans [0, π], la moitié haute du "
+    "checks.clock.inverse.half_circle": "Pour y < 0, votre angle est positif\u202f: acos(x) seul "
+                                        "ne donne que des angles dans [0, π], la moitié haute du "
                                         "cercle. Multipliez-le par sgn(y).",
-    "checks.clock.inverse.degrees": "Votre angle est en degrés : le cours utilise des radians "
+    "checks.clock.inverse.degrees": "Votre angle est en degrés\u202f: le cours utilise des radians "
                                     "(np.arccos donne des radians).",
-    "checks.clock.inverse.atan_quadrant": "Votre angle est décalé de π quand x < 0 : atan(y / x) "
-                                          "ne distingue pas (x, y) de (-x, -y). La f⁻¹ du cours "
+    "checks.clock.inverse.atan_quadrant": "Votre angle est décalé de π quand x < 0\u202f: atan(y / "
+                                          "x) ne distingue pas (x, y) de (-x, -y). La f⁻¹ du cours "
                                           "utilise acos(x) et le signe de y.",
     "checks.clock.inverse.arcsin_left_half": "Votre angle est juste pour x > 0 mais faux pour "
-                                             "x < 0, la moitié gauche du cercle : il y pointe "
+                                             "x < 0, la moitié gauche du cercle\u202f: il y pointe "
                                              "vers (-x, y), le symétrique par rapport à Oy. "
                                              "arcsin(y) ne donne que des angles dans "
                                              "[-π/2, π/2], la moitié droite du cercle. La f⁻¹ du "

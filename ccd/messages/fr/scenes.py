@@ -86,22 +86,23 @@ MESSAGES = {
     "scenes.watch.hours": "h",
     "scenes.watch.no_inverse": "donnez votre clock_inverse à WatchScene pour régler la montre "
                                "à une heure",
-    "scenes.watch.asked": "{time} : l'extrémité de l'aiguille des minutes est en "
-                          "({x:.3f}, {y:.3f}) ; clock_inverse donne θ = {theta:.3f}",
+    "scenes.watch.asked": "{time}\u202f: l'extrémité de l'aiguille des minutes est en "
+                          "({x:.3f}, {y:.3f})\u202f; clock_inverse donne θ = {theta:.3f}",
     "scenes.watch.right": "{asked}, et la montre indique {reads}.",
-    "scenes.watch.wrong_minutes": "{asked} : l'aiguille des minutes n'est pas en "
+    "scenes.watch.wrong_minutes": "{asked}\u202f: l'aiguille des minutes n'est pas en "
                                   "({x:.3f}, {y:.3f}) mais en ({cx:.3f}, {cy:.3f}), et la "
                                   "montre indique {reads}. Vérifiez clock_inverse avec "
                                   "check(clock_inverse).",
-    "scenes.watch.wrong_hour": "{asked} : l'aiguille des minutes est bien placée, mais la "
-                               "montre indique {reads} : f⁻¹ ne voit que la position, pas "
+    "scenes.watch.wrong_hour": "{asked}\u202f: l'aiguille des minutes est bien placée, mais la "
+                               "montre indique {reads}\u202f: f⁻¹ ne voit que la position, pas "
                                "l'heure.",
-    "scenes.watch.wrong_hour_other": "{asked} : l'aiguille des minutes est bien placée, mais la "
-                                     "montre indique {reads} : f⁻¹ ne voit que la position, "
-                                     "pas l'heure ; θ {sign} 2π = {other:.3f} indique {time}.",
-    "scenes.watch.theta_range": "θ doit être dans [−2π, 2π[, reçu : {got}",
-    "scenes.watch.time_range": "l'heure doit être entre 1 et 12 et les minutes entre 0 et 59 ; "
-                               "reçu : {hours}h{minutes}",
+    "scenes.watch.wrong_hour_other": "{asked}\u202f: l'aiguille des minutes est bien placée, mais "
+                                     "la montre indique {reads}\u202f: f⁻¹ ne voit que la "
+                                     "position, pas l'heure\u202f; θ {sign} 2π = {other:.3f} "
+                                     "indique {time}.",
+    "scenes.watch.theta_range": "θ doit être dans [−2π, 2π[, reçu\u202f: {got}",
+    "scenes.watch.time_range": "l'heure doit être entre 1 et 12 et les minutes entre 0 et "
+                               "59\u202f; reçu\u202f: {hours}\u00a0h\u00a0{minutes}",
     # ---------------------------------------------------------------- the race
     "scenes.race.ccd": "CCD (le vôtre)",
     "scenes.race.dls": "moindres carrés amortis",
