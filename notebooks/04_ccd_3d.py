@@ -199,8 +199,9 @@ assert report.passed, report.headline
 #
 # Question 6 of the session ends with a joke: "in Unity, it is even easier to work in 3D than
 # in 2D". In Unity it is: `Vector3.Cross`, `Vector3.Angle` and `Quaternion.AngleAxis` hand
-# you the axis, the angle and the rotation, special cases included. In numpy you wrote them
-# yourself, and `compute_rotation_3d` is the hardest function of the course.
+# you the axis, the angle and the rotation, and `Quaternion.FromToRotation` even the whole
+# rotation from one vector to another at once. In numpy you wrote them yourself, and
+# `compute_rotation_3d` is the hardest function of the course.
 #
 # What is true is that the 3D step never needs a signed angle. On a flat chain (every
 # $z = 0$) with a target in the same plane, $\vec a \wedge \vec b$ points along $+\vec{Oz}$

@@ -206,9 +206,10 @@ assert report.passed, report.headline
 #
 # La question 6 de la séance se termine sur une plaisanterie : « sous Unity il est encore
 # plus facile de travailler en 3d qu'en 2d ». Dans Unity, c'est vrai : `Vector3.Cross`,
-# `Vector3.Angle` et `Quaternion.AngleAxis` donnent l'axe, l'angle et la rotation, cas
-# particuliers compris. Avec numpy, vous les avez écrits vous-même, et `compute_rotation_3d`
-# est la fonction la plus difficile du cours.
+# `Vector3.Angle` et `Quaternion.AngleAxis` donnent l'axe, l'angle et la rotation, et
+# `Quaternion.FromToRotation` donne même d'un coup toute la rotation d'un vecteur vers un
+# autre. Avec numpy, vous les avez écrits vous-même, et `compute_rotation_3d` est la fonction
+# la plus difficile du cours.
 #
 # Ce qui est vrai, c'est que le pas 3D n'a jamais besoin d'un angle signé. Sur une chaîne
 # plane (partout $z = 0$) avec une cible dans le même plan, $\vec a \wedge \vec b$ est
