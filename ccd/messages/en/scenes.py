@@ -65,7 +65,7 @@ MESSAGES = {
     # ---------------------------------------------------------------- what a function returned
     "scenes.returns.refused": "{function} must return {what}; it returned {reason}",
     "scenes.returns.tip": "the point (x, y), an array of 2 numbers",
-    "scenes.returns.theta": "an angle θ in radians in [−2π, 2π[",
+    "scenes.returns.theta": "an angle θ in radians in [−2π, 2π)",
     "scenes.returns.points": "the {count} points q_0 … e, an array of shape ({count}, 2)",
     "scenes.returns.root_off": "q_0 (row 0) at ({x:g}, {y:g}): the root must be at the "
                                "origin (0, 0)",
@@ -79,7 +79,7 @@ MESSAGES = {
     "scenes.watch.button_set": "Set the watch",
     # the words of the row where a time is typed, around its two boxes (hours, minutes)
     "scenes.watch.set_to": "set to",
-    "scenes.watch.hours": "h",
+    "scenes.watch.hours": ":",  # set to 2 : 30, as English writes 2:30
     "scenes.watch.no_inverse": "give WatchScene your clock_inverse to set the watch to a time",
     "scenes.watch.asked": "{time}: the minute hand's tip is at ({x:.3f}, {y:.3f}); "
                           "clock_inverse gives θ = {theta:.3f}",
@@ -92,9 +92,9 @@ MESSAGES = {
     "scenes.watch.wrong_hour_other": "{asked}: the minute hand is right but the watch reads "
                                      "{reads}: f⁻¹ only sees the position, not the hour; "
                                      "θ {sign} 2π = {other:.3f} reads {time}.",
-    "scenes.watch.theta_range": "θ must be in [−2π, 2π[, got {got}",
+    "scenes.watch.theta_range": "θ must be in [−2π, 2π), got {got}",
     "scenes.watch.time_range": "a time is 1 … 12 hours and 0 … 59 minutes, got "
-                               "{hours}h{minutes}",
+                               "{hours}:{minutes}",
     # ---------------------------------------------------------------- the race
     "scenes.race.ccd": "CCD (yours)",
     "scenes.race.dls": "damped least squares",

@@ -9,21 +9,21 @@ MESSAGES = {
     "scenes.banner.the_scene": "la scène",
     "scenes.banner.the_function": "la fonction",
     # ---------------------------------------------------------------- offline, the names
-    "scenes.offline.scene": "Une scène en direct",
-    "scenes.offline.chain2d": "La scène 2D en direct",
-    "scenes.offline.chain3d": "La scène 3D en direct",
-    "scenes.offline.watch": "La montre en direct",
+    "scenes.offline.scene": "Une scène interactive",
+    "scenes.offline.chain2d": "La scène 2D interactive",
+    "scenes.offline.chain3d": "La scène 3D interactive",
+    "scenes.offline.watch": "La montre interactive",
     "scenes.offline.teach": "Le panneau des angles θ_i (un curseur par articulation)",
-    "scenes.offline.race": "La course en direct de CCD, FABRIK et des moindres carrés amortis",
-    "scenes.offline.limits": "La scène en direct avec butées articulaires",
+    "scenes.offline.race": "La course interactive de CCD, FABRIK et des moindres carrés amortis",
+    "scenes.offline.limits": "La scène interactive avec butées articulaires",
     # ---------------------------------------------------------------- the hint lines
     "scenes.hint.chain2d": "← ↑ → ↓ déplacent la cible · cliquez hors de la scène pour rendre "
-                           "les touches",
+                           "le clavier à JupyterLab",
     "scenes.hint.chain2d_unfocused": "cliquez sur la scène pour déplacer la cible avec ← ↑ → ↓ "
                                      "(d'ici là, elles déplacent les cellules de JupyterLab)",
     "scenes.hint.chain3d": "← ↑ → ↓ déplacent la cible, V / B le long de Oz · faites glisser "
-                           "pour faire tourner la vue · cliquez hors de la scène pour rendre les "
-                           "touches",
+                           "pour faire tourner la vue · cliquez hors de la scène pour rendre le "
+                           "clavier à JupyterLab",
     "scenes.hint.chain3d_unfocused": "cliquez sur la scène pour déplacer la cible avec "
                                      "← ↑ → ↓, V / B (d'ici là, elles déplacent les cellules "
                                      "de JupyterLab) · faites glisser pour faire tourner la vue",
@@ -86,22 +86,23 @@ MESSAGES = {
     "scenes.watch.hours": "h",
     "scenes.watch.no_inverse": "donnez votre clock_inverse à WatchScene pour régler la montre "
                                "à une heure",
-    "scenes.watch.asked": "{time} : l'extrémité de l'aiguille des minutes est en "
-                          "({x:.3f}, {y:.3f}) ; clock_inverse donne θ = {theta:.3f}",
+    "scenes.watch.asked": "{time}\u202f: l'extrémité de l'aiguille des minutes est en "
+                          "({x:.3f}, {y:.3f})\u202f; clock_inverse donne θ = {theta:.3f}",
     "scenes.watch.right": "{asked}, et la montre indique {reads}.",
-    "scenes.watch.wrong_minutes": "{asked} : l'aiguille des minutes n'est pas en "
+    "scenes.watch.wrong_minutes": "{asked}\u202f: l'aiguille des minutes n'est pas en "
                                   "({x:.3f}, {y:.3f}) mais en ({cx:.3f}, {cy:.3f}), et la "
                                   "montre indique {reads}. Vérifiez clock_inverse avec "
                                   "check(clock_inverse).",
-    "scenes.watch.wrong_hour": "{asked} : l'aiguille des minutes est bien placée, mais la "
-                               "montre indique {reads} : f⁻¹ ne voit que la position, pas "
+    "scenes.watch.wrong_hour": "{asked}\u202f: l'aiguille des minutes est bien placée, mais la "
+                               "montre indique {reads}\u202f: f⁻¹ ne voit que la position, pas "
                                "l'heure.",
-    "scenes.watch.wrong_hour_other": "{asked} : l'aiguille des minutes est bien placée, mais la "
-                                     "montre indique {reads} : f⁻¹ ne voit que la position, "
-                                     "pas l'heure ; θ {sign} 2π = {other:.3f} indique {time}.",
-    "scenes.watch.theta_range": "θ doit être dans [−2π, 2π[, reçu : {got}",
-    "scenes.watch.time_range": "l'heure doit être entre 1 et 12 et les minutes entre 0 et 59 ; "
-                               "reçu : {hours}h{minutes}",
+    "scenes.watch.wrong_hour_other": "{asked}\u202f: l'aiguille des minutes est bien placée, mais "
+                                     "la montre indique {reads}\u202f: f⁻¹ ne voit que la "
+                                     "position, pas l'heure\u202f; θ {sign} 2π = {other:.3f} "
+                                     "indique {time}.",
+    "scenes.watch.theta_range": "θ doit être dans [−2π, 2π[, reçu\u202f: {got}",
+    "scenes.watch.time_range": "l'heure doit être entre 1 et 12 et les minutes entre 0 et "
+                               "59\u202f; reçu\u202f: {hours}\u00a0h\u00a0{minutes}",
     # ---------------------------------------------------------------- the race
     "scenes.race.ccd": "CCD (le vôtre)",
     "scenes.race.dls": "moindres carrés amortis",
