@@ -15,6 +15,7 @@ Examples
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -170,3 +171,64 @@ def rival_poses(lengths, target, iterations: int) -> dict[str, np.ndarray]:
                                             max_iterations=iterations).points),
             "dls": np.array(solve_dls(chain, target, tolerance=FLOOR, stall=0.0,
                                       max_iterations=iterations).points)}
+
+
+# ---------------------------------------------------------------- joint limits
+def nearest_within(goal: float, lower: float, upper: float) -> float:
+    """The angle of [lower, upper] nearest to the direction `goal`, around the circle.
+
+    The better rule of a limited turn: θ_i' is `goal` = θ_i + α when that direction (up to
+    a whole turn) is within the limits, else the limit nearer to it around the circle, the
+    one that leaves p_e nearest p_t. ``np.clip(goal, lower, upper)``, the simplest rule,
+    compares `goal` with the limits on the line, not around the circle.
+
+    Examples
+    --------
+    >>> nearest_within(0.5, -1.0, 1.0)
+    0.5
+    >>> round(nearest_within(-3.0, -0.1, 3.0), 6)  # clip would give -0.1, 2.9 away
+    3.0
+    >>> round(nearest_within(3.5, -3.0, 3.0), 6)  # the direction 3.5 is -2.78, within
+    -2.783185
+    """
+    whole = 2 * math.pi
+    wrapped = lower + (goal - lower) % whole
+    if wrapped <= upper:
+        return wrapped
+    return upper if wrapped - upper <= lower + whole - wrapped else lower
+
+
+@dataclass(frozen=True)
+class OneBarLimits:
+    """One bar of length 1 at θ, its target on the circle in the direction θ + α, limits
+    [lower, upper]: where each rule leaves θ, and |p_e p_t| then."""
+
+    theta: float
+    alpha: float
+    lower: float
+    upper: float
+    clipped: float
+    clipped_distance: float
+    nearest: float
+    nearest_distance: float
+
+
+def one_bar_limits(theta: float = 0.0, alpha: float = -3.0, lower: float = -0.1,
+                   upper: float = 3.0) -> OneBarLimits:
+    """The simplest rule (clip) against the nearest reachable angle, on one bar.
+
+    Examples
+    --------
+    >>> found = one_bar_limits()
+    >>> found.clipped, round(found.clipped_distance, 2)
+    (-0.1, 1.99)
+    >>> found.nearest, round(found.nearest_distance, 2)
+    (3.0, 0.28)
+    """
+    goal = theta + alpha
+    clipped = float(np.clip(goal, lower, upper))
+    nearest = nearest_within(goal, lower, upper)
+    def gap(angle: float) -> float:
+        return float(2 * abs(math.sin((angle - goal) / 2)))
+    return OneBarLimits(theta, alpha, lower, upper, clipped, gap(clipped), float(nearest),
+                        gap(nearest))

@@ -16,15 +16,24 @@ True
 
 from __future__ import annotations
 
+import math
 import textwrap
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass, fields
 
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.colors import LogNorm
 from matplotlib.patches import Circle, Wedge
 
-from .beyond import FLOOR, rival_distances, rival_poses, start_chain, student_sweeps
+from .beyond import (
+    FLOOR,
+    one_bar_limits,
+    rival_distances,
+    rival_poses,
+    start_chain,
+    student_sweeps,
+)
 from .chain import Chain
 from .drawing import (
     EXTRA_COLOURS,
@@ -49,6 +58,20 @@ MAP_LENGTHS = (1.2, 0.6, 0.3)
 TARGET_COLOURS = (PALETTE.bar, EXTRA_COLOURS["pose_2"], PALETTE.target)
 SOLVER_COLOURS = {"ccd": PALETTE.bar, "fabrik": PALETTE.fabrik, "dls": PALETTE.dls}
 MAP_COLOURS = "viridis"
+EPSILON = 0.01
+"""The tolerance ε of notebook 03: the target counts as reached when |p_e p_t| < ε."""
+SHAPES = {"lengths": (0.6,) * 6, "target": (0.6, 1.9), "iterations": 40}
+"""The chain, target and iterations of :func:`shapes_figure`."""
+TWO_BARS = {"lengths": (1.0, 1.0), "target": (1.0, 1.0), "sweeps": 30}
+"""The chain, target and sweeps of :func:`two_bar_figure`."""
+JUMP = {"thetas": (0.0, 20.0), "target": (1.0, -1.0)}
+"""A two-bar run whose elbow changes side: the start θ (degrees) and the target."""
+LIMITS = {"target": (-1.4, -0.6), "degrees": 60.0}
+"""The target and the limits (±degrees on every joint) of :func:`limits_figure`."""
+MAP = {"resolution": 161, "sweeps": (3, 30)}
+"""The grid and the panels of :func:`distance_map_figure`."""
+AGREEMENT = {"sweeps": 10, "targets": 20}
+"""The sweeps and random targets of notebook 05's agreement cell."""
 
 
 def target_name(name: str) -> str:
@@ -175,8 +198,9 @@ def sweep_order_figure(lengths: Sequence[float] = LENGTHS, targets: dict | None 
 
 
 # ---------------------------------------------------------------- item 2
-def distance_map_figure(lengths: Sequence[float] = MAP_LENGTHS, sweeps: Sequence[int] = (3, 30),
-                        resolution: int = 161) -> CourseFigure:
+def distance_map_figure(lengths: Sequence[float] = MAP_LENGTHS,
+                        sweeps: Sequence[int] = MAP["sweeps"],
+                        resolution: int = MAP["resolution"]) -> CourseFigure:
     """The plane coloured by |p_e p_t| left after k sweeps (batch CCD from the straight chain)."""
     fig = CourseFigure(figsize=(6 * len(sweeps) + 1, 5.6), layout="constrained")
     axes = np.atleast_1d(fig.subplots(1, len(sweeps)))
@@ -225,8 +249,9 @@ def rivals_figure(step: Callable, lengths: Sequence[float] = LENGTHS,
     return fig
 
 
-def shapes_figure(step: Callable, lengths: Sequence[float] = (0.6,) * 6,
-                  target: Sequence[float] = (0.6, 1.9), iterations: int = 40) -> CourseFigure:
+def shapes_figure(step: Callable, lengths: Sequence[float] = SHAPES["lengths"],
+                  target: Sequence[float] = SHAPES["target"],
+                  iterations: int = SHAPES["iterations"]) -> CourseFigure:
     """The pose each solver leaves, from the same straight chain, on the same target."""
     fig = CourseFigure(figsize=(13, 4.8), layout="constrained")
     axes = fig.subplots(1, 3)
@@ -248,8 +273,9 @@ def shapes_figure(step: Callable, lengths: Sequence[float] = (0.6,) * 6,
 
 
 # ---------------------------------------------------------------- item 5
-def two_bar_figure(step: Callable, lengths: Sequence[float] = (1.0, 1.0),
-                   target: Sequence[float] = (1.0, 1.0), sweeps: int = 30) -> CourseFigure:
+def two_bar_figure(step: Callable, lengths: Sequence[float] = TWO_BARS["lengths"],
+                   target: Sequence[float] = TWO_BARS["target"],
+                   sweeps: int = TWO_BARS["sweeps"]) -> CourseFigure:
     """Figure 6 solved: elbow up and elbow down by the law of cosines, and where CCD lands."""
     poses = two_bar_solutions(lengths, target)
     fig = CourseFigure(figsize=(7, 6), layout="constrained")
@@ -286,13 +312,14 @@ def draw_limits(ax: Axes, points, lower, upper, radius: float = 0.4) -> None:
 
 
 def limits_figure(limited_step: Callable, lengths: Sequence[float] = LENGTHS,
-                  lower=None, upper=None, target: Sequence[float] = (-1.4, -0.6),
+                  lower=None, upper=None, target: Sequence[float] = LIMITS["target"],
                   sweeps: int = 25, free_step: Callable | None = None) -> CourseFigure:
     """The student's ``ccd_step_2d_limited``: its pose with the limits drawn, and its curve
     (next to the curve of ``free_step``, the step without limits, when given)."""
     n = len(lengths)
-    lower = np.full(n, -np.pi / 3) if lower is None else np.asarray(lower, dtype=float)
-    upper = np.full(n, np.pi / 3) if upper is None else np.asarray(upper, dtype=float)
+    limit = math.radians(LIMITS["degrees"])
+    lower = np.full(n, -limit) if lower is None else np.asarray(lower, dtype=float)
+    upper = np.full(n, limit) if upper is None else np.asarray(upper, dtype=float)
     fig = CourseFigure(figsize=(12, 5), layout="constrained")
     left, right = fig.subplots(1, 2)
     run = student_sweeps(limited_step, lengths, target, sweeps, extra=(lower, upper))
@@ -317,3 +344,138 @@ def limits_figure(limited_step: Callable, lengths: Sequence[float] = LENGTHS,
     right.set_title(say("figures.figures_beyond.your_limited_step"),
                     fontsize=PALETTE.small_text + 1)
     return fig
+
+
+# ---------------------------------------------------------------- what the prose quotes
+@dataclass(frozen=True)
+class Facts:
+    """The numbers notebook 05's prose quotes, as its figures and runs compute them.
+
+    Every field is a number or a tuple of numbers; a test reads every Markdown cell of both
+    editions of notebook 05 and asks that each number it quotes is one of them.
+    """
+
+    settings: tuple[float, ...]
+    convergence: tuple[float, ...]
+    sweep_order: tuple[float, ...]
+    distance_map: tuple[float, ...]
+    limits: tuple[float, ...]
+    rivals: tuple[float, ...]
+    shapes: tuple[float, ...]
+    two_bars: tuple[float, ...]
+
+    def numbers(self, *names: str) -> tuple[float, ...]:
+        """Every number of the fields `names` (of every field when none is named)."""
+        names = names or tuple(f.name for f in fields(self))
+        return tuple(x for name in names for x in getattr(self, name))
+
+
+def notebook_facts(step: Callable, limited_step: Callable) -> Facts:
+    """The numbers of notebook 05's figures, drawn with a right ``ccd_step_2d`` (`step`) and a
+    right ``ccd_step_2d_limited`` (`limited_step`); see :class:`Facts`."""
+    settings = (*LENGTHS, len(LENGTHS), EPSILON, FLOOR, grid_factor(step))
+    distances = (*MAP_LENGTHS, workspace_radii(MAP_LENGTHS).inner, MAP["resolution"],
+                 MAP["resolution"] ** 2, *MAP["sweeps"], *AGREEMENT.values())
+    return Facts(settings, convergence_facts(step), sweep_order_facts(), distances,
+                 limit_facts(limited_step, step), rival_facts(step), shape_facts(step),
+                 two_bar_facts(step))
+
+
+def grid_factor(step: Callable, sweeps: int = 25) -> float:
+    """How much one step down of the convergence figure's grid divides a distance by."""
+    ticks = convergence_figure(step, sweeps=sweeps).axes[1].get_yticks()
+    return float(ticks[1] / ticks[0])
+
+
+def reached_after(distances, tolerance: float = EPSILON) -> int:
+    """The first iteration after which |p_e p_t| < `tolerance` (−1: never).
+
+    Examples
+    --------
+    >>> reached_after([2.0, 0.5, 0.001, 0.0])
+    2
+    """
+    below = np.asarray(distances) < tolerance
+    return int(np.argmax(below)) if below.any() else -1
+
+
+def convergence_facts(step: Callable, sweeps: int = 25) -> tuple[float, ...]:
+    """The convergence figure: 25 sweeps; for the reachable target the smallest and largest
+    factor a sweep divides |p_e p_t| by (from the second sweep, while above 1e-12), the
+    sweeps to ε and to the rounding errors (1e-15); near the edge and out of reach, the
+    distance left after the sweeps, and |q_0 t| − Σ l_i."""
+    runs = {name: student_sweeps(step, LENGTHS, t, sweeps).distances
+            for name, t in TARGETS.items()}
+    near = runs["reachable"]
+    above = near[1:][near[1:] > 1e-12]
+    factors = above[:-1] / above[1:]
+    gap = float(np.hypot(*TARGETS["out of reach"])) - workspace_radii(LENGTHS).outer
+    return (sweeps, float(factors.min()), float(factors.max()), reached_after(near),
+            reached_after(near, 1e-15), float(runs["near the edge"][-1]),
+            float(runs["out of reach"][-1]), gap)
+
+
+def sweep_order_facts(sweeps: int = 25) -> tuple[float, ...]:
+    """Root first, batch CCD: |p_e p_t| after one sweep and after `sweeps` for the three
+    targets, then the session's order after `sweeps`; and the straight chain's overshoot
+    Σ l_i − |q_0 t| for the target near the edge."""
+    points = np.array(list(TARGETS.values()), dtype=float)
+    root = batch_ccd(LENGTHS, np.zeros(len(LENGTHS)), points, sweeps, "root_to_effector")
+    session = batch_ccd(LENGTHS, np.zeros(len(LENGTHS)), points, sweeps)
+    overshoot = workspace_radii(LENGTHS).outer - float(np.hypot(*TARGETS["near the edge"]))
+    return (*root.distances[:, 1], *root.distances[:, -1], *session.distances[:, -1],
+            overshoot)
+
+
+def rival_facts(step: Callable, iterations: int = 25) -> tuple[float, ...]:
+    """The rivals figure: its iterations; for each target, |p_e p_t| after them and the
+    iterations to ε, of CCD (`step`), FABRIK and damped least squares, in this order."""
+    found = [iterations]
+    for target in TARGETS.values():
+        curves = {"ccd": student_sweeps(step, LENGTHS, target, iterations).distances,
+                  **rival_distances(LENGTHS, target, iterations)}
+        found += [float(c[-1]) for c in curves.values()]
+        found += [reached_after(c) for c in curves.values()]
+    return tuple(found)
+
+
+def shape_facts(step: Callable) -> tuple[float, ...]:
+    """The shapes figure: its bars, their length and the iterations; for CCD, FABRIK and
+    damped least squares, the turn of the root and the bends |θ_1| … |θ_5| (degrees),
+    the smallest and largest bend, and the iterations to ε."""
+    lengths, target, iterations = SHAPES.values()
+    run = student_sweeps(step, lengths, target, iterations)
+    poses = {"ccd": run.points, **rival_poses(lengths, target, iterations)}
+    curves = {"ccd": run.distances, **rival_distances(lengths, target, iterations)}
+    found = [len(lengths), lengths[0], iterations]
+    for solver, points in poses.items():
+        angles = np.degrees(np.abs(Chain.from_points(points).thetas))
+        found += [*angles, angles[1:].min(), angles[1:].max(), reached_after(curves[solver])]
+    return tuple(float(x) for x in found)
+
+
+def two_bar_facts(step: Callable) -> tuple[float, ...]:
+    """The two-bar chain: its lengths, target and sweeps; the exact poses (degrees), elbow up
+    then down; where CCD ends from the straight chain; the start, target and end of
+    :data:`JUMP`."""
+    lengths, target, sweeps = TWO_BARS.values()
+    poses = two_bar_solutions(lengths, target)
+    straight = student_sweeps(step, lengths, target, sweeps)
+    start, jump_target = np.radians(JUMP["thetas"]), JUMP["target"]
+    jump = student_sweeps(step, lengths, jump_target, sweeps, thetas=start)
+    return tuple(float(x) for x in (
+        *lengths, *target, sweeps, *np.degrees(poses.elbow_up), *np.degrees(poses.elbow_down),
+        *np.degrees(Chain.from_points(straight.points).thetas), *JUMP["thetas"],
+        *jump_target, *np.degrees(Chain.from_points(jump.points).thetas)))
+
+
+def limit_facts(limited_step: Callable, step: Callable, sweeps: int = 25) -> tuple[float, ...]:
+    """The limits figure: the limits (degrees), |p_e p_t| left with and without them after
+    `sweeps`; then the one-bar example of :func:`~ccd.beyond.one_bar_limits`."""
+    n, limit = len(LENGTHS), math.radians(LIMITS["degrees"])
+    extra = (np.full(n, -limit), np.full(n, limit))
+    limited = student_sweeps(limited_step, LENGTHS, LIMITS["target"], sweeps, extra=extra)
+    free = student_sweeps(step, LENGTHS, LIMITS["target"], sweeps)
+    example = one_bar_limits()
+    return (LIMITS["degrees"], float(limited.distances[-1]), float(free.distances[-1]),
+            *(float(getattr(example, f.name)) for f in fields(example)))

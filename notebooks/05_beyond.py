@@ -3,6 +3,10 @@
 #
 # *After the practical session: how well CCD works, joint limits, and its rivals.*
 #
+# **This notebook is optional.** The practical session ends with notebook 04; this one goes
+# beyond it, for after the session, if you want to go further. Nothing in notebooks 00 to 04
+# needs it.
+#
 # The practical session stops once your CCD chases the target in 3D. Game engines and
 # robotics courses go further: they ask **how fast** CCD converges, **where**
 # it gets stuck, how to give the joints **limits** *(butées articulaires)* as real elbows
@@ -64,15 +68,17 @@ convergence_figure(ccd_step_2d)
 #
 # ### BEGIN SOLUTION
 # - **Reachable**: on the log scale the curve is almost a straight line: each sweep divides
-#   the distance by about the same factor (here about 10), until it reaches the size of the
-#   computer's rounding errors (about $10^{-16}$). A few sweeps bring $e$ within $\varepsilon = 0.01$ of $t$.
+#   the distance by about the same factor (here 15 to 18, after the first sweep), until it
+#   reaches the size of the computer's rounding errors (about $10^{-16}$, after 13 sweeps).
+#   3 sweeps bring $e$ within $\varepsilon = 0.01$ of $t$.
 # - **Near the edge**: the first sweeps gain a lot, then the curve flattens: to reach a
 #   point near the edge the chain must be almost straight, and CCD straightens it only a
-#   little at each sweep (each joint sees a small angle $\alpha$). CCD is slow near the edge of
-#   the workspace.
-# - **Out of reach**: the distance stops falling at $\|\overrightarrow{q_0 t}\| - \sum l_i$ (the dotted line), the
-#   distance left when the chain points straight at $t$. CCD still never makes it worse, and
-#   as the step never waits for $\|\overrightarrow{p_e p_t}\| < \varepsilon$, nothing loops forever.
+#   little at each sweep (each joint sees a small angle $\alpha$). After 25 sweeps, 0.057 is
+#   still left: CCD is slow near the edge of the workspace.
+# - **Out of reach**: the distance falls toward $\|\overrightarrow{q_0 t}\| - \sum l_i = 0.554$
+#   (the dotted line), the distance left when the chain points straight at $t$, and gets
+#   there slowly (0.557 after 25 sweeps). CCD still never makes it worse, and as the step
+#   never waits for $\|\overrightarrow{p_e p_t}\| < \varepsilon$, nothing loops forever.
 # ### END SOLUTION
 
 # %% [markdown]
@@ -87,10 +93,16 @@ convergence_figure(ccd_step_2d)
 sweep_order_figure()
 
 # %% [markdown]
-# From the straight start, root first gains more on the first sweep, and then stalls
-# far from the reachable target: turning $q_0$ first swings the whole chain, and the joints
-# after it then undo part of that turn at each sweep. The session's order starts with the
-# joint that moves the least of the chain, and converges.
+# From the straight start, root first does all its work on the first sweep: $q_0$ aims the
+# straight chain at $t$, and the joints after it fold it flat onto that line. There every
+# joint sees $e$ and $t$ in the same direction, so every angle $\alpha$ is zero and nothing moves
+# any more: the reachable target stays 0.038 away for good, the one near the edge 0.061
+# away (the straight chain aimed at $t$ is that much too long). It is the stall of the map
+# below, on another line. The session's order gains less on the first sweep but keeps
+# going, and reaches the reachable target. Out of reach, root first is better: its first
+# sweep points the chain straight at $t$ (0.554, the best there is), where the session's
+# order is still 0.557 after 25 sweeps; near the edge, the session's order is only a
+# little better after 25 sweeps (0.057 against 0.061). No order wins everywhere.
 
 # %% [markdown]
 # ## Where CCD converges: a map
@@ -144,20 +156,42 @@ print(found.problem or f"largest gap between your step and the batch solver: "
 #
 # A real elbow does not turn all the way round: each joint $q_i$ has limits, and its relative
 # angle $\theta_i$ (`chain.thetas[i]`, from the direction of bar $c_{i-1}$, $\vec{Ox}$ for the
-# root) must stay in $[\text{lower}_i, \text{upper}_i]$. Game engines give CCD such limits: at
-# each joint, the rotation $\alpha$ is **cut** so that $\theta_i$ stays within them:
-#
-# $$\theta_i' = \operatorname{clip}(\theta_i + \alpha,\ \text{lower}_i,\ \text{upper}_i),
-# \qquad \text{rotation applied} = \theta_i' - \theta_i,$$
-#
-# where `np.clip(x, a, b)` is $x$ brought back into $[a, b]$. The limits are angles in
-# radians, $-\pi < \text{lower}_i \le \text{upper}_i < \pi$, and the chain starts within them.
+# root) must stay in $[\text{lower}_i, \text{upper}_i]$. Game engines give CCD such limits. The
+# simplest rule, the one of this exercise: at each joint, the rotation $\alpha$ is **cut**, so
+# that the joint turns toward $t$ as in `ccd_step_2d` but stops at the limit it meets on the
+# way, and $\theta_i$ stays within its limits. The limits are angles in radians,
+# $-\pi < \text{lower}_i \le \text{upper}_i < \pi$, and the chain starts within them.
 #
 # ### Exercise 5.3 — `ccd_step_2d_limited(chain, target, joint, lower, upper)`
 #
 # Write the sweep of your `ccd_step_2d` (recursive or a loop, from `joint` down to $q_0$),
 # except that each rotation is cut as above. `lower` and `upper` are numpy arrays of $n$
 # angles. Use your `compute_angle_2d` for $\alpha$. The function returns nothing: it moves the chain.
+#
+# <details><summary>Hint 1: a question</summary>
+#
+# Before the turn, the joint's angle is $\theta_i$ (`chain.thetas[joint]`). If the joint
+# turned by $\alpha$, what would its angle become? When that angle is above
+# $\text{upper}_i$, where must the joint stop, and by how much has it then turned?
+#
+# </details>
+#
+# <details><summary>Hint 2: the idea</summary>
+#
+# Work on the joint's angle, not on $\alpha$: find the angle $\theta_i'$ the joint ends at
+# (the angle it would reach, brought back within its limits), then turn the joint by the
+# difference $\theta_i' - \theta_i$, never by $\alpha$ itself.
+#
+# </details>
+#
+# <details><summary>Hint 3: the formula</summary>
+#
+# $$\theta_i' = \operatorname{clip}(\theta_i + \alpha,\ \text{lower}_i,\ \text{upper}_i),
+# \qquad \text{rotation applied} = \theta_i' - \theta_i,$$
+#
+# where `np.clip(x, a, b)` is $x$ brought back into $[a, b]$ (`a` if $x < a$, `b` if $x > b$).
+#
+# </details>
 
 # %%
 def ccd_step_2d_limited(chain, target, joint, lower, upper):
@@ -166,6 +200,8 @@ def ccd_step_2d_limited(chain, target, joint, lower, upper):
     pivot = chain.joint(joint)
     alpha = compute_angle_2d(chain.effector - pivot, np.asarray(target) - pivot)
     theta = chain.thetas[joint]
+    # The simplest rule. A better one, which the check accepts too, ends nearest the target:
+    # theta + cut = ccd.beyond.nearest_within(theta + alpha, lower[joint], upper[joint]).
     cut = float(np.clip(theta + alpha, lower[joint], upper[joint]) - theta)
     chain.rotate_around(joint, cut)
     if joint > 0:
@@ -188,6 +224,17 @@ assert report.passed, report.headline
 limits_figure(ccd_step_2d_limited, free_step=ccd_step_2d)
 
 # %% [markdown]
+# ### What the simplest rule misses
+#
+# The joint turns the short way, by $\alpha$, and stops at the first limit it meets. Turning
+# the other way round can end nearer. One bar, $\theta = 0$, $\alpha = −3.0$ (the target
+# almost behind it), limits $[−0.1, 3.0]$: the simplest rule stops at $−0.1$, 1.99 away
+# from $t$, while turning the other way round to the limit 3.0 ends 0.28 away. A better
+# rule chooses, among the angles the limits allow, the one that ends nearest the target:
+# the direction of $\theta_i + \alpha$ itself when the limits allow it (up to a whole turn),
+# else the limit nearer to it around the circle. The check accepts both rules.
+
+# %% [markdown]
 # And live: the scene calls your `ccd_step_2d_limited` once per frame, with the limits
 # drawn as arcs at the joints. Move the target with the arrow keys (click the scene first)
 # or the sliders; bring it behind the root, then close to it.
@@ -208,7 +255,7 @@ limits_scene
 #
 # ### BEGIN SOLUTION
 # The limits shrink the workspace: a target behind the root or close to it needs bends
-# sharper than ±60° (the figure: the chain curls up to its limits and stops about 1 away
+# sharper than ±60° (the figure: the chain curls up to its limits and stops 0.92 away
 # from $t$, where `ccd_step_2d` reached it). They also break CCD's greed: each joint still
 # turns as far as it may toward $t$, so $\|\overrightarrow{p_e p_t}\|$ never grows, but once the joints near the
 # effector sit at their limits they cannot help any more, and the pose CCD drifts into can
@@ -267,16 +314,19 @@ race
 # ### BEGIN SOLUTION
 # - **CCD** folds the end of the chain: the last joint turns first and the most, so the
 #   bends pile up near the effector — here its last two joints fold the chain almost back
-#   on itself (about 180°) — and the root turns too (27° here): each rotation only asks
+#   on itself (179° and 171°) — and the root turns too (27° here): each rotation only asks
 #   which angle of one joint brings the effector closest, never what shape that leaves.
-# - **FABRIK** moves the points, not the angles: here it leaves the first bar almost where
-#   it was (under 1°) and puts the bend in the middle of the chain (4° to 58°), with no
-#   fold; the pose looks natural. It also needs the fewest iterations here, and it keeps
-#   the bars' lengths exactly.
+# - **FABRIK** moves the points, not the angles: here it turns the first bar by only 0.4°
+#   and puts the bend in the middle of the chain (4° to 58°), with no fold; the pose looks
+#   natural. It also needs the fewest iterations here to come within $\varepsilon = 0.01$
+#   of $t$ (2, against 3 for CCD), and it keeps the bars' lengths exactly.
 # - **Damped least squares** moves all the joints at once, smoothly, by small angles: no
-#   fold, the most even pose (bends of 20° to 43°, the largest in the middle); but it needs more iterations (each step is small, by
-#   the damping $\lambda$ and the clamp of the error) and more work per step (the Jacobian and a
-#   small linear system), so it is the slowest to reach the target.
+#   fold, the most even pose (bends of 20° to 43°, the largest in the middle); but here it
+#   needs the most iterations (8: each step is small, by the damping $\lambda$ and the clamp
+#   of the error) and more work per step (the Jacobian and a small linear system). It is
+#   not the slowest everywhere: near the edge, where CCD slows down, it ends below CCD and
+#   FABRIK after 25 iterations in the rivals figure (0.0018, against 0.057 for CCD and
+#   0.003 for FABRIK).
 # ### END SOLUTION
 
 # %% [markdown]
@@ -299,14 +349,19 @@ print(run.problem or f"your CCD: {np.round(np.degrees(Chain.from_points(run.poin
 two_bar_figure(ccd_step_2d)
 
 # %% [markdown]
-# CCD finds one of the two exact poses (here elbow down, $\theta = (0°, 90°)$), the one closest
-# to where the chain started: it never jumps from one family of poses to the other.
+# From the straight chain, CCD finds one of the two exact poses (here elbow down,
+# $\theta = (0°, 90°)$). Which one depends on where the chain starts, and CCD may change
+# family on the way: with $l = (1, 1)$, starting at $\theta = (0°, 20°)$ (elbow up) with the
+# target $(1, −1)$, 30 sweeps end at $\theta = (0°, −90°)$, the elbow on the other side. A
+# turn of CCD asks only where the effector goes, not which side the elbow is on.
 #
 # ## What we saw
 #
 # - CCD divides the distance by about the same factor at each sweep for a reachable
 #   target, slows down near the edge, and stops at the best it can do out of reach.
 # - A map of many runs, computed at once, shows where it converges and where it stalls.
-# - Joint limits are one `np.clip` per joint, and they make CCD stall on targets it
-#   reached before.
-# - FABRIK and damped least squares reach the same targets with other shapes of the chain.
+# - The order of a sweep matters: root first folds the chain onto a line it never leaves.
+# - The simplest joint limits are one `np.clip` per joint (a better rule turns the other
+#   way round when that ends nearer), and they make CCD stall on targets it reached before.
+# - FABRIK and damped least squares reach the same targets with other shapes of the chain,
+#   and none of the three is the fastest everywhere.

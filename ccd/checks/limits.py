@@ -5,8 +5,11 @@ replayed from the case's own points on a chain of the check's own
 (:func:`~ccd.recording.replayed`). For each turn about q_i the check recomputes, on that
 replayed geometry, the angle α that turns q_i p_e onto q_i p_t and the relative angle θ_i,
 and asks the property of the contract: the turn is ``clip(θ_i + α, lower[i], upper[i]) − θ_i``
-(up to a whole turn), so that θ_i stays within its limits. The joints turn q_joint, …, q_0
-once each, in this order; a joint may be skipped only when its limited turn is 0.
+(up to a whole turn), so that θ_i stays within its limits. That is the simplest rule; the
+better one, which turns the other way round when that ends nearer the target
+(:func:`~ccd.beyond.nearest_within`), is right too: a better answer never fails. The
+joints turn q_joint, …, q_0 once each, in this order; a joint may be skipped only when its
+limited turn is 0.
 
 A wrong turn is matched against the typical mistakes, each a hint with a stable code:
 ``limits_ignored`` (the turn is α), ``limits_on_alpha`` (clip(α, lower, upper)),
@@ -22,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..beyond import nearest_within
 from ..chain import Chain
 from ..messages import say
 from ..recording import RecordingChain, Rotation
@@ -93,8 +97,18 @@ def same_turn(a: float, b: float, tolerance: float = TURN_TOLERANCE) -> bool:
 
 
 def allowed_turns(turn: Turn, lower, upper) -> list[float]:
-    """The right turns: the limited one, and for α = ±π (opposite vectors) both signs."""
-    turns = [turn.limited]
+    """The right turns: the limited one, the better one (the angle within the limits
+    nearest the target, :func:`~ccd.beyond.nearest_within`), and for α = ±π (opposite
+    vectors) both signs.
+
+    Examples
+    --------
+    >>> turn = limited_turn([[0, 0], [1, 0]], [np.cos(-3.0), np.sin(-3.0)], 0, [-0.1], [3.0])
+    >>> [round(t, 6) for t in allowed_turns(turn, [-0.1], [3.0])]
+    [-0.1, 3.0]
+    """
+    i = turn.joint
+    turns = [turn.limited, nearest_within(turn.theta + turn.alpha, lower[i], upper[i]) - turn.theta]
     if abs(abs(turn.alpha) - math.pi) < 1e-9:
         turns.append(float(np.clip(turn.theta - turn.alpha, lower[turn.joint],
                                    upper[turn.joint]) - turn.theta))

@@ -3,6 +3,10 @@
 #
 # *Après la séance de TP : ce que vaut CCD, les butées articulaires et les rivaux de CCD.*
 #
+# **Ce notebook est facultatif.** La séance de TP s'arrête au notebook 04 ; celui-ci va
+# au-delà, pour après la séance, si vous voulez aller plus loin. Rien dans les notebooks 00 à
+# 04 n'en a besoin.
+#
 # La séance de TP s'arrête une fois que votre CCD poursuit la cible en 3D. Les moteurs de jeu
 # et les cours de robotique vont plus loin : ils se demandent **à quelle vitesse** CCD
 # converge, **où** il reste bloqué, comment donner aux articulations des **butées
@@ -68,16 +72,18 @@ convergence_figure(ccd_step_2d)
 #
 # ### BEGIN SOLUTION
 # - **Atteignable** : en échelle logarithmique, la courbe est presque une droite : chaque
-#   balayage divise la distance par à peu près le même facteur (ici environ 10), jusqu'à ce
-#   qu'elle atteigne la taille des erreurs d'arrondi de l'ordinateur (environ $10^{-16}$).
-#   Quelques balayages suffisent pour amener $e$ à moins de $\varepsilon = 0.01$ de $t$.
-# - **Près du bord** : les premiers balayages gagnent beaucoup, puis la courbe s'aplatit :
+#   balayage divise la distance par à peu près le même facteur (ici de 15 à 18, après le
+#   premier balayage), jusqu'à ce qu'elle atteigne la taille des erreurs d'arrondi de
+#   l'ordinateur (environ $10^{-16}$, après 13 balayages). 3 balayages suffisent pour amener
+#   $e$ à moins de $\varepsilon = 0{,}01$ de $t$.
+# - **Près du bord** : les premiers balayages gagnent beaucoup, puis la courbe s'aplatit :
 #   pour atteindre un point près du bord, la chaîne doit être presque droite, et CCD ne la
 #   redresse qu'un peu à chaque balayage (chaque articulation voit un petit angle $\alpha$).
-#   CCD est lent près du bord de l'espace de travail.
-# - **Hors d'atteinte** : la distance cesse de diminuer à $\|\overrightarrow{q_0 t}\| - \sum l_i$ (la ligne
-#   pointillée), la distance qui reste quand la chaîne pointe droit vers $t$. Même là, CCD
-#   n'augmente jamais la distance, et comme le pas n'attend jamais que
+#   Après 25 balayages, il reste 0,057 : CCD est lent près du bord de l'espace de travail.
+# - **Hors d'atteinte** : la distance diminue vers
+#   $\|\overrightarrow{q_0 t}\| - \sum l_i = 0{,}554$ (la ligne pointillée), la distance qui reste
+#   quand la chaîne pointe droit vers $t$, et l'atteint lentement (0,557 après 25 balayages).
+#   Même là, CCD n'augmente jamais la distance, et comme le pas n'attend jamais que
 #   $\|\overrightarrow{p_e p_t}\| < \varepsilon$, rien ne boucle indéfiniment.
 # ### END SOLUTION
 
@@ -93,11 +99,17 @@ convergence_figure(ccd_step_2d)
 sweep_order_figure()
 
 # %% [markdown]
-# Depuis la chaîne droite, l'ordre « racine d'abord » gagne davantage au premier balayage,
-# puis stagne loin de la cible atteignable : tourner $q_0$ en premier fait pivoter toute la
-# chaîne, et les articulations suivantes défont ensuite une partie de cette rotation à chaque
-# balayage. L'ordre de la séance commence par l'articulation qui entraîne la plus petite
-# partie de la chaîne, et converge.
+# Depuis la chaîne droite, l'ordre « racine d'abord » fait tout son travail au premier
+# balayage : $q_0$ pointe la chaîne droite vers $t$, et les articulations suivantes la
+# replient à plat sur cette droite. Là, chaque articulation voit $e$ et $t$ dans la même
+# direction : chaque angle $\alpha$ est nul et plus rien ne bouge. La cible atteignable reste
+# pour de bon à 0,038, celle qui est près du bord à 0,061 (la chaîne droite pointée vers $t$
+# est trop longue d'autant). C'est le blocage de la carte ci-dessous, sur une autre droite.
+# L'ordre de la séance gagne moins au premier balayage, mais continue, et atteint la cible
+# atteignable. Hors d'atteinte, l'ordre « racine d'abord » est meilleur : son premier
+# balayage pointe la chaîne droit vers $t$ (0,554, le mieux possible), là où l'ordre de la
+# séance en est encore à 0,557 après 25 balayages ; près du bord, l'ordre de la séance n'est
+# qu'un peu meilleur après 25 balayages (0,057 contre 0,061). Aucun ordre ne gagne partout.
 
 # %% [markdown]
 # ## Où CCD converge : une carte
@@ -134,7 +146,7 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
-# - **Le trou** : autour de la racine, pour $\|\overrightarrow{q_0 t}\| < 1.2 - 0.6 - 0.3 = 0.3$, la carte reste
+# - **Le trou** : autour de la racine, pour $\|\overrightarrow{q_0 t}\| < 1{,}2 - 0{,}6 - 0{,}3 = 0{,}3$, la carte reste
 #   claire : aucune pose n'y parvient (figure 5) ; CCD amène l'effecteur aussi près qu'il le
 #   peut.
 # - **Le bord lent** : juste à l'intérieur du cercle extérieur, la couleur est plus claire
@@ -154,16 +166,12 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
 # Un vrai coude ne fait pas le tour complet : chaque articulation $q_i$ a des butées, et son
 # angle relatif $\theta_i$ (`chain.thetas[i]`, mesuré depuis la direction de la barre
 # $c_{i-1}$, ou depuis $\vec{Ox}$ pour la racine) doit rester dans
-# $[\text{lower}_i, \text{upper}_i]$. Les moteurs de jeu donnent de telles butées à CCD : à
-# chaque articulation, la rotation $\alpha$ est **écrêtée** pour que $\theta_i$ reste entre
-# ses butées :
-#
-# $$\theta_i' = \operatorname{clip}(\theta_i + \alpha,\ \text{lower}_i,\ \text{upper}_i),
-# \qquad \text{rotation appliquée} = \theta_i' - \theta_i,$$
-#
-# où `np.clip(x, a, b)` est $x$ ramené dans $[a, b]$. Les butées sont des angles en radians,
-# $-\pi < \text{lower}_i \le \text{upper}_i < \pi$, et la chaîne part d'une pose qui les
-# respecte.
+# $[\text{lower}_i ; \text{upper}_i]$. Les moteurs de jeu donnent de telles butées à CCD. La
+# règle la plus simple, celle de cet exercice : à chaque articulation, la rotation $\alpha$
+# est **écrêtée** : l'articulation tourne vers $t$ comme dans `ccd_step_2d`, mais s'arrête à
+# la butée qu'elle rencontre en chemin, et $\theta_i$ reste entre ses butées. Les butées sont
+# des angles en radians, $-\pi < \text{lower}_i \le \text{upper}_i < \pi$, et la chaîne part
+# d'une pose qui les respecte.
 #
 # ### Exercice 5.3 — `ccd_step_2d_limited(chain, target, joint, lower, upper)`
 #
@@ -171,6 +179,32 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
 # $q_0$), à ceci près que chaque rotation est écrêtée comme ci-dessus. `lower` et `upper`
 # sont des tableaux numpy de $n$ angles. Utilisez votre `compute_angle_2d` pour $\alpha$. La
 # fonction ne renvoie rien : elle déplace la chaîne.
+#
+# <details><summary>Indice 1 : une question</summary>
+#
+# Avant la rotation, l'angle de l'articulation est $\theta_i$ (`chain.thetas[joint]`). Si
+# l'articulation tournait de $\alpha$, que deviendrait son angle ? Quand cet angle dépasse
+# $\text{upper}_i$, où l'articulation doit-elle s'arrêter, et de combien a-t-elle alors
+# tourné ?
+#
+# </details>
+#
+# <details><summary>Indice 2 : l'idée</summary>
+#
+# Travaillez sur l'angle de l'articulation, pas sur $\alpha$ : trouvez l'angle $\theta_i'$ où
+# l'articulation s'arrête (l'angle qu'elle atteindrait, ramené entre ses butées), puis
+# faites-la tourner de la différence $\theta_i' - \theta_i$, jamais de $\alpha$ lui-même.
+#
+# </details>
+#
+# <details><summary>Indice 3 : la formule</summary>
+#
+# $$\theta_i' = \operatorname{clip}(\theta_i + \alpha,\ \text{lower}_i,\ \text{upper}_i),
+# \qquad \text{rotation appliquée} = \theta_i' - \theta_i,$$
+#
+# où `np.clip(x, a, b)` est $x$ ramené dans $[a ; b]$ (`a` si $x < a$, `b` si $x > b$).
+#
+# </details>
 
 # %%
 def ccd_step_2d_limited(chain, target, joint, lower, upper):
@@ -179,6 +213,9 @@ def ccd_step_2d_limited(chain, target, joint, lower, upper):
     pivot = chain.joint(joint)
     alpha = compute_angle_2d(chain.effector - pivot, np.asarray(target) - pivot)
     theta = chain.thetas[joint]
+    # La règle la plus simple. Une meilleure, que la vérification accepte aussi, finit au plus
+    # près de la cible : theta + cut = ccd.beyond.nearest_within(theta + alpha, lower[joint],
+    # upper[joint]).
     cut = float(np.clip(theta + alpha, lower[joint], upper[joint]) - theta)
     chain.rotate_around(joint, cut)
     if joint > 0:
@@ -200,6 +237,19 @@ assert report.passed, report.headline
 
 # %%
 limits_figure(ccd_step_2d_limited, free_step=ccd_step_2d)
+
+# %% [markdown]
+# ### Ce que manque la règle la plus simple
+#
+# L'articulation tourne par le chemin le plus court, de $\alpha$, et s'arrête à la première
+# butée qu'elle rencontre. Tourner dans l'autre sens peut finir plus près. Une barre,
+# $\theta = 0$, $\alpha = −3{,}0$ (la cible presque derrière elle), des butées
+# $[−0{,}1 ; 3{,}0]$ : la règle la plus simple s'arrête à $−0{,}1$, à 1,99 de $t$, alors qu'en
+# tournant dans l'autre sens jusqu'à la butée 3,0, elle finit à 0,28. Une meilleure règle
+# choisit, parmi les angles que permettent les butées, celui qui finit le plus près de la
+# cible : la direction de $\theta_i + \alpha$ elle-même quand les butées la permettent (à un
+# tour près), sinon la butée la plus proche d'elle sur le cercle. La vérification accepte les
+# deux règles.
 
 # %% [markdown]
 # Et en direct : la scène appelle votre `ccd_step_2d_limited` une fois par image, et dessine
@@ -224,7 +274,7 @@ limits_scene
 # ### BEGIN SOLUTION
 # Les butées réduisent l'espace de travail : une cible derrière la racine ou proche d'elle
 # demande des pliages plus marqués que ±60° (sur la figure, la chaîne s'enroule jusqu'à ses
-# butées et s'arrête à environ 1 de $t$, là où `ccd_step_2d` l'atteignait). Elles mettent
+# butées et s'arrête à 0,92 de $t$, là où `ccd_step_2d` l'atteignait). Elles mettent
 # aussi en défaut le caractère glouton de CCD : chaque articulation tourne toujours autant
 # qu'elle le peut vers $t$, donc $\|\overrightarrow{p_e p_t}\|$ n'augmente jamais ; mais une fois que les
 # articulations proches de l'effecteur sont en butée, elles ne peuvent plus aider, et la
@@ -287,19 +337,22 @@ race
 # ### BEGIN SOLUTION
 # - **CCD** replie le bout de la chaîne : la dernière articulation tourne la première et le
 #   plus, donc les pliages s'accumulent près de l'effecteur — ici ses deux dernières
-#   articulations replient la chaîne presque sur elle-même (environ 180°) — et la racine
-#   tourne aussi (27° ici) : chaque rotation cherche seulement l'angle d'une articulation
+#   articulations replient la chaîne presque sur elle-même (179° et 171°) — et la racine
+#   tourne aussi (27° ici) : chaque rotation cherche seulement l'angle d'une articulation
 #   qui rapproche le plus l'effecteur, jamais la forme qu'elle laisse.
-# - **FABRIK** déplace les points, pas les angles : ici il laisse la première barre presque
-#   où elle était (moins de 1°) et met la courbure au milieu de la chaîne (de 4° à 58°),
-#   sans repli ; la pose a l'air naturelle. C'est aussi, ici, celui qui atteint la cible en le moins d'itérations,
-#   et il conserve exactement la longueur des barres.
+# - **FABRIK** déplace les points, pas les angles : ici il ne fait tourner la première barre
+#   que de 0,4° et met la courbure au milieu de la chaîne (de 4° à 58°), sans repli ; la pose
+#   a l'air naturelle. C'est aussi, ici, celui qui arrive le plus vite à moins de
+#   $\varepsilon = 0{,}01$ de $t$ (en 2 itérations, contre 3 pour CCD), et il conserve
+#   exactement la longueur des barres.
 # - **Les moindres carrés amortis** bougent toutes les articulations à la fois, en douceur, de
-#   petits angles : pas de repli, la pose la plus régulière (des pliages de 20° à 43°, les
-#   plus grands au milieu) ; mais il leur faut plus d'itérations (chaque pas est petit, à
-#   cause de l'amortissement $\lambda$ et de la limite imposée à l'erreur) et plus de calcul
-#   par pas (la jacobienne et un petit système linéaire) : ce sont donc les plus lents à
-#   atteindre la cible.
+#   petits angles : pas de repli, la pose la plus régulière (des pliages de 20° à 43°, les
+#   plus grands au milieu) ; mais ici il leur faut le plus d'itérations (8 : chaque pas est
+#   petit, à cause de l'amortissement $\lambda$ et de la limite imposée à l'erreur) et plus de
+#   calcul par pas (la jacobienne et un petit système linéaire). Ils ne sont pas les plus
+#   lents partout : près du bord, là où CCD ralentit, ils finissent sous CCD et sous FABRIK
+#   après 25 itérations dans la figure des rivaux (0,0018, contre 0,057 pour CCD et 0,003
+#   pour FABRIK).
 # ### END SOLUTION
 
 # %% [markdown]
@@ -322,9 +375,12 @@ print(run.problem or f"votre CCD : {np.round(np.degrees(Chain.from_points(run.po
 two_bar_figure(ccd_step_2d)
 
 # %% [markdown]
-# CCD trouve l'une des deux poses exactes (ici coude en bas, $\theta = (0°, 90°)$), celle qui
-# est la plus proche de la pose de départ de la chaîne : il ne saute jamais d'une famille de
-# poses à l'autre.
+# Depuis la chaîne droite, CCD trouve l'une des deux poses exactes (ici coude en bas,
+# $\theta = (0° ; 90°)$). Laquelle dépend de la pose de départ, et CCD peut changer de
+# famille en chemin : avec $l = (1 ; 1)$, en partant de $\theta = (0° ; 20°)$ (coude en haut)
+# avec la cible $(1 ; −1)$, 30 balayages finissent à $\theta = (0° ; −90°)$, le coude de
+# l'autre côté. Une rotation de CCD ne regarde que l'endroit où va l'effecteur, pas le côté
+# du coude.
 #
 # ## Ce que nous avons vu
 #
@@ -333,7 +389,10 @@ two_bar_figure(ccd_step_2d)
 #   qu'il peut faire.
 # - Une carte de nombreuses exécutions, calculées d'un coup, montre où il converge et où il
 #   stagne.
-# - Les butées articulaires tiennent en un `np.clip` par articulation, et elles font stagner
-#   CCD sur des cibles qu'il atteignait auparavant.
+# - L'ordre d'un balayage compte : « racine d'abord » replie la chaîne sur une droite
+#   qu'elle ne quitte plus.
+# - Les butées articulaires les plus simples tiennent en un `np.clip` par articulation (une
+#   meilleure règle tourne dans l'autre sens quand cela finit plus près), et elles font
+#   stagner CCD sur des cibles qu'il atteignait auparavant.
 # - FABRIK et les moindres carrés amortis atteignent les mêmes cibles avec d'autres formes de
-#   chaîne.
+#   chaîne, et aucun des trois n'est le plus rapide partout.
