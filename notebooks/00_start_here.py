@@ -13,20 +13,25 @@
 #
 # ## The notebooks
 #
-# | notebook | what you learn | what you write |
-# |---|---|---|
-# | **01 · The clock hand** | forward and inverse kinematics of one bar | `clock_forward`, `clock_inverse` |
-# | **02 · Kinematic chains in 2D** | bars, joints, angles; reachable points | `forward_kinematics_2d` |
-# | **03 · CCD in 2D** | the CCD algorithm, a live scene | `compute_angle_2d`, `ccd_step_2d` |
-# | **04 · CCD in 3D** | one rotation about an axis $\vec u = \vec a \wedge \vec b$ | `compute_rotation_3d`, `ccd_step_3d` |
-# | **05 · Beyond the session** | how fast and where CCD converges, joint limits, two other solvers | `ccd_step_2d_limited` |
+# | notebook | what you learn | what you write | time |
+# |---|---|---|---|
+# | **00 · Start here** | how the notebooks work | nothing | about 10 min |
+# | **01 · The clock hand** | forward and inverse kinematics of one bar | `clock_forward`, `clock_inverse` | about 40 min |
+# | **02 · Kinematic chains in 2D** | bars, joints, angles; reachable points | `forward_kinematics_2d` | about 35 min |
+# | **03 · CCD in 2D** | the CCD algorithm, a live scene | `compute_angle_2d`, `ccd_step_2d` | about 75 min |
+# | **04 · CCD in 3D** | one rotation about an axis $\vec u = \vec a \wedge \vec b$ | `compute_rotation_3d`, `ccd_step_3d` | about 60 min |
+# | **05 · Beyond the session** (optional) | how fast and where CCD converges, joint limits, two other solvers | `ccd_step_2d_limited` | about 90 min |
+#
+# Notebooks 00 to 04 are the practical session: about 220 min in all (3 hours 40 minutes),
+# within the session's 3 to 4 hours. The times are estimates for a first reading; yours may
+# differ. Notebook 05 goes beyond the session: it is optional, for after it.
 #
 # The exercises are numbered by notebook: Exercise 3.2 is the second exercise of notebook
 # 03. Some ask for a function, some for a written answer (in the cell *Your answer*), some
 # for trying a live scene. Where an exercise is one of the numbered questions of the
 # practical session, its title says which one, for example *(session, question 2)*.
 #
-# Do them in order: each one uses what you wrote in the one before.
+# Do notebooks 01 to 04 in order: each one uses what you wrote in the one before.
 
 # %% [markdown]
 # ## How each notebook works: read, fill, check, play

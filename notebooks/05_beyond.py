@@ -351,14 +351,15 @@ two_bar_figure(ccd_step_2d)
 # %% [markdown]
 # From the straight chain, CCD finds one of the two exact poses (here elbow down,
 # $\theta = (0°, 90°)$). Which one depends on where the chain starts, and CCD may change
-# family on the way: with $l = (1, 1)$, starting at $\theta = (0°, 20°)$ (elbow up) with the
-# target $(1, −1)$, 30 sweeps end at $\theta = (0°, −90°)$, the elbow on the other side. A
-# turn of CCD asks only where the effector goes, not which side the elbow is on.
+# family on the way: with $l = (1, 1)$, starting at $\theta = (0°, 20°)$ (bent as elbow down
+# is, $\theta_1 > 0$) with the target $(1, −1)$, 30 sweeps end at $\theta = (0°, −90°)$, which
+# is elbow up: the elbow has changed side. A turn of CCD asks only where the effector goes,
+# not which side the elbow is on.
 #
 # ## What we saw
 #
 # - CCD divides the distance by about the same factor at each sweep for a reachable
-#   target, slows down near the edge, and stops at the best it can do out of reach.
+#   target, slows down near the edge, and creeps toward the best it can do out of reach.
 # - A map of many runs, computed at once, shows where it converges and where it stalls.
 # - The order of a sweep matters: root first folds the chain onto a line it never leaves.
 # - The simplest joint limits are one `np.clip` per joint (a better rule turns the other

@@ -10,11 +10,13 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 from quoted_numbers import markdown_cells, notebook_quotes, quotes
 from test_figures_beyond import ccd_step_2d, ccd_step_2d_limited
 
 from ccd.figures_beyond import notebook_facts
+from ccd.solvers import two_bar_solutions
 
 ROOT = Path(__file__).resolve().parents[1]
 BEYOND = {"en": ROOT / "notebooks" / "05_beyond.py",
@@ -78,8 +80,9 @@ def test_the_numbers_behind_the_claims_of_notebook_05(facts):
     assert near > 0.05 and gap < far < gap + 0.01
     root_one, root_last = facts.sweep_order[:3], facts.sweep_order[3:6]
     assert root_one == root_last  # root first: a fold it never leaves
-    jump = facts.two_bars[-2:]
-    assert jump == pytest.approx((0.0, -90.0), abs=1e-6)  # the elbow changed side
+    jump, start = facts.two_bars[-2:], facts.two_bars[-6:-4]
+    up = np.degrees(two_bar_solutions([1.0, 1.0], [1.0, -1.0]).elbow_up)
+    assert start[1] > 0 and jump == pytest.approx(tuple(up), abs=1e-6)  # it changed side
     ccd_near, dls_near = facts.rivals[7], facts.rivals[9]
     assert dls_near < ccd_near  # damped least squares is not the slowest everywhere
 

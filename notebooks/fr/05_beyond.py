@@ -1,14 +1,14 @@
 # %% [markdown]
 # # 5 · Au-delà de la séance
 #
-# *Après la séance de TP : ce que vaut CCD, les butées articulaires et les rivaux de CCD.*
+# *Après la séance de TP : ce que vaut CCD, les butées articulaires et les rivaux de CCD.*
 #
 # **Ce notebook est facultatif.** La séance de TP s'arrête au notebook 04 ; celui-ci va
 # au-delà, pour après la séance, si vous voulez aller plus loin. Rien dans les notebooks 00 à
 # 04 n'en a besoin.
 #
 # La séance de TP s'arrête une fois que votre CCD poursuit la cible en 3D. Les moteurs de jeu
-# et les cours de robotique vont plus loin : ils se demandent **à quelle vitesse** CCD
+# et les cours de robotique vont plus loin : ils se demandent **à quelle vitesse** CCD
 # converge, **où** il reste bloqué, comment donner aux articulations des **butées
 # articulaires** *(joint limits)*, comme en ont les vrais coudes, et comment CCD se compare à
 # d'autres solveurs. Dans ce notebook, c'est votre propre `ccd_step_2d` qui répond à ces
@@ -51,10 +51,10 @@ compute_angle_2d, ccd_step_2d = mine["compute_angle_2d"], mine["ccd_step_2d"]
 # %% [markdown]
 # ## À quelle vitesse CCD converge
 #
-# Un appel de votre pas est un **balayage** : $q_{n-1}, \dots, q_1, q_0$ tournent chacune une
+# Un appel de votre pas est un **balayage** : $q_{n-1}, \dots, q_1, q_0$ tournent chacune une
 # fois. La figure exécute 25 balayages de votre `ccd_step_2d` à partir de la chaîne droite du
 # notebook 03, pour trois cibles, et trace la distance $\|\overrightarrow{p_e p_t}\|$ après chaque balayage. L'échelle
-# des distances est **logarithmique** : descendre d'une ligne de la grille divise la distance
+# des distances est **logarithmique** : descendre d'une ligne de la grille divise la distance
 # par 100.
 
 # %%
@@ -63,15 +63,15 @@ convergence_figure(ccd_step_2d)
 # %% [markdown]
 # ### Exercice 5.1 — à quelle vitesse CCD converge (réponse écrite)
 #
-# Que montrent les trois courbes ? Comment la distance diminue-t-elle pour la cible
+# Que montrent les trois courbes ? Comment la distance diminue-t-elle pour la cible
 # atteignable, pour celle qui est près du bord de l'espace de travail, et pour celle qui est
-# hors d'atteinte ?
+# hors d'atteinte ?
 
 # %% [markdown]
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
-# - **Atteignable** : en échelle logarithmique, la courbe est presque une droite : chaque
+# - **Atteignable** : en échelle logarithmique, la courbe est presque une droite : chaque
 #   balayage divise la distance par à peu près le même facteur (ici de 15 à 18, après le
 #   premier balayage), jusqu'à ce qu'elle atteigne la taille des erreurs d'arrondi de
 #   l'ordinateur (environ $10^{-16}$, après 13 balayages). 3 balayages suffisent pour amener
@@ -90,10 +90,10 @@ convergence_figure(ccd_step_2d)
 # %% [markdown]
 # ### L'ordre d'un balayage
 #
-# La séance fait tourner les articulations de l'effecteur vers la racine : $q_{n-1}$ d'abord,
-# $q_0$ en dernier. Et si un balayage allait dans l'autre sens, en commençant par la racine ?
-# La figure compare les deux ordres sur les trois mêmes cibles (trait plein : l'ordre de la
-# séance ; tirets : la racine d'abord), calculés avec le CCD du paquet `ccd`.
+# La séance fait tourner les articulations de l'effecteur vers la racine : $q_{n-1}$ d'abord,
+# $q_0$ en dernier. Et si un balayage allait dans l'autre sens, en commençant par la racine ?
+# La figure compare les deux ordres sur les trois mêmes cibles (trait plein : l'ordre de la
+# séance ; tirets : la racine d'abord), calculés avec le CCD du paquet `ccd`.
 
 # %%
 sweep_order_figure()
@@ -112,15 +112,15 @@ sweep_order_figure()
 # qu'un peu meilleur après 25 balayages (0,057 contre 0,061). Aucun ordre ne gagne partout.
 
 # %% [markdown]
-# ## Où CCD converge : une carte
+# ## Où CCD converge : une carte
 #
-# Quelles cibles CCD atteint-il, et à quelle vitesse ? Pour le voir, on exécute CCD pour
+# Quelles cibles CCD atteint-il, et à quelle vitesse ? Pour le voir, on exécute CCD pour
 # **chaque** point d'une grille du plan (161 × 161 cibles) et on colore chaque point selon la
-# distance $\|\overrightarrow{p_e p_t}\|$ qui reste après $k$ balayages, depuis la chaîne droite : sombre veut dire
-# atteint. Cela fait 25 921 exécutions de CCD : le **solveur par lots** du paquet les fait
+# distance $\|\overrightarrow{p_e p_t}\|$ qui reste après $k$ balayages, depuis la chaîne droite : sombre veut dire
+# atteint. Cela fait 25 921 exécutions de CCD : le **solveur par lots** du paquet les fait
 # toutes à la fois, avec numpy, vectorisé sur les cibles. Les cercles en tirets délimitent
 # l'espace de travail de la figure 5. Cette chaîne a une longue première barre (1,2, puis 0,6
-# et 0,3) : son espace de travail a donc un trou autour de la racine.
+# et 0,3) : son espace de travail a donc un trou autour de la racine.
 
 # %%
 distance_map_figure()
@@ -140,30 +140,30 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
 # ### Exercice 5.2 — où CCD converge (réponse écrite)
 #
 # Sur la carte, trouvez le trou, le bord lent, et les endroits où CCD stagne. Pourquoi CCD
-# stagne-t-il sur l'axe $\vec{Ox}$, derrière la racine ?
+# stagne-t-il sur l'axe $\vec{Ox}$, derrière la racine ?
 
 # %% [markdown]
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
-# - **Le trou** : autour de la racine, pour $\|\overrightarrow{q_0 t}\| < 1{,}2 - 0{,}6 - 0{,}3 = 0{,}3$, la carte reste
-#   claire : aucune pose n'y parvient (figure 5) ; CCD amène l'effecteur aussi près qu'il le
+# - **Le trou** : autour de la racine, pour $\|\overrightarrow{q_0 t}\| < 1{,}2 - 0{,}6 - 0{,}3 = 0{,}3$, la carte reste
+#   claire : aucune pose n'y parvient (figure 5) ; CCD amène l'effecteur aussi près qu'il le
 #   peut.
-# - **Le bord lent** : juste à l'intérieur du cercle extérieur, la couleur est plus claire
-#   après 3 balayages, et toujours pas sombre partout après 30 : près du bord, la chaîne doit
-#   être presque droite, ce que CCD obtient lentement (la courbe « près du bord » plus haut).
-# - **Les blocages** : l'axe $\vec{Ox}$ derrière la racine reste clair. La chaîne part droite, le
+# - **Le bord lent** : juste à l'intérieur du cercle extérieur, la couleur est plus claire
+#   après 3 balayages, et toujours pas sombre partout après 30 : près du bord, la chaîne doit
+#   être presque droite, ce que CCD obtient lentement (la courbe « près du bord » plus haut).
+# - **Les blocages** : l'axe $\vec{Ox}$ derrière la racine reste clair. La chaîne part droite, le
 #   long de $\vec{Ox}$ : pour une cible sur cette droite, tous les $\overrightarrow{q_i p_e}$ et
 #   $\overrightarrow{q_i p_t}$ sont sur la même droite, donc chaque angle $\alpha$ vaut 0 ou $\pi$ ; la chaîne se replie sur la droite et y reste, une pose que CCD
 #   ne quitte jamais (un point fixe). Une cible tout juste à côté de la droite, ou une chaîne
-#   qui part pliée, la libère : les minces croissants de convergence lente à côté de la droite
+#   qui part pliée, la libère : les minces croissants de convergence lente à côté de la droite
 #   sont les chaînes repliées qui mettent de nombreux balayages à se déplier.
 # ### END SOLUTION
 
 # %% [markdown]
 # ## Les butées articulaires
 #
-# Un vrai coude ne fait pas le tour complet : chaque articulation $q_i$ a des butées, et son
+# Un vrai coude ne fait pas le tour complet : chaque articulation $q_i$ a des butées, et son
 # angle relatif $\theta_i$ (`chain.thetas[i]`, mesuré depuis la direction de la barre
 # $c_{i-1}$, ou depuis $\vec{Ox}$ pour la racine) doit rester dans
 # $[\text{lower}_i ; \text{upper}_i]$. Les moteurs de jeu donnent de telles butées à CCD. La
@@ -178,7 +178,7 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
 # Écrivez le balayage de votre `ccd_step_2d` (récursif ou avec une boucle, de `joint` jusqu'à
 # $q_0$), à ceci près que chaque rotation est écrêtée comme ci-dessus. `lower` et `upper`
 # sont des tableaux numpy de $n$ angles. Utilisez votre `compute_angle_2d` pour $\alpha$. La
-# fonction ne renvoie rien : elle déplace la chaîne.
+# fonction ne renvoie rien : elle déplace la chaîne.
 #
 # <details><summary>Indice 1 : une question</summary>
 #
@@ -232,7 +232,7 @@ assert report.passed, report.headline
 # %% [markdown]
 # Votre pas avec butées, sur la chaîne du notebook 03, chaque articulation limitée à ±60°
 # ($\pm\pi/3$), pour une cible sous la racine et derrière elle — une cible que la chaîne atteint
-# sans butées. Les secteurs orange sont les butées de chaque articulation ; la courbe en
+# sans butées. Les secteurs orange sont les butées de chaque articulation ; la courbe en
 # tirets est votre `ccd_step_2d`.
 
 # %%
@@ -252,9 +252,9 @@ limits_figure(ccd_step_2d_limited, free_step=ccd_step_2d)
 # deux règles.
 
 # %% [markdown]
-# Et en direct : la scène appelle votre `ccd_step_2d_limited` une fois par image, et dessine
+# Et en direct : la scène appelle votre `ccd_step_2d_limited` une fois par image, et dessine
 # les butées en arcs aux articulations. Déplacez la cible avec les flèches du clavier
-# (cliquez d'abord sur la scène) ou avec les curseurs ; amenez-la derrière la racine, puis
+# (cliquez d'abord sur la scène) ou avec les curseurs ; amenez-la derrière la racine, puis
 # tout près d'elle.
 
 # %%
@@ -265,37 +265,37 @@ limits_scene
 # %% [markdown]
 # ### Exercice 5.4 — ce que les butées font perdre (réponse écrite)
 #
-# Que fait perdre l'ajout de butées ? Trouvez une cible que la chaîne pourrait atteindre
+# Que fait perdre l'ajout de butées ? Trouvez une cible que la chaîne pourrait atteindre
 # sans butées et qu'elle n'atteint plus, et expliquez pourquoi CCD y stagne.
 
 # %% [markdown]
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
-# Les butées réduisent l'espace de travail : une cible derrière la racine ou proche d'elle
+# Les butées réduisent l'espace de travail : une cible derrière la racine ou proche d'elle
 # demande des pliages plus marqués que ±60° (sur la figure, la chaîne s'enroule jusqu'à ses
 # butées et s'arrête à 0,92 de $t$, là où `ccd_step_2d` l'atteignait). Elles mettent
-# aussi en défaut le caractère glouton de CCD : chaque articulation tourne toujours autant
-# qu'elle le peut vers $t$, donc $\|\overrightarrow{p_e p_t}\|$ n'augmente jamais ; mais une fois que les
+# aussi en défaut le caractère glouton de CCD : chaque articulation tourne toujours autant
+# qu'elle le peut vers $t$, donc $\|\overrightarrow{p_e p_t}\|$ n'augmente jamais ; mais une fois que les
 # articulations proches de l'effecteur sont en butée, elles ne peuvent plus aider, et la
 # pose vers laquelle CCD dérive peut être une impasse — une pose aux articulations pliées
 # dans l'autre sens atteindrait $t$, mais CCD ne passe jamais par une pose moins bonne pour
-# la trouver. La courbe s'aplatit : CCD **stagne** à une distance qu'aucun nombre de
+# la trouver. La courbe s'aplatit : CCD **stagne** à une distance qu'aucun nombre de
 # balayages ne réduit.
 # ### END SOLUTION
 
 # %% [markdown]
-# ## Les rivaux : FABRIK et les moindres carrés amortis
+# ## Les rivaux : FABRIK et les moindres carrés amortis
 #
-# CCD n'est pas le seul solveur. Deux autres sont courants :
+# CCD n'est pas le seul solveur. Deux autres sont courants :
 #
 # - **FABRIK** (*Forward And Backward Reaching Inverse Kinematics*, Aristidou et Lasenby,
-#   2011) travaille sur les points, pas sur les angles : une itération pose $e$ sur $t$ et
+#   2011) travaille sur les points, pas sur les angles : une itération pose $e$ sur $t$ et
 #   revient vers la racine en plaçant chaque articulation sur la droite qui la relie à la
 #   suivante, à la longueur de sa barre, puis remet $q_0$ sur la racine et refait le chemin
 #   vers l'effecteur.
 # - **Les moindres carrés amortis** *(damped least squares, DLS)*, une méthode fondée sur la
-#   *jacobienne*, font tourner toutes les articulations à la fois, chacune d'un petit angle :
+#   *jacobienne*, font tourner toutes les articulations à la fois, chacune d'un petit angle :
 #   les petites variations $\Delta\theta$ qui rapprochent le mieux $e$ de $t$, calculées avec
 #   la matrice $J$ qui décrit comment $e$ bouge quand chaque $\theta_i$ change, et un
 #   amortissement $\lambda$ qui garde les pas modérés.
@@ -307,7 +307,7 @@ limits_scene
 rivals_figure(ccd_step_2d)
 
 # %% [markdown]
-# La même cible, depuis la même chaîne droite de six barres : la pose que laisse chaque
+# La même cible, depuis la même chaîne droite de six barres : la pose que laisse chaque
 # solveur.
 
 # %%
@@ -316,9 +316,9 @@ shapes_figure(ccd_step_2d)
 # %% [markdown]
 # ### La course, en direct
 #
-# Trois chaînes, trois couleurs : **votre** CCD (bleu), FABRIK (orange) et les moindres carrés
+# Trois chaînes, trois couleurs : **votre** CCD (bleu), FABRIK (orange) et les moindres carrés
 # amortis (violet) poursuivent **la même** cible, une itération chacun par image. Les mêmes
-# touches et les mêmes curseurs que dans le notebook 03 déplacent la cible ; le panneau
+# touches et les mêmes curseurs que dans le notebook 03 déplacent la cible ; le panneau
 # indique, pour chaque solveur, la distance $\|\overrightarrow{p_e p_t}\|$ et le nombre d'images qu'il lui a fallu
 # pour atteindre la cible depuis que celle-ci a bougé pour la dernière fois.
 
@@ -329,13 +329,13 @@ race
 # %% [markdown]
 # ### Exercice 5.5 — les formes de la chaîne (réponse écrite)
 #
-# Que fait chaque solveur à la forme de la chaîne ?
+# Que fait chaque solveur à la forme de la chaîne ?
 
 # %% [markdown]
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
-# - **CCD** replie le bout de la chaîne : la dernière articulation tourne la première et le
+# - **CCD** replie le bout de la chaîne : la dernière articulation tourne la première et le
 #   plus, donc les pliages s'accumulent près de l'effecteur — ici ses deux dernières
 #   articulations replient la chaîne presque sur elle-même (179° et 171°) — et la racine
 #   tourne aussi (27° ici) : chaque rotation cherche seulement l'angle d'une articulation
@@ -356,14 +356,14 @@ race
 # ### END SOLUTION
 
 # %% [markdown]
-# ## La solution exacte : la chaîne à deux barres
+# ## La solution exacte : la chaîne à deux barres
 #
-# Pour une chaîne de **deux** barres, inutile d'itérer : le théorème d'Al-Kashi (la loi des
+# Pour une chaîne de **deux** barres, inutile d'itérer : le théorème d'Al-Kashi (la loi des
 # cosinus) donne la réponse. Une cible à la distance $d$ de la racine est atteinte quand
 # $d^2 = l_0^2 + l_1^2 + 2\,l_0 l_1 \cos\theta_1$, donc
 # $\theta_1 = \pm\operatorname{acos}\left(\frac{d^2 - l_0^2 - l_1^2}{2\,l_0 l_1}\right)$ : les deux
 # signes donnent les deux poses de la **figure 6**, coude en haut et coude en bas, qui
-# atteignent le même point. Laquelle votre CCD trouve-t-il, depuis la chaîne droite ?
+# atteignent le même point. Laquelle votre CCD trouve-t-il, depuis la chaîne droite ?
 
 # %%
 poses = two_bar_solutions([1.0, 1.0], [1.0, 1.0])
@@ -377,16 +377,16 @@ two_bar_figure(ccd_step_2d)
 # %% [markdown]
 # Depuis la chaîne droite, CCD trouve l'une des deux poses exactes (ici coude en bas,
 # $\theta = (0° ; 90°)$). Laquelle dépend de la pose de départ, et CCD peut changer de
-# famille en chemin : avec $l = (1 ; 1)$, en partant de $\theta = (0° ; 20°)$ (coude en haut)
-# avec la cible $(1 ; −1)$, 30 balayages finissent à $\theta = (0° ; −90°)$, le coude de
-# l'autre côté. Une rotation de CCD ne regarde que l'endroit où va l'effecteur, pas le côté
-# du coude.
+# famille en chemin : avec $l = (1 ; 1)$, en partant de $\theta = (0° ; 20°)$ (plié comme
+# coude en bas, $\theta_1 > 0$) avec la cible $(1 ; −1)$, 30 balayages finissent à
+# $\theta = (0° ; −90°)$, c'est-à-dire coude en haut : le coude a changé de côté. Une rotation
+# de CCD ne regarde que l'endroit où va l'effecteur, pas le côté du coude.
 #
 # ## Ce que nous avons vu
 #
 # - Pour une cible atteignable, CCD divise la distance par à peu près le même facteur à
-#   chaque balayage ; il ralentit près du bord, et hors d'atteinte il s'arrête au mieux de ce
-#   qu'il peut faire.
+#   chaque balayage ; il ralentit près du bord, et hors d'atteinte il s'approche lentement du
+#   mieux qu'il puisse faire.
 # - Une carte de nombreuses exécutions, calculées d'un coup, montre où il converge et où il
 #   stagne.
 # - L'ordre d'un balayage compte : « racine d'abord » replie la chaîne sur une droite
