@@ -27,7 +27,7 @@ import nbformat
 from ccd.course.notebooks import read_source
 
 NAMING = re.compile(
-    r"(?:\b(?:notebooks?|Exercises?|Exercices?|[Ff]igures?|questions?|Hint|Indice|"
+    r"(?:\b(?:[Nn]otebooks?|Exercises?|Exercices?|[Ff]igures?|questions?|Hint|Indice|"
     r"bars?\s+c|barre\s+c)\s+\d+(?:\.\d+)?(?:\s*(?:and|et|to|à|,|–|-)\s*\d+(?:\.\d+)?)*)"
     r"|^#+\s*\d+\s*·|\b\d+\s*·\s*\w",  # the title "5 · Beyond" and the table's "01 · The clock"
     re.MULTILINE,

@@ -153,8 +153,8 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
 #   après 3 balayages, et toujours pas sombre partout après 30 : près du bord, la chaîne doit
 #   être presque droite, ce que CCD obtient lentement (la courbe « près du bord » plus haut).
 # - **Les blocages** : l'axe $\vec{Ox}$ derrière la racine reste clair. La chaîne part droite, le
-#   long de $\vec{Ox}$ : pour une cible sur cette droite, tous les $\overrightarrow{q_i p_e}$ et
-#   $\overrightarrow{q_i p_t}$ sont sur la même droite, donc chaque angle $\alpha$ vaut 0 ou $\pi$ ; la chaîne se replie sur la droite et y reste, une pose que CCD
+#   long de $\vec{Ox}$ : pour une cible sur cette droite, tous les $\overrightarrow{q_i p_e}$ et
+#   $\overrightarrow{q_i p_t}$ sont sur la même droite, donc chaque angle $\alpha$ vaut 0 ou $\pi$ ; la chaîne se replie sur la droite et y reste, une pose que CCD
 #   ne quitte jamais (un point fixe). Une cible tout juste à côté de la droite, ou une chaîne
 #   qui part pliée, la libère : les minces croissants de convergence lente à côté de la droite
 #   sont les chaînes repliées qui mettent de nombreux balayages à se déplier.
@@ -166,7 +166,7 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
 # Un vrai coude ne fait pas le tour complet : chaque articulation $q_i$ a des butées, et son
 # angle relatif $\theta_i$ (`chain.thetas[i]`, mesuré depuis la direction de la barre
 # $c_{i-1}$, ou depuis $\vec{Ox}$ pour la racine) doit rester dans
-# $[\text{lower}_i ; \text{upper}_i]$. Les moteurs de jeu donnent de telles butées à CCD. La
+# $[\text{lower}_i\,; \text{upper}_i]$. Les moteurs de jeu donnent de telles butées à CCD. La
 # règle la plus simple, celle de cet exercice : à chaque articulation, la rotation $\alpha$
 # est **écrêtée** : l'articulation tourne vers $t$ comme dans `ccd_step_2d`, mais s'arrête à
 # la butée qu'elle rencontre en chemin, et $\theta_i$ reste entre ses butées. Les butées sont
@@ -202,7 +202,7 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
 # $$\theta_i' = \operatorname{clip}(\theta_i + \alpha,\ \text{lower}_i,\ \text{upper}_i),
 # \qquad \text{rotation appliquée} = \theta_i' - \theta_i,$$
 #
-# où `np.clip(x, a, b)` est $x$ ramené dans $[a ; b]$ (`a` si $x < a$, `b` si $x > b$).
+# où `np.clip(x, a, b)` est $x$ ramené dans $[a\,; b]$ (`a` si $x < a$, `b` si $x > b$).
 #
 # </details>
 
@@ -244,7 +244,7 @@ limits_figure(ccd_step_2d_limited, free_step=ccd_step_2d)
 # L'articulation tourne par le chemin le plus court, de $\alpha$, et s'arrête à la première
 # butée qu'elle rencontre. Tourner dans l'autre sens peut finir plus près. Une barre,
 # $\theta = 0$, $\alpha = −3{,}0$ (la cible presque derrière elle), des butées
-# $[−0{,}1 ; 3{,}0]$ : la règle la plus simple s'arrête à $−0{,}1$, à 1,99 de $t$, alors qu'en
+# $[−0{,}1\,; 3{,}0]$ : la règle la plus simple s'arrête à $−0{,}1$, à 1,99 de $t$, alors qu'en
 # tournant dans l'autre sens jusqu'à la butée 3,0, elle finit à 0,28. Une meilleure règle
 # choisit, parmi les angles que permettent les butées, celui qui finit le plus près de la
 # cible : la direction de $\theta_i + \alpha$ elle-même quand les butées la permettent (à un
@@ -361,7 +361,7 @@ race
 # Pour une chaîne de **deux** barres, inutile d'itérer : le théorème d'Al-Kashi (la loi des
 # cosinus) donne la réponse. Une cible à la distance $d$ de la racine est atteinte quand
 # $d^2 = l_0^2 + l_1^2 + 2\,l_0 l_1 \cos\theta_1$, donc
-# $\theta_1 = \pm\operatorname{acos}\left(\frac{d^2 - l_0^2 - l_1^2}{2\,l_0 l_1}\right)$ : les deux
+# $\theta_1 = \pm\operatorname{acos}\left(\frac{d^2 - l_0^2 - l_1^2}{2\,l_0 l_1}\right)$ : les deux
 # signes donnent les deux poses de la **figure 6**, coude en haut et coude en bas, qui
 # atteignent le même point. Laquelle votre CCD trouve-t-il, depuis la chaîne droite ?
 
@@ -376,10 +376,10 @@ two_bar_figure(ccd_step_2d)
 
 # %% [markdown]
 # Depuis la chaîne droite, CCD trouve l'une des deux poses exactes (ici coude en bas,
-# $\theta = (0° ; 90°)$). Laquelle dépend de la pose de départ, et CCD peut changer de
-# famille en chemin : avec $l = (1 ; 1)$, en partant de $\theta = (0° ; 20°)$ (plié comme
-# coude en bas, $\theta_1 > 0$) avec la cible $(1 ; −1)$, 30 balayages finissent à
-# $\theta = (0° ; −90°)$, c'est-à-dire coude en haut : le coude a changé de côté. Une rotation
+# $\theta = (0°\,; 90°)$). Laquelle dépend de la pose de départ, et CCD peut changer de
+# famille en chemin : avec $l = (1\,; 1)$, en partant de $\theta = (0°\,; 20°)$ (plié comme
+# coude en bas, $\theta_1 > 0$) avec la cible $(1\,; −1)$, 30 balayages finissent à
+# $\theta = (0°\,; −90°)$, c'est-à-dire coude en haut : le coude a changé de côté. Une rotation
 # de CCD ne regarde que l'endroit où va l'effecteur, pas le côté du coude.
 #
 # ## Ce que nous avons vu
