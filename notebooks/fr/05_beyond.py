@@ -133,7 +133,7 @@ distance_map_figure()
 # %%
 sample = np.random.default_rng(2005).uniform(-3.0, 3.0, size=(20, 2))
 found = agreement(ccd_step_2d, (1.0, 0.8, 0.6, 0.4), sample, sweeps=10)
-print(found.problem or f"plus grand écart entre votre pas et le solveur par lots : "
+print(found.problem or f"plus grand écart entre votre pas et le solveur par lots : "
       f"{found.largest_gap:.1e}")
 
 # %% [markdown]
@@ -367,10 +367,10 @@ race
 
 # %%
 poses = two_bar_solutions([1.0, 1.0], [1.0, 1.0])
-print("coude en haut :", np.round(np.degrees(poses.elbow_up), 3), "degrés")
-print("coude en bas : ", np.round(np.degrees(poses.elbow_down), 3), "degrés")
+print("coude en haut :", np.round(np.degrees(poses.elbow_up), 3), "degrés")
+print("coude en bas : ", np.round(np.degrees(poses.elbow_down), 3), "degrés")
 run = student_sweeps(ccd_step_2d, [1.0, 1.0], [1.0, 1.0], 30)
-print(run.problem or f"votre CCD : {np.round(np.degrees(Chain.from_points(run.points).thetas), 3)}"
+print(run.problem or f"votre CCD : {np.round(np.degrees(Chain.from_points(run.points).thetas), 3)}"
       " degrés")
 two_bar_figure(ccd_step_2d)
 
