@@ -98,7 +98,9 @@ sweep_order_figure()
 # joint sees $e$ and $t$ in the same direction, so every angle $\alpha$ is zero and nothing moves
 # any more: the reachable target stays 0.038 away for good, the one near the edge 0.061
 # away (the straight chain aimed at $t$ is that much too long). It is the stall of the map
-# below, on another line. The session's order gains less on the first sweep but keeps
+# below, on another line. (The package's CCD counts nearly collinear vectors as collinear,
+# so it never leaves that fold; a step without that rule can be pushed off it by rounding
+# errors, after many sweeps.) The session's order gains less on the first sweep but keeps
 # going, and reaches the reachable target. Out of reach, root first is better: its first
 # sweep points the chain straight at $t$ (0.554, the best there is), where the session's
 # order is still 0.557 after 25 sweeps; near the edge, the session's order is only a

@@ -105,6 +105,9 @@ sweep_order_figure()
 # direction : chaque angle $\alpha$ est nul et plus rien ne bouge. La cible atteignable reste
 # pour de bon à 0,038, celle qui est près du bord à 0,061 (la chaîne droite pointée vers $t$
 # est trop longue d'autant). C'est le blocage de la carte ci-dessous, sur une autre droite.
+# (Le CCD du paquet compte des vecteurs presque colinéaires comme colinéaires, et ne quitte
+# donc jamais ce repli ; un pas sans cette règle peut en être écarté par les erreurs
+# d'arrondi, après de nombreux balayages.)
 # L'ordre de la séance gagne moins au premier balayage, mais continue, et atteint la cible
 # atteignable. Hors d'atteinte, l'ordre « racine d'abord » est meilleur : son premier
 # balayage pointe la chaîne droit vers $t$ (0,554, le mieux possible), là où l'ordre de la
