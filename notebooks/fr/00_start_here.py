@@ -13,13 +13,18 @@
 #
 # ## Les notebooks
 #
-# | notebook | ce que vous apprenez | ce que vous écrivez |
-# |---|---|---|
-# | **01 · L'aiguille de la montre** | cinématique directe et inverse d'une seule barre | `clock_forward`, `clock_inverse` |
-# | **02 · Chaînes cinématiques en 2D** | barres, articulations, angles ; points atteignables | `forward_kinematics_2d` |
-# | **03 · CCD en 2D** | l'algorithme CCD, une scène interactive | `compute_angle_2d`, `ccd_step_2d` |
-# | **04 · CCD en 3D** | une seule rotation autour d'un axe $\vec u = \vec a \wedge \vec b$ | `compute_rotation_3d`, `ccd_step_3d` |
-# | **05 · Au-delà de la séance** | à quelle vitesse et où CCD converge, les butées articulaires, deux autres méthodes | `ccd_step_2d_limited` |
+# | notebook | ce que vous apprenez | ce que vous écrivez | durée |
+# |---|---|---|---|
+# | **00 · Pour commencer** | comment les notebooks fonctionnent | rien | environ 10 min |
+# | **01 · L'aiguille de la montre** | cinématique directe et inverse d'une seule barre | `clock_forward`, `clock_inverse` | environ 40 min |
+# | **02 · Chaînes cinématiques en 2D** | barres, articulations, angles ; points atteignables | `forward_kinematics_2d` | environ 35 min |
+# | **03 · CCD en 2D** | l'algorithme CCD, une scène interactive | `compute_angle_2d`, `ccd_step_2d` | environ 1 h 15 |
+# | **04 · CCD en 3D** | une seule rotation autour d'un axe $\vec u = \vec a \wedge \vec b$ | `compute_rotation_3d`, `ccd_step_3d` | environ 1 h |
+# | **05 · Au-delà de la séance** (facultatif) | à quelle vitesse et où CCD converge, les butées articulaires, deux autres méthodes | `ccd_step_2d_limited` | environ 1 h 30 |
+#
+# Les notebooks 00 à 04 sont la séance de TP : environ 3 h 40 en tout, dans les 3 à 4 heures de
+# la séance. Les durées sont des estimations pour une première lecture ; les vôtres peuvent
+# être différentes. Le notebook 05 va au-delà de la séance : il est facultatif, pour après.
 #
 # Les exercices sont numérotés par notebook : l'exercice 3.2 est le deuxième exercice du
 # notebook 03. Certains demandent une fonction, d'autres une réponse rédigée (dans la
@@ -27,7 +32,8 @@
 # exercice reprend l'une des questions numérotées de la séance de TP, son titre l'indique,
 # par exemple *(séance, question 2)*.
 #
-# Faites-les dans l'ordre : chacun se sert de ce que vous avez écrit dans le précédent.
+# Faites les notebooks 01 à 04 dans l'ordre : chacun se sert de ce que vous avez écrit dans le
+# précédent.
 
 # %% [markdown]
 # ## Comment marche chaque notebook : lire, compléter, vérifier, jouer

@@ -1,10 +1,14 @@
 # %% [markdown]
 # # 5 · Au-delà de la séance
 #
-# *Après la séance de TP : ce que vaut CCD, les butées articulaires et les rivaux de CCD.*
+# *Après la séance de TP : ce que vaut CCD, les butées articulaires et les rivaux de CCD.*
+#
+# **Ce notebook est facultatif.** La séance de TP s'arrête au notebook 04 ; celui-ci va
+# au-delà, pour après la séance, si vous voulez aller plus loin. Rien dans les notebooks 00 à
+# 04 n'en a besoin.
 #
 # La séance de TP s'arrête une fois que votre CCD poursuit la cible en 3D. Les moteurs de jeu
-# et les cours de robotique vont plus loin : ils se demandent **à quelle vitesse** CCD
+# et les cours de robotique vont plus loin : ils se demandent **à quelle vitesse** CCD
 # converge, **où** il reste bloqué, comment donner aux articulations des **butées
 # articulaires** *(joint limits)*, comme en ont les vrais coudes, et comment CCD se compare à
 # d'autres solveurs. Dans ce notebook, c'est votre propre `ccd_step_2d` qui répond à ces
@@ -47,10 +51,10 @@ compute_angle_2d, ccd_step_2d = mine["compute_angle_2d"], mine["ccd_step_2d"]
 # %% [markdown]
 # ## À quelle vitesse CCD converge
 #
-# Un appel de votre pas est un **balayage** : $q_{n-1}, \dots, q_1, q_0$ tournent chacune une
+# Un appel de votre pas est un **balayage** : $q_{n-1}, \dots, q_1, q_0$ tournent chacune une
 # fois. La figure exécute 25 balayages de votre `ccd_step_2d` à partir de la chaîne droite du
 # notebook 03, pour trois cibles, et trace la distance $\|\overrightarrow{p_e p_t}\|$ après chaque balayage. L'échelle
-# des distances est **logarithmique** : descendre d'une ligne de la grille divise la distance
+# des distances est **logarithmique** : descendre d'une ligne de la grille divise la distance
 # par 100.
 
 # %%
@@ -59,56 +63,67 @@ convergence_figure(ccd_step_2d)
 # %% [markdown]
 # ### Exercice 5.1 — à quelle vitesse CCD converge (réponse écrite)
 #
-# Que montrent les trois courbes ? Comment la distance diminue-t-elle pour la cible
+# Que montrent les trois courbes ? Comment la distance diminue-t-elle pour la cible
 # atteignable, pour celle qui est près du bord de l'espace de travail, et pour celle qui est
-# hors d'atteinte ?
+# hors d'atteinte ?
 
 # %% [markdown]
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
-# - **Atteignable** : en échelle logarithmique, la courbe est presque une droite : chaque
-#   balayage divise la distance par à peu près le même facteur (ici environ 10), jusqu'à ce
-#   qu'elle atteigne la taille des erreurs d'arrondi de l'ordinateur (environ $10^{-16}$).
-#   Quelques balayages suffisent pour amener $e$ à moins de $\varepsilon = 0.01$ de $t$.
-# - **Près du bord** : les premiers balayages gagnent beaucoup, puis la courbe s'aplatit :
+# - **Atteignable** : en échelle logarithmique, la courbe est presque une droite : chaque
+#   balayage divise la distance par à peu près le même facteur (ici de 15 à 18, après le
+#   premier balayage), jusqu'à ce qu'elle atteigne la taille des erreurs d'arrondi de
+#   l'ordinateur (environ $10^{-16}$, après 13 balayages). 3 balayages suffisent pour amener
+#   $e$ à moins de $\varepsilon = 0{,}01$ de $t$.
+# - **Près du bord** : les premiers balayages gagnent beaucoup, puis la courbe s'aplatit :
 #   pour atteindre un point près du bord, la chaîne doit être presque droite, et CCD ne la
 #   redresse qu'un peu à chaque balayage (chaque articulation voit un petit angle $\alpha$).
-#   CCD est lent près du bord de l'espace de travail.
-# - **Hors d'atteinte** : la distance cesse de diminuer à $\|\overrightarrow{q_0 t}\| - \sum l_i$ (la ligne
-#   pointillée), la distance qui reste quand la chaîne pointe droit vers $t$. Même là, CCD
-#   n'augmente jamais la distance, et comme le pas n'attend jamais que
+#   Après 25 balayages, il reste 0,057 : CCD est lent près du bord de l'espace de travail.
+# - **Hors d'atteinte** : la distance diminue vers
+#   $\|\overrightarrow{q_0 t}\| - \sum l_i = 0{,}554$ (la ligne pointillée), la distance qui reste
+#   quand la chaîne pointe droit vers $t$, et l'atteint lentement (0,557 après 25 balayages).
+#   Même là, CCD n'augmente jamais la distance, et comme le pas n'attend jamais que
 #   $\|\overrightarrow{p_e p_t}\| < \varepsilon$, rien ne boucle indéfiniment.
 # ### END SOLUTION
 
 # %% [markdown]
 # ### L'ordre d'un balayage
 #
-# La séance fait tourner les articulations de l'effecteur vers la racine : $q_{n-1}$ d'abord,
-# $q_0$ en dernier. Et si un balayage allait dans l'autre sens, en commençant par la racine ?
-# La figure compare les deux ordres sur les trois mêmes cibles (trait plein : l'ordre de la
-# séance ; tirets : la racine d'abord), calculés avec le CCD du paquet `ccd`.
+# La séance fait tourner les articulations de l'effecteur vers la racine : $q_{n-1}$ d'abord,
+# $q_0$ en dernier. Et si un balayage allait dans l'autre sens, en commençant par la racine ?
+# La figure compare les deux ordres sur les trois mêmes cibles (trait plein : l'ordre de la
+# séance ; tirets : la racine d'abord), calculés avec le CCD du paquet `ccd`.
 
 # %%
 sweep_order_figure()
 
 # %% [markdown]
-# Depuis la chaîne droite, l'ordre « racine d'abord » gagne davantage au premier balayage,
-# puis stagne loin de la cible atteignable : tourner $q_0$ en premier fait pivoter toute la
-# chaîne, et les articulations suivantes défont ensuite une partie de cette rotation à chaque
-# balayage. L'ordre de la séance commence par l'articulation qui entraîne la plus petite
-# partie de la chaîne, et converge.
+# Depuis la chaîne droite, l'ordre « racine d'abord » fait tout son travail au premier
+# balayage : $q_0$ pointe la chaîne droite vers $t$, et les articulations suivantes la
+# replient à plat sur cette droite. Là, chaque articulation voit $e$ et $t$ dans la même
+# direction : chaque angle $\alpha$ est nul et plus rien ne bouge. La cible atteignable reste
+# pour de bon à 0,038, celle qui est près du bord à 0,061 (la chaîne droite pointée vers $t$
+# est trop longue d'autant). C'est le blocage de la carte ci-dessous, sur une autre droite.
+# (Le CCD du paquet compte des vecteurs presque colinéaires comme colinéaires, et ne quitte
+# donc jamais ce repli ; un pas sans cette règle peut en être écarté par les erreurs
+# d'arrondi, après de nombreux balayages.)
+# L'ordre de la séance gagne moins au premier balayage, mais continue, et atteint la cible
+# atteignable. Hors d'atteinte, l'ordre « racine d'abord » est meilleur : son premier
+# balayage pointe la chaîne droit vers $t$ (0,554, le mieux possible), là où l'ordre de la
+# séance en est encore à 0,557 après 25 balayages ; près du bord, l'ordre de la séance n'est
+# qu'un peu meilleur après 25 balayages (0,057 contre 0,061). Aucun ordre ne gagne partout.
 
 # %% [markdown]
-# ## Où CCD converge : une carte
+# ## Où CCD converge : une carte
 #
-# Quelles cibles CCD atteint-il, et à quelle vitesse ? Pour le voir, on exécute CCD pour
+# Quelles cibles CCD atteint-il, et à quelle vitesse ? Pour le voir, on exécute CCD pour
 # **chaque** point d'une grille du plan (161 × 161 cibles) et on colore chaque point selon la
-# distance $\|\overrightarrow{p_e p_t}\|$ qui reste après $k$ balayages, depuis la chaîne droite : sombre veut dire
-# atteint. Cela fait 25 921 exécutions de CCD : le **solveur par lots** du paquet les fait
+# distance $\|\overrightarrow{p_e p_t}\|$ qui reste après $k$ balayages, depuis la chaîne droite : sombre veut dire
+# atteint. Cela fait 25 921 exécutions de CCD : le **solveur par lots** du paquet les fait
 # toutes à la fois, avec numpy, vectorisé sur les cibles. Les cercles en tirets délimitent
 # l'espace de travail de la figure 5. Cette chaîne a une longue première barre (1,2, puis 0,6
-# et 0,3) : son espace de travail a donc un trou autour de la racine.
+# et 0,3) : son espace de travail a donc un trou autour de la racine.
 
 # %%
 distance_map_figure()
@@ -121,56 +136,78 @@ distance_map_figure()
 # %%
 sample = np.random.default_rng(2005).uniform(-3.0, 3.0, size=(20, 2))
 found = agreement(ccd_step_2d, (1.0, 0.8, 0.6, 0.4), sample, sweeps=10)
-print(found.problem or f"plus grand écart entre votre pas et le solveur par lots : "
+print(found.problem or f"plus grand écart entre votre pas et le solveur par lots : "
       f"{found.largest_gap:.1e}")
 
 # %% [markdown]
 # ### Exercice 5.2 — où CCD converge (réponse écrite)
 #
 # Sur la carte, trouvez le trou, le bord lent, et les endroits où CCD stagne. Pourquoi CCD
-# stagne-t-il sur l'axe $\vec{Ox}$, derrière la racine ?
+# stagne-t-il sur l'axe $\vec{Ox}$, derrière la racine ?
 
 # %% [markdown]
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
-# - **Le trou** : autour de la racine, pour $\|\overrightarrow{q_0 t}\| < 1.2 - 0.6 - 0.3 = 0.3$, la carte reste
-#   claire : aucune pose n'y parvient (figure 5) ; CCD amène l'effecteur aussi près qu'il le
+# - **Le trou** : autour de la racine, pour $\|\overrightarrow{q_0 t}\| < 1{,}2 - 0{,}6 - 0{,}3 = 0{,}3$, la carte reste
+#   claire : aucune pose n'y parvient (figure 5) ; CCD amène l'effecteur aussi près qu'il le
 #   peut.
-# - **Le bord lent** : juste à l'intérieur du cercle extérieur, la couleur est plus claire
-#   après 3 balayages, et toujours pas sombre partout après 30 : près du bord, la chaîne doit
-#   être presque droite, ce que CCD obtient lentement (la courbe « près du bord » plus haut).
-# - **Les blocages** : l'axe $\vec{Ox}$ derrière la racine reste clair. La chaîne part droite, le
-#   long de $\vec{Ox}$ : pour une cible sur cette droite, tous les $\overrightarrow{q_i p_e}$ et
-#   $\overrightarrow{q_i p_t}$ sont sur la même droite, donc chaque angle $\alpha$ vaut 0 ou $\pi$ ; la chaîne se replie sur la droite et y reste, une pose que CCD
+# - **Le bord lent** : juste à l'intérieur du cercle extérieur, la couleur est plus claire
+#   après 3 balayages, et toujours pas sombre partout après 30 : près du bord, la chaîne doit
+#   être presque droite, ce que CCD obtient lentement (la courbe « près du bord » plus haut).
+# - **Les blocages** : l'axe $\vec{Ox}$ derrière la racine reste clair. La chaîne part droite, le
+#   long de $\vec{Ox}$ : pour une cible sur cette droite, tous les $\overrightarrow{q_i p_e}$ et
+#   $\overrightarrow{q_i p_t}$ sont sur la même droite, donc chaque angle $\alpha$ vaut 0 ou $\pi$ ; la chaîne se replie sur la droite et y reste, une pose que CCD
 #   ne quitte jamais (un point fixe). Une cible tout juste à côté de la droite, ou une chaîne
-#   qui part pliée, la libère : les minces croissants de convergence lente à côté de la droite
+#   qui part pliée, la libère : les minces croissants de convergence lente à côté de la droite
 #   sont les chaînes repliées qui mettent de nombreux balayages à se déplier.
 # ### END SOLUTION
 
 # %% [markdown]
 # ## Les butées articulaires
 #
-# Un vrai coude ne fait pas le tour complet : chaque articulation $q_i$ a des butées, et son
+# Un vrai coude ne fait pas le tour complet : chaque articulation $q_i$ a des butées, et son
 # angle relatif $\theta_i$ (`chain.thetas[i]`, mesuré depuis la direction de la barre
 # $c_{i-1}$, ou depuis $\vec{Ox}$ pour la racine) doit rester dans
-# $[\text{lower}_i, \text{upper}_i]$. Les moteurs de jeu donnent de telles butées à CCD : à
-# chaque articulation, la rotation $\alpha$ est **écrêtée** pour que $\theta_i$ reste entre
-# ses butées :
-#
-# $$\theta_i' = \operatorname{clip}(\theta_i + \alpha,\ \text{lower}_i,\ \text{upper}_i),
-# \qquad \text{rotation appliquée} = \theta_i' - \theta_i,$$
-#
-# où `np.clip(x, a, b)` est $x$ ramené dans $[a, b]$. Les butées sont des angles en radians,
-# $-\pi < \text{lower}_i \le \text{upper}_i < \pi$, et la chaîne part d'une pose qui les
-# respecte.
+# $[\text{lower}_i\,; \text{upper}_i]$. Les moteurs de jeu donnent de telles butées à CCD. La
+# règle la plus simple, celle de cet exercice : à chaque articulation, la rotation $\alpha$
+# est **écrêtée** : l'articulation tourne vers $t$ comme dans `ccd_step_2d`, mais s'arrête à
+# la butée qu'elle rencontre en chemin, et $\theta_i$ reste entre ses butées. Les butées sont
+# des angles en radians, $-\pi < \text{lower}_i \le \text{upper}_i < \pi$, et la chaîne part
+# d'une pose qui les respecte.
 #
 # ### Exercice 5.3 — `ccd_step_2d_limited(chain, target, joint, lower, upper)`
 #
 # Écrivez le balayage de votre `ccd_step_2d` (récursif ou avec une boucle, de `joint` jusqu'à
 # $q_0$), à ceci près que chaque rotation est écrêtée comme ci-dessus. `lower` et `upper`
 # sont des tableaux numpy de $n$ angles. Utilisez votre `compute_angle_2d` pour $\alpha$. La
-# fonction ne renvoie rien : elle déplace la chaîne.
+# fonction ne renvoie rien : elle déplace la chaîne.
+#
+# <details><summary>Indice 1 : une question</summary>
+#
+# Avant la rotation, l'angle de l'articulation est $\theta_i$ (`chain.thetas[joint]`). Si
+# l'articulation tournait de $\alpha$, que deviendrait son angle ? Quand cet angle dépasse
+# $\text{upper}_i$, où l'articulation doit-elle s'arrêter, et de combien a-t-elle alors
+# tourné ?
+#
+# </details>
+#
+# <details><summary>Indice 2 : l'idée</summary>
+#
+# Travaillez sur l'angle de l'articulation, pas sur $\alpha$ : trouvez l'angle $\theta_i'$ où
+# l'articulation s'arrête (l'angle qu'elle atteindrait, ramené entre ses butées), puis
+# faites-la tourner de la différence $\theta_i' - \theta_i$, jamais de $\alpha$ lui-même.
+#
+# </details>
+#
+# <details><summary>Indice 3 : la formule</summary>
+#
+# $$\theta_i' = \operatorname{clip}(\theta_i + \alpha,\ \text{lower}_i,\ \text{upper}_i),
+# \qquad \text{rotation appliquée} = \theta_i' - \theta_i,$$
+#
+# où `np.clip(x, a, b)` est $x$ ramené dans $[a\,; b]$ (`a` si $x < a$, `b` si $x > b$).
+#
+# </details>
 
 # %%
 def ccd_step_2d_limited(chain, target, joint, lower, upper):
@@ -179,6 +216,9 @@ def ccd_step_2d_limited(chain, target, joint, lower, upper):
     pivot = chain.joint(joint)
     alpha = compute_angle_2d(chain.effector - pivot, np.asarray(target) - pivot)
     theta = chain.thetas[joint]
+    # La règle la plus simple. Une meilleure, que la vérification accepte aussi, finit au plus
+    # près de la cible : theta + cut = ccd.beyond.nearest_within(theta + alpha, lower[joint],
+    # upper[joint]).
     cut = float(np.clip(theta + alpha, lower[joint], upper[joint]) - theta)
     chain.rotate_around(joint, cut)
     if joint > 0:
@@ -195,16 +235,29 @@ assert report.passed, report.headline
 # %% [markdown]
 # Votre pas avec butées, sur la chaîne du notebook 03, chaque articulation limitée à ±60°
 # ($\pm\pi/3$), pour une cible sous la racine et derrière elle — une cible que la chaîne atteint
-# sans butées. Les secteurs orange sont les butées de chaque articulation ; la courbe en
+# sans butées. Les secteurs orange sont les butées de chaque articulation ; la courbe en
 # tirets est votre `ccd_step_2d`.
 
 # %%
 limits_figure(ccd_step_2d_limited, free_step=ccd_step_2d)
 
 # %% [markdown]
-# Et en direct : la scène appelle votre `ccd_step_2d_limited` une fois par image, et dessine
+# ### Ce que manque la règle la plus simple
+#
+# L'articulation tourne par le chemin le plus court, de $\alpha$, et s'arrête à la première
+# butée qu'elle rencontre. Tourner dans l'autre sens peut finir plus près. Une barre,
+# $\theta = 0$, $\alpha = −3{,}0$ (la cible presque derrière elle), des butées
+# $[−0{,}1\,; 3{,}0]$ : la règle la plus simple s'arrête à $−0{,}1$, à 1,99 de $t$, alors qu'en
+# tournant dans l'autre sens jusqu'à la butée 3,0, elle finit à 0,28. Une meilleure règle
+# choisit, parmi les angles que permettent les butées, celui qui finit le plus près de la
+# cible : la direction de $\theta_i + \alpha$ elle-même quand les butées la permettent (à un
+# tour près), sinon la butée la plus proche d'elle sur le cercle. La vérification accepte les
+# deux règles.
+
+# %% [markdown]
+# Et en direct : la scène appelle votre `ccd_step_2d_limited` une fois par image, et dessine
 # les butées en arcs aux articulations. Déplacez la cible avec les flèches du clavier
-# (cliquez d'abord sur la scène) ou avec les curseurs ; amenez-la derrière la racine, puis
+# (cliquez d'abord sur la scène) ou avec les curseurs ; amenez-la derrière la racine, puis
 # tout près d'elle.
 
 # %%
@@ -215,37 +268,37 @@ limits_scene
 # %% [markdown]
 # ### Exercice 5.4 — ce que les butées font perdre (réponse écrite)
 #
-# Que fait perdre l'ajout de butées ? Trouvez une cible que la chaîne pourrait atteindre
+# Que fait perdre l'ajout de butées ? Trouvez une cible que la chaîne pourrait atteindre
 # sans butées et qu'elle n'atteint plus, et expliquez pourquoi CCD y stagne.
 
 # %% [markdown]
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
-# Les butées réduisent l'espace de travail : une cible derrière la racine ou proche d'elle
+# Les butées réduisent l'espace de travail : une cible derrière la racine ou proche d'elle
 # demande des pliages plus marqués que ±60° (sur la figure, la chaîne s'enroule jusqu'à ses
-# butées et s'arrête à environ 1 de $t$, là où `ccd_step_2d` l'atteignait). Elles mettent
-# aussi en défaut le caractère glouton de CCD : chaque articulation tourne toujours autant
-# qu'elle le peut vers $t$, donc $\|\overrightarrow{p_e p_t}\|$ n'augmente jamais ; mais une fois que les
+# butées et s'arrête à 0,92 de $t$, là où `ccd_step_2d` l'atteignait). Elles mettent
+# aussi en défaut le caractère glouton de CCD : chaque articulation tourne toujours autant
+# qu'elle le peut vers $t$, donc $\|\overrightarrow{p_e p_t}\|$ n'augmente jamais ; mais une fois que les
 # articulations proches de l'effecteur sont en butée, elles ne peuvent plus aider, et la
 # pose vers laquelle CCD dérive peut être une impasse — une pose aux articulations pliées
 # dans l'autre sens atteindrait $t$, mais CCD ne passe jamais par une pose moins bonne pour
-# la trouver. La courbe s'aplatit : CCD **stagne** à une distance qu'aucun nombre de
+# la trouver. La courbe s'aplatit : CCD **stagne** à une distance qu'aucun nombre de
 # balayages ne réduit.
 # ### END SOLUTION
 
 # %% [markdown]
-# ## Les rivaux : FABRIK et les moindres carrés amortis
+# ## Les rivaux : FABRIK et les moindres carrés amortis
 #
-# CCD n'est pas le seul solveur. Deux autres sont courants :
+# CCD n'est pas le seul solveur. Deux autres sont courants :
 #
 # - **FABRIK** (*Forward And Backward Reaching Inverse Kinematics*, Aristidou et Lasenby,
-#   2011) travaille sur les points, pas sur les angles : une itération pose $e$ sur $t$ et
+#   2011) travaille sur les points, pas sur les angles : une itération pose $e$ sur $t$ et
 #   revient vers la racine en plaçant chaque articulation sur la droite qui la relie à la
 #   suivante, à la longueur de sa barre, puis remet $q_0$ sur la racine et refait le chemin
 #   vers l'effecteur.
 # - **Les moindres carrés amortis** *(damped least squares, DLS)*, une méthode fondée sur la
-#   *jacobienne*, font tourner toutes les articulations à la fois, chacune d'un petit angle :
+#   *jacobienne*, font tourner toutes les articulations à la fois, chacune d'un petit angle :
 #   les petites variations $\Delta\theta$ qui rapprochent le mieux $e$ de $t$, calculées avec
 #   la matrice $J$ qui décrit comment $e$ bouge quand chaque $\theta_i$ change, et un
 #   amortissement $\lambda$ qui garde les pas modérés.
@@ -257,7 +310,7 @@ limits_scene
 rivals_figure(ccd_step_2d)
 
 # %% [markdown]
-# La même cible, depuis la même chaîne droite de six barres : la pose que laisse chaque
+# La même cible, depuis la même chaîne droite de six barres : la pose que laisse chaque
 # solveur.
 
 # %%
@@ -266,9 +319,9 @@ shapes_figure(ccd_step_2d)
 # %% [markdown]
 # ### La course, en direct
 #
-# Trois chaînes, trois couleurs : **votre** CCD (bleu), FABRIK (orange) et les moindres carrés
+# Trois chaînes, trois couleurs : **votre** CCD (bleu), FABRIK (orange) et les moindres carrés
 # amortis (violet) poursuivent **la même** cible, une itération chacun par image. Les mêmes
-# touches et les mêmes curseurs que dans le notebook 03 déplacent la cible ; le panneau
+# touches et les mêmes curseurs que dans le notebook 03 déplacent la cible ; le panneau
 # indique, pour chaque solveur, la distance $\|\overrightarrow{p_e p_t}\|$ et le nombre d'images qu'il lui a fallu
 # pour atteindre la cible depuis que celle-ci a bougé pour la dernière fois.
 
@@ -279,61 +332,70 @@ race
 # %% [markdown]
 # ### Exercice 5.5 — les formes de la chaîne (réponse écrite)
 #
-# Que fait chaque solveur à la forme de la chaîne ?
+# Que fait chaque solveur à la forme de la chaîne ?
 
 # %% [markdown]
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
-# - **CCD** replie le bout de la chaîne : la dernière articulation tourne la première et le
+# - **CCD** replie le bout de la chaîne : la dernière articulation tourne la première et le
 #   plus, donc les pliages s'accumulent près de l'effecteur — ici ses deux dernières
-#   articulations replient la chaîne presque sur elle-même (environ 180°) — et la racine
-#   tourne aussi (27° ici) : chaque rotation cherche seulement l'angle d'une articulation
+#   articulations replient la chaîne presque sur elle-même (179° et 171°) — et la racine
+#   tourne aussi (27° ici) : chaque rotation cherche seulement l'angle d'une articulation
 #   qui rapproche le plus l'effecteur, jamais la forme qu'elle laisse.
-# - **FABRIK** déplace les points, pas les angles : ici il laisse la première barre presque
-#   où elle était (moins de 1°) et met la courbure au milieu de la chaîne (de 4° à 58°),
-#   sans repli ; la pose a l'air naturelle. C'est aussi, ici, celui qui atteint la cible en le moins d'itérations,
-#   et il conserve exactement la longueur des barres.
+# - **FABRIK** déplace les points, pas les angles : ici il ne fait tourner la première barre
+#   que de 0,4° et met la courbure au milieu de la chaîne (de 4° à 58°), sans repli ; la pose
+#   a l'air naturelle. C'est aussi, ici, celui qui arrive le plus vite à moins de
+#   $\varepsilon = 0{,}01$ de $t$ (en 2 itérations, contre 3 pour CCD), et il conserve
+#   exactement la longueur des barres.
 # - **Les moindres carrés amortis** bougent toutes les articulations à la fois, en douceur, de
-#   petits angles : pas de repli, la pose la plus régulière (des pliages de 20° à 43°, les
-#   plus grands au milieu) ; mais il leur faut plus d'itérations (chaque pas est petit, à
-#   cause de l'amortissement $\lambda$ et de la limite imposée à l'erreur) et plus de calcul
-#   par pas (la jacobienne et un petit système linéaire) : ce sont donc les plus lents à
-#   atteindre la cible.
+#   petits angles : pas de repli, la pose la plus régulière (des pliages de 20° à 43°, les
+#   plus grands au milieu) ; mais ici il leur faut le plus d'itérations (8 : chaque pas est
+#   petit, à cause de l'amortissement $\lambda$ et de la limite imposée à l'erreur) et plus de
+#   calcul par pas (la jacobienne et un petit système linéaire). Ils ne sont pas les plus
+#   lents partout : près du bord, là où CCD ralentit, ils finissent sous CCD et sous FABRIK
+#   après 25 itérations dans la figure des rivaux (0,0018, contre 0,057 pour CCD et 0,003
+#   pour FABRIK).
 # ### END SOLUTION
 
 # %% [markdown]
-# ## La solution exacte : la chaîne à deux barres
+# ## La solution exacte : la chaîne à deux barres
 #
-# Pour une chaîne de **deux** barres, inutile d'itérer : le théorème d'Al-Kashi (la loi des
+# Pour une chaîne de **deux** barres, inutile d'itérer : le théorème d'Al-Kashi (la loi des
 # cosinus) donne la réponse. Une cible à la distance $d$ de la racine est atteinte quand
 # $d^2 = l_0^2 + l_1^2 + 2\,l_0 l_1 \cos\theta_1$, donc
-# $\theta_1 = \pm\operatorname{acos}\left(\frac{d^2 - l_0^2 - l_1^2}{2\,l_0 l_1}\right)$ : les deux
+# $\theta_1 = \pm\operatorname{acos}\left(\frac{d^2 - l_0^2 - l_1^2}{2\,l_0 l_1}\right)$ : les deux
 # signes donnent les deux poses de la **figure 6**, coude en haut et coude en bas, qui
-# atteignent le même point. Laquelle votre CCD trouve-t-il, depuis la chaîne droite ?
+# atteignent le même point. Laquelle votre CCD trouve-t-il, depuis la chaîne droite ?
 
 # %%
 poses = two_bar_solutions([1.0, 1.0], [1.0, 1.0])
-print("coude en haut :", np.round(np.degrees(poses.elbow_up), 3), "degrés")
-print("coude en bas : ", np.round(np.degrees(poses.elbow_down), 3), "degrés")
+print("coude en haut :", np.round(np.degrees(poses.elbow_up), 3), "degrés")
+print("coude en bas : ", np.round(np.degrees(poses.elbow_down), 3), "degrés")
 run = student_sweeps(ccd_step_2d, [1.0, 1.0], [1.0, 1.0], 30)
-print(run.problem or f"votre CCD : {np.round(np.degrees(Chain.from_points(run.points).thetas), 3)}"
+print(run.problem or f"votre CCD : {np.round(np.degrees(Chain.from_points(run.points).thetas), 3)}"
       " degrés")
 two_bar_figure(ccd_step_2d)
 
 # %% [markdown]
-# CCD trouve l'une des deux poses exactes (ici coude en bas, $\theta = (0°, 90°)$), celle qui
-# est la plus proche de la pose de départ de la chaîne : il ne saute jamais d'une famille de
-# poses à l'autre.
+# Depuis la chaîne droite, CCD trouve l'une des deux poses exactes (ici coude en bas,
+# $\theta = (0°\,; 90°)$). Laquelle dépend de la pose de départ, et CCD peut changer de
+# famille en chemin : avec $l = (1\,; 1)$, en partant de $\theta = (0°\,; 20°)$ (plié comme
+# coude en bas, $\theta_1 > 0$) avec la cible $(1\,; −1)$, 30 balayages finissent à
+# $\theta = (0°\,; −90°)$, c'est-à-dire coude en haut : le coude a changé de côté. Une rotation
+# de CCD ne regarde que l'endroit où va l'effecteur, pas le côté du coude.
 #
 # ## Ce que nous avons vu
 #
 # - Pour une cible atteignable, CCD divise la distance par à peu près le même facteur à
-#   chaque balayage ; il ralentit près du bord, et hors d'atteinte il s'arrête au mieux de ce
-#   qu'il peut faire.
+#   chaque balayage ; il ralentit près du bord, et hors d'atteinte il s'approche lentement du
+#   mieux qu'il puisse faire.
 # - Une carte de nombreuses exécutions, calculées d'un coup, montre où il converge et où il
 #   stagne.
-# - Les butées articulaires tiennent en un `np.clip` par articulation, et elles font stagner
-#   CCD sur des cibles qu'il atteignait auparavant.
+# - L'ordre d'un balayage compte : « racine d'abord » replie la chaîne sur une droite
+#   qu'elle ne quitte plus.
+# - Les butées articulaires les plus simples tiennent en un `np.clip` par articulation (une
+#   meilleure règle tourne dans l'autre sens quand cela finit plus près), et elles font
+#   stagner CCD sur des cibles qu'il atteignait auparavant.
 # - FABRIK et les moindres carrés amortis atteignent les mêmes cibles avec d'autres formes de
-#   chaîne.
+#   chaîne, et aucun des trois n'est le plus rapide partout.
