@@ -15,15 +15,11 @@ from ccd.course.notebooks import read_source
 from ccd.course.typography import french_typography_problems
 
 FRENCH = Path(__file__).resolve().parents[1] / "notebooks" / "fr"
-STILL_REWRITTEN = {"05_beyond.py": "05's French cells are rewritten on another branch (issue 16)"}
-"""Notebooks whose French typography another change is fixing: expected to fail until then."""
 
 
 def _notebooks():
     for path in sorted(FRENCH.glob("*.py")):
-        reason = STILL_REWRITTEN.get(path.name)
-        marks = [pytest.mark.xfail(reason=reason, strict=False)] if reason else []
-        yield pytest.param(path, id=path.stem, marks=marks)
+        yield pytest.param(path, id=path.stem)
 
 
 @pytest.mark.parametrize("path", list(_notebooks()))

@@ -68,7 +68,7 @@ convergence_figure(ccd_step_2d)
 # hors d'atteinte ?
 
 # %% [markdown]
-# **Votre réponse :**
+# **Votre réponse :**
 #
 # ### BEGIN SOLUTION
 # - **Atteignable** : en échelle logarithmique, la courbe est presque une droite : chaque
@@ -146,7 +146,7 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
 # stagne-t-il sur l'axe $\vec{Ox}$, derrière la racine ?
 
 # %% [markdown]
-# **Votre réponse :**
+# **Votre réponse :**
 #
 # ### BEGIN SOLUTION
 # - **Le trou** : autour de la racine, pour $\|\overrightarrow{q_0 t}\| < 1{,}2 - 0{,}6 - 0{,}3 = 0{,}3$, la carte reste
@@ -272,7 +272,7 @@ limits_scene
 # sans butées et qu'elle n'atteint plus, et expliquez pourquoi CCD y stagne.
 
 # %% [markdown]
-# **Votre réponse :**
+# **Votre réponse :**
 #
 # ### BEGIN SOLUTION
 # Les butées réduisent l'espace de travail : une cible derrière la racine ou proche d'elle
@@ -335,7 +335,7 @@ race
 # Que fait chaque solveur à la forme de la chaîne ?
 
 # %% [markdown]
-# **Votre réponse :**
+# **Votre réponse :**
 #
 # ### BEGIN SOLUTION
 # - **CCD** replie le bout de la chaîne : la dernière articulation tourne la première et le
