@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .messages import catalogue, say
+from .messages import known, say
 
 DIMENSIONS = (2, 3)
 LARGEST = 1e150
@@ -101,7 +101,7 @@ def called(name: str) -> str:
     'target'
     """
     key = f"model.geometry.name_{name}"
-    return say(key) if key in catalogue("en") else name
+    return say(key) if known(key) else name
 
 
 def real_array(value, message) -> np.ndarray:

@@ -27,6 +27,7 @@ No in-process guard stops a long call into C that holds the interpreter (a huge
 from __future__ import annotations
 
 import builtins
+import contextvars
 import ctypes
 import io
 import linecache
@@ -236,6 +237,8 @@ class _Job:
     function: Callable
     args: tuple
     kwargs: dict
+    context: contextvars.Context = field(default_factory=contextvars.copy_context)
+    """The caller's context (its language, :mod:`ccd.messages`): the job runs in it."""
     done: threading.Event = field(default_factory=threading.Event)
     outcome: Outcome = field(default_factory=Outcome)
 
@@ -272,7 +275,7 @@ class _Worker:
         try:
             while not self._abandoned:
                 job = self._jobs.get()
-                job.outcome = _run(job)
+                job.outcome = job.context.run(_run, job)
                 job.done.set()
         except BaseException:  # noqa: B036 — a TimeLimit that landed after the student's code
             return  # an abandoned worker simply ends

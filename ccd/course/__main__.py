@@ -1,7 +1,9 @@
-"""The course's command line: ``python -m ccd build``, ``handout DEST`` and ``teacher-kit DEST``.
+"""The course's command line: ``python -m ccd build``, ``handout DEST``, ``teacher-kit DEST``
+and ``messages ACTION`` (the translators' review of the French edition).
 
 Every error is one line on stderr: exit status 2 for a command the tooling cannot carry
-out as asked (bad option, bad folder), 1 for ``build --check`` finding stale notebooks.
+out as asked (bad option, bad folder), 1 for ``build --check`` finding stale notebooks
+(or ``messages status`` finding something to review).
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from pathlib import Path
 
 from .handout import write_handout
 from .kit import write_kit
-from .layout import ENGLISH, LANGUAGES, CourseError
+from .layout import ENGLISH, LANGUAGES, PACKAGE, SOURCES, CourseError, course_root, edition, sources
 
 PROG = "python -m ccd"
 USAGE_ERROR = 2
@@ -47,11 +49,53 @@ def _build(args: argparse.Namespace) -> int:
     report = build(args.root, check=args.check, execute=not args.no_execute, only=args.only)
     for path in report.written:
         print(f"wrote {path}")
-    for problem in report.stale:
+    for problem in report.stale if args.check else report.stale + report.review:
         print(problem, file=sys.stderr)
-    if report.stale:
+    if set(report.stale) - set(report.review):
         print(f"run `{PROG} build` to regenerate them", file=sys.stderr)
     return 0 if report.ok else 1
+
+
+def _messages(args: argparse.Namespace) -> int:
+    try:  # here, not above: only the maintainers' commands need Babel and nbgrader
+        from ..messages import catalogues
+        from .build import messages_folder, prose_to_review, stamp_edition
+    except ModuleNotFoundError as missing:
+        raise CourseError(f"the messages commands need {missing.name.split('.')[0]} (the "
+                          "teacher extra): python -m pip install -e '.[teacher]'") from None
+    args = _messages_arguments(args)
+    locale = messages_folder(course_root(args.root, (PACKAGE, SOURCES)))
+    if args.action == "update":
+        print("\n".join(catalogues.update(locale)) or "every translation follows the English")
+    elif args.action == "confirm":
+        keys = catalogues.fuzzy_keys(args.lang, locale) if args.all else args.keys
+        if not keys:
+            raise CourseError("confirm which entries? give their keys, or --all")
+        try:
+            print(f"confirmed {len(catalogues.confirm(args.lang, keys, locale))} entries")
+        except KeyError as error:
+            raise CourseError(error.args[0]) from None
+    elif args.action == "stamp":
+        for path in _editions_to_stamp(args):
+            print(f"stamped {stamp_edition(args.root.resolve(), path, set(args.cell) or None)}")
+    if args.action != "status":
+        for path in catalogues.compile_all(locale):
+            print(f"wrote {path}")
+        return 0
+    found = catalogues.needing_review(locale) + [
+        line for source in sources(args.root) for line in prose_to_review(args.root.resolve(),
+                                                                          source)]
+    print("\n".join(found) or "nothing to review", file=sys.stderr if found else sys.stdout)
+    return 1 if found else 0
+
+
+def _editions_to_stamp(args: argparse.Namespace) -> list[Path]:
+    if args.all == bool(args.files):
+        raise CourseError("stamp which French sources? give their paths, or --all")
+    if args.all:
+        return [edition(args.root / SOURCES, language) / source.name
+                for source in sources(args.root) for language in LANGUAGES[1:]]
+    return list(args.files)
 
 
 def _handout(args: argparse.Namespace) -> int:
@@ -92,11 +136,52 @@ def _parser() -> argparse.ArgumentParser:
     for command in (give, kit):
         command.add_argument("--lang", choices=LANGUAGES, default=ENGLISH,
                              help="the edition: en (English, the default) or fr (French)")
-    for command, run in ((make, _build), (give, _handout), (kit, _teacher_kit)):
+    words = _messages_parser(commands)
+    for command, run in ((make, _build), (give, _handout), (kit, _teacher_kit),
+                         (words, _messages)):
         command.add_argument("--root", type=Path, default=Path.cwd(),
                              help="the clone of the course (default: the current folder)")
         command.set_defaults(run=run)
     return parser
+
+
+MESSAGES_HELP = """ACTION is one of:
+  status   list what a translator has to review (what `build --check` lists)
+  update   bring ccd/messages/locale/fr/LC_MESSAGES/ccd.po in line with the English
+           (ccd/messages/locale/ccd.pot): an entry whose English changed is marked fuzzy
+  confirm  LANG KEY... (or LANG --all): mark reviewed translations as no longer fuzzy
+  stamp    FILE... [--cell N] (or --all): record that the Markdown cells of French sources
+           translate today's English cells
+  compile  write the compiled catalogues (.mo) the package reads
+update, confirm and stamp compile the catalogues too."""
+
+
+def _messages_parser(commands) -> argparse.ArgumentParser:
+    words = commands.add_parser("messages", help="review the translations (French edition)",
+                                description="Review the translations of the messages and "
+                                "of the notebooks' prose.", epilog=MESSAGES_HELP,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    words.add_argument("action", choices=("status", "update", "confirm", "stamp", "compile"),
+                       metavar="ACTION")
+    words.add_argument("items", nargs="*", metavar="ARG",
+                       help="confirm: LANG then KEYs; stamp: the French sources")
+    words.add_argument("--all", action="store_true",
+                       help="confirm every fuzzy entry, or stamp every French source")
+    words.add_argument("--cell", type=int, action="append", default=[], metavar="N",
+                       help="stamp: only the cell N (1 for the first; may be repeated)")
+    return words
+
+
+def _messages_arguments(args: argparse.Namespace) -> argparse.Namespace:
+    if args.action == "confirm":
+        if not args.items or args.items[0] not in LANGUAGES[1:]:
+            raise CourseError(f"confirm needs a language first: {', '.join(LANGUAGES[1:])}")
+        args.lang, args.keys = args.items[0], args.items[1:]
+    elif args.action == "stamp":
+        args.files = [Path(item) for item in args.items]
+    elif args.items:
+        raise CourseError(f"messages {args.action} takes no argument")
+    return args
 
 
 if __name__ == "__main__":

@@ -6,6 +6,13 @@
 stale (its source changed since it was built) or, for a solution, not fully executed.
 A French source must be its English source cell for cell, with the same code
 (:mod:`ccd.course.editions`): the build refuses it otherwise.
+
+The build also compiles the catalogues of messages (``ccd/messages/locale/*.mo``), and
+``--check`` lists what a translator has to review: each French message whose English
+changed (or that is not translated), each French Markdown cell whose English cell changed
+since it was stamped (:mod:`ccd.messages.catalogues`,
+:func:`ccd.course.editions.untranslated_prose`), and a compiled catalogue older than its
+``.po``. A plain build lists the reviews too, but does not stop on them.
 """
 
 from __future__ import annotations
@@ -18,8 +25,19 @@ import nbformat
 from nbclient import NotebookClient
 from nbconvert.preprocessors import ClearOutputPreprocessor
 
-from .editions import differences
-from .layout import ENGLISH, EXERCISES, LANGUAGES, SOLUTIONS, SOURCES, CourseError, edition, sources
+from ..messages import catalogues
+from .editions import TRANSLATES, differences, restamped, untranslated_prose
+from .layout import (
+    ENGLISH,
+    EXERCISES,
+    LANGUAGES,
+    PACKAGE,
+    SOLUTIONS,
+    SOURCES,
+    CourseError,
+    edition,
+    sources,
+)
 from .notebooks import read_source, student_version, teacher_version
 
 CELL_TIMEOUT = 300
@@ -39,6 +57,8 @@ class BuildReport:
 
     written: list[Path] = field(default_factory=list)
     stale: list[str] = field(default_factory=list)
+    review: list[str] = field(default_factory=list)
+    """What a translator has to review (with ``check=True``, in `stale` too)."""
 
     @property
     def ok(self) -> bool:
@@ -84,7 +104,59 @@ def build(root: Path, check: bool = False, execute: bool = True,
                     generated = execute_notebook(generated, path.parent)
                 _write(path, generated)
                 report.written.append(path)
+        report.review += prose_to_review(root, source)
+    _messages(root, check, report)
     return report
+
+
+def _messages(root: Path, check: bool, report: BuildReport) -> None:
+    """Compile the catalogues of messages (with `check`, list those out of date) and list
+    the messages to review."""
+    locale = messages_folder(root)
+    if not locale.is_dir():
+        return  # a copy of the notebooks alone (the tests'): no catalogue to look at
+    report.review += catalogues.needing_review(locale)
+    if check:
+        report.stale += catalogues.stale_compiled(locale) + report.review
+    else:
+        report.written += catalogues.compile_all(locale)
+
+
+def messages_folder(root: Path) -> Path:
+    """The catalogues of messages of the clone `root`: ``ccd/messages/locale/``."""
+    return root / PACKAGE / "messages" / "locale"
+
+
+def prose_to_review(root: Path, source: Path) -> list[str]:
+    """The Markdown cells of the editions of `source` whose English changed since they
+    were stamped, one line each (none for an edition that departs from the English: the
+    build reports that already)."""
+    english, found = read_source(source), []
+    for language in LANGUAGES[1:]:
+        path = edition(root / SOURCES, language) / source.name
+        translated = read_source(path) if path.exists() else None
+        if translated is None or differences(english, translated, language):
+            continue
+        name = path.relative_to(root)
+        found += [f"{name}: cell {number}: {why}: review it, then `python -m ccd messages "
+                  f"stamp {name} --cell {number}`"
+                  for number, why in untranslated_prose(english, translated)]
+    return found
+
+
+def stamp_edition(root: Path, path: Path, cells: set[int] | None = None) -> Path:
+    """Stamp the Markdown cells of the edition `path` (``notebooks/fr/NN_name.py``; those
+    numbered in `cells`, all without it) with the English cells they translate."""
+    path = (root / path).resolve()
+    english = root / SOURCES / path.name
+    if not english.exists() or path.parent == (root / SOURCES).resolve():
+        raise CourseError(f"{path} is not an edition of a notebook of {root / SOURCES}")
+    try:
+        text = restamped(read_source(english), path.read_text(encoding="utf-8"), cells)
+    except ValueError as error:
+        raise CourseError(f"{path}: {error}") from None
+    path.write_text(text, encoding="utf-8")
+    return path
 
 
 def chosen_sources(root: Path, only: str | None) -> list[Path]:
@@ -118,6 +190,8 @@ def translation(root: Path, source: Path, english: nbformat.NotebookNode,
     if problems:
         raise Departure(f"{path.relative_to(root)} departs from {source.relative_to(root)}: "
                           + "; ".join(problems[:3]))
+    for cell in translated.cells:
+        cell.metadata.pop(TRANSLATES, None)  # the stamps are the sources' alone
     return translated
 
 

@@ -6,11 +6,20 @@ and code cells that are the English code — only their comments and the strings
 the student (docstrings, printed labels) may differ. :func:`differences` says where a
 French source departs from that; the build refuses it (so one fix cannot land in one
 edition only), and the tests run it on every pair.
+
+The prose cannot be compared, so each French Markdown cell records which English text it
+translates: its jupytext header carries a stamp of the English cell,
+``# %% [markdown] translates="<stamp>"`` (:func:`stamp`, the first characters of the
+SHA-256 of the English cell's text). :func:`untranslated_prose` names the French cells
+whose English has changed since (``build --check`` lists them); once a translator has
+brought a cell up to date, :func:`restamped` (``python -m ccd messages stamp``) records the
+English it now translates.
 """
 
 from __future__ import annotations
 
 import ast
+import hashlib
 import io
 import re
 import tokenize
@@ -29,6 +38,9 @@ _FSTRING_TEXT = getattr(tokenize, "FSTRING_MIDDLE", None)
 """The token of an f-string's text from Python 3.12 on (before, an f-string is one STRING):
 left out, wherever the translation puts it around the ``{expressions}``."""
 _LANGUAGE_CALL = re.compile(r"""^use_language\((["'])(\w+)\1\)""", re.MULTILINE)
+TRANSLATES = "translates"
+"""The metadata of a French Markdown cell that stamps the English cell it translates."""
+_MARKDOWN_HEADER = re.compile(r'^# %% \[markdown\](?: translates="[0-9a-f]*")?(.*)$')
 
 
 @dataclass(frozen=True)
@@ -135,3 +147,58 @@ def _language_choice(notebook: nbformat.NotebookNode, language: str) -> list[str
     if chosen is None or chosen.group(2) != language:
         return [f'the first code cell must choose the language: use_language("{language}")']
     return []
+
+
+def stamp(english_text: str) -> str:
+    """The stamp of an English cell's text: the first 12 hex digits of its SHA-256 (its
+    lines' trailing spaces left out).
+
+    Examples
+    --------
+    >>> stamp("# The clock") == stamp("# The clock  ")
+    True
+    >>> stamp("# The clock") == stamp("# The watch")
+    False
+    """
+    text = "\n".join(line.rstrip() for line in english_text.strip().splitlines())
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:12]
+
+
+def untranslated_prose(english: nbformat.NotebookNode,
+                       other: nbformat.NotebookNode) -> list[tuple[int, str]]:
+    """The Markdown cells of `other` (an edition of `english`, cell for cell) whose stamp
+    is not that of their English cell: their number (1 for the first) and why."""
+    found = []
+    for number, (mine, theirs) in enumerate(zip(english.cells, other.cells, strict=True), start=1):
+        if mine.cell_type != "markdown":
+            continue
+        recorded = theirs.metadata.get(TRANSLATES)
+        if recorded is None:
+            found.append((number, f"it records no English cell (no {TRANSLATES}=)"))
+        elif recorded != stamp(mine.source):
+            found.append((number, "its English changed since it was translated"))
+    return found
+
+
+def restamped(english: nbformat.NotebookNode, source_text: str,
+              cells: set[int] | None = None) -> str:
+    """The text of a French jupytext source (`source_text`) with the header of each of its
+    Markdown cells (those numbered in `cells`, all without it) stamped with the English
+    cell it translates. The rest of the text is left as it is.
+
+    Raises
+    ------
+    ValueError
+        When the source's cells do not line up with the English ones.
+    """
+    lines = source_text.splitlines(keepends=True)
+    headers = [index for index, line in enumerate(lines) if line.startswith("# %%")]
+    if len(headers) != len(english.cells):
+        raise ValueError(f"{len(headers)} cells where the English has {len(english.cells)}: "
+                         "translate cell for cell before stamping")
+    for number, (index, cell) in enumerate(zip(headers, english.cells, strict=True), start=1):
+        header = _MARKDOWN_HEADER.match(lines[index].rstrip("\n"))
+        if cell.cell_type != "markdown" or header is None or (cells and number not in cells):
+            continue
+        lines[index] = f'# %% [markdown] {TRANSLATES}="{stamp(cell.source)}"{header.group(1)}\n'
+    return "".join(lines)

@@ -38,10 +38,13 @@ REFERENCE_CCD = "ccd.py"
 """ccd/solvers/ccd.py, the package's reference CCD: the answer to notebooks 03 and 04, so
 never handed out (nothing a student's notebook runs imports it)."""
 
+SOURCES_OF_MESSAGES = ("*.po", "*.pot")
+"""The translators' catalogues, left out: the package reads the compiled ones (``*.mo``)."""
+
 
 def _skip(folder: str, names: list[str]) -> set[str]:
-    skipped = set(shutil.ignore_patterns("__pycache__", "*.pyc", ".ipynb_checkpoints")(
-        folder, names))
+    skipped = set(shutil.ignore_patterns("__pycache__", "*.pyc", ".ipynb_checkpoints",
+                                         *SOURCES_OF_MESSAGES)(folder, names))
     if Path(folder).name == "solvers" and Path(folder).parent.name == PACKAGE:
         skipped.add(REFERENCE_CCD)
     return skipped

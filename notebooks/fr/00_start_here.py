@@ -1,4 +1,4 @@
-# %% [markdown]
+# %% [markdown] translates="13d0c678c9aa"
 # # 0 · Pour commencer
 #
 # Bienvenue dans ce cours de **cinématique inverse** *(inverse kinematics)* avec
@@ -29,7 +29,7 @@
 #
 # Faites-les dans l'ordre : chacun se sert de ce que vous avez écrit dans le précédent.
 
-# %% [markdown]
+# %% [markdown] translates="7a841cd48d21"
 # ## Comment marche chaque notebook : lire, compléter, vérifier, jouer
 #
 # 1. **Lisez** les explications et les figures, de haut en bas. Exécutez chaque cellule
@@ -73,7 +73,7 @@ def clock_forward(theta):
 
 check(clock_forward)
 
-# %% [markdown]
+# %% [markdown] translates="f9eacaf035d3"
 # ## Les scènes interactives et le clavier
 #
 # La séance de TP sous Unity avait un script, `TargetController.cs`, qui déplaçait la
@@ -99,7 +99,7 @@ check(clock_forward)
 # fonction, exécutez sa cellule et appuyez de nouveau sur **Lecture** : la scène prend
 # votre nouvelle version.
 
-# %% [markdown]
+# %% [markdown] translates="21b97873875f"
 # ## Quand quelque chose ne va pas
 #
 # (Les menus sont cités ici dans l'anglais de JupyterLab, sa langue par défaut.)

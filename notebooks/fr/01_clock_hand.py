@@ -1,4 +1,4 @@
-# %% [markdown]
+# %% [markdown] translates="fcccebb9ca2a"
 # # 1 · L'aiguille de la montre
 #
 # *Séance de TP, §1.1 — Exemple introductif : réglage de l'heure.*
@@ -23,7 +23,7 @@ from ccd.scenes import WatchScene
 
 use_language("fr")  # la langue des vérifications, des scènes et des figures
 
-# %% [markdown]
+# %% [markdown] translates="8ba72f8a7270"
 # ## La montre et son repère
 #
 # La figure 1 montre une montre indiquant 2h15 (à gauche), puis la même montre munie d'un
@@ -39,7 +39,7 @@ use_language("fr")  # la langue des vérifications, des scènes et des figures
 # %%
 figure_1()
 
-# %% [markdown]
+# %% [markdown] translates="dcca8e54b4e2"
 # ## Cinématique directe
 #
 # L'angle $\theta$ se mesure à partir de $\vec{Ox}$, dans le sens inverse des aiguilles
@@ -55,7 +55,7 @@ figure_1()
 # %%
 figure_2()
 
-# %% [markdown]
+# %% [markdown] translates="4a311e003959"
 # ### Exercice 1.1 — `clock_forward(theta)`
 #
 # Écrivez `clock_forward(theta)` : elle renvoie la position de l'effecteur, $f(\theta)$,
@@ -76,7 +76,7 @@ report = check(clock_forward, show=True)
 assert report.passed, report.headline
 ### END HIDDEN TESTS
 
-# %% [markdown]
+# %% [markdown] translates="84d9482fc9a1"
 # ### La montre interactive
 #
 # La montre ci-dessous dessine sa grande aiguille avec **votre** `clock_forward` : déplacez
@@ -87,7 +87,7 @@ assert report.passed, report.headline
 # %%
 WatchScene(clock_forward)
 
-# %% [markdown]
+# %% [markdown] translates="41961443250d"
 # ## Cinématique inverse
 #
 # Considérons maintenant le problème inverse : on souhaite régler l'heure à 2h30,
@@ -132,7 +132,7 @@ report = check(clock_inverse, show=True)
 assert report.passed, report.headline
 ### END HIDDEN TESTS
 
-# %% [markdown]
+# %% [markdown] translates="2b9345e24d21"
 # ## Régler l'heure
 #
 # Avec votre `clock_inverse`, régler l'heure à 2h30 tient en un appel : l'effecteur doit
@@ -141,7 +141,7 @@ assert report.passed, report.headline
 # %%
 try_it(clock_inverse, 0.0, -1.0)
 
-# %% [markdown]
+# %% [markdown] translates="24a1dd12710c"
 # Vous devriez lire −1.5708…, c'est-à-dire $-\pi/2$ : l'angle de la figure 2.
 #
 # Dans la montre ci-dessous, choisissez une heure et appuyez sur **Régler la montre** : la
@@ -151,7 +151,7 @@ try_it(clock_inverse, 0.0, -1.0)
 # %%
 WatchScene(clock_forward, clock_inverse)
 
-# %% [markdown]
+# %% [markdown] translates="e2f556dca799"
 # ## Une position, deux angles
 #
 # La séance fait varier $\theta$ dans $[-2\pi, 2\pi[$, deux tours complets, alors que
@@ -170,7 +170,7 @@ WatchScene(clock_forward, clock_inverse)
 # Écrivez votre réponse dans la cellule ci-dessous (double-cliquez dessus pour la
 # modifier).
 
-# %% [markdown]
+# %% [markdown] translates="963015c18399"
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
@@ -185,7 +185,7 @@ WatchScene(clock_forward, clock_inverse)
 # avoir plusieurs solutions.
 # ### END SOLUTION
 
-# %% [markdown]
+# %% [markdown] translates="b1f49a1470c1"
 # ## Ce que nous avons vu
 #
 # - La cinématique directe va de l'angle à la position :

@@ -1,4 +1,4 @@
-# %% [markdown]
+# %% [markdown] translates="a63d597f0dff"
 # # 2 · Chaînes cinématiques en 2D
 #
 # *Séance de TP, §1.2 — cinématique en deux dimensions.*
@@ -16,7 +16,7 @@ from ccd.scenes import TeachPanel
 
 use_language("fr")  # la langue des vérifications, des scènes et des figures
 
-# %% [markdown]
+# %% [markdown] translates="e8fc4c5151a1"
 # ## Ce qu'est une chaîne cinématique
 #
 # Dans ce cours, une **chaîne cinématique** est un ensemble de $n$ **barres rigides** $c_i$,
@@ -39,7 +39,7 @@ use_language("fr")  # la langue des vérifications, des scènes et des figures
 # %%
 figure_3()
 
-# %% [markdown]
+# %% [markdown] translates="1d9d0b56bf33"
 # Chaque articulation $q_i$ tourne d'un angle $\theta_i$. L'angle $\theta_0$ se mesure à partir
 # de $\vec{Ox}$ ; chacun des $\theta_i$ suivants est **relatif** : il se mesure à partir de la
 # direction de la barre précédente, $c_{i-1}$. Quand $\theta_1 = 0$, la barre $c_1$ prolonge
@@ -48,7 +48,7 @@ figure_3()
 # %%
 figure_4()
 
-# %% [markdown]
+# %% [markdown] translates="9da9027f3ecb"
 # ## Cinématique directe d'une chaîne
 #
 # La cinématique directe détermine la position de l'effecteur en fonction des angles :
@@ -89,7 +89,7 @@ report = check(forward_kinematics_2d, show=True)
 assert report.passed, report.headline
 ### END HIDDEN TESTS
 
-# %% [markdown]
+# %% [markdown] translates="84ef24dfbd37"
 # ### Guider la chaîne à la main
 #
 # Pour programmer un robot « par apprentissage », on lui montre ses gestes en tournant ses
@@ -101,7 +101,7 @@ assert report.passed, report.headline
 # %%
 TeachPanel(forward_kinematics_2d, lengths=[1.0, 0.8, 0.6, 0.4])
 
-# %% [markdown]
+# %% [markdown] translates="d2c0a14b263d"
 # ## Cinématique inverse d'une chaîne
 #
 # Le problème inverse cherche une combinaison d'angles qui place l'effecteur en un point
@@ -122,7 +122,7 @@ TeachPanel(forward_kinematics_2d, lengths=[1.0, 0.8, 0.6, 0.4])
 # %%
 figure_5()
 
-# %% [markdown]
+# %% [markdown] translates="60c97f430b86"
 # Ici, la première barre est plus longue que les deux autres réunies, et la cible $t$ est
 # proche de la racine : elle est dans le trou de l'anneau. L'effecteur $e$ s'en
 # approche au plus près dans la pose repliée ci-dessous.
@@ -130,7 +130,7 @@ figure_5()
 # %%
 figure_5(lengths=(1.6, 0.5, 0.4), target=(-0.45, 0.25))
 
-# %% [markdown]
+# %% [markdown] translates="59f06dbebe8a"
 # **$f$ n'est pas injective** : plusieurs combinaisons d'angles peuvent amener l'effecteur au
 # même point. Sur la figure 6, dessinée avec **votre** `forward_kinematics_2d`, une pose
 # « coude en haut » et une pose « coude en bas » de la même chaîne atteignent le même point.
@@ -138,7 +138,7 @@ figure_5(lengths=(1.6, 0.5, 0.4), target=(-0.45, 0.25))
 # %%
 figure_6(forward_kinematics_2d)
 
-# %% [markdown]
+# %% [markdown] translates="c450c2ebd9d7"
 # ### Exercice 2.2 — l'espace de travail (réponse écrite)
 #
 # Une chaîne a des barres de longueurs 3, 1 et 0,5, et sa racine à l'origine. Quelles sont la
@@ -146,7 +146,7 @@ figure_6(forward_kinematics_2d)
 # point $(1, 0)$ est-il atteignable ? Et le point $(3, 3)$ ? Expliquez comment vous avez
 # trouvé vos réponses.
 
-# %% [markdown]
+# %% [markdown] translates="120e3372adc4"
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
@@ -158,7 +158,7 @@ figure_6(forward_kinematics_2d)
 # distance $3\sqrt 2 \approx 4{,}24$, **est atteignable**.
 # ### END SOLUTION
 
-# %% [markdown]
+# %% [markdown] translates="b78de6292a5d"
 # ## Ce que nous avons vu
 #
 # - Une chaîne, ce sont $n$ barres $c_i$, $n$ articulations $q_0 \dots q_{n-1}$ (la racine

@@ -1,4 +1,4 @@
-# %% [markdown]
+# %% [markdown] translates="da640c655518"
 # # 3 · CCD en 2D
 #
 # *Séance de TP, §2 et questions 1 à 5.*
@@ -20,7 +20,7 @@ from ccd.scenes import ChainScene2D
 
 use_language("fr")  # la langue des vérifications, des scènes et des figures
 
-# %% [markdown]
+# %% [markdown] translates="e031e1629b29"
 # ## L'algorithme
 #
 # Définitions :
@@ -58,7 +58,7 @@ use_language("fr")  # la langue des vérifications, des scènes et des figures
 # %%
 figure_9()
 
-# %% [markdown]
+# %% [markdown] translates="6ebd46fbf6d7"
 # Parcourez le même exemple une rotation à la fois : pour chacune, l'articulation $q_i$ qui
 # tourne, les vecteurs $\overrightarrow{q_i p_e}$ et $\overrightarrow{q_i p_t}$, l'angle
 # $\alpha$, et la distance $\|\overrightarrow{p_e p_t}\|$ après la rotation.
@@ -66,7 +66,7 @@ figure_9()
 # %%
 replay_figure_9()
 
-# %% [markdown]
+# %% [markdown] translates="3bb5248f941c"
 # ## La scène de la séance
 #
 # Le projet Unity de la séance comprenait une scène, `testScene.unity`, dont la hiérarchie
@@ -109,7 +109,7 @@ print("n =", chain.n_joints, " p_1 =", chain.joint(1), " p_e =", chain.effector)
 chain.rotate_around(1, np.pi / 2)
 print("après avoir tourné q_1 de π/2 : p_e =", np.round(chain.effector, 3))
 
-# %% [markdown]
+# %% [markdown] translates="5d4565ef78cc"
 # ## L'angle signé
 #
 # L'étape 1 de l'algorithme demande l'angle qui tourne le vecteur $\vec a$ vers la direction
@@ -150,7 +150,7 @@ report = check(compute_angle_2d, show=True)
 assert report.passed, report.headline
 ### END HIDDEN TESTS
 
-# %% [markdown]
+# %% [markdown] translates="074738de012d"
 # ## Un pas récursif, une fois par image
 #
 # Sous Unity, la méthode `Update()` du script `CCD2d.cs` est appelée une fois par image
@@ -170,7 +170,7 @@ assert report.passed, report.headline
 # faut-il attacher le script `CCD2d.cs`, autrement dit, que représente `gameObject` ?
 # Pourquoi ? Qu'est-ce qui joue son rôle ici, dans l'appel ci-dessus ?
 
-# %% [markdown]
+# %% [markdown] translates="c57a014197d6"
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
@@ -182,7 +182,7 @@ assert report.passed, report.headline
 # $q_{n-1}$.
 # ### END SOLUTION
 
-# %% [markdown]
+# %% [markdown] translates="cdb6304e6994"
 # ### Exercice 3.4 — `ccd_step_2d(chain, target, joint)` *(séance, question 4)*
 #
 # Écrivez le pas : autour de l'articulation $q_i$, avec $i$ = `joint`,
@@ -213,14 +213,14 @@ report = check(ccd_step_2d, show=True)
 assert report.passed, report.headline
 ### END HIDDEN TESTS
 
-# %% [markdown]
+# %% [markdown] translates="fbd34f7a8448"
 # Voici votre pas, rejoué rotation par rotation sur la chaîne de la figure 9 (deux
 # balayages, c'est-à-dire deux images) : il doit faire les mêmes rotations que la figure.
 
 # %%
 replay_step(ccd_step_2d, Chain.from_points(FIGURE_9_POINTS), FIGURE_9_TARGET, sweeps=2)
 
-# %% [markdown]
+# %% [markdown] translates="5008ffbe2349"
 # ## La condition d'arrêt $\varepsilon$
 #
 # L'algorithme s'arrête quand $\|\overrightarrow{p_e p_t}\| < \varepsilon$, mais votre pas
@@ -231,7 +231,7 @@ replay_step(ccd_step_2d, Chain.from_points(FIGURE_9_POINTS), FIGURE_9_TARGET, sw
 #
 # Pourquoi supprimer cette condition d'arrêt n'est-il pas dangereux dans notre cas ?
 
-# %% [markdown]
+# %% [markdown] translates="149c2903956b"
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
@@ -249,7 +249,7 @@ replay_step(ccd_step_2d, Chain.from_points(FIGURE_9_POINTS), FIGURE_9_TARGET, sw
 # la suit aussitôt.
 # ### END SOLUTION
 
-# %% [markdown]
+# %% [markdown] translates="650831edc8c9"
 # ### Exercice 3.6 — la scène interactive *(séance, question 5)*
 #
 # La scène ci-dessous remplace la scène Unity : une chaîne, une cible, et une boucle qui
@@ -266,7 +266,7 @@ replay_step(ccd_step_2d, Chain.from_points(FIGURE_9_POINTS), FIGURE_9_TARGET, sw
 scene = ChainScene2D(ccd_step_2d, lengths=[1.0, 0.8, 0.6, 0.4], target=(1.2, 1.0))
 scene
 
-# %% [markdown]
+# %% [markdown] translates="6a701b151aea"
 # ## Ce que nous avons vu
 #
 # - CCD tourne une articulation à la fois, du parent de l'effecteur jusqu'à la racine, en

@@ -1,4 +1,4 @@
-# %% [markdown]
+# %% [markdown] translates="e8f7be47607c"
 # # 4 · CCD en 3D
 #
 # *Séance de TP, §1.3, §2 et questions 6 et 7.*
@@ -18,7 +18,7 @@ from ccd.student import functions_from
 
 use_language("fr")  # la langue des vérifications, des scènes et des figures
 
-# %% [markdown]
+# %% [markdown] translates="23446900cf59"
 # ## Trois rotations, ou une seule
 #
 # En 2D, nous ne considérions que des rotations autour de l'axe
@@ -29,7 +29,7 @@ use_language("fr")  # la langue des vérifications, des scènes et des figures
 # %%
 figure_7()
 
-# %% [markdown]
+# %% [markdown] translates="fd72fbf02de0"
 # Une autre manière de voir les choses : toute combinaison de ces trois rotations se ramène
 # à **une seule** rotation, d'un certain angle, autour d'un axe $\vec u$ à définir. (La séance
 # appelle cet angle $\theta$ ; nous l'appelons $\alpha$, car c'est l'angle $\alpha$ de la
@@ -53,7 +53,7 @@ figure_7()
 # %%
 figure_8()
 
-# %% [markdown]
+# %% [markdown] translates="ecde0476d448"
 # ### Calculer l'angle sans piège
 #
 # Avec les arrondis, $\frac{\vec a \cdot \vec b}{\|\vec a\|\,\|\vec b\|}$ peut valoir
@@ -114,7 +114,7 @@ report = check(compute_rotation_3d, show=True)
 assert report.passed, report.headline
 ### END HIDDEN TESTS
 
-# %% [markdown]
+# %% [markdown] translates="bdf5d04794ed"
 # ## Le pas en 3D
 #
 # Dans Unity, la séance désactive maintenant le script `CCD2d.cs` (depuis l'**Inspector**) et
@@ -126,7 +126,7 @@ assert report.passed, report.headline
 # À quel objet de la scène faut-il ajouter `CCD3d.cs`, et pourquoi ? Dans ce notebook,
 # qu'est-ce qui joue le rôle de la désactivation de `CCD2d.cs` et de l'ajout de `CCD3d.cs` ?
 
-# %% [markdown]
+# %% [markdown] translates="40a5ea8b096a"
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
@@ -139,7 +139,7 @@ assert report.passed, report.headline
 # avec `joint = chain.n_joints - 1`, l'indice du parent de l'effecteur.
 # ### END SOLUTION
 
-# %% [markdown]
+# %% [markdown] translates="6a7de03aaec8"
 # ### Exercice 4.3 — `ccd_step_3d(chain, target, joint)` *(séance, question 6)*
 #
 # Le pas est celui de la 2D, à un changement près : la rotation autour de $q_i$ est donnée
@@ -165,7 +165,7 @@ report = check(ccd_step_3d, show=True)
 assert report.passed, report.headline
 ### END HIDDEN TESTS
 
-# %% [markdown]
+# %% [markdown] translates="b67d02bff2b8"
 # ## En 3D, c'est encore plus facile qu'en 2D
 #
 # La question 6 de la séance se termine sur une remarque : « sous Unity il est encore plus
@@ -194,13 +194,13 @@ def compare_2d_and_3d(step_2d, step_3d, lengths=(1.0, 0.8, 0.6), target=(0.4, 1.
 mine = functions_from("03_ccd_2d.ipynb", "compute_angle_2d", "ccd_step_2d")
 try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d)
 
-# %% [markdown]
+# %% [markdown] translates="ec218ee3f331"
 # Vous devriez lire `True` : la même chaîne. Dans le plan $z = 0$, $\vec a \wedge \vec b$ est
 # dirigé selon $+\vec{Oz}$ quand on passe de $\vec a$ à $\vec b$ dans le sens
 # trigonométrique, et selon $-\vec{Oz}$ dans le sens horaire : le sens de l'axe joue le rôle
 # du signe de l'angle 2D. La version 3D n'a besoin d'aucun signe.
 
-# %% [markdown]
+# %% [markdown] translates="4400cc193db3"
 # ### Exercice 4.4 — la scène 3D interactive *(séance, question 7)*
 #
 # La scène appelle **votre** `ccd_step_3d` une fois par image. Faites glisser la souris pour
@@ -214,7 +214,7 @@ try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d)
 scene = ChainScene3D(ccd_step_3d, lengths=[1.0, 0.8, 0.6, 0.4], target=(1.0, 0.8, 0.6))
 scene
 
-# %% [markdown]
+# %% [markdown] translates="aed44c486981"
 # ## Ce que nous avons vu
 #
 # - En 3D, les trois rotations d'une articulation peuvent être remplacées par une seule

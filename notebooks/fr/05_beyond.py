@@ -1,4 +1,4 @@
-# %% [markdown]
+# %% [markdown] translates="a1011fb3c765"
 # # 5 · Au-delà de la séance
 #
 # *Après la séance de TP : ce que vaut CCD, les butées articulaires et les rivaux de CCD.*
@@ -31,7 +31,7 @@ from ccd.student import functions_from
 
 use_language("fr")  # la langue des vérifications, des scènes et des figures
 
-# %% [markdown]
+# %% [markdown] translates="5c9ced22314f"
 # ## Votre CCD, venu du notebook 03
 #
 # La cellule ci-dessous reprend **vos** `compute_angle_2d` et `ccd_step_2d` dans le fichier
@@ -44,7 +44,7 @@ use_language("fr")  # la langue des vérifications, des scènes et des figures
 mine = functions_from("03_ccd_2d.ipynb", "compute_angle_2d", "ccd_step_2d")
 compute_angle_2d, ccd_step_2d = mine["compute_angle_2d"], mine["ccd_step_2d"]
 
-# %% [markdown]
+# %% [markdown] translates="d1f0433bd21d"
 # ## À quelle vitesse CCD converge
 #
 # Un appel de votre pas est un **balayage** : $q_{n-1}, \dots, q_1, q_0$ tournent chacune une
@@ -56,14 +56,14 @@ compute_angle_2d, ccd_step_2d = mine["compute_angle_2d"], mine["ccd_step_2d"]
 # %%
 convergence_figure(ccd_step_2d)
 
-# %% [markdown]
+# %% [markdown] translates="c7ce7c7de44d"
 # ### Exercice 5.1 — à quelle vitesse CCD converge (réponse écrite)
 #
 # Que montrent les trois courbes ? Comment la distance diminue-t-elle pour la cible
 # atteignable, pour celle qui est près du bord de l'espace de travail, et pour celle qui est
 # hors d'atteinte ?
 
-# %% [markdown]
+# %% [markdown] translates="34a2c7b87287"
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
@@ -81,7 +81,7 @@ convergence_figure(ccd_step_2d)
 #   $\|\overrightarrow{p_e p_t}\| < \varepsilon$, rien ne boucle indéfiniment.
 # ### END SOLUTION
 
-# %% [markdown]
+# %% [markdown] translates="6d334f3b6426"
 # ### L'ordre d'un balayage
 #
 # La séance fait tourner les articulations de l'effecteur vers la racine : $q_{n-1}$ d'abord,
@@ -92,14 +92,14 @@ convergence_figure(ccd_step_2d)
 # %%
 sweep_order_figure()
 
-# %% [markdown]
+# %% [markdown] translates="870b49842baa"
 # Depuis la chaîne droite, l'ordre « racine d'abord » gagne davantage au premier balayage,
 # puis stagne loin de la cible atteignable : tourner $q_0$ en premier fait pivoter toute la
 # chaîne, et les articulations suivantes défont ensuite une partie de cette rotation à chaque
 # balayage. L'ordre de la séance commence par l'articulation qui entraîne la plus petite
 # partie de la chaîne, et converge.
 
-# %% [markdown]
+# %% [markdown] translates="133601ed1be0"
 # ## Où CCD converge : une carte
 #
 # Quelles cibles CCD atteint-il, et à quelle vitesse ? Pour le voir, on exécute CCD pour
@@ -113,7 +113,7 @@ sweep_order_figure()
 # %%
 distance_map_figure()
 
-# %% [markdown]
+# %% [markdown] translates="a8e6821dabea"
 # Le solveur par lots doit faire exactement ce que fait votre pas. La cellule ci-dessous
 # exécute votre `ccd_step_2d` et le solveur par lots, 10 balayages chacun, sur 20 cibles
 # aléatoires, et donne la plus grande distance entre les deux effecteurs.
@@ -124,13 +124,13 @@ found = agreement(ccd_step_2d, (1.0, 0.8, 0.6, 0.4), sample, sweeps=10)
 print(found.problem or f"plus grand écart entre votre pas et le solveur par lots : "
       f"{found.largest_gap:.1e}")
 
-# %% [markdown]
+# %% [markdown] translates="cb6813d90513"
 # ### Exercice 5.2 — où CCD converge (réponse écrite)
 #
 # Sur la carte, trouvez le trou, le bord lent, et les endroits où CCD stagne. Pourquoi CCD
 # stagne-t-il sur l'axe $\vec{Ox}$, derrière la racine ?
 
-# %% [markdown]
+# %% [markdown] translates="36a0a98f41e8"
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
@@ -148,7 +148,7 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
 #   sont les chaînes repliées qui mettent de nombreux balayages à se déplier.
 # ### END SOLUTION
 
-# %% [markdown]
+# %% [markdown] translates="12539f4b8a2d"
 # ## Les butées articulaires
 #
 # Un vrai coude ne fait pas le tour complet : chaque articulation $q_i$ a des butées, et son
@@ -192,7 +192,7 @@ report = check(ccd_step_2d_limited, show=True)
 assert report.passed, report.headline
 ### END HIDDEN TESTS
 
-# %% [markdown]
+# %% [markdown] translates="7af22ec6c185"
 # Votre pas avec butées, sur la chaîne du notebook 03, chaque articulation limitée à ±60°
 # ($\pm\pi/3$), pour une cible sous la racine et derrière elle — une cible que la chaîne atteint
 # sans butées. Les secteurs orange sont les butées de chaque articulation ; la courbe en
@@ -201,7 +201,7 @@ assert report.passed, report.headline
 # %%
 limits_figure(ccd_step_2d_limited, free_step=ccd_step_2d)
 
-# %% [markdown]
+# %% [markdown] translates="50ee8cc1180f"
 # Et en direct : la scène appelle votre `ccd_step_2d_limited` une fois par image, et dessine
 # les butées en arcs aux articulations. Déplacez la cible avec les flèches du clavier
 # (cliquez d'abord sur la scène) ou avec les curseurs ; amenez-la derrière la racine, puis
@@ -212,13 +212,13 @@ limits_scene = LimitsScene2D(ccd_step_2d_limited, lengths=[1.0, 0.8, 0.6, 0.4],
                              lower=[-np.pi / 3] * 4, upper=[np.pi / 3] * 4, target=(1.2, 1.0))
 limits_scene
 
-# %% [markdown]
+# %% [markdown] translates="96e4530bb80d"
 # ### Exercice 5.4 — ce que les butées font perdre (réponse écrite)
 #
 # Que fait perdre l'ajout de butées ? Trouvez une cible que la chaîne pourrait atteindre
 # sans butées et qu'elle n'atteint plus, et expliquez pourquoi CCD y stagne.
 
-# %% [markdown]
+# %% [markdown] translates="36a566e9c3dc"
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
@@ -234,7 +234,7 @@ limits_scene
 # balayages ne réduit.
 # ### END SOLUTION
 
-# %% [markdown]
+# %% [markdown] translates="ad2451986e6c"
 # ## Les rivaux : FABRIK et les moindres carrés amortis
 #
 # CCD n'est pas le seul solveur. Deux autres sont courants :
@@ -256,14 +256,14 @@ limits_scene
 # %%
 rivals_figure(ccd_step_2d)
 
-# %% [markdown]
+# %% [markdown] translates="898a5b88537f"
 # La même cible, depuis la même chaîne droite de six barres : la pose que laisse chaque
 # solveur.
 
 # %%
 shapes_figure(ccd_step_2d)
 
-# %% [markdown]
+# %% [markdown] translates="bf5d72c4f6ca"
 # ### La course, en direct
 #
 # Trois chaînes, trois couleurs : **votre** CCD (bleu), FABRIK (orange) et les moindres carrés
@@ -276,12 +276,12 @@ shapes_figure(ccd_step_2d)
 race = RaceScene2D(ccd_step_2d, lengths=[1.0, 0.8, 0.6, 0.4], target=(1.2, 1.0))
 race
 
-# %% [markdown]
+# %% [markdown] translates="862781403e01"
 # ### Exercice 5.5 — les formes de la chaîne (réponse écrite)
 #
 # Que fait chaque solveur à la forme de la chaîne ?
 
-# %% [markdown]
+# %% [markdown] translates="dd6cf9dc5b3f"
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
@@ -302,7 +302,7 @@ race
 #   atteindre la cible.
 # ### END SOLUTION
 
-# %% [markdown]
+# %% [markdown] translates="6c37313ce17d"
 # ## La solution exacte : la chaîne à deux barres
 #
 # Pour une chaîne de **deux** barres, inutile d'itérer : le théorème d'Al-Kashi (la loi des
@@ -321,7 +321,7 @@ print(run.problem or f"votre CCD : {np.round(np.degrees(Chain.from_points(run.po
       " degrés")
 two_bar_figure(ccd_step_2d)
 
-# %% [markdown]
+# %% [markdown] translates="30a8c6f7abd7"
 # CCD trouve l'une des deux poses exactes (ici coude en bas, $\theta = (0°, 90°)$), celle qui
 # est la plus proche de la pose de départ de la chaîne : il ne saute jamais d'une famille de
 # poses à l'autre.
