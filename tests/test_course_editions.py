@@ -7,7 +7,14 @@ from pathlib import Path
 import pytest
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
 
-from ccd.course.editions import code_tokens, differences
+from ccd.course.editions import (
+    TRANSLATES,
+    code_tokens,
+    differences,
+    restamped,
+    stamp,
+    untranslated_prose,
+)
 from ccd.course.layout import CourseError, sources
 from ccd.course.layout import edition as edition_folder
 from ccd.course.notebooks import read_source, student_version
@@ -103,3 +110,53 @@ def test_the_french_student_version_has_french_stubs(source):
 def test_an_edition_the_course_does_not_have_is_refused():
     with pytest.raises(CourseError, match="no edition in 'de'"):
         edition_folder(ROOT / "exercises", "de")
+
+
+def stamped(notebook, english_notebook):
+    """`notebook` with each Markdown cell stamped with its English cell."""
+    for mine, theirs in zip(english_notebook.cells, notebook.cells, strict=True):
+        if mine.cell_type == "markdown":
+            theirs.metadata[TRANSLATES] = stamp(mine.source)
+    return notebook
+
+
+def test_a_french_cell_whose_english_changed_is_named():
+    translated = stamped(french(), english())
+    assert untranslated_prose(english(), translated) == []
+    changed = english(title=new_markdown_cell("# The clock hand"))
+    assert untranslated_prose(changed, translated) == [
+        (1, "its English changed since it was translated")]
+
+
+def test_a_french_cell_with_no_stamp_is_named():
+    assert untranslated_prose(english(), french()) == [
+        (1, "it records no English cell (no translates=)")]
+
+
+SOURCE = ("# %% [markdown]\n# # L'horloge\n\n# %%\nx = 1\n\n"
+          '# %% [markdown] translates="0" tags=["a"]\n# Fin\n')
+
+
+def test_restamping_rewrites_the_markdown_headers_only_and_can_run_again():
+    source = english(title=new_markdown_cell("# The clock"), first=new_code_cell("x = 1"),
+                     step=new_markdown_cell("End"), show=None)
+    once = restamped(source, SOURCE)
+    assert once.splitlines()[0] == f'# %% [markdown] translates="{stamp("# The clock")}"'
+    assert once.splitlines()[6] == f'# %% [markdown] translates="{stamp("End")}" tags=["a"]'
+    assert once.splitlines()[1:6] == SOURCE.splitlines()[1:6]
+    assert restamped(source, once) == once
+    only_first = restamped(source, SOURCE, cells={1})
+    assert only_first.splitlines()[6] == SOURCE.splitlines()[6]
+
+
+def test_restamping_refuses_a_source_that_is_not_cell_for_cell():
+    with pytest.raises(ValueError, match="2 cells where the English has 4"):
+        restamped(english(), "# %% [markdown]\n# a\n\n# %%\nx = 1\n")
+
+
+@pytest.mark.parametrize("source", SOURCES, ids=lambda p: p.stem)
+def test_every_french_markdown_cell_translates_todays_english(source):
+    path = edition_folder(ROOT / "notebooks", "fr") / source.name
+    translated = read_source(path)
+    assert any(TRANSLATES in cell.metadata for cell in translated.cells)
+    assert untranslated_prose(read_source(source), translated) == []

@@ -202,3 +202,31 @@ def test_handout_that_fails_midway_leaves_nothing_behind(tmp_path, monkeypatch):
 def test_the_reference_ccd_is_not_handed_out(handout):
     assert "ccd/solvers/ccd.py" not in handout.files
     assert "ccd/solvers/batch.py" in handout.files  # notebook 05's batch solver is
+
+
+def test_the_handout_ships_the_compiled_catalogues_of_messages_not_their_sources(handout):
+    files = set(handout.files)
+    assert {f"ccd/messages/locale/{code}/LC_MESSAGES/ccd.mo" for code in LANGUAGES} <= files
+    assert not any(f.endswith((".po", ".pot")) for f in files)
+
+
+def test_the_handed_out_package_speaks_french_without_babel(handout):
+    """The student's package reads the compiled catalogues with the standard library."""
+    code = ("import sys; sys.modules['babel'] = None\n"
+            "from ccd.messages import LOCALE, counted, say, speaking\n"
+            "print(LOCALE)\n"
+            "with speaking('fr'):\n"
+            "    print(say('checks.case.random'), counted('scenes.race.frames', 0, count=0))\n")
+    shown = subprocess.run([sys.executable, "-c", code], cwd=handout.folder, text=True,
+                           capture_output=True, check=True)
+    assert shown.stdout == f"{handout.folder / 'ccd/messages/locale'}\naléatoire 0 image\n"
+
+
+def test_the_install_file_packages_every_compiled_catalogue():
+    tomllib = pytest.importorskip("tomllib")
+    data = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
+    patterns = data["tool"]["setuptools"]["package-data"]["ccd"]
+    catalogues = sorted((ROOT / "ccd").glob("messages/locale/*/LC_MESSAGES/*.mo"))
+    assert len(catalogues) == len(LANGUAGES)
+    assert all(any(mo.relative_to(ROOT / "ccd").match(pattern) for pattern in patterns)
+               for mo in catalogues)

@@ -9,7 +9,13 @@ import nbformat
 import pytest
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_output
 
-from ccd.course.build import NBVAL_CHECK, build, generated_notebooks, reference_version
+from ccd.course.build import (
+    NBVAL_CHECK,
+    build,
+    generated_notebooks,
+    reference_version,
+    stamp_edition,
+)
 from ccd.course.layout import CourseError, sources
 from ccd.course.notebooks import (
     read_source,
@@ -142,9 +148,32 @@ def test_generated_notebooks_are_up_to_date():
 
 
 def copy_of_the_course(tmp_path: Path) -> Path:
-    for folder in ("notebooks", "exercises", "solutions"):
+    for folder in ("notebooks", "exercises", "solutions", "ccd/messages/locale"):
         shutil.copytree(ROOT / folder, tmp_path / folder)
     return tmp_path
+
+
+def test_an_english_prose_change_is_listed_for_review_until_restamped(tmp_path):
+    root = copy_of_the_course(tmp_path)
+    source = root / "notebooks" / "01_clock_hand.py"
+    source.write_text(source.read_text().replace("the minute hand", "the long hand", 1))
+    review = ("notebooks/fr/01_clock_hand.py: cell 1: its English changed since it was "
+              "translated: review it, then `python -m ccd messages stamp "
+              "notebooks/fr/01_clock_hand.py --cell 1`")
+    assert review in build(root, check=True, only="01").stale
+    stamp_edition(root, Path("notebooks/fr/01_clock_hand.py"), {1})
+    assert review not in build(root, check=True, only="01").stale
+
+
+def test_an_english_message_change_is_listed_for_review(tmp_path):
+    root = copy_of_the_course(tmp_path)
+    template = root / "ccd" / "messages" / "locale" / "ccd.pot"
+    template.write_text(template.read_text().replace('msgid "random"', 'msgid "at random"'))
+    stale = build(root, check=True, only="00").stale
+    assert "ccd/messages/locale/en/LC_MESSAGES/ccd.mo: stale (its .po changed): run `python " \
+           "-m ccd messages compile`" in stale
+    assert any(line.startswith("ccd/messages/locale/fr/LC_MESSAGES/ccd.po: checks.case.random: "
+                               "the English changed") for line in stale), stale
 
 
 def test_stale_check_notices_an_edited_source_in_both_editions(tmp_path):

@@ -82,7 +82,7 @@ def _messages(args: argparse.Namespace) -> int:
         for path in catalogues.compile_all(locale):
             print(f"wrote {path}")
         return 0
-    found = catalogues.needing_review(locale) + [
+    found = catalogues.needing_review(locale) + catalogues.stale_compiled(locale) + [
         line for source in sources(args.root) for line in prose_to_review(args.root.resolve(),
                                                                           source)]
     print("\n".join(found) or "nothing to review", file=sys.stderr if found else sys.stdout)
