@@ -170,8 +170,8 @@ def test_an_english_message_change_is_listed_for_review(tmp_path):
     template = root / "ccd" / "messages" / "locale" / "ccd.pot"
     template.write_text(template.read_text().replace('msgid "random"', 'msgid "at random"'))
     stale = build(root, check=True, only="00").stale
-    assert "ccd/messages/locale/en/LC_MESSAGES/ccd.mo: stale (its .po changed): run `python " \
-           "-m ccd messages compile`" in stale
+    assert ("ccd/messages/locale/en/LC_MESSAGES/ccd.mo: stale (its catalogue changed): run "
+            "`python -m ccd messages compile`") in stale
     assert any(line.startswith("ccd/messages/locale/fr/LC_MESSAGES/ccd.po: checks.case.random: "
                                "the English changed") for line in stale), stale
 
@@ -212,3 +212,17 @@ def test_stale_check_notices_an_unexecuted_solution(tmp_path):
     next(c for c in notebook.cells if c.cell_type == "code").execution_count = None
     nbformat.write(notebook, path)
     assert f"solutions/{path.name}: not fully executed" in build(tmp_path, check=True).stale
+
+
+def test_the_messages_commands_flag_then_confirm_a_reworded_message(tmp_path, capsys):
+    from ccd.course.__main__ import main
+
+    root = copy_of_the_course(tmp_path)
+    template = root / "ccd" / "messages" / "locale" / "ccd.pot"
+    template.write_text(template.read_text().replace('msgid "random"', 'msgid "at random"'))
+    assert main(["messages", "update", "--root", str(root)]) == 0
+    assert "fr: checks.case.random: the English changed, marked fuzzy" in capsys.readouterr().out
+    assert main(["messages", "status", "--root", str(root)]) == 1
+    assert "checks.case.random: fuzzy" in capsys.readouterr().err
+    assert main(["messages", "confirm", "fr", "--all", "--root", str(root)]) == 0
+    assert main(["messages", "status", "--root", str(root)]) == 0

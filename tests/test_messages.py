@@ -180,8 +180,8 @@ def test_a_compiled_catalogue_older_than_its_po_is_stale(locale):
     path = po.translation_path("fr", locale)
     path.write_text(path.read_text().replace('"aléatoire"', '"au hasard"'))
     assert po.stale_compiled(locale) == [
-        "ccd/messages/locale/fr/LC_MESSAGES/ccd.mo: stale (its .po changed): run `python -m ccd "
-        "messages compile`"]
+        "ccd/messages/locale/fr/LC_MESSAGES/ccd.mo: stale (its catalogue changed): run "
+        "`python -m ccd messages compile`"]
     assert po.compile_all(locale) == [po.compiled("fr", locale)]
     assert po.stale_compiled(locale) == []
 

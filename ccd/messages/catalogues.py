@@ -283,7 +283,7 @@ def compile_all(locale: Path = LOCALE) -> list[Path]:
 
 def stale_compiled(locale: Path = LOCALE) -> list[str]:
     """The compiled catalogues that are missing or older than their ``.po``, one line each."""
-    return [f"{_shown(compiled(code, locale), locale)}: stale (its .po "
+    return [f"{_shown(compiled(code, locale), locale)}: stale (its catalogue "
             "changed): run `python -m ccd messages compile`" for code in LANGUAGES
             if not compiled(code, locale).exists()
             or compiled(code, locale).read_bytes() != compiled_bytes(code, locale)]
