@@ -1,1 +1,2 @@
-"""The course's messages in English: one module a section of :data:`ccd.messages.SECTIONS`."""
+"""The course's messages in English, as Python: no longer read, converted into
+``ccd/messages/locale/ccd.pot`` (then removed)."""

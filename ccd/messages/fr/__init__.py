@@ -1,1 +1,2 @@
-"""The course's messages in French: one module a section of :data:`ccd.messages.SECTIONS`."""
+"""The course's messages in French, as Python: no longer read, converted into
+``ccd/messages/locale/fr/LC_MESSAGES/ccd.po`` (then removed)."""
