@@ -10,7 +10,6 @@ import ccd
 from ccd.checks.sweep_order import order_hint, walk
 from ccd.recording import RecordingChain
 
-RECURSION = "ccd_step_2d(chain, target, joint - 1)"
 FAR = np.array([-3.0, 3.0])
 """A target no sweep below comes close to (so that no step looks stopped by an ε test)."""
 
@@ -20,7 +19,7 @@ def judged(turned, joint=2, needs_no_turn=lambda points, j: False):
     start = chain.points
     for j in turned:
         chain.rotate_around(j, 0.3)
-    hint = order_hint(walk(start, chain.rotations, joint, needs_no_turn), start, FAR, RECURSION)
+    hint = order_hint(walk(start, chain.rotations, joint, needs_no_turn), start, FAR)
     return None if hint is None else hint.code
 
 
@@ -42,8 +41,7 @@ def test_a_step_that_stopped_close_to_the_target_is_told_about_epsilon():
     start = chain.points
     chain.rotate_around(2, 0.1)
     near = chain.effector + 0.01
-    hint = order_hint(walk(start, chain.rotations, 2, lambda points, j: False), start, near,
-                      RECURSION)
+    hint = order_hint(walk(start, chain.rotations, 2, lambda points, j: False), start, near)
     assert hint.code == "stopped_early"
 
 

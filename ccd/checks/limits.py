@@ -154,10 +154,6 @@ def turn_hint(rotation: Rotation, target, lower, upper) -> Hint | None:
 
 
 # ------------------------------------------------------------------ the order of the turns
-RECURSION = f"{NAME}(chain, target, joint - 1, lower, upper)"
-"""The call that goes on with joint − 1, as the student writes it."""
-
-
 def needs_no_turn(points, j: int, target, lower, upper) -> bool:
     """True when q_j's limited turn is 0 on `points`: the step may leave q_j out."""
     turn = limited_turn(points, target, j, lower, upper)
@@ -174,7 +170,7 @@ def _judge(case: Case, args: tuple, value) -> Verdict:
     rotations, tampered = list(turns.rotations), turns.tampered
     found = walk(start, rotations, joint,
                  partial(needs_no_turn, target=target, lower=lower, upper=upper))
-    hints = [order_hint(found, start, target, RECURSION)]
+    hints = [order_hint(found, start, target)]
     hints += [turn_hint(r, target, lower, upper) for r in found.matched]
     hints += [moved_outside()] if tampered else []
     hints += [] if unchanged(given_target, target) else [target_changed()]

@@ -84,12 +84,8 @@ def _judge(case: Case, args: tuple, value, dim: int) -> Verdict:
 # ------------------------------------------------------------------ order of the turns
 def _order_hints(rotations: list[Rotation], start, target, joint: int, dim: int) -> tuple:
     sweep = walk(start, rotations, joint, partial(_needs_no_turn, target=target))
-    hint = order_hint(sweep, start, target, _recursion(dim))
+    hint = order_hint(sweep, start, target)
     return () if hint is None else (hint,)
-
-
-def _recursion(dim: int) -> str:
-    return f"ccd_step_{dim}d(chain, target, joint - 1)"
 
 
 def _needs_no_turn(points, i: int, target) -> bool:
@@ -121,7 +117,7 @@ def _refine(results: list[CaseResult], dim: int) -> list[CaseResult]:
 
 
 def _as_no_recursion(result: CaseResult, dim: int) -> CaseResult:
-    hint = no_recursion_hint(result.case.inputs[2], _recursion(dim))
+    hint = no_recursion_hint(result.case.inputs[2])
     hints = tuple(hint if h.code in STOPPED else h for h in result.hints)
     return replace(result, hints=tuple({h.code: h for h in hints}.values()))
 

@@ -12,7 +12,7 @@ Examples
 >>> sweep = walk(start, [], 1, lambda points, j: False)
 >>> sweep.missing
 (1, 0)
->>> order_hint(sweep, start, np.array([0.0, 2.0]), "ccd_step_2d(chain, target, joint - 1)")
+>>> order_hint(sweep, start, np.array([0.0, 2.0]))
 Hint(code='nothing_turned', message='Your step turned no joint: call chain.rotate_around for each joint, from q_1 down to q_0.')
 """  # noqa: E501
 
@@ -79,11 +79,8 @@ def walk(start, rotations: list[Rotation], joint: int,
                  tuple(rotations[k:]))
 
 
-def order_hint(sweep: Sweep, start, target, recursion: str) -> Hint | None:
-    """The hint on the order of the turns, or None when it is right.
-
-    `recursion` is the call that goes on with joint − 1, as the student would write it.
-    """
+def order_hint(sweep: Sweep, start, target) -> Hint | None:
+    """The hint on the order of the turns, or None when it is right."""
     if sweep.right:
         return None
     turned, joint = list(sweep.turned), sweep.joint
@@ -97,11 +94,11 @@ def order_hint(sweep: Sweep, start, target, recursion: str) -> Hint | None:
     if joint > 0 and turned == list(range(joint + 1)):
         return sweep_hint("from_root", mine=mine, wanted=wanted)
     if not sweep.extra and all(j < min(turned) for j in sweep.missing):
-        return _stopped_hint(sweep, start, target, recursion)
+        return _stopped_hint(sweep, start, target)
     return sweep_hint("wrong_order", mine=mine, wanted=wanted)
 
 
-def _stopped_hint(sweep: Sweep, start, target, recursion: str) -> Hint:
+def _stopped_hint(sweep: Sweep, start, target) -> Hint:
     """The hint for a sweep that stopped before q_0."""
     start = np.asarray(start, dtype=float)
     reach = float(np.sum(np.linalg.norm(np.diff(start, axis=0), axis=1)))
@@ -110,13 +107,14 @@ def _stopped_hint(sweep: Sweep, start, target, recursion: str) -> Hint:
     if sweep.missing == (0,):
         return sweep_hint("root_skipped")
     if len(sweep.turned) == 1:
-        return no_recursion_hint(sweep.joint, recursion)
+        return no_recursion_hint(sweep.joint)
     return sweep_hint("missing_joints", mine=joint_list(sweep.turned))
 
 
-def no_recursion_hint(joint: int, recursion: str) -> Hint:
-    """The hint for a step that turned q_joint only (`recursion`: see :func:`order_hint`)."""
-    return sweep_hint("no_recursion", joint=joint, recursion=recursion)
+def no_recursion_hint(joint: int) -> Hint:
+    """The hint for a step that turned q_joint only: it names the idea (go on with the joint
+    before), never the call that does it."""
+    return sweep_hint("no_recursion", joint=joint)
 
 
 def expected_order(joint: int) -> str:

@@ -10,6 +10,7 @@ signal is used, so it works off the main thread and on Windows.
 
 from __future__ import annotations
 
+import contextvars
 import ctypes
 import io
 import queue
@@ -44,6 +45,8 @@ class Job:
     function: Callable
     args: tuple
     kwargs: dict
+    context: contextvars.Context = field(default_factory=contextvars.copy_context)
+    """The caller's context (its language, :mod:`ccd.messages`): the job runs in it."""
     done: threading.Event = field(default_factory=threading.Event)
     outcome: Outcome = field(default_factory=Outcome)
 
@@ -82,7 +85,7 @@ class Worker:
         try:
             while not self._abandoned:
                 job = self._jobs.get()
-                job.outcome = run_job(job)
+                job.outcome = job.context.run(run_job, job)
                 job.done.set()
         except BaseException:  # noqa: B036 — a TimeLimit that landed after the student's code
             return  # an abandoned worker simply ends

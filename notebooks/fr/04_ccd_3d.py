@@ -1,4 +1,4 @@
-# %% [markdown]
+# %% [markdown] translates="ea93ba1f840d"
 # # 4 · CCD en 3D
 #
 # *Séance de TP, §1.3, §2 et questions 6 et 7.*
@@ -19,7 +19,7 @@ from ccd.student import functions_from
 
 use_language("fr")  # la langue des vérifications, des scènes et des figures
 
-# %% [markdown]
+# %% [markdown] translates="23446900cf59"
 # ## Trois rotations, ou une seule
 #
 # En 2D, nous ne considérions que des rotations autour de l'axe
@@ -30,7 +30,7 @@ use_language("fr")  # la langue des vérifications, des scènes et des figures
 # %%
 figure_7()
 
-# %% [markdown]
+# %% [markdown] translates="8c435b8b06a5"
 # Une autre manière de voir les choses : toute combinaison de ces trois rotations se ramène
 # à **une seule** rotation, d'un certain angle, autour d'un axe $\vec u$ à définir. (La séance
 # appelle cet angle $\theta$ ; nous l'appelons $\alpha$, car c'est l'angle $\alpha$ de la
@@ -54,7 +54,7 @@ figure_7()
 # %%
 figure_8()
 
-# %% [markdown]
+# %% [markdown] translates="ee0a08b1e9e8"
 # ### Là où la formule casse
 #
 # Un code qui se contente de recopier ces deux formules casse sur trois sortes d'entrées, et
@@ -142,7 +142,7 @@ report = check(compute_rotation_3d, show=True)
 assert report.passed, report.headline
 ### END HIDDEN TESTS
 
-# %% [markdown]
+# %% [markdown] translates="89a902f95390"
 # ## Le pas en 3D
 #
 # La scène 3D de l'exercice 4.4 est la boucle des images, comme en 2D : à chaque image, elle
@@ -160,7 +160,7 @@ assert report.passed, report.headline
 # pouvez calculer avec `np.cross` dans une cellule de code à vous, ou lancer votre pas sur
 # cette chaîne une fois écrit.)
 
-# %% [markdown]
+# %% [markdown] translates="a3efac433316"
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
@@ -175,7 +175,7 @@ assert report.passed, report.headline
 # barre dressée à la verticale.
 # ### END SOLUTION
 
-# %% [markdown]
+# %% [markdown] translates="6a7de03aaec8"
 # ### Exercice 4.3 — `ccd_step_3d(chain, target, joint)` *(séance, question 6)*
 #
 # Le pas est celui de la 2D, à un changement près : la rotation autour de $q_i$ est donnée
@@ -201,7 +201,7 @@ report = check(ccd_step_3d, show=True)
 assert report.passed, report.headline
 ### END HIDDEN TESTS
 
-# %% [markdown]
+# %% [markdown] translates="c892dd9fd006"
 # ## « Encore plus facile en 3D » ?
 #
 # La question 6 de la séance se termine sur une plaisanterie : « sous Unity il est encore
@@ -239,7 +239,7 @@ mine = functions_from("03_ccd_2d.ipynb", "compute_angle_2d", "ccd_step_2d")
 straight = [[0.0, 0.0], [1.0, 0.0], [1.8, 0.0], [2.4, 0.0]]
 try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, straight, (0.4, 1.5), 2)
 
-# %% [markdown]
+# %% [markdown] translates="74d1c73198d4"
 # Vous devriez lire `True` : la même pose.
 #
 # Mais pas pour des vecteurs de sens contraires. Sur la chaîne $(0, 0)$, $(1, 0)$, $(1, 1)$,
@@ -253,7 +253,7 @@ try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, straight, (0.4, 1.5)
 bent = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [2.0, 1.0]]
 try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, bent, (0.0, -1.0), 1)
 
-# %% [markdown]
+# %% [markdown] translates="bbb3f692d482"
 # Les deux pas amènent l'effecteur sur la cible, en $(0, -1)$. Si votre axe est
 # $\pm\vec{Oz}$, les deux poses sont les mêmes et vous lisez `True`. Avec tout autre axe
 # perpendiculaire à $\vec a$ (la solution du cours choisit $\vec a \wedge \vec{Oz}$,
@@ -263,7 +263,7 @@ try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, bent, (0.0, -1.0), 1
 # cible, et vous lisez `False`. Les deux poses atteignent la cible : le pas 3D fait tourner
 # la chaîne comme le pas 2D, sauf là où le pas 2D tourne de $\pi$.
 
-# %% [markdown]
+# %% [markdown] translates="4400cc193db3"
 # ### Exercice 4.4 — la scène 3D interactive *(séance, question 7)*
 #
 # La scène appelle **votre** `ccd_step_3d` une fois par image. Faites glisser la souris pour
@@ -277,7 +277,7 @@ try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, bent, (0.0, -1.0), 1
 scene = ChainScene3D(ccd_step_3d, lengths=[1.0, 0.8, 0.6, 0.4], target=(1.0, 0.8, 0.6))
 scene
 
-# %% [markdown]
+# %% [markdown] translates="aed44c486981"
 # ## Ce que nous avons vu
 #
 # - En 3D, les trois rotations d'une articulation peuvent être remplacées par une seule

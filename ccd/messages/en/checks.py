@@ -323,8 +323,8 @@ MESSAGES = {
                                        "q_0 too: go on while joint > 0, with joint − 1.",
     "checks.sweep_order.missing_joints": "Your step turned only {mine}; it must go on down to "
                                          "q_0.",
-    "checks.sweep_order.no_recursion": "Only q_{joint} turned: then go on with joint − 1 "
-                                       "({recursion}), down to q_0.",
+    "checks.sweep_order.no_recursion": "Only q_{joint} turned: after it, the step must go on "
+                                       "with the joint before it, and so on down to q_0.",
     "checks.steps.stale_effector": "Your angles were computed with the effector's position from "
                                    "before the step, but each turn moves e. Read chain.effector "
                                    "(and chain.joint(i)) again just before each rotation, not "

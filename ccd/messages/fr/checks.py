@@ -356,8 +356,9 @@ MESSAGES = {
                                        "`joint > 0`, avec `joint − 1`.",
     "checks.sweep_order.missing_joints": "Votre pas n'a fait tourner que {mine} ; il doit "
                                          "continuer jusqu'à q_0.",
-    "checks.sweep_order.no_recursion": "Seule q_{joint} a tourné : continuez ensuite avec "
-                                       "`joint − 1`, en appelant `{recursion}`, jusqu'à q_0.",
+    "checks.sweep_order.no_recursion": "Seule q_{joint} a tourné : après elle, le pas doit "
+                                       "continuer avec l'articulation qui la précède, et ainsi "
+                                       "de suite jusqu'à q_0.",
     "checks.steps.stale_effector": "Vos angles ont été calculés avec la position de l'effecteur "
                                    "d'avant le pas, mais chaque rotation déplace e. Relisez "
                                    "`chain.effector` (et chain.joint(i)) juste avant chaque "
