@@ -33,7 +33,7 @@ from .geometry import as_vector
 from .messages import say
 from .offline import OfflineNotice
 from .recording import RecordingChain, Rotation
-from .student import call_student
+from .sandbox import call_student
 
 REPLAY_DPI = 90
 """Resolution of a replay's panel (a little smaller than a figure's)."""

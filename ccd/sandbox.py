@@ -96,6 +96,8 @@ class Budget:
 
 NOT_WRITTEN_THERE = "not_written_there"
 """The code of a function read from another notebook where it is not written yet."""
+FAILS_THERE = "fails_there"
+"""The code of a function read from another notebook where it fails its check."""
 
 
 @dataclass(frozen=True)
@@ -143,7 +145,7 @@ class StudentError:
         >>> StudentError("f", "too_slow", "TimeLimit", 3, "while True:").summary
         'f ran longer than its time limit and was stopped (an endless loop?) at line 3: while True:'
         """
-        if self.code == NOT_WRITTEN_THERE:  # the course's own sentence: which notebook
+        if self.code in (NOT_WRITTEN_THERE, FAILS_THERE):  # the course's sentence: which notebook
             return self.exception.partition(": ")[2] or self.exception
         if self.not_implemented:
             return say("checks.sandbox.not_implemented", function=self.function)

@@ -2,6 +2,8 @@
 
 Both run the student's code through the one guarded call of :mod:`ccd.sandbox`; what went
 wrong is said by :attr:`StudentError.summary`, in the notebook's language (:mod:`ccd.messages`).
+A function read from another notebook is checked first (:func:`ccd.check`, which calls it
+through the same guard): one that fails its check says so wherever it is used.
 """
 
 from __future__ import annotations
@@ -19,9 +21,18 @@ from typing import Any
 import nbformat
 import numpy as np
 
+from .checks import check
+from .checks.statuses import FAILED
 from .messages import say
 from .palette import PALETTE
-from .sandbox import NOT_WRITTEN_THERE, Outcome, StudentError, call_student, describe_error  # noqa: F401
+from .sandbox import (  # noqa: F401
+    FAILS_THERE,
+    NOT_WRITTEN_THERE,
+    Outcome,
+    StudentError,
+    call_student,
+    describe_error,
+)
 
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 
@@ -80,7 +91,9 @@ def functions_from(notebook: str, *names: str) -> dict[str, Callable]:
     notebook runs. Never raises because of that notebook: a function it cannot give (the
     file is missing, the function is not written, its cell has an error) is replaced by a
     stand-in with the same name that says so when it is called, so ``try_it`` shows a calm
-    status instead of a traceback.
+    status instead of a traceback. A function that fails its check (:func:`ccd.check`)
+    raises, whenever it is called, that it fails there and must be fixed there first (so
+    does any function of that notebook that calls it).
 
     Parameters
     ----------
@@ -111,11 +124,33 @@ notebook: save that notebook in this folder, then run this cell again.
                           namespace)
                 for k, text in _wanted_cells(sources, names)]
     problem = next((p for p in problems if p), "")
+    _refuse_failing(namespace, names, file)
     return {n: _told_where(namespace[n], file, namespace) if callable(namespace.get(n))
             else _stand_in(n, (lambda: problem) if problem else functools.partial(
                 say, "student.functions_from.not_written", function=n, notebook=file),
                 not_written=not problem)
             for n in names}
+
+
+def _refuse_failing(namespace: dict, names: tuple[str, ...], notebook: str) -> None:
+    """Replace, in `namespace`, each function of `names` that fails its check by one that
+    raises :class:`FailsThere` when called (all are checked before any is replaced, so
+    that a step is judged with its own helper)."""
+    failing = [n for n in names if callable(namespace.get(n))
+               and check(namespace[n]).status == FAILED]
+    for name in failing:
+        namespace[name] = _refused(namespace[name], notebook)
+
+
+def _refused(function: Callable, notebook: str) -> Callable:
+    """`function` of `notebook`, which fails its check: calling it raises that it does."""
+    name = function.__name__
+
+    @functools.wraps(function)
+    def refused(*args, **kwargs):
+        raise FailsThere(say("student.functions_from.fails_check", function=name,
+                             notebook=notebook))
+    return refused
 
 
 def _told_where(function: Callable, notebook: str, namespace: dict) -> Callable:
@@ -182,6 +217,13 @@ class NotWrittenThere(NotImplementedError):
     its message names that notebook."""
 
     code = NOT_WRITTEN_THERE
+
+
+class FailsThere(Exception):
+    """Raised by a function read from another notebook where it fails its check: its
+    message names that notebook."""
+
+    code = FAILS_THERE
 
 
 def _stand_in(name: str, problem: Callable[[], str], not_written: bool = False) -> Callable:

@@ -16,9 +16,10 @@ LAYERS = [
     {"recording", "sandbox", "solvers", "beyond"},  # chains that record, the guarded call, solvers
     {"drawing", "drawing_3d", "drawing_watch", "drawing_labels", "figures",
      "figures_beyond"},  # matplotlib
-    {"student", "offline", "replay"},  # what a notebook shows of the student's functions
+    {"offline", "replay"},  # what a notebook shows of the student's functions
     {"scenes"},  # the live scenes (widgets drawn in the browser)
     {"checks"},  # ccd.check(f)
+    {"student"},  # try_it, functions_from (which checks what it reads)
     {"course", "__main__", "__init__"},  # the build of the notebooks, the command line
 ]
 """From the bottom up: a module may import modules of its layer and of the layers below."""

@@ -12,6 +12,10 @@ MESSAGES = {
                                           "again.",
     "student.functions_from.cell": "{notebook}, cell {number}",
     "student.functions_from.cell_failed": "{cell} could not run: {problem}",
+    "student.functions_from.fails_check": "{function} from {notebook} fails its check: fix it "
+                                          "there first (check({function}) says what is "
+                                          "wrong), save that notebook, then run this cell "
+                                          "again.",
     # ---------------------------------------------------------------- the replay
     "student.replay.slider": "rotation",
     "student.replay.previous": "◀ previous",

@@ -12,6 +12,11 @@ MESSAGES = {
                                           "notebook, puis exécutez de nouveau cette cellule.",
     "student.functions_from.cell": "{notebook}, cellule {number}",
     "student.functions_from.cell_failed": "{cell} n'a pas pu s'exécuter : {problem}",
+    "student.functions_from.fails_check": "{function} de {notebook} ne passe pas sa "
+                                          "vérification\u202f: corrigez-la d'abord là-bas "
+                                          "(check({function}) dit ce qui ne va pas), "
+                                          "enregistrez ce notebook, puis exécutez de nouveau "
+                                          "cette cellule.",
     # ---------------------------------------------------------------- the replay
     "student.replay.slider": "rotation n°",
     "student.replay.previous": "◀ précédente",
