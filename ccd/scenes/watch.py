@@ -43,7 +43,7 @@ class WatchScene(Scene):
     clock_forward : callable
         f(θ) = (cos θ, sin θ), the tip of the minute hand.
     clock_inverse : callable, optional
-        f⁻¹(x, y) = acos(x)·sgn(y); enables "set the watch".
+        f⁻¹(x, y) = acos(x)·sgn(y); with it (only) the scene shows the "Set the watch" row.
 
     Examples
     --------
@@ -166,6 +166,8 @@ class WatchScene(Scene):
         button = ipywidgets.Button(description=say("scenes.watch.button_set"), icon="clock")
         button.on_click(self._on_set)
         self._message = ipywidgets.HTML("")
+        if self._inverse is None:  # nothing to set the watch with: no "Set the watch" row
+            return [self._slider, self._message]
         row = ipywidgets.HBox([self._hours, self._minutes, button])
         return [self._slider, row, self._message]
 
