@@ -20,6 +20,8 @@ Workspace(inner=2.0, outer=4.0)
 
 from __future__ import annotations
 
+import base64
+import html
 import io
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -44,7 +46,7 @@ EXTRA_COLOURS = {name: getattr(PALETTE, name) for name in (
 )}
 
 __all__ = [
-    "EXTRA_COLOURS", "PALETTE", "CourseFigure", "Workspace", "any_perpendicular",
+    "EXTRA_COLOURS", "PALETTE", "AltImage", "CourseFigure", "Workspace", "any_perpendicular",
     "arc_directions", "as_chain_points", "default_labels", "distance_between", "draw_angle",
     "draw_chain", "draw_distance", "draw_frame", "draw_rotation", "draw_target", "draw_vector",
     "draw_workspace", "perpendicular", "tidy_axes", "to_png", "unit", "workspace_radii",
@@ -73,20 +75,72 @@ def to_png(figure: Figure, dpi: float = 100) -> bytes:
     return buffer.getvalue()
 
 
-class CourseFigure(Figure):
-    """A matplotlib Figure that shows itself as a PNG in a notebook, whatever the backend.
+@dataclass(frozen=True)
+class AltImage:
+    """A PNG image and its alternative text: a sentence saying what it shows, for a reader
+    who cannot see it (a screen reader reads it; ``nbconvert`` keeps it in the ``alt`` of
+    the exported ``<img>``).
 
-    The course's figures are built without pyplot; this ``_repr_png_`` lets
-    Jupyter display them even when no matplotlib backend was set up.
+    A notebook shows it as HTML (``<img alt=…>``), and as its sentence where only text can
+    be shown.
+
+    Examples
+    --------
+    >>> image = AltImage(to_png(Figure(figsize=(1, 1))), 'An empty "square"')
+    >>> image._repr_mimebundle_()["text/html"].endswith('alt="An empty &quot;square&quot;">')
+    True
+    """
+
+    png: bytes
+    alt: str
+
+    def _repr_mimebundle_(self, include=None, exclude=None) -> dict[str, str]:
+        source = "data:image/png;base64," + base64.b64encode(self.png).decode("ascii")
+        html_image = f'<img src="{source}" alt="{html.escape(self.alt, quote=True)}">'
+        return {"text/html": html_image, "text/plain": self.alt}
+
+
+class CourseFigure(Figure):
+    """A matplotlib Figure that shows itself as a PNG with its alternative text `alt` in a
+    notebook (:class:`AltImage`), whatever the backend.
+
+    The course's figures are built without pyplot; this display lets Jupyter show them
+    even when no matplotlib backend was set up. Each figure of the course sets `alt` to a
+    sentence, in the notebook's language, saying what it shows (without one, its titles).
 
     Examples
     --------
     >>> CourseFigure(figsize=(1, 1))._repr_png_()[:4]
     b'\\x89PNG'
+    >>> figure = CourseFigure(alt="A watch showing 2:15")
+    >>> figure.image().alt
+    'A watch showing 2:15'
     """
+
+    def __init__(self, *args, alt: str = "", **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self.alt = alt
 
     def _repr_png_(self) -> bytes:
         return to_png(self)
+
+    def alt_text(self) -> str:
+        """`alt`, or else the titles of the figure and of its axes."""
+        titles = [self.get_suptitle(), *(ax.get_title() for ax in self.axes)]
+        return self.alt or "; ".join(t for t in titles if t)
+
+    def tell(self, sentence: str) -> None:
+        """Add `sentence` (e.g. why a panel shows a message) to the alternative text."""
+        self.alt = f"{self.alt_text()} {sentence}".strip()
+
+    def image(self) -> AltImage:
+        """The figure as an :class:`AltImage`."""
+        return AltImage(to_png(self), self.alt_text())
+
+    def _ipython_display_(self) -> None:
+        from IPython.display import display  # only where a notebook shows the figure
+
+        display(self.image()._repr_mimebundle_(), raw=True)
 
 
 # --------------------------------------------------------------------- axes

@@ -54,6 +54,7 @@ from .palette import PALETTE
 from .recording import RecordingChain
 from .sandbox import call_student
 from .values import read_array
+from .watch import watch_time
 
 #: Figure 9: the initial chain q_0, q_1, q_2, e (bars 1.2, 1.0, 0.8).
 FIGURE_9_POINTS = ((0.0, 0.0), (1.2, 0.0), (2.184808, 0.173648), (2.797643, 0.687878))
@@ -72,7 +73,8 @@ EPSILON = 0.01
 # ------------------------------------------------------------- 1.1 watch
 def figure_1() -> Figure:
     """Figure 1 — left: a watch showing 2h15; right: the same watch with the frame (Ox, Oy)."""
-    fig = CourseFigure(figsize=(10, 5), layout="constrained")
+    fig = CourseFigure(figsize=(10, 5), layout="constrained",
+                       alt=say("figures.alt.figure_1", time=watch_time(0.0)))
     left, right = fig.subplots(1, 2)
     for ax in (left, right):
         reading = draw_watch(ax, 0.0)
@@ -86,7 +88,8 @@ def figure_1() -> Figure:
 
 def figure_2() -> Figure:
     """Figure 2 — θ = −π/2: the watch shows 2h30 and the effector is at (0, −1)."""
-    fig = CourseFigure(figsize=(5.5, 5.5), layout="constrained")
+    fig = CourseFigure(figsize=(5.5, 5.5), layout="constrained",
+                       alt=say("figures.alt.figure_2", time=watch_time(-np.pi / 2)))
     ax = fig.subplots()
     reading = draw_watch(ax, -np.pi / 2)
     draw_frame(ax, length=1.75, zorder=3)
@@ -107,7 +110,8 @@ def figure_2() -> Figure:
 # ---------------------------------------------------------- 1.2 chains
 def figure_3(theta: float = np.pi / 5) -> Figure:
     """Figure 3 — the minute hand as a chain of one bar: the root q_0 and the effector e."""
-    fig = CourseFigure(figsize=(5.5, 5.5), layout="constrained")
+    fig = CourseFigure(figsize=(5.5, 5.5), layout="constrained",
+                       alt=say("figures.alt.figure_3"))
     ax = fig.subplots()
     effector = draw_watch(ax, theta, hands=False, numbers=False).minute_tip
     draw_chain(ax, [(0.0, 0.0), effector], labels=["", "$e$"], root_mount=False)
@@ -129,7 +133,7 @@ def figure_4(lengths: Sequence[float] = (1.3, 1.1, 0.9, 0.7),
              thetas: Sequence[float] = (np.pi / 6, np.pi / 4, -np.pi / 3, -np.pi / 4)) -> Figure:
     """Figure 4 — a chain of four bars: bars c_i, joints q_i, relative angles θ_i."""
     points = np.array(Chain.from_angles(lengths, thetas).points)
-    fig = CourseFigure(figsize=(8, 6), layout="constrained")
+    fig = CourseFigure(figsize=(8, 6), layout="constrained", alt=say("figures.alt.figure_4"))
     ax = fig.subplots()
     draw_chain(ax, points)
     directions = np.vstack([[1.0, 0.0], np.diff(points, axis=0)])
@@ -165,7 +169,8 @@ def figure_5(lengths: Sequence[float] = (1.0, 0.8, 0.6),
     target = np.asarray(target, dtype=float)
     radii = workspace_radii(lengths)
     points = _closest_pose(lengths, target)
-    fig = CourseFigure(figsize=(7, 6.5), layout="constrained")
+    fig = CourseFigure(figsize=(7, 6.5), layout="constrained",
+                       alt=say("figures.alt.figure_5"))
     ax = fig.subplots()
     draw_workspace(ax, lengths, label=say("figures.figures.reachable_workspace"))
     draw_chain(ax, points, target)
@@ -177,6 +182,7 @@ def figure_5(lengths: Sequence[float] = (1.0, 0.8, 0.6),
                 distance=distance, outer=radii.outer, inner=radii.inner)
     ax.text(0.02, 0.02, reach, transform=ax.transAxes, fontsize=PALETTE.small_text + 1,
             color=PALETTE.text)
+    fig.tell(say(f"figures.figures.{verdict}") + ".")
     ax.legend(loc="upper left", fontsize=PALETTE.small_text, frameon=False)
     extent = max(radii.outer, distance) + 0.3
     tidy_axes(ax, [(-extent, -extent), (extent, extent)], margin=0.0)
@@ -200,7 +206,7 @@ def figure_6(forward_kinematics_2d: Callable, lengths: Sequence[float] = (1.0, 1
         return _message_figure(problem)
     if names is None:
         names = (say("figures.figures.elbow_down"), say("figures.figures.elbow_up"))
-    fig = CourseFigure(figsize=(7, 6), layout="constrained")
+    fig = CourseFigure(figsize=(7, 6), layout="constrained", alt=say("figures.alt.figure_6"))
     ax = fig.subplots()
     colors = (PALETTE.bar, *(EXTRA_COLOURS[f"pose_{k}"] for k in (2, 3, 4)))
     for k, (points, thetas) in enumerate(zip(poses, thetas_list, strict=True)):
@@ -215,6 +221,7 @@ def figure_6(forward_kinematics_2d: Callable, lengths: Sequence[float] = (1.0, 1
     title = say("figures.figures.same_effector" if same else
                 "figures.figures.different_effectors")
     ax.set_title(title, fontsize=PALETTE.text_size)
+    fig.tell(title.rstrip(".") + ".")
     tidy_axes(ax, poses, margin=0.5)
     spread_labels(fig)
     return fig
@@ -251,7 +258,8 @@ def _message_figure(problem: _Problem) -> Figure:
     """A small figure holding only `problem`: calm blue when the function is not written
     yet (as the checks and the scenes say it), red when it went wrong."""
     text = textwrap.fill(problem.text, 72)
-    fig = CourseFigure(figsize=(7, 0.45 + 0.3 * text.count("\n")), layout="constrained")
+    fig = CourseFigure(figsize=(7, 0.45 + 0.3 * text.count("\n")), layout="constrained",
+                       alt=problem.text)
     ax = fig.subplots()
     ax.set_axis_off()
     colour = PALETTE.calm if problem.calm else PALETTE.error
@@ -266,7 +274,7 @@ def _message_figure(problem: _Problem) -> Figure:
 # ------------------------------------------------------------------ 1.3 3D
 def figure_7() -> Figure:
     """Figure 7 — a joint in 3D: three rotations are possible, about Ox, Oy and Oz."""
-    fig = CourseFigure(figsize=(7, 7), layout="constrained")
+    fig = CourseFigure(figsize=(7, 7), layout="constrained", alt=say("figures.alt.figure_7"))
     ax = fig.add_subplot(projection="3d")
     draw_chain_3d(ax, [(0.08, 0.41, -0.74), (0.0, 0.0, 0.0), (0.16, -0.62, 0.56)],
                   labels=False)
@@ -289,7 +297,7 @@ def figure_8(a: Sequence[float] = (1.0, 0.1, 0.0),
     if np.linalg.norm(u) < 1e-9:
         raise ValueError(say("figures.figures.parallel"))
     u_shown = 0.9 * u / np.linalg.norm(u)
-    fig = CourseFigure(figsize=(7, 7), layout="constrained")
+    fig = CourseFigure(figsize=(7, 7), layout="constrained", alt=say("figures.alt.figure_8"))
     ax = fig.add_subplot(projection="3d")
     draw_vector_3d(ax, (0, 0, 0), a, r"$\vec{a}$", PALETTE.effector)
     draw_vector_3d(ax, (0, 0, 0), b, r"$\vec{b}$", PALETTE.target)
@@ -321,7 +329,8 @@ def figure_9() -> Figure:
     """Figure 9 — CCD in 2D: the initial pose, then the 6 rotations (q_2, q_1, q_0 twice)."""
     rotations = figure_9_rotations()
     target = np.asarray(FIGURE_9_TARGET)
-    fig = CourseFigure(figsize=(16, 7.6), layout="constrained")
+    fig = CourseFigure(figsize=(16, 7.6), layout="constrained",
+                       alt=say("figures.alt.figure_9"))
     axes = fig.subplots(2, 4).ravel()
     view = [FIGURE_9_POINTS, target] + [r.after for r in rotations]
     draw_chain(axes[0], FIGURE_9_POINTS, target)

@@ -35,7 +35,7 @@ from .drawing import (
     tidy_axes,
     workspace_radii,
 )
-from .messages import say
+from .messages import language, say
 from .palette import PALETTE
 from .solvers import batch_ccd, distance_map, two_bar_solutions
 
@@ -79,12 +79,37 @@ def solver_name(solver: str) -> str:
 
 # ---------------------------------------------------------------- shared pieces
 def show_message(ax: Axes, message: str) -> None:
-    """Write `message` in the middle of `ax` instead of a plot."""
+    """Write `message` in the middle of `ax` instead of a plot (and in the figure's
+    alternative text)."""
+    if isinstance(ax.figure, CourseFigure):
+        ax.figure.tell(message)
     ax.set_axis_off()
     ax.text(0.5, 0.5, textwrap.fill(message, 44), transform=ax.transAxes, ha="center",
             va="center", fontsize=PALETTE.small_text + 1, color=PALETTE.calm,
             bbox=dict(boxstyle="round", facecolor=EXTRA_COLOURS["message_paper"],
                       edgecolor=PALETTE.calm))
+
+
+def _names(targets: dict) -> str:
+    """The targets' names, in the notebook's language, as one list."""
+    return ", ".join(target_name(name) for name in targets)
+
+
+def _listed(numbers) -> str:
+    """Numbers as the notebook's language writes them in a sentence: ``(1.2, 0.6)`` in
+    English, ``(1,2 ; 0,6)`` in French.
+
+    Examples
+    --------
+    >>> from ccd.messages import speaking
+    >>> with speaking("fr"):
+    ...     _listed((1.2, 0.6, 3))
+    '(1,2\u202f; 0,6\u202f; 3)'
+    """
+    texts = [f"{float(x):g}" for x in numbers]
+    if language() == "fr":
+        return "(" + "\u202f; ".join(t.replace(".", ",") for t in texts) + ")"
+    return "(" + ", ".join(texts) + ")"
 
 
 def curve_axes(ax: Axes, ylabel: str = r"$|p_e\,p_t|$", xlabel: str | None = None) -> None:
@@ -132,7 +157,8 @@ def convergence_figure(step: Callable, lengths: Sequence[float] = LENGTHS,
                        targets: dict | None = None, sweeps: int = 25) -> CourseFigure:
     """|p_e p_t| after each sweep of the student's ``ccd_step_2d``, three targets, log scale."""
     targets = TARGETS if targets is None else targets
-    fig = CourseFigure(figsize=(12, 5), layout="constrained")
+    fig = CourseFigure(figsize=(12, 5), layout="constrained",
+                       alt=say("figures.alt.convergence", targets=_names(targets), sweeps=sweeps))
     left, right = fig.subplots(1, 2, width_ratios=(1, 1.5))
     _targets_panel(left, lengths, targets)
     runs = [student_sweeps(step, lengths, t, sweeps) for t in targets.values()]
@@ -159,7 +185,8 @@ def sweep_order_figure(lengths: Sequence[float] = LENGTHS, targets: dict | None 
                        sweeps: int = 25) -> CourseFigure:
     """The session's order (q_{n−1} → q_0) against root first (q_0 → q_{n−1}), batch CCD."""
     targets = TARGETS if targets is None else targets
-    fig = CourseFigure(figsize=(8, 5), layout="constrained")
+    fig = CourseFigure(figsize=(8, 5), layout="constrained",
+                       alt=say("figures.alt.sweep_order", sweeps=sweeps))
     ax = fig.subplots()
     curve_axes(ax)
     points = np.array(list(targets.values()), dtype=float)
@@ -178,7 +205,9 @@ def sweep_order_figure(lengths: Sequence[float] = LENGTHS, targets: dict | None 
 def distance_map_figure(lengths: Sequence[float] = MAP_LENGTHS, sweeps: Sequence[int] = (3, 30),
                         resolution: int = 161) -> CourseFigure:
     """The plane coloured by |p_e p_t| left after k sweeps (batch CCD from the straight chain)."""
-    fig = CourseFigure(figsize=(6 * len(sweeps) + 1, 5.6), layout="constrained")
+    fig = CourseFigure(figsize=(6 * len(sweeps) + 1, 5.6), layout="constrained",
+                       alt=say("figures.alt.distance_map", lengths=_listed(lengths),
+                               sweeps=_listed(sweeps)))
     axes = np.atleast_1d(fig.subplots(1, len(sweeps)))
     extent = workspace_radii(lengths).outer + 0.4
     xs = ys = np.linspace(-extent, extent, resolution)
@@ -205,7 +234,8 @@ def rivals_figure(step: Callable, lengths: Sequence[float] = LENGTHS,
                   targets: dict | None = None, iterations: int = 25) -> CourseFigure:
     """The convergence curves of item 1 for CCD (the student's), FABRIK and DLS."""
     targets = TARGETS if targets is None else targets
-    fig = CourseFigure(figsize=(13, 4.6), layout="constrained")
+    fig = CourseFigure(figsize=(13, 4.6), layout="constrained",
+                       alt=say("figures.alt.rivals", targets=_names(targets)))
     axes = fig.subplots(1, len(targets), sharey=True)
     for ax, (name, target) in zip(axes, targets.items(), strict=True):
         run = student_sweeps(step, lengths, target, iterations)
@@ -228,7 +258,8 @@ def rivals_figure(step: Callable, lengths: Sequence[float] = LENGTHS,
 def shapes_figure(step: Callable, lengths: Sequence[float] = (0.6,) * 6,
                   target: Sequence[float] = (0.6, 1.9), iterations: int = 40) -> CourseFigure:
     """The pose each solver leaves, from the same straight chain, on the same target."""
-    fig = CourseFigure(figsize=(13, 4.8), layout="constrained")
+    fig = CourseFigure(figsize=(13, 4.8), layout="constrained",
+                       alt=say("figures.alt.shapes", bars=len(lengths)))
     axes = fig.subplots(1, 3)
     run = student_sweeps(step, lengths, target, iterations)
     poses = {"ccd": run.points, **rival_poses(lengths, target, iterations)}
@@ -252,7 +283,8 @@ def two_bar_figure(step: Callable, lengths: Sequence[float] = (1.0, 1.0),
                    target: Sequence[float] = (1.0, 1.0), sweeps: int = 30) -> CourseFigure:
     """Figure 6 solved: elbow up and elbow down by the law of cosines, and where CCD lands."""
     poses = two_bar_solutions(lengths, target)
-    fig = CourseFigure(figsize=(7, 6), layout="constrained")
+    fig = CourseFigure(figsize=(7, 6), layout="constrained",
+                       alt=say("figures.alt.two_bar", sweeps=sweeps))
     ax = fig.subplots()
     colours = (PALETTE.bar, EXTRA_COLOURS["pose_2"])
     for (name, thetas), colour in zip((("elbow_up", poses.elbow_up),
@@ -293,7 +325,7 @@ def limits_figure(limited_step: Callable, lengths: Sequence[float] = LENGTHS,
     n = len(lengths)
     lower = np.full(n, -np.pi / 3) if lower is None else np.asarray(lower, dtype=float)
     upper = np.full(n, np.pi / 3) if upper is None else np.asarray(upper, dtype=float)
-    fig = CourseFigure(figsize=(12, 5), layout="constrained")
+    fig = CourseFigure(figsize=(12, 5), layout="constrained", alt=say("figures.alt.limits"))
     left, right = fig.subplots(1, 2)
     run = student_sweeps(limited_step, lengths, target, sweeps, extra=(lower, upper))
     if not run.ok:

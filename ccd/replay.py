@@ -24,11 +24,10 @@ from dataclasses import dataclass
 
 import ipywidgets as widgets
 import numpy as np
-from IPython.display import Image
 from matplotlib.figure import Figure
 
 from .chain import Chain
-from .drawing import PALETTE, draw_chain, draw_distance, draw_rotation, tidy_axes, to_png
+from .drawing import PALETTE, AltImage, draw_chain, draw_distance, draw_rotation, tidy_axes, to_png
 from .geometry import as_vector
 from .messages import say
 from .offline import OfflineNotice
@@ -120,7 +119,13 @@ class RotationReplay(OfflineNotice, widgets.VBox):
         """Show rotation k in the Output (as a PNG image) and in the label."""
         self.label.value = self._caption(k)
         self.output.outputs = ()
-        self.output.append_display_data(Image(data=to_png(self.figure(k), dpi=REPLAY_DPI)))
+        image = AltImage(to_png(self.figure(k), dpi=REPLAY_DPI), self.alt_text(k))
+        self.output.append_display_data(image)
+
+    def alt_text(self, k: int) -> str:
+        """What the panel of rotation k shows, in one sentence (its alternative text)."""
+        key = "figures.alt.replay_initial" if k == 0 else "figures.alt.replay_rotation"
+        return say(key, caption=self._caption(k))
 
 
 def replay_figure_9() -> RotationReplay:

@@ -1,5 +1,8 @@
 """Tests of ccd.replay: the rotation-by-rotation replay widget."""
 
+import base64
+import html
+import re
 import subprocess
 import sys
 
@@ -14,8 +17,11 @@ from ccd.replay import ReplayMessage, RotationReplay, replay_figure_9, replay_st
 
 
 def shown_png(replay):
+    """The PNG the replay shows (in its ``<img>``), checked to carry its sentence."""
     (output,) = replay.output.outputs
-    return output["data"]["image/png"]
+    image = output["data"]["text/html"]
+    assert f'alt="{html.escape(output["data"]["text/plain"])}"' in image
+    return base64.b64decode(re.search(r'src="data:image/png;base64,([^"]+)"', image)[1])
 
 
 def test_replay_figure_9_starts_on_the_initial_pose():

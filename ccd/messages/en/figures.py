@@ -86,4 +86,57 @@ MESSAGES = {
     "figures.drawing.chain_points":
         "points must be a finite (n + 1, {dim}) array with n ≥ 1 (q_0 … q_{{n−1}}, e), "
         "got shape {shape}",
+    # ------------------------------------------------------------ alternative texts
+    # What each figure shows, in one sentence, for a reader who cannot see it.
+    "figures.alt.figure_1": "Figure 1: on the left, a watch showing {time}, its minute hand "
+                            "pointing right; on the right, the same watch with the frame "
+                            "(Ox, Oy) drawn from its centre O.",
+    "figures.alt.figure_2": "Figure 2: at θ = −π/2 the watch shows {time}: its minute hand "
+                            "points down and its tip, the effector e, is at (0, −1).",
+    "figures.alt.figure_3": "Figure 3: the minute hand as a chain of one bar, from the root "
+                            "q₀ at the centre O to the effector e, at the angle θ from Ox.",
+    "figures.alt.figure_4": "Figure 4: a chain of four bars c₀ to c₃ from the root q₀; at "
+                            "each joint q_i the angle θ_i is measured from the prolongation "
+                            "of the previous bar (from Ox for q₀).",
+    "figures.alt.figure_5": "Figure 5: the reachable workspace of a chain around its root "
+                            "q₀, and the chain stretched toward the target t.",
+    "figures.alt.figure_6": "Figure 6: the poses your forward_kinematics_2d gives for two "
+                            "combinations of angles, drawn on the same chain.",
+    "figures.alt.figure_7": "Figure 7: a joint in 3D with the axes Ox, Oy and Oz: it can "
+                            "turn about each of them, by the angles θ_x, θ_y and θ_z.",
+    "figures.alt.figure_8": "Figure 8: the vectors a and b drawn from the same joint, the "
+                            "axis u = a ∧ b perpendicular to both, and the angle α of the "
+                            "one rotation about u that turns a onto b.",
+    "figures.alt.figure_9": "Figure 9: CCD in 2D on a chain of three bars, panel by panel: "
+                            "the initial pose, then the six rotations of two sweeps (q₂, q₁, "
+                            "q₀, twice), each turning the effector e toward the target t by "
+                            "its angle α; the last panel is the key.",
+    "figures.alt.replay_initial": "The chain before the step, its effector e, the target t "
+                                  "and the distance between them: {caption}.",
+    "figures.alt.replay_rotation": "The chain before (pale) and after one rotation, which "
+                                   "turns the effector e toward the target t: {caption}.",
+    "figures.alt.convergence": "On the left, the straight chain of notebook 03 and the three "
+                               "targets ({targets}); on the right, the distance |p_e p_t| "
+                               "after each of {sweeps} sweeps of your ccd_step_2d, on a "
+                               "logarithmic scale, one curve per target.",
+    "figures.alt.sweep_order": "The distance |p_e p_t| after each of {sweeps} sweeps of CCD "
+                               "for the three targets, on a logarithmic scale: solid lines "
+                               "for the session's order (q_{{n−1}} first), dashed lines for "
+                               "root first.",
+    "figures.alt.distance_map": "Maps of the plane around a chain of bars {lengths}, one after "
+                                "each of {sweeps} sweeps: each point is coloured by the "
+                                "distance CCD leaves to it as a target (dark: reached); dashed "
+                                "circles mark the edges of the workspace.",
+    "figures.alt.rivals": "One panel per target ({targets}): the distance |p_e p_t| after each "
+                          "iteration of CCD (your step), FABRIK and damped least squares, on a "
+                          "logarithmic scale.",
+    "figures.alt.shapes": "Three panels: the pose CCD (your step), FABRIK and damped least "
+                          "squares each leave on a chain of {bars} bars, from the same "
+                          "straight chain, for the same target t.",
+    "figures.alt.two_bar": "Figure 6 solved: the two poses of the two-bar chain that reach "
+                           "the target t, elbow up and elbow down (by the law of cosines), and "
+                           "the pose where {sweeps} sweeps of your CCD land.",
+    "figures.alt.limits": "On the left, the pose your ccd_step_2d_limited leaves, the limits "
+                          "of each joint drawn as a wedge; on the right, the distance "
+                          "|p_e p_t| after each sweep, on a logarithmic scale.",
 }

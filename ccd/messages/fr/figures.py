@@ -93,4 +93,66 @@ MESSAGES = {
     "figures.drawing.chain_points":
         "les points doivent former un tableau (n + 1, {dim}) fini avec n ≥ 1 "
         "(q_0 … q_{{n−1}}, e), reçu : la forme {shape}",
+    # ------------------------------------------------------------ alternative texts
+    # Ce que montre chaque figure, en une phrase, pour qui ne peut pas la voir.
+    "figures.alt.figure_1": "Figure 1\u202f: à gauche, une montre qui indique {time}, sa "
+                            "grande aiguille pointée vers la droite\u202f; à droite, la même "
+                            "montre avec le repère (Ox, Oy) tracé depuis son centre O.",
+    "figures.alt.figure_2": "Figure 2\u202f: pour θ = −π/2, la montre indique {time}\u202f: "
+                            "sa grande aiguille pointe vers le bas et son extrémité, "
+                            "l'effecteur e, est en (0\u202f; −1).",
+    "figures.alt.figure_3": "Figure 3\u202f: la grande aiguille vue comme une chaîne d'une "
+                            "barre, de la racine q₀ au centre O jusqu'à l'effecteur e, à "
+                            "l'angle θ de Ox.",
+    "figures.alt.figure_4": "Figure 4\u202f: une chaîne de quatre barres c₀ à c₃ depuis la "
+                            "racine q₀\u202f; en chaque articulation q_i, l'angle θ_i se "
+                            "mesure depuis le prolongement de la barre précédente (depuis Ox "
+                            "pour q₀).",
+    "figures.alt.figure_5": "Figure 5\u202f: l'espace de travail atteignable d'une chaîne "
+                            "autour de sa racine q₀, et la chaîne tendue vers la cible t.",
+    "figures.alt.figure_6": "Figure 6\u202f: les poses que donne votre forward_kinematics_2d "
+                            "pour deux combinaisons d'angles, tracées sur la même chaîne.",
+    "figures.alt.figure_7": "Figure 7\u202f: une articulation en 3D avec les axes Ox, Oy et "
+                            "Oz\u202f: elle peut tourner autour de chacun d'eux, des angles "
+                            "θ_x, θ_y et θ_z.",
+    "figures.alt.figure_8": "Figure 8\u202f: les vecteurs a et b tracés depuis la même "
+                            "articulation, l'axe u = a ∧ b perpendiculaire aux deux, et "
+                            "l'angle α de l'unique rotation autour de u qui amène a sur b.",
+    "figures.alt.figure_9": "Figure 9\u202f: CCD en 2D sur une chaîne de trois barres, case "
+                            "par case\u202f: la pose initiale, puis les six rotations de deux "
+                            "balayages (q₂, q₁, q₀, deux fois), chacune tournant l'effecteur e "
+                            "vers la cible t de son angle α\u202f; la dernière case est la "
+                            "légende.",
+    "figures.alt.replay_initial": "La chaîne avant le pas, son effecteur e, la cible t et la "
+                                  "distance qui les sépare\u202f: {caption}.",
+    "figures.alt.replay_rotation": "La chaîne avant (en pâle) et après une rotation, qui "
+                                   "tourne l'effecteur e vers la cible t\u202f: {caption}.",
+    "figures.alt.convergence": "À gauche, la chaîne droite du notebook 03 et les trois cibles "
+                               "({targets})\u202f; à droite, la distance |p_e p_t| après "
+                               "chacun des {sweeps} balayages de votre ccd_step_2d, en échelle "
+                               "logarithmique, une courbe par cible.",
+    "figures.alt.sweep_order": "La distance |p_e p_t| après chacun des {sweeps} balayages de "
+                               "CCD pour les trois cibles, en échelle logarithmique\u202f: en "
+                               "trait plein l'ordre de la séance de TP (q_{{n−1}} d'abord), en "
+                               "tirets la racine d'abord.",
+    "figures.alt.distance_map": "Des cartes du plan autour d'une chaîne de barres {lengths}, "
+                                "une après chacun de ces nombres de balayages\u202f: "
+                                "{sweeps}\u202f; chaque point est coloré par la distance que "
+                                "CCD laisse quand il est la cible (sombre\u202f: atteint)\u202f; "
+                                "les cercles en tirets marquent les bords de l'espace de "
+                                "travail atteignable.",
+    "figures.alt.rivals": "Une case par cible ({targets})\u202f: la distance |p_e p_t| après "
+                          "chaque itération de CCD (votre pas), de FABRIK et des moindres "
+                          "carrés amortis, en échelle logarithmique.",
+    "figures.alt.shapes": "Trois cases\u202f: la pose que CCD (votre pas), FABRIK et les "
+                          "moindres carrés amortis laissent chacun sur une chaîne de {bars} "
+                          "barres, depuis la même chaîne droite, pour la même cible t.",
+    "figures.alt.two_bar": "La figure 6 résolue\u202f: les deux poses de la chaîne de deux "
+                           "barres qui atteignent la cible t, coude en haut et coude en bas "
+                           "(par la loi des cosinus), et la pose où arrivent {sweeps} "
+                           "balayages de votre CCD.",
+    "figures.alt.limits": "À gauche, la pose que laisse votre ccd_step_2d_limited, les "
+                          "limites de chaque articulation tracées en secteur\u202f; à droite, "
+                          "la distance |p_e p_t| après chaque balayage, en échelle "
+                          "logarithmique.",
 }
