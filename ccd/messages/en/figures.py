@@ -126,7 +126,7 @@ MESSAGES = {
     "figures.alt.distance_map": "Maps of the plane around a chain of bars {lengths}, one after "
                                 "each of {sweeps} sweeps: each point is coloured by the "
                                 "distance CCD leaves to it as a target (dark: reached); dashed "
-                                "circles mark the edges of the workspace.",
+                                "circles mark the edges of the reachable workspace.",
     "figures.alt.rivals": "One panel per target ({targets}): the distance |p_e p_t| after each "
                           "iteration of CCD (your step), FABRIK and damped least squares, on a "
                           "logarithmic scale.",
