@@ -45,8 +45,8 @@ CALL_LIMIT = time_policy.CALL
 """Seconds one call of the student's function may take before it is stopped."""
 
 __all__ = ["CALL_LIMIT", "FAILS_THERE", "NOT_WRITTEN_THERE", "PRINTED_LIMIT", "RESEND_EVERY",
-           "RUNNING", "TEXT_LIMIT", "Budget", "Outcome", "StudentError", "TimeLimit", "call_student",
-           "describe_error", "error_code"]
+           "RUNNING", "TEXT_LIMIT", "Budget", "Outcome", "StudentError", "TimeLimit",
+           "call_student", "describe_error", "error_code"]
 
 
 def call_student(function: Callable, *args, limit: float = time_policy.CALL,
