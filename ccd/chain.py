@@ -14,6 +14,7 @@ import numpy as np
 from .geometry import (
     DIMENSIONS,
     LARGEST,
+    ZERO_LENGTH,
     GeometryError,
     as_angle,
     as_vector,
@@ -21,6 +22,7 @@ from .geometry import (
     rotation_matrix_2d,
     rotation_matrix_3d,
     short_repr,
+    unit,
 )
 from .messages import say
 
@@ -66,7 +68,7 @@ class Chain:
         points = _as_points(points)
         bars = np.diff(points, axis=0)
         lengths = np.linalg.norm(bars, axis=1)
-        short = np.flatnonzero(lengths < 1e-9)
+        short = np.flatnonzero(lengths < ZERO_LENGTH)
         if short.size:
             i = int(short[0])
             raise ValueError(say("model.chain.zero_bar", bar=i, next=i + 1,
@@ -114,11 +116,10 @@ class Chain:
         root = np.zeros(dim) if root is None else as_vector(root, dim, "root")
         ox = np.eye(dim)[0]
         direction = ox if direction is None else as_vector(direction, dim, "direction")
-        norm = float(np.linalg.norm(direction))
-        if norm < 1e-12:
+        if float(np.linalg.norm(direction)) < ZERO_LENGTH:
             raise ValueError(say("model.chain.zero_direction"))
         offsets = np.concatenate([[0.0], np.cumsum(lengths)])
-        return cls(root + offsets[:, None] * (direction / norm))
+        return cls(root + offsets[:, None] * unit(direction))
 
     @classmethod
     def from_angles(cls, lengths, thetas) -> Chain:

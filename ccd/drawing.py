@@ -31,7 +31,14 @@ from matplotlib.patches import Annulus, Circle
 from matplotlib.transforms import offset_copy
 
 from .chain import Chain
-from .geometry import as_vector
+from .geometry import (
+    ZERO_LENGTH,
+    any_perpendicular,
+    as_vector,
+    distance_between,
+    perpendicular,
+    unit,
+)
 from .messages import say
 from .palette import PALETTE
 
@@ -236,8 +243,8 @@ def _label_directions(points: np.ndarray) -> np.ndarray:
 def _dodge(away: np.ndarray, to_target: np.ndarray) -> np.ndarray:
     """Turn the effector's label away from a target that sits where the label would."""
     distance = float(np.linalg.norm(to_target))
-    if distance < 1e-9 or (distance < 1.0 and away @ to_target > 0.5 * distance):
-        return -perpendicular(away) if distance < 1e-9 else -perpendicular(unit(to_target))
+    if distance < ZERO_LENGTH or (distance < 1.0 and away @ to_target > 0.5 * distance):
+        return -perpendicular(away) if distance < ZERO_LENGTH else -perpendicular(unit(to_target))
     return away
 
 
@@ -250,7 +257,7 @@ def draw_target(ax: Axes, target, effector=None, ghost: bool = False,
     if ghost or not label:
         return
     shift = np.array([0.7, 0.7])
-    if effector is not None and distance_between(effector, target) > 1e-9:
+    if effector is not None and distance_between(effector, target) >= ZERO_LENGTH:
         shift = unit(target - np.asarray(effector, dtype=float))
     ax.annotate(label, target, xytext=22 * shift, textcoords="offset points", ha="center",
                 va="center", fontsize=PALETTE.text_size, color=PALETTE.target, zorder=9)
@@ -284,7 +291,7 @@ def arc_directions(a, b, samples: int = 48) -> np.ndarray:
     """
     a, b = unit(np.asarray(a, dtype=float)), unit(np.asarray(b, dtype=float))
     middle = a + b
-    if np.linalg.norm(middle) < 1e-9:
+    if np.linalg.norm(middle) < ZERO_LENGTH:
         middle = perpendicular(a) if a.size == 2 else any_perpendicular(a)
     middle = unit(middle)
     s = np.linspace(0.0, 1.0, samples)[:, None]
@@ -309,7 +316,7 @@ def draw_angle(ax: Axes, center, a, b, label: str, radius: float = 0.35,
     """
     center = as_vector(center, 2, "center")
     a, b = as_vector(a, 2, "a"), as_vector(b, 2, "b")
-    if np.linalg.norm(a) < 1e-12 or np.linalg.norm(b) < 1e-12:
+    if min(np.linalg.norm(a), np.linalg.norm(b)) < ZERO_LENGTH:
         return
     color = color or PALETTE.angle
     arc = center + radius * arc_directions(a, b)
@@ -330,7 +337,7 @@ def draw_vector(ax: Axes, start, end, label: str = "", color: str | None = None,
     start, end = as_vector(start, 2, "start"), as_vector(end, 2, "end")
     color = color or PALETTE.frame
     _arrow(ax, start, end, color, width=2.2, style=style)
-    if label and np.linalg.norm(end - start) > 1e-12:
+    if label and np.linalg.norm(end - start) >= ZERO_LENGTH:
         normal = side * perpendicular(unit(end - start))
         ax.annotate(label, start + where * (end - start), xytext=16 * normal,
                     textcoords="offset points", ha="center", va="center", color=color,
@@ -362,7 +369,7 @@ def draw_workspace(ax: Axes, lengths, root=(0.0, 0.0), label: str | None = None)
     root = as_vector(root, 2, "root")
     style = dict(facecolor=PALETTE.workspace, edgecolor=PALETTE.workspace_edge, lw=1.8,
                  ls="--", zorder=0, label=label)
-    if radii.inner > 1e-12:
+    if radii.inner >= ZERO_LENGTH:
         ax.add_patch(Annulus(root, radii.outer, radii.outer - radii.inner, **style))
     else:
         ax.add_patch(Circle(root, radii.outer, **style))
@@ -413,31 +420,3 @@ def as_chain_points(points, dim: int = 2) -> np.ndarray:
             or not np.all(np.isfinite(array)):
         raise ValueError(say("figures.drawing.chain_points", dim=dim, shape=array.shape))
     return array
-
-
-def distance_between(a, b) -> float:
-    """|ab|, the distance between two points given as arrays (e.g. p_e and p_t).
-
-    Examples
-    --------
-    >>> distance_between((0, 0), (3, 4))
-    5.0
-    """
-    return float(np.linalg.norm(np.asarray(b, dtype=float) - np.asarray(a, dtype=float)))
-
-
-def unit(v: np.ndarray) -> np.ndarray:
-    """v scaled to length 1 (v itself if it is zero)."""
-    norm = float(np.linalg.norm(v))
-    return v / norm if norm > 1e-12 else v
-
-
-def perpendicular(v: np.ndarray) -> np.ndarray:
-    """v turned by +90° (2D)."""
-    return np.array([-v[1], v[0]])
-
-
-def any_perpendicular(v: np.ndarray) -> np.ndarray:
-    """A unit vector ⟂ v (3D)."""
-    helper = np.eye(3)[int(np.argmin(np.abs(v)))]
-    return unit(np.cross(v, helper))

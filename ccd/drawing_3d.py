@@ -19,8 +19,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from .drawing import any_perpendicular, arc_directions, as_chain_points, default_labels, unit
-from .geometry import as_vector
+from .drawing import arc_directions, as_chain_points, default_labels
+from .geometry import any_perpendicular, as_vector, unit
 from .messages import say
 from .palette import PALETTE
 

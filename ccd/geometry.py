@@ -223,5 +223,69 @@ def unit_axis(axis) -> np.ndarray:
     scale = float(np.max(np.abs(vector)))
     if scale < 1e-12:
         raise ZeroAxisError(say("model.geometry.zero_axis", axis=short_repr(axis)))
-    scaled = vector / scale  # no overflow nor underflow in the norm, whatever the size
-    return scaled / float(np.linalg.norm(scaled))
+    return unit(vector / scale)  # scaled first: no overflow nor underflow in the norm
+
+
+# ------------------------------------------------------------ vectors (unvalidated arrays)
+def direction(v) -> np.ndarray | None:
+    """`v` scaled to length 1, or None for a zero vector (shorter than :data:`ZERO_LENGTH`)
+    or one that is not finite.
+
+    Examples
+    --------
+    >>> direction([3.0, 4.0])
+    array([0.6, 0.8])
+    >>> direction([0.0, 1e-10]) is None
+    True
+    """
+    v = np.asarray(v, dtype=float)
+    norm = float(np.linalg.norm(v))
+    return None if not norm >= ZERO_LENGTH or not np.isfinite(norm) else v / norm
+
+
+def unit(v) -> np.ndarray:
+    """`v` scaled to length 1, or `v` itself when it is the zero vector (nothing to scale).
+
+    Examples
+    --------
+    >>> unit([0.0, 2.0]), unit(np.zeros(3))
+    (array([0., 1.]), array([0., 0., 0.]))
+    """
+    v = np.asarray(v, dtype=float)
+    found = direction(v)
+    return v if found is None else found
+
+
+def perpendicular(v) -> np.ndarray:
+    """`v` turned by +90° about Oz (2D): (x, y) ↦ (−y, x).
+
+    Examples
+    --------
+    >>> perpendicular([1.0, 2.0])
+    array([-2.,  1.])
+    """
+    return np.array([-v[1], v[0]], dtype=float)
+
+
+def any_perpendicular(v) -> np.ndarray:
+    """A unit vector ⟂ `v` (3D): v ∧ e_k, with e_k the axis along v's smallest coordinate
+    (never parallel to a non-zero v). The axis of a half turn, when a and b are opposite.
+
+    Examples
+    --------
+    >>> any_perpendicular([0.0, 0.0, 2.0])
+    array([0., 1., 0.])
+    """
+    v = np.asarray(v, dtype=float)
+    return unit(np.cross(v, np.eye(3)[int(np.argmin(np.abs(v)))]))
+
+
+def distance_between(a, b) -> float:
+    """|ab|, the distance between two points given as arrays (e.g. p_e and p_t).
+
+    Examples
+    --------
+    >>> distance_between((0, 0), (3, 4))
+    5.0
+    """
+    return float(np.linalg.norm(np.asarray(b, dtype=float) - np.asarray(a, dtype=float)))

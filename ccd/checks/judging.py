@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from ..geometry import ZERO_LENGTH
+from ..geometry import ZERO_LENGTH, direction
 from ..messages import say
 from ..values import describe_value, nothing_returned
 from .report import Hint
@@ -29,21 +29,6 @@ def close(a, b, tolerance: float = TOLERANCE) -> bool:
     """
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     return a.shape == b.shape and bool(np.all(np.abs(a - b) <= tolerance * (1 + np.abs(b))))
-
-
-def direction(v) -> np.ndarray | None:
-    """`v` scaled to length 1, or None for a (nearly) zero vector.
-
-    Examples
-    --------
-    >>> direction([3.0, 4.0])
-    array([0.6, 0.8])
-    >>> direction([0.0, 0.0]) is None
-    True
-    """
-    v = np.asarray(v, dtype=float)
-    norm = float(np.linalg.norm(v))
-    return None if norm < TINY or not np.isfinite(norm) else v / norm
 
 
 def aligned(u, v, tolerance: float = TOLERANCE) -> bool:

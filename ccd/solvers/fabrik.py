@@ -14,10 +14,9 @@ import math
 import numpy as np
 
 from ..chain import Chain
-from ..geometry import as_vector
+from ..geometry import as_vector, direction
 from ..messages import say
 from ._inputs import as_count, as_lengths, as_points, as_positive, as_stall
-from ._turns import ZERO
 from .result import IKSolution, iterate
 
 
@@ -113,11 +112,11 @@ def _place(anchor: np.ndarray, point: np.ndarray, length: float) -> np.ndarray:
 
 
 def _unit(vector: np.ndarray, fallback: np.ndarray | None) -> np.ndarray:
-    norm = np.linalg.norm(vector)
-    if norm >= ZERO:
-        return vector / norm
-    if fallback is not None and np.linalg.norm(fallback) >= ZERO:
-        return fallback / np.linalg.norm(fallback)
+    """`vector`'s direction, else `fallback`'s, else Ox (both are the zero vector)."""
+    for candidate in (vector, fallback):
+        found = None if candidate is None else direction(candidate)
+        if found is not None:
+            return found
     return np.eye(vector.size)[0]
 
 
