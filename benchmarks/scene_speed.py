@@ -70,23 +70,7 @@ import numpy as np
 from ccd import Chain
 from ccd.scenes import ChainScene2D, ChainScene3D
 from ccd.scenes.race import RaceScene2D
-
-def ccd_step_2d(chain, target, joint):
-    a = chain.effector - chain.joint(joint)
-    b = np.asarray(target) - chain.joint(joint)
-    if np.linalg.norm(a) > 1e-12 and np.linalg.norm(b) > 1e-12:
-        chain.rotate_around(joint, np.arctan2(a[0] * b[1] - a[1] * b[0], a @ b))
-    if joint > 0:
-        ccd_step_2d(chain, target, joint - 1)
-
-def ccd_step_3d(chain, target, joint):
-    a = chain.effector - chain.joint(joint)
-    b = np.asarray(target) - chain.joint(joint)
-    axis = np.cross(a, b)
-    if np.linalg.norm(axis) > 1e-9 * np.linalg.norm(a) * np.linalg.norm(b):
-        chain.rotate_around(joint, np.arctan2(np.linalg.norm(axis), a @ b), axis)
-    if joint > 0:
-        ccd_step_3d(chain, target, joint - 1)
+from ccd.solvers.ccd import ccd_step_2d, ccd_step_3d
 '''
 
 FLOOR_JS = r'''

@@ -12,16 +12,7 @@ import pytest
 from ccd import check
 from ccd.geometry import rotation_matrix_2d
 from ccd.recording import Rotation
-
-
-def good_step_2d(chain, target, joint):
-    """A correct step, to build cheats on (kept out of the package: checks use none)."""
-    pivot = chain.joint(joint)
-    a, b = chain.effector - pivot, np.asarray(target) - pivot
-    if min(np.linalg.norm(a), np.linalg.norm(b)) > 1e-9:
-        chain.rotate_around(joint, float(np.arctan2(a[0] * b[1] - a[1] * b[0], a @ b)))
-    if joint > 0:
-        good_step_2d(chain, target, joint - 1)
+from ccd.solvers.ccd import ccd_step_2d as good_step_2d  # a right step, to build cheats on
 
 
 def named(name):

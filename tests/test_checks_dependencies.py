@@ -2,10 +2,20 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
 from wrong_answers import RIGHT, UNWRITTEN, notebook
 
 from ccd import check
+from ccd.course.handout import write_handout
+from ccd.messages import say, speaking
+
+TESTS = Path(__file__).resolve().parent
+ROOT = TESTS.parent
 
 
 def test_a_right_step_with_a_wrong_angle_function_passes_and_says_what_to_fix_first():
@@ -43,3 +53,32 @@ def test_the_students_own_functions_are_left_untouched():
     check(step)
     assert names["compute_angle_2d"](np.array([1.0, 0.0]), np.array([0.0, -1.0])) > 0
     assert names["ccd_step_2d"] is step
+
+
+HANDOUT_CHECKS = """
+from pathlib import Path
+import ccd
+from ccd import check
+from wrong_answers import RIGHT, notebook
+assert not Path(ccd.__file__).with_name("solvers").joinpath("ccd.py").exists()
+for names in (notebook(), notebook(angle=RIGHT)):
+    report = check(names["ccd_step_2d"])
+    print(report.passed, list(report.notes[:1]))
+"""
+
+
+def test_in_the_handout_a_step_with_a_wrong_helper_is_told_to_fix_the_helper_first(tmp_path):
+    """The handout has no course helper (they are answers): the step is not judged again,
+    its report says which of the student's functions to fix first, and only when that
+    function fails its own check."""
+    handout = write_handout(ROOT, tmp_path / "course")
+    done = subprocess.run([sys.executable, "-c", HANDOUT_CHECKS], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=300, env={
+                              **os.environ,
+                              "PYTHONPATH": os.pathsep.join([str(handout.folder), str(TESTS)])})
+    assert done.returncode == 0, done.stderr
+    with speaking("en"):
+        fix_first = say("checks.dependencies.fix_first", helper="compute_angle_2d",
+                        why=say("checks.dependencies.fails", helper="compute_angle_2d"))
+        note = say("checks.dependencies.check_again", fix_first=fix_first, step="ccd_step_2d")
+    assert done.stdout.splitlines() == [f"False [{note!r}]", "True []"]

@@ -1,5 +1,6 @@
 """No solution reaches a student: not in exercises/, not in the handout."""
 
+import os
 import re
 import shutil
 import subprocess
@@ -197,6 +198,44 @@ def test_handout_that_fails_midway_leaves_nothing_behind(tmp_path, monkeypatch):
     with pytest.raises(CourseError, match="No space left"):
         write_handout(ROOT, tmp_path / "course", archive=True)
     assert list(tmp_path.iterdir()) == []
+
+
+def answers_in(folder: Path, scratch: Path, package: str = "ccd") -> list[str]:
+    """What tests/handout_answers.py finds in the ``ccd`` of `folder` (or in its subpackage
+    `package`): the functions that pass the check of a function the student writes. It runs
+    in `scratch`, so that a function called with a check's arguments writes nothing elsewhere.
+    """
+    script = Path(__file__).with_name("handout_answers.py")
+    done = subprocess.run([sys.executable, str(script), package], cwd=scratch,
+                          capture_output=True, text=True, timeout=900,
+                          env={**os.environ, "PYTHONPATH": str(folder)})
+    assert done.returncode == 0, done.stderr
+    first, *found = done.stdout.splitlines()
+    assert first == f"ccd from {folder / 'ccd'}"  # that folder's package, not another
+    return found
+
+
+def test_no_function_of_the_handout_passes_the_check_of_an_exercise(tmp_path):
+    """Behaviour, not text: a helper of the checks that answers an exercise is a leak too.
+
+    (The package is the same in both editions' handouts: one is enough.)
+    """
+    handout = write_handout(ROOT, tmp_path / "course")
+    scratch = tmp_path / "scratch"
+    scratch.mkdir()
+    assert answers_in(handout.folder, scratch) == []
+    assert list(scratch.iterdir()) == []
+
+
+def test_the_behavioural_leak_test_finds_the_answers_of_the_reference_ccd(tmp_path):
+    """Where the answers are (the reference CCD, never handed out), the test finds them."""
+    found = answers_in(ROOT, tmp_path, "ccd.solvers")
+    steps = [f"ccd.solvers.ccd.{step} passes check({name})"  # the same sweep in 2D and 3D
+             for step in ("ccd_step_2d", "ccd_step_3d") for name in ("ccd_step_2d", "ccd_step_3d")]
+    assert sorted(found) == sorted([
+        "ccd.solvers.ccd.angle_2d passes check(compute_angle_2d)",
+        "ccd.solvers.ccd.rotation_3d passes check(compute_rotation_3d)",
+        "ccd.solvers.ccd.ccd_step_2d_limited passes check(ccd_step_2d_limited)", *steps])
 
 
 def test_the_reference_ccd_is_not_handed_out(handout):

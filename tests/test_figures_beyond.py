@@ -20,27 +20,7 @@ from ccd.figures_beyond import (
     two_bar_figure,
 )
 from ccd.messages import speaking
-
-
-def turn(a, b):
-    value = float(np.arctan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]))
-    return np.pi if value <= -np.pi else value
-
-
-def ccd_step_2d(chain, target, joint):
-    """A right step, written here (the package's reference CCD is never used by a figure)."""
-    pivot = chain.joint(joint)
-    chain.rotate_around(joint, turn(chain.effector - pivot, target - pivot))
-    if joint > 0:
-        ccd_step_2d(chain, target, joint - 1)
-
-
-def ccd_step_2d_limited(chain, target, joint, lower, upper):
-    pivot, theta = chain.joint(joint), chain.thetas[joint]
-    alpha = turn(chain.effector - pivot, target - pivot)
-    chain.rotate_around(joint, float(np.clip(theta + alpha, lower[joint], upper[joint]) - theta))
-    if joint > 0:
-        ccd_step_2d_limited(chain, target, joint - 1, lower, upper)
+from ccd.solvers.ccd import ccd_step_2d, ccd_step_2d_limited
 
 
 def unwritten(chain, target, joint, *limits):

@@ -12,7 +12,6 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ccd.geometry import PARALLEL
 from ccd.palette import scene_colours
 from ccd.scenes import ChainScene2D, ChainScene3D, TeachPanel, WatchScene
 from ccd.scenes import canvas as canvas_module
@@ -21,25 +20,9 @@ from ccd.scenes.canvas import SceneCanvas
 from ccd.scenes.chain_scenes import COUNTER_EVERY
 from ccd.scenes.returns import as_points
 from ccd.scenes.target_sliders import SLIDER_PERIOD, SLIDER_QUIET, TargetSliders
+from ccd.solvers.ccd import ccd_step_2d as reference_step_2d
+from ccd.solvers.ccd import ccd_step_3d as reference_step_3d
 from ccd.watch import WatchTime, angle_for_time, minute_hand_tip, watch_time
-
-
-def reference_step_2d(chain, target, joint):
-    a = chain.effector - chain.joint(joint)
-    b = np.asarray(target) - chain.joint(joint)
-    chain.rotate_around(joint, math.atan2(a[0] * b[1] - a[1] * b[0], float(a @ b)))
-    if joint > 0:
-        reference_step_2d(chain, target, joint - 1)
-
-
-def reference_step_3d(chain, target, joint):
-    a = chain.effector - chain.joint(joint)
-    b = np.asarray(target) - chain.joint(joint)
-    axis = np.cross(a, b)
-    if np.linalg.norm(axis) > PARALLEL * np.linalg.norm(a) * np.linalg.norm(b):
-        chain.rotate_around(joint, math.atan2(np.linalg.norm(axis), float(a @ b)), axis)
-    if joint > 0:
-        reference_step_3d(chain, target, joint - 1)
 
 
 def broken_step(chain, target, joint):

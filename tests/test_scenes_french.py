@@ -32,16 +32,10 @@ from ccd.scenes.race import _frames
 from ccd.scenes.returns import as_points, as_theta, as_tip
 from ccd.scenes.verify import LockedChain, chain_problem
 from ccd.scenes.watch import set_row_words
+from ccd.solvers.ccd import ccd_step_2d
 from ccd.values import read_array, read_number
 
 SCENE_JS = Path(ccd.scenes.__file__).parent / "static" / "scene.js"
-
-
-def ccd_step_2d(chain, target, joint):
-    a, b = chain.effector - chain.joint(joint), np.asarray(target) - chain.joint(joint)
-    chain.rotate_around(joint, math.atan2(a[0] * b[1] - a[1] * b[0], float(a @ b)))
-    if joint > 0:
-        ccd_step_2d(chain, target, joint - 1)
 
 
 def ccd_step_3d(chain, target, joint):

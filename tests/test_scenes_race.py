@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import asyncio
-import math
 from pathlib import Path
 
 import numpy as np
@@ -13,22 +12,7 @@ import ccd.scenes
 from ccd.palette import scene_colours
 from ccd.scenes.limits import LimitsScene2D
 from ccd.scenes.race import COLOURS, REACHED, RaceScene2D
-
-
-def ccd_step_2d(chain, target, joint):
-    a, b = chain.effector - chain.joint(joint), np.asarray(target) - chain.joint(joint)
-    chain.rotate_around(joint, math.atan2(a[0] * b[1] - a[1] * b[0], float(a @ b)))
-    if joint > 0:
-        ccd_step_2d(chain, target, joint - 1)
-
-
-def ccd_step_2d_limited(chain, target, joint, lower, upper):
-    a, b = chain.effector - chain.joint(joint), np.asarray(target) - chain.joint(joint)
-    theta = chain.thetas[joint]
-    alpha = math.atan2(a[0] * b[1] - a[1] * b[0], float(a @ b))
-    chain.rotate_around(joint, float(np.clip(theta + alpha, lower[joint], upper[joint]) - theta))
-    if joint > 0:
-        ccd_step_2d_limited(chain, target, joint - 1, lower, upper)
+from ccd.solvers.ccd import ccd_step_2d, ccd_step_2d_limited
 
 
 def unwritten(chain, target, joint, *limits):

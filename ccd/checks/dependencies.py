@@ -5,17 +5,20 @@ The student's ``ccd_step_2d`` calls their own ``compute_angle_2d`` (``ccd_step_3
 that fails while the helper it calls fails its own check is judged once more, as a copy of
 the step whose helper is the course's: if the copy passes, the step is right, and its
 report says which function to fix first.
+
+The course's helpers are the answers to those exercises: they live in the reference CCD
+(:mod:`ccd.solvers.ccd`), installed where grading runs (the teacher's environment) and left
+out of the student's handout. Without them the failing step is not judged again: its report
+only says which helper to fix first (when that helper fails its own check).
 """
 
 from __future__ import annotations
 
+import importlib
 import types
 from collections.abc import Callable
 from dataclasses import replace
 
-import numpy as np
-
-from ..geometry import PARALLEL, ZERO_LENGTH
 from ..messages import say
 from .report import CheckReport
 
@@ -23,44 +26,34 @@ Runner = Callable[[Callable, str], CheckReport]
 """Runs the check of a name on a function."""
 
 
-def course_angle_2d(a, b) -> float:
-    """The signed angle in (−π, π] that turns `a` onto `b`'s direction (0 for a zero vector).
-
-    Examples
-    --------
-    >>> round(course_angle_2d([1.0, 0.0], [0.0, -2.0]), 6), course_angle_2d([1, 0], [0, 0])
-    (-1.570796, 0.0)
-    """
-    za, zb = complex(*np.asarray(a, dtype=float)), complex(*np.asarray(b, dtype=float))
-    angle = float(np.angle(zb / za)) if min(abs(za), abs(zb)) >= ZERO_LENGTH else 0.0
-    return angle if angle > -np.pi else float(np.pi)
-
-
-def course_rotation_3d(a, b) -> tuple[np.ndarray, float]:
-    """A unit axis and an angle in [0, π] that turn `a` onto `b`'s direction.
-
-    Examples
-    --------
-    >>> course_rotation_3d([1.0, 0.0, 0.0], [0.0, 0.0, 5.0])
-    (array([ 0., -1.,  0.]), 1.5707963267948966)
-    """
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    size = np.linalg.norm(a) * np.linalg.norm(b)
-    if min(np.linalg.norm(a), np.linalg.norm(b)) < ZERO_LENGTH:
-        return np.eye(3)[2], 0.0  # any unit axis: there is nothing to align
-    normal = np.cross(a, b)
-    if np.linalg.norm(normal) <= PARALLEL * size:  # parallel or opposite: any axis ⟂ a
-        normal = np.cross(a, np.eye(3)[int(np.argmin(np.abs(a)))])
-    angle = float(np.arctan2(np.linalg.norm(np.cross(a, b)), a @ b))
-    return normal / np.linalg.norm(normal), angle
-
-
-HELPERS: dict[str, tuple[str, Callable]] = {
-    "ccd_step_2d": ("compute_angle_2d", course_angle_2d),
-    "ccd_step_3d": ("compute_rotation_3d", course_rotation_3d),
-    "ccd_step_2d_limited": ("compute_angle_2d", course_angle_2d),
+HELPERS: dict[str, tuple[str, str]] = {
+    "ccd_step_2d": ("compute_angle_2d", "angle_2d"),
+    "ccd_step_3d": ("compute_rotation_3d", "rotation_3d"),
+    "ccd_step_2d_limited": ("compute_angle_2d", "angle_2d"),
 }
-"""For each step: the name of the helper it calls, and the course's own helper."""
+"""For each step: the name of the helper it calls, and the name of the course's own helper
+in :mod:`ccd.solvers.ccd`."""
+
+REFERENCE = "ccd.solvers.ccd"
+"""Where the course's helpers live: the reference CCD, which the handout leaves out."""
+
+
+def course_helper(step_name: str) -> Callable | None:
+    """The course's helper of the step `step_name`, or None where the reference CCD is not
+    installed (the student's handout): there, no step is judged again.
+
+    Examples
+    --------
+    >>> round(course_helper("ccd_step_2d")([1.0, 0.0], [0.0, 1.0]), 6)
+    1.570796
+    """
+    try:
+        reference = importlib.import_module(REFERENCE)
+    except ModuleNotFoundError as missing:
+        if missing.name != REFERENCE:
+            raise
+        return None
+    return getattr(reference, HELPERS[step_name][1])
 
 
 def students_helper(step: Callable) -> tuple[str, Callable] | None:
@@ -87,7 +80,7 @@ def with_course_helper(step: Callable) -> Callable:
     >>> ccd_step_2d(None, None, 0), round(with_course_helper(ccd_step_2d)(None, None, 0), 6)
     (-1.0, 1.570796)
     """
-    name, course = HELPERS[step.__name__]
+    name, course = HELPERS[step.__name__][0], course_helper(step.__name__)
     namespace = dict(step.__globals__)
     copy = types.FunctionType(step.__code__, namespace, step.__name__, step.__defaults__,
                               step.__closure__)
@@ -129,9 +122,11 @@ def _missing_helper(step: Callable) -> str | None:
 
 def _judged_again(step: Callable, report: CheckReport, run: Runner, helper_name: str,
                   why: str) -> CheckReport:
-    """`step` judged with the course's `helper_name`: its report, saying what to fix first."""
-    again = run(with_course_helper(step), step.__name__)
+    """`step` judged with the course's `helper_name` (where it is installed): its report,
+    saying what to fix first."""
     fix_first = say("checks.dependencies.fix_first", helper=helper_name, why=why)
+    again = report if course_helper(step.__name__) is None else run(with_course_helper(step),
+                                                                     step.__name__)
     if again.passed:
         note = say("checks.dependencies.right_step", step=step.__name__, helper=helper_name,
                    fix_first=fix_first)

@@ -24,9 +24,13 @@ FK_HINTS = "checks.kinematics.fk"
 ``lengths_ignored``, ``cos_sin_swapped``, ``clockwise``, ``degrees``)."""
 
 
-def _pose(lengths, thetas) -> np.ndarray:
-    """The points q_0 … e of the chain model posed at `thetas` (the expected answer)."""
-    return Chain.from_angles(lengths, thetas).points
+def _is_pose(points, lengths, thetas) -> bool:
+    """True when `points` are q_0 … e of the chain model of bars `lengths` posed at `thetas`.
+
+    A judgement, not an answer: no function of the check returns the points of a pose (the
+    handout's behavioural leak test asks it of every function of the package).
+    """
+    return close(points, Chain.from_angles(lengths, thetas).points)
 
 
 def forward_kinematics_cases() -> list[Case]:
@@ -50,7 +54,7 @@ def forward_kinematics_cases() -> list[Case]:
 def _fk_expected(case: Case) -> str:
     lengths, thetas = case.inputs
     return say("checks.kinematics.expected", count=len(lengths) + 1,
-               points=fmt_points(_pose(lengths, thetas)))
+               points=fmt_points(Chain.from_angles(lengths, thetas).points))
 
 
 def _fk_shape_hint(value, points, n: int) -> tuple[Hint, ...]:
@@ -70,19 +74,19 @@ def _fk_judge(case: Case, args: tuple, value) -> Verdict:
         return Verdict(_fmt_any(value, points), _fk_shape_hint(value, points, n))
     if not np.all(np.isfinite(points)):
         return Verdict(fmt_points(points), not_finite_hint())
-    expected = _pose(lengths, thetas)
-    if close(points, expected):
+    expected = Chain.from_angles(lengths, thetas).points
+    if _is_pose(points, lengths, thetas):
         return Verdict(fmt_points(points))
     return Verdict(fmt_points(points), first_hint([
         (hint_from(FK_HINTS, "root_not_origin"), lambda: not close(points[0], [0, 0])),
         (hint_from(FK_HINTS, "not_accumulated"),
-         lambda: close(points, _pose(lengths, np.diff(thetas, prepend=0.0)))),
+         lambda: _is_pose(points, lengths, np.diff(thetas, prepend=0.0))),
         (hint_from(FK_HINTS, "lengths_ignored"),
-         lambda: close(points, _pose(np.ones(n), thetas))),
+         lambda: _is_pose(points, np.ones(n), thetas)),
         (hint_from(FK_HINTS, "cos_sin_swapped"), lambda: close(points[:, ::-1], expected)),
         (hint_from(FK_HINTS, "clockwise"), lambda: close(points * [1, -1], expected)),
         (hint_from(FK_HINTS, "degrees"), lambda: any(
-            close(points, _pose(lengths, convert(thetas)))
+            _is_pose(points, lengths, convert(thetas))
             for convert in (np.deg2rad, np.rad2deg))),
         (_first_wrong_point(points, expected), lambda: True)]))
 

@@ -25,7 +25,7 @@ import numpy as np
 from ..chain import Chain
 from ..messages import say
 from ..recording import RecordingChain, Rotation
-from .dependencies import course_angle_2d
+from ..solvers._turns import turn_angles
 from .evidence import moved_outside, target_changed, turns_made, unchanged
 from .formatting import fmt_list, fmt_number, fmt_points, fmt_vector
 from .framework import Check, Verdict
@@ -76,7 +76,8 @@ def limited_turn(points, target, i: int, lower, upper) -> Turn:
     points, target = np.asarray(points, dtype=float), np.asarray(target, dtype=float)
     chain = Chain.from_points(points)
     thetas = tuple(float(t) for t in chain.thetas)
-    alpha = course_angle_2d(points[-1] - points[i], target - points[i])
+    a, b = points[-1] - points[i], target - points[i]
+    alpha = float(turn_angles(complex(*a), complex(*b)))  # the batched solver's CCD turn
     limited = float(np.clip(thetas[i] + alpha, lower[i], upper[i]) - thetas[i])
     return Turn(i, alpha, thetas, float(np.sum(thetas[: i + 1])), limited)
 

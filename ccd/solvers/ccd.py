@@ -2,22 +2,28 @@
 
 A teacher's reference and the yardstick of :mod:`ccd.solvers.batch`: one rotation per
 joint, a sweep from q_{n−1} down to q_0 *included* (the session's order; the root is
-rotated too), or from q_0 up to q_{n−1}. The checks of ``ccd.check`` never use it, and
-:mod:`ccd.solvers` does not import it (``from ccd.solvers.ccd import solve_ccd``): being
-the answer to notebooks 03 and 04, it can be left out of what students are given.
+rotated too), or from q_0 up to q_{n−1}. It holds the CCD turn, once:
+:func:`angle_2d` (by the rule of :func:`ccd.solvers._turns.turn_angles`, the batched turn)
+and :func:`rotation_3d`.
+
+Being the answer to notebooks 03 and 04 (and the right steps, in the contract's form, that
+tests and benchmarks use), it is left out of what students are given (:mod:`ccd.course.handout`):
+:mod:`ccd.solvers` does not import it (``from ccd.solvers.ccd import solve_ccd``), and the
+checks judge the answers by their properties. Only :mod:`ccd.checks.dependencies` reaches for
+it, where it is installed (the teacher's environment, where nbgrader grades): to judge a
+student's step again with the course's helper.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
 from ..chain import Chain
-from ..geometry import as_vector
+from ..geometry import any_perpendicular, as_vector
 from ._inputs import as_count, as_positive, as_stall, joint_order
-from ._turns import COLLINEAR, ZERO
+from ._turns import COLLINEAR, ZERO, turn_angles
 from .result import IKSolution, iterate
 
 
@@ -43,55 +49,106 @@ def _turn(chain: Chain, target: np.ndarray, pivot: np.ndarray, joint: int) -> fl
     """:func:`rotate_joint_toward` on a validated target, with p_i given."""
     a, b = chain.effector - pivot, target - pivot
     if chain.dim == 2:
-        angle = _turn_2d(a, b)
+        angle = angle_2d(a, b)
         if angle:
             chain.rotate_around(joint, angle)
         return angle
-    turn = _turn_3d(a, b)
-    if turn.angle:
-        chain.rotate_around(joint, turn.angle, turn.axis)
-    return turn.angle
+    axis, angle = rotation_3d(a, b)
+    if angle:
+        chain.rotate_around(joint, angle, axis)
+    return angle
 
 
-def _turn_2d(a: np.ndarray, b: np.ndarray) -> float:
-    """atan2(a × b, a · b) ∈ (−π, π], with the rule of :func:`ccd.solvers._turns.turn_angles`."""
-    (ax, ay), (bx, by) = a.tolist(), b.tolist()
-    size_a, size_b = math.hypot(ax, ay), math.hypot(bx, by)
-    cross, dot = ax * by - ay * bx, ax * bx + ay * by
-    if min(size_a, size_b) < ZERO:
-        cross, dot = 0.0, 1.0                      # a zero vector: no direction, no turn
-    elif abs(cross) <= COLLINEAR * size_a * size_b:
-        cross = 0.0                                # collinear: exactly 0 or π
-    return math.atan2(cross, dot)
+def angle_2d(a, b) -> float:
+    """The CCD turn in 2D: the angle α = atan2(a × b, a · b) ∈ (−π, π] that turns `a` onto
+    `b`'s direction, by the rule of :func:`ccd.solvers._turns.turn_angles` (0 for a zero
+    vector, exactly 0 or π for collinear ones).
 
+    The answer to ``compute_angle_2d`` (notebook 03), and the course's helper that judges a
+    student's step again (:mod:`ccd.checks.dependencies`).
 
-@dataclass(frozen=True)
-class Turn:
-    """A rotation of `angle` ∈ [0, π] radians about the unit `axis` (right-hand rule)."""
-
-    axis: np.ndarray
-    angle: float
-
-
-def _turn_3d(a: np.ndarray, b: np.ndarray) -> Turn:
-    """The turn of a onto b's direction: about u = a ∧ b / |a ∧ b| by atan2(|a ∧ b|, a · b).
-
-    No turn for a zero vector or parallel vectors; for opposite ones, π about an axis ⟂ a.
+    Examples
+    --------
+    >>> round(angle_2d([1.0, 0.0], [0.0, -2.0]), 6), angle_2d([1, 0], [0, 0])
+    (-1.570796, 0.0)
     """
+    (ax, ay), (bx, by) = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return float(turn_angles(complex(ax, ay), complex(bx, by)))
+
+
+def rotation_3d(a, b) -> tuple[np.ndarray, float]:
+    """The CCD turn in 3D: a unit axis u and an angle α ∈ [0, π] that turn `a` onto `b`'s
+    direction, u = a ∧ b / |a ∧ b| and α = atan2(|a ∧ b|, a · b).
+
+    No turn (α = 0 about Oz) for a zero vector or parallel vectors; for opposite ones,
+    α = π about an axis ⟂ a (:func:`ccd.geometry.any_perpendicular`). The answer to
+    ``compute_rotation_3d`` (notebook 04), and the course's helper of
+    :mod:`ccd.checks.dependencies`.
+
+    Examples
+    --------
+    >>> rotation_3d([1.0, 0.0, 0.0], [0.0, 0.0, 5.0])
+    (array([ 0., -1.,  0.]), 1.5707963267948966)
+    >>> rotation_3d([1.0, 0.0, 0.0], [-2.0, 0.0, 0.0])
+    (array([0., 0., 1.]), 3.141592653589793)
+    """
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     sizes = float(np.linalg.norm(a)), float(np.linalg.norm(b))
     if min(sizes) < ZERO:
-        return Turn(np.eye(3)[2], 0.0)
+        return np.eye(3)[2], 0.0  # no direction: nothing to align, any unit axis
     normal, dot = np.cross(a, b), float(a @ b)
     sine = float(np.linalg.norm(normal))
     if sine > COLLINEAR * sizes[0] * sizes[1]:
-        return Turn(normal / sine, math.atan2(sine, dot))
-    return Turn(_perpendicular(a / sizes[0]), 0.0 if dot > 0 else math.pi)
+        return normal / sine, math.atan2(sine, dot)
+    return any_perpendicular(a), 0.0 if dot > 0 else math.pi
 
 
-def _perpendicular(u: np.ndarray) -> np.ndarray:
-    other = np.eye(3)[int(np.argmin(np.abs(u)))]
-    axis = np.cross(u, other)
-    return axis / np.linalg.norm(axis)
+# ------------------------------------------------ the notebooks' steps, in the contract's form
+def ccd_step_2d(chain, target, joint: int) -> None:
+    """The answer to ``ccd_step_2d`` (notebook 03): q_joint, …, q_1, q_0 each turned by
+    :func:`rotate_joint_toward`. Tests and benchmarks use it as a right student's step.
+
+    Examples
+    --------
+    >>> chain = Chain.straight([1.0, 1.0])
+    >>> ccd_step_2d(chain, [1.0, 1.0], 1)
+    >>> round(chain.distance_to([1.0, 1.0]), 12)
+    0.0
+    """
+    for i in range(joint, -1, -1):
+        rotate_joint_toward(chain, target, i)
+
+
+def ccd_step_3d(chain, target, joint: int) -> None:
+    """The answer to ``ccd_step_3d`` (notebook 04): the same sweep, in 3D.
+
+    Examples
+    --------
+    >>> chain = Chain.straight([1.0, 1.0], dim=3)
+    >>> ccd_step_3d(chain, [1.0, 0.0, 1.0], 1)
+    >>> round(chain.distance_to([1.0, 0.0, 1.0]), 12)
+    0.0
+    """
+    for i in range(joint, -1, -1):
+        rotate_joint_toward(chain, target, i)
+
+
+def ccd_step_2d_limited(chain, target, joint: int, lower, upper) -> None:
+    """The answer to ``ccd_step_2d_limited`` (notebook 05): each q_i, from q_joint down to
+    q_0, turned by clip(θ_i + α, lower[i], upper[i]) − θ_i, α from :func:`angle_2d`.
+
+    Examples
+    --------
+    >>> chain = Chain.straight([1.0, 1.0])
+    >>> ccd_step_2d_limited(chain, [0.0, 2.0], 1, [-0.5, -0.5], [0.5, 0.5])
+    >>> np.round(chain.thetas, 12)  # both joints stopped at their upper limit
+    array([0.5, 0.5])
+    """
+    target = np.asarray(target, dtype=float)
+    for i in range(joint, -1, -1):
+        pivot, theta = chain.joint(i), float(chain.thetas[i])
+        alpha = angle_2d(chain.effector - pivot, target - pivot)
+        chain.rotate_around(i, float(np.clip(theta + alpha, lower[i], upper[i]) - theta))
 
 
 def ccd_sweep(chain: Chain, target, order: str = "effector_to_root") -> float:
