@@ -18,6 +18,14 @@ ZERO_LENGTH = 1e-9
 joint): the checks and the solutions share this one definition."""
 PARALLEL = 1e-9
 """a and b are parallel (or opposite) when ‖a ∧ b‖ ≤ PARALLEL · ‖a‖ ‖b‖."""
+COLLINEAR = 1e-12
+"""Two vectors with |sin(a, b)| ≤ COLLINEAR count as collinear: the turn is exactly 0 or π.
+
+Without that snap, a chain on a line (a fixed point of CCD, often an unstable one) would
+leave it, or not, by the sign of rounding noise, and two correct solvers would disagree.
+It is much finer than :data:`PARALLEL` (1e-9), which judges a student's answer:
+snapping at 1e-9 would stop CCD's corrections, and its convergence curves, near 1e-9.
+"""
 
 
 class GeometryError(ValueError):
@@ -289,3 +297,29 @@ def distance_between(a, b) -> float:
     5.0
     """
     return float(np.linalg.norm(np.asarray(b, dtype=float) - np.asarray(a, dtype=float)))
+
+
+# ------------------------------------------------------------------------- the CCD turn
+def turn_angles(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The CCD turn in 2D: the angles in (−π, π] that turn each a onto the direction of b
+    (complex arrays, z = x + iy).
+
+    The one definition of the 2D turn: the batched CCD (:mod:`ccd.solvers.batch`), the
+    reference's :func:`ccd.solvers.ccd.angle_2d` and the check of the limited step use it.
+    (Taking complex arrays, it is no answer to ``compute_angle_2d``, which takes two
+    2-vectors: the handout may hold it.)
+
+    With z = x + iy, conj(a) b = a · b + i (a × b), and the angle is
+    atan2(a × b, a · b); a × b is taken as 0 for collinear vectors (angle 0 or π), and
+    a zero vector gives angle 0.
+
+    Examples
+    --------
+    >>> np.round(turn_angles(np.array([1, 1, 1j, 0]), np.array([1j, -1, 2j, 1])) / np.pi, 12)
+    array([0.5, 1. , 0. , 0. ])
+    """
+    product = np.conj(a) * b
+    size = np.abs(a) * np.abs(b)
+    cross = np.where(np.abs(product.imag) <= COLLINEAR * size, 0.0, product.imag)
+    none = (np.abs(a) < ZERO_LENGTH) | (np.abs(b) < ZERO_LENGTH)
+    return np.arctan2(np.where(none, 0.0, cross), np.where(none, 1.0, product.real))

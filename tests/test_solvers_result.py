@@ -47,17 +47,31 @@ def test_iterate_stops_for_each_reason():
     assert reason == "max_iterations" and len(history) == 5
 
 
-def test_the_solvers_use_none_of_the_students_function_names():
-    names = set()
+def test_only_the_reference_ccd_uses_the_students_function_names():
+    """The reference CCD holds the answers under the students' names (tests and benchmarks
+    use them as a right student's steps); it is never handed out, and no other solver has
+    them."""
+    names = {}
     for module in pkgutil.iter_modules(ccd.solvers.__path__):
-        names |= set(vars(importlib.import_module(f"ccd.solvers.{module.name}")))
-    assert not names & STUDENT_NAMES
+        found = set(vars(importlib.import_module(f"ccd.solvers.{module.name}"))) & STUDENT_NAMES
+        if found:
+            names[module.name] = found
+    assert names == {"ccd": {"ccd_step_2d", "ccd_step_3d", "ccd_step_2d_limited"}}
 
 
-def test_the_checks_never_import_the_solvers():
+def test_the_checks_never_import_the_solvers_but_the_course_helpers_where_installed():
+    """A check judges geometry it recomputes itself; only ccd.checks.dependencies reaches for
+    the reference CCD, by name and when it is there (the teacher's environment), to judge a
+    step again with the course's helper."""
     checks = Path(ccd.__file__).parent / "checks"
     for source in checks.rglob("*.py"):
-        assert "solvers" not in source.read_text(encoding="utf-8"), source
+        text = source.read_text(encoding="utf-8")
+        if source.name == "dependencies.py":
+            text = text.replace("ccd.solvers.ccd", "")  # the name of REFERENCE, no import
+        assert "solvers" not in text, source
+    code = ("import sys, ccd.checks; assert not [m for m in sys.modules if "
+            "m.startswith('ccd.solvers')], sorted(sys.modules)")
+    subprocess.run([sys.executable, "-c", code], check=True, timeout=60)
 
 
 def test_the_package_runs_without_its_reference_ccd():

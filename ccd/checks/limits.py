@@ -23,9 +23,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..chain import Chain
+from ..geometry import turn_angles
 from ..messages import say
 from ..recording import RecordingChain, Rotation
-from ..solvers._turns import turn_angles
 from .evidence import moved_outside, target_changed, turns_made, unchanged
 from .formatting import fmt_list, fmt_number, fmt_points, fmt_vector
 from .framework import Check, Verdict
@@ -77,7 +77,7 @@ def limited_turn(points, target, i: int, lower, upper) -> Turn:
     chain = Chain.from_points(points)
     thetas = tuple(float(t) for t in chain.thetas)
     a, b = points[-1] - points[i], target - points[i]
-    alpha = float(turn_angles(complex(*a), complex(*b)))  # the batched solver's CCD turn
+    alpha = float(turn_angles(complex(*a), complex(*b)))  # the CCD turn
     limited = float(np.clip(thetas[i] + alpha, lower[i], upper[i]) - thetas[i])
     return Turn(i, alpha, thetas, float(np.sum(thetas[: i + 1])), limited)
 

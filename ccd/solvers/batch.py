@@ -4,7 +4,7 @@ Each of the m chains is held as the complex numbers z_0 … z_n of its points (z
 so the rotation of q_{i+1} … e by α about q_i is ``z[:, i+1:] = z_i + (z[:, i+1:] − z_i) e^{iα}``
 for all m targets in one numpy operation. The work per sweep is the same as the
 reference :func:`ccd.solvers.ccd.ccd_sweep`, and the results agree with it to 1e-9.
-The turn at each joint is :func:`ccd.solvers._turns.turn_angles`.
+The turn at each joint is :func:`ccd.geometry.turn_angles`.
 """
 
 from __future__ import annotations
@@ -13,9 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..geometry import turn_angles
 from ..messages import say
 from ._inputs import as_count, as_lengths, as_order, as_start_thetas, as_targets, joint_order
-from ._turns import turn_angles
 
 
 @dataclass(frozen=True)

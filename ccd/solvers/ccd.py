@@ -3,7 +3,7 @@
 A teacher's reference and the yardstick of :mod:`ccd.solvers.batch`: one rotation per
 joint, a sweep from q_{n−1} down to q_0 *included* (the session's order; the root is
 rotated too), or from q_0 up to q_{n−1}. It holds the CCD turn, once:
-:func:`angle_2d` (by the rule of :func:`ccd.solvers._turns.turn_angles`, the batched turn)
+:func:`angle_2d` (by :func:`ccd.geometry.turn_angles`, the batched turn's one definition)
 and :func:`rotation_3d`.
 
 Being the answer to notebooks 03 and 04 (and the right steps, in the contract's form, that
@@ -21,9 +21,8 @@ import math
 import numpy as np
 
 from ..chain import Chain
-from ..geometry import any_perpendicular, as_vector
+from ..geometry import COLLINEAR, ZERO_LENGTH, any_perpendicular, as_vector, turn_angles
 from ._inputs import as_count, as_positive, as_stall, joint_order
-from ._turns import COLLINEAR, ZERO, turn_angles
 from .result import IKSolution, iterate
 
 
@@ -61,7 +60,7 @@ def _turn(chain: Chain, target: np.ndarray, pivot: np.ndarray, joint: int) -> fl
 
 def angle_2d(a, b) -> float:
     """The CCD turn in 2D: the angle α = atan2(a × b, a · b) ∈ (−π, π] that turns `a` onto
-    `b`'s direction, by the rule of :func:`ccd.solvers._turns.turn_angles` (0 for a zero
+    `b`'s direction, by the rule of :func:`ccd.geometry.turn_angles` (0 for a zero
     vector, exactly 0 or π for collinear ones).
 
     The answer to ``compute_angle_2d`` (notebook 03), and the course's helper that judges a
@@ -94,7 +93,7 @@ def rotation_3d(a, b) -> tuple[np.ndarray, float]:
     """
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     sizes = float(np.linalg.norm(a)), float(np.linalg.norm(b))
-    if min(sizes) < ZERO:
+    if min(sizes) < ZERO_LENGTH:
         return np.eye(3)[2], 0.0  # no direction: nothing to align, any unit axis
     normal, dot = np.cross(a, b), float(a @ b)
     sine = float(np.linalg.norm(normal))
