@@ -35,8 +35,10 @@ def in_language(document: Path, language: str) -> Path:
     """
     return document if language == ENGLISH else document.with_suffix(f".{language}.md")
 REFERENCE_CCD = "ccd.py"
-"""ccd/solvers/ccd.py, the package's reference CCD: the answer to notebooks 03 and 04, so
-never handed out (nothing a student's notebook runs imports it)."""
+"""ccd/solvers/ccd.py, the package's reference CCD: the answers to notebooks 03 to 05 (and
+the course's helpers that judge a step again where grading runs), so never handed out
+(nothing a student's notebook runs imports it; tests/test_course_handout.py checks that no
+function of the handout passes the check of an exercise)."""
 
 
 def _skip(folder: str, names: list[str]) -> set[str]:
