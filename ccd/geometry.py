@@ -300,7 +300,7 @@ def distance_between(a, b) -> float:
 
 
 # ------------------------------------------------------------------------- the CCD turn
-def turn_angles(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+def turn_angles(a, b):
     """The CCD turn in 2D: the angles in (−π, π] that turn each a onto the direction of b
     (complex arrays, z = x + iy).
 
@@ -318,8 +318,10 @@ def turn_angles(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     >>> np.round(turn_angles(np.array([1, 1, 1j, 0]), np.array([1j, -1, 2j, 1])) / np.pi, 12)
     array([0.5, 1. , 0. , 0. ])
     """
-    product = np.conj(a) * b
-    size = np.abs(a) * np.abs(b)
-    cross = np.where(np.abs(product.imag) <= COLLINEAR * size, 0.0, product.imag)
-    none = (np.abs(a) < ZERO_LENGTH) | (np.abs(b) < ZERO_LENGTH)
-    return np.arctan2(np.where(none, 0.0, cross), np.where(none, 1.0, product.real))
+    # Plain operators, no np.where: as fast on one complex number (the reference CCD's turn)
+    # as they are vectorised on arrays (the batched CCD's). "+ 0.0" makes a −0 cross +0, so
+    # that opposite vectors turn by +π.
+    product, size_a, size_b = a.conjugate() * b, abs(a), abs(b)
+    turns = (size_a >= ZERO_LENGTH) & (size_b >= ZERO_LENGTH)  # a zero vector: no turn
+    apart = abs(product.imag) > COLLINEAR * size_a * size_b  # else collinear: 0 or π
+    return np.arctan2(product.imag * (apart & turns) + 0.0, product.real * turns + (1 - turns))
