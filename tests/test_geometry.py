@@ -3,7 +3,19 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ccd.geometry import as_angle, as_vector, rotation_matrix_2d, rotation_matrix_3d, unit_axis
+from ccd.geometry import (
+    ZERO_LENGTH,
+    any_perpendicular,
+    as_angle,
+    as_vector,
+    direction,
+    perpendicular,
+    rotation_matrix_2d,
+    rotation_matrix_3d,
+    turn_angles,
+    unit,
+    unit_axis,
+)
 from ccd.messages import speaking
 
 finite = st.floats(-1e3, 1e3, allow_nan=False)
@@ -94,3 +106,29 @@ def test_a_french_refusal_calls_the_value_by_its_french_name(french):
         "(de forme (2,))")
     assert str(refusal(lambda: as_angle(float("inf"), "theta"))).startswith(
         "theta doit être un nombre fini de radians")
+
+
+@given(vectors3)
+def test_any_perpendicular_is_a_unit_vector_perpendicular_to_v(v):
+    u = any_perpendicular(v)
+    assert abs(np.linalg.norm(u) - 1.0) < 1e-12 and abs(u @ v) < 1e-9 * np.linalg.norm(v)
+
+
+def test_zero_is_one_length_for_every_normaliser():
+    tiny, small = np.array([0.0, 0.9 * ZERO_LENGTH]), np.array([0.0, 1.1 * ZERO_LENGTH])
+    assert direction(tiny) is None and np.array_equal(unit(tiny), tiny)
+    np.testing.assert_allclose(direction(small), [0.0, 1.0])
+    np.testing.assert_allclose(unit(small), [0.0, 1.0])
+    assert direction([np.inf, 0.0]) is None
+    np.testing.assert_array_equal(perpendicular(np.array([2.0, 1.0])), [-1.0, 2.0])
+
+
+@given(finite, finite, finite, finite)
+def test_the_2d_turn_turns_a_onto_b_on_one_number_as_on_arrays(ax, ay, bx, by):
+    a, b = complex(ax, ay), complex(bx, by)
+    one = turn_angles(a, b)
+    assert abs(one - turn_angles(np.array([a]), np.array([b]))[0]) <= 1e-12  # or 1 ulp off
+    assert -np.pi < one <= np.pi
+    if min(abs(a), abs(b)) >= 1e-3:
+        turned = a * np.exp(1j * one)
+        assert abs(turned / abs(turned) - b / abs(b)) < 1e-9
