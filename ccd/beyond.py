@@ -23,7 +23,7 @@ import numpy as np
 
 from . import time_policy
 from .chain import Chain
-from .geometry import as_vector
+from .geometry import as_vector, nearest_within
 from .messages import say
 from .sandbox import call_student
 from .solvers import batch_ccd, solve_dls, solve_fabrik
@@ -161,30 +161,6 @@ def rival_poses(lengths, target, iterations: int) -> dict[str, np.ndarray]:
 
 
 # ---------------------------------------------------------------- joint limits
-def nearest_within(goal: float, lower: float, upper: float) -> float:
-    """The angle of [lower, upper] nearest to the direction `goal`, around the circle.
-
-    The better rule of a limited turn: θ_i' is `goal` = θ_i + α when that direction (up to
-    a whole turn) is within the limits, else the limit nearer to it around the circle, the
-    one that leaves p_e nearest p_t. ``np.clip(goal, lower, upper)``, the simplest rule,
-    compares `goal` with the limits on the line, not around the circle.
-
-    Examples
-    --------
-    >>> nearest_within(0.5, -1.0, 1.0)
-    0.5
-    >>> round(nearest_within(-3.0, -0.1, 3.0), 6)  # clip would give -0.1, 2.9 away
-    3.0
-    >>> round(nearest_within(3.5, -3.0, 3.0), 6)  # the direction 3.5 is -2.78, within
-    -2.783185
-    """
-    whole = 2 * math.pi
-    wrapped = lower + (goal - lower) % whole
-    if wrapped <= upper:
-        return wrapped
-    return upper if wrapped - upper <= lower + whole - wrapped else lower
-
-
 @dataclass(frozen=True)
 class OneBarLimits:
     """One bar of length 1 at θ, its target on the circle in the direction θ + α, limits

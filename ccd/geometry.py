@@ -6,6 +6,8 @@ build on these few functions.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .messages import known, say
@@ -18,6 +20,14 @@ ZERO_LENGTH = 1e-9
 joint): the checks and the solutions share this one definition."""
 PARALLEL = 1e-9
 """a and b are parallel (or opposite) when ‖a ∧ b‖ ≤ PARALLEL · ‖a‖ ‖b‖."""
+COLLINEAR = 1e-12
+"""Two vectors with |sin(a, b)| ≤ COLLINEAR count as collinear: the turn is exactly 0 or π.
+
+Without that snap, a chain on a line (a fixed point of CCD, often an unstable one) would
+leave it, or not, by the sign of rounding noise, and two correct solvers would disagree.
+It is much finer than :data:`PARALLEL` (1e-9), which judges a student's answer:
+snapping at 1e-9 would stop CCD's corrections, and its convergence curves, near 1e-9.
+"""
 
 
 class GeometryError(ValueError):
@@ -223,5 +233,121 @@ def unit_axis(axis) -> np.ndarray:
     scale = float(np.max(np.abs(vector)))
     if scale < 1e-12:
         raise ZeroAxisError(say("model.geometry.zero_axis", axis=short_repr(axis)))
-    scaled = vector / scale  # no overflow nor underflow in the norm, whatever the size
-    return scaled / float(np.linalg.norm(scaled))
+    return unit(vector / scale)  # scaled first: no overflow nor underflow in the norm
+
+
+# ------------------------------------------------------------ vectors (unvalidated arrays)
+def direction(v) -> np.ndarray | None:
+    """`v` scaled to length 1, or None for a zero vector (shorter than :data:`ZERO_LENGTH`)
+    or one that is not finite.
+
+    Examples
+    --------
+    >>> direction([3.0, 4.0])
+    array([0.6, 0.8])
+    >>> direction([0.0, 1e-10]) is None
+    True
+    """
+    v = np.asarray(v, dtype=float)
+    norm = float(np.linalg.norm(v))
+    return None if not norm >= ZERO_LENGTH or not np.isfinite(norm) else v / norm
+
+
+def unit(v) -> np.ndarray:
+    """`v` scaled to length 1, or `v` itself when it is the zero vector (nothing to scale).
+
+    Examples
+    --------
+    >>> unit([0.0, 2.0]), unit(np.zeros(3))
+    (array([0., 1.]), array([0., 0., 0.]))
+    """
+    v = np.asarray(v, dtype=float)
+    found = direction(v)
+    return v if found is None else found
+
+
+def perpendicular(v) -> np.ndarray:
+    """`v` turned by +90° about Oz (2D): (x, y) ↦ (−y, x).
+
+    Examples
+    --------
+    >>> perpendicular([1.0, 2.0])
+    array([-2.,  1.])
+    """
+    return np.array([-v[1], v[0]], dtype=float)
+
+
+def any_perpendicular(v) -> np.ndarray:
+    """A unit vector ⟂ `v` (3D): v ∧ e_k, with e_k the axis along v's smallest coordinate
+    (never parallel to a non-zero v). The axis of a half turn, when a and b are opposite.
+
+    Examples
+    --------
+    >>> any_perpendicular([0.0, 0.0, 2.0])
+    array([0., 1., 0.])
+    """
+    v = np.asarray(v, dtype=float)
+    return unit(np.cross(v, np.eye(3)[int(np.argmin(np.abs(v)))]))
+
+
+def distance_between(a, b) -> float:
+    """|ab|, the distance between two points given as arrays (e.g. p_e and p_t).
+
+    Examples
+    --------
+    >>> distance_between((0, 0), (3, 4))
+    5.0
+    """
+    return float(np.linalg.norm(np.asarray(b, dtype=float) - np.asarray(a, dtype=float)))
+
+
+# ------------------------------------------------------------------------- the CCD turn
+def turn_angles(a, b):
+    """The CCD turn in 2D: the angles in (−π, π] that turn each a onto the direction of b
+    (complex arrays, z = x + iy).
+
+    The one definition of the 2D turn: the batched CCD (:mod:`ccd.solvers.batch`), the
+    reference's :func:`ccd.solvers.ccd.angle_2d` and the check of the limited step use it.
+    (Taking complex arrays, it is no answer to ``compute_angle_2d``, which takes two
+    2-vectors: the handout may hold it.)
+
+    With z = x + iy, conj(a) b = a · b + i (a × b), and the angle is
+    atan2(a × b, a · b); a × b is taken as 0 for collinear vectors (angle 0 or π), and
+    a zero vector gives angle 0.
+
+    Examples
+    --------
+    >>> np.round(turn_angles(np.array([1, 1, 1j, 0]), np.array([1j, -1, 2j, 1])) / np.pi, 12)
+    array([0.5, 1. , 0. , 0. ])
+    """
+    # Plain operators, no np.where: as fast on one complex number (the reference CCD's turn)
+    # as they are vectorised on arrays (the batched CCD's). "+ 0.0" makes a −0 cross +0, so
+    # that opposite vectors turn by +π.
+    product, size_a, size_b = a.conjugate() * b, abs(a), abs(b)
+    turns = (size_a >= ZERO_LENGTH) & (size_b >= ZERO_LENGTH)  # a zero vector: no turn
+    apart = abs(product.imag) > COLLINEAR * size_a * size_b  # else collinear: 0 or π
+    return np.arctan2(product.imag * (apart & turns) + 0.0, product.real * turns + (1 - turns))
+
+
+def nearest_within(goal: float, lower: float, upper: float) -> float:
+    """The angle of [lower, upper] nearest to the direction `goal`, around the circle.
+
+    The better rule of a limited turn: θ_i' is `goal` = θ_i + α when that direction (up to
+    a whole turn) is within the limits, else the limit nearer to it around the circle, the
+    one that leaves p_e nearest p_t. ``np.clip(goal, lower, upper)``, the simplest rule,
+    compares `goal` with the limits on the line, not around the circle.
+
+    Examples
+    --------
+    >>> nearest_within(0.5, -1.0, 1.0)
+    0.5
+    >>> round(nearest_within(-3.0, -0.1, 3.0), 6)  # clip would give -0.1, 2.9 away
+    3.0
+    >>> round(nearest_within(3.5, -3.0, 3.0), 6)  # the direction 3.5 is -2.78, within
+    -2.783185
+    """
+    whole = 2 * math.pi
+    wrapped = lower + (goal - lower) % whole
+    if wrapped <= upper:
+        return wrapped
+    return upper if wrapped - upper <= lower + whole - wrapped else lower

@@ -26,6 +26,7 @@ def test_the_import_contracts_of_pyproject_are_kept(capsys):
 
 
 LOADS = [
+    ("import ccd.checks", "ccd.solvers"),  # checks judge geometry they recompute
     ("import ccd.chain", "matplotlib"),
     ("import ccd.solvers; ccd.solvers.batch_ccd([1.0], [0.0], [[0.0, 1.0]], 1)",
      "ccd.solvers.ccd"),  # a handout may omit the reference CCD

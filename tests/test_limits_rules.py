@@ -6,14 +6,14 @@ import numpy as np
 
 from ccd import check
 from ccd.beyond import nearest_within, one_bar_limits
-from ccd.checks.dependencies import course_angle_2d
 from ccd.checks.limits import limited_turn, limits_cases, same_turn
+from ccd.solvers.ccd import angle_2d
 
 
 def limited_by(rule):
     def ccd_step_2d_limited(chain, target, joint, lower, upper):
         pivot, theta = chain.joint(joint), chain.thetas[joint]
-        alpha = course_angle_2d(chain.effector - pivot, np.asarray(target) - pivot)
+        alpha = angle_2d(chain.effector - pivot, np.asarray(target) - pivot)
         chain.rotate_around(joint, rule(theta + alpha, lower[joint], upper[joint]) - theta)
         if joint > 0:
             ccd_step_2d_limited(chain, target, joint - 1, lower, upper)

@@ -7,7 +7,7 @@ replayed geometry, the angle α that turns q_i p_e onto q_i p_t and the relative
 and asks the property of the contract: the turn is ``clip(θ_i + α, lower[i], upper[i]) − θ_i``
 (up to a whole turn), so that θ_i stays within its limits. That is the simplest rule; the
 better one, which turns the other way round when that ends nearer the target
-(:func:`~ccd.beyond.nearest_within`), is right too: a better answer never fails. The
+(:func:`~ccd.geometry.nearest_within`), is right too: a better answer never fails. The
 joints turn q_joint, …, q_0 once each, in this order; a joint may be skipped only when its
 limited turn is 0 (the order is judged by :mod:`ccd.checks.sweep_order`).
 
@@ -26,11 +26,10 @@ from functools import partial
 
 import numpy as np
 
-from ..beyond import nearest_within
 from ..chain import Chain
+from ..geometry import nearest_within, turn_angles
 from ..messages import say
 from ..recording import RecordingChain, Rotation
-from .dependencies import course_angle_2d
 from .evidence import moved_outside, target_changed, turns_made, unchanged
 from .formatting import fmt_list, fmt_number, fmt_points, fmt_vector
 from .framework import Check, Verdict
@@ -82,7 +81,8 @@ def limited_turn(points, target, i: int, lower, upper) -> Turn:
     points, target = np.asarray(points, dtype=float), np.asarray(target, dtype=float)
     chain = Chain.from_points(points)
     thetas = tuple(float(t) for t in chain.thetas)
-    alpha = course_angle_2d(points[-1] - points[i], target - points[i])
+    a, b = points[-1] - points[i], target - points[i]
+    alpha = float(turn_angles(complex(*a), complex(*b)))  # the CCD turn
     limited = float(np.clip(thetas[i] + alpha, lower[i], upper[i]) - thetas[i])
     return Turn(i, alpha, thetas, float(np.sum(thetas[: i + 1])), limited)
 
@@ -100,7 +100,7 @@ def same_turn(a: float, b: float, tolerance: float = TURN_TOLERANCE) -> bool:
 
 def allowed_turns(turn: Turn, lower, upper) -> list[float]:
     """The right turns: the limited one, the better one (the angle within the limits
-    nearest the target, :func:`~ccd.beyond.nearest_within`), and for α = ±π (opposite
+    nearest the target, :func:`~ccd.geometry.nearest_within`), and for α = ±π (opposite
     vectors) both signs.
 
     Examples
