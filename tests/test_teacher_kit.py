@@ -4,9 +4,12 @@ The kit (``python -m ccd teacher-kit``) is released with ``nbgrader generate_ass
 (which must give ``exercises/`` again, cell by cell); submissions made here (one per
 typical case) are autograded, validated and given feedback by nbgrader itself. Only the
 assignment ``ccd`` (notebooks 03 and 04) is graded: it has every kind of graded cell, the
-two steps that call a helper, and notebook 04 reading notebook 03. The whole class is
-graded in both editions: English here, French (``teacher-kit --lang fr``) by the same tests
-in tests/test_teacher_kit_fr.py.
+two steps that call a helper, and notebook 04 reading notebook 03. A student makes at most
+one mistake per notebook: notebook 04 reads notebook 03 only for a figure that is not
+graded, so a mistake in 03 and one in 04 are graded independently, and one student can
+carry both. The English kit grades the whole class here; the French kit
+(``teacher-kit --lang fr``), in tests/test_teacher_kit_fr.py, grades the students whose
+grading goes through the language.
 """
 
 from __future__ import annotations
@@ -36,7 +39,7 @@ NOTEBOOK_03, NOTEBOOK_04 = "03_ccd_2d.ipynb", "04_ccd_3d.ipynb"
 
 pytest.importorskip("nbgrader")
 
-# The mistakes, each the only one of its student. They replace the solution cell of the
+# The mistakes, each the only one of its notebook. They replace the solution cell of the
 # same function (its grade id); everything else is the course's solution.
 ANGLE_SIGN_REVERSED = '''
 def compute_angle_2d(a, b):
@@ -91,32 +94,39 @@ def ccd_step_3d(chain, target, joint):
 '''
 ANSWER = "Because each call makes one sweep and ends at the root."
 
-# student: (the solution cells replaced, written answers given, points expected per cell)
+# student: (the solution cells replaced, written answers given, points expected per cell).
+# The mistakes of one student are in different notebooks (03: the 2D functions, 04: the 3D
+# ones), so each is graded as if it were the student's only one.
 ALL_POINTS = {"check_compute_angle_2d": 2, "check_ccd_step_2d": 3,
               "check_compute_rotation_3d": 3, "check_ccd_step_3d": 3}
 CLASS = {
     "all_correct": ({}, True, ALL_POINTS),
     "untouched": (None, False, dict.fromkeys(ALL_POINTS, 0)),
-    "angle_sign": ({"compute_angle_2d": ANGLE_SIGN_REVERSED}, True,
-                   {**ALL_POINTS, "check_compute_angle_2d": 0}),
-    "step_no_root": ({"ccd_step_2d": STEP_STOPS_BEFORE_ROOT}, True,
-                     {**ALL_POINTS, "check_ccd_step_2d": 0}),
-    "axis_reversed": ({"compute_rotation_3d": AXIS_REVERSED}, True,
-                      {**ALL_POINTS, "check_compute_rotation_3d": 0}),
-    "step_3d_one_joint": ({"ccd_step_3d": STEP_3D_ONE_JOINT}, True,
-                          {**ALL_POINTS, "check_ccd_step_3d": 0}),
-    "syntax_error": ({"compute_angle_2d": SYNTAX_ERROR}, True,
-                     {**ALL_POINTS, "check_compute_angle_2d": 0}),
+    # the angle's sign reversed (03), the axis reversed (04): right steps, wrong helpers
+    "signs_reversed": ({"compute_angle_2d": ANGLE_SIGN_REVERSED,
+                        "compute_rotation_3d": AXIS_REVERSED}, True,
+                       {**ALL_POINTS, "check_compute_angle_2d": 0,
+                        "check_compute_rotation_3d": 0}),
+    # the sweep stops before the root (03), the 3D step turns one joint only (04)
+    "steps_cut_short": ({"ccd_step_2d": STEP_STOPS_BEFORE_ROOT,
+                         "ccd_step_3d": STEP_3D_ONE_JOINT}, True,
+                        {**ALL_POINTS, "check_ccd_step_2d": 0, "check_ccd_step_3d": 0}),
+    # a syntax error (03), sys.exit in the student's function (04)
+    "syntax_error_sys_exit": ({"compute_angle_2d": SYNTAX_ERROR,
+                               "compute_rotation_3d": SYS_EXIT}, True,
+                              {**ALL_POINTS, "check_compute_angle_2d": 0,
+                               "check_compute_rotation_3d": 0}),
     "endless_loop": ({"ccd_step_2d": ENDLESS_LOOP}, True,
                      {**ALL_POINTS, "check_ccd_step_2d": 0}),
-    "sys_exit": ({"compute_rotation_3d": SYS_EXIT}, True,
-                 {**ALL_POINTS, "check_compute_rotation_3d": 0}),
     "kernel_death": ({"ccd_step_3d": KERNEL_DEATH}, True, None),  # not graded
 }
+RIGHT_STEP_WRONG_HELPER = "signs_reversed"
+"""The student whose feedback on notebook 03 is read: a right step, a wrong angle."""
 
 
-def nbgrader(course: Path, *args: str, timeout: float = 300) -> subprocess.CompletedProcess:
-    """Run the real nbgrader command line in the kit's folder."""
+def nbgrader(course: Path, *args: str, timeout: float = 600) -> subprocess.CompletedProcess:
+    """Run the real nbgrader command line in the kit's folder (`timeout`: a hang, on the
+    way to the test's own limit, conftest.TIME_LIMITS)."""
     return subprocess.run([sys.executable, "-m", "nbgrader", *args], cwd=course,
                           capture_output=True, text=True, timeout=timeout)
 
@@ -147,8 +157,8 @@ def language() -> str:
 
 @pytest.fixture(scope="module")
 def students() -> dict:
-    """The class that hands in: every typical case (the French kit's file takes the cases
-    whose outcome goes through the language)."""
+    """The class that hands in: every typical case (the French kit's file takes the
+    students whose grading goes through the language)."""
     return CLASS
 
 
@@ -321,7 +331,7 @@ def test_feedback_shows_the_checks_report_and_the_headline(kit, graded, language
     with speaking(language):  # the report's words, as the student's notebook said them
         report = check(wrong_function(ANGLE_SIGN_REVERSED, "compute_angle_2d"))
         hint, headline = report.main_hint.message, report.headline
-    page = html.unescape(feedback_page(kit, "angle_sign", NOTEBOOK_03))
+    page = html.unescape(feedback_page(kit, RIGHT_STEP_WRONG_HELPER, NOTEBOOK_03))
     assert hint in page
     assert page.count(headline) >= 2  # the report and the assertion
 
@@ -331,7 +341,7 @@ FIX_FIRST = {"en": ("Your ccd_step_2d is right", "Fix compute_angle_2d first"),
 
 
 def test_feedback_of_a_right_step_says_which_helper_to_fix_first(kit, graded, language):
-    page = html.unescape(feedback_page(kit, "angle_sign", NOTEBOOK_03))
+    page = html.unescape(feedback_page(kit, RIGHT_STEP_WRONG_HELPER, NOTEBOOK_03))
     assert all(words in page for words in FIX_FIRST[language])
 
 

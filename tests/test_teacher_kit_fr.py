@@ -1,19 +1,37 @@
 """The simulated class of tests/test_teacher_kit.py, graded with the French teacher kit.
 
-The same tests, collected from that module; only the edition differs, and the class: the
-students whose grading goes through the language — full marks and ``nbgrader validate``'s
-success, the French stubs left untouched, a French report and its "fix the helper first"
-in the feedback, the endless loop stopped with a French message, the dead kernel listed by
-the kit's French ``not_graded.py``. (The grading rules the other students exercise do not
-depend on the language: the English kit's file grades the whole class.) A file of its own,
-so that pytest-xdist (``--dist loadfile``) grades the two editions on two workers at once.
+Only the tests whose outcome goes through the language run again here, on the French kit
+and on the students whose grading goes through the language: full marks, the French stubs
+left untouched, a French report and its "fix the helper first" in the feedback, the endless
+loop stopped with a French message, the dead kernel listed by the kit's French
+``not_graded.py``, ``nbgrader validate`` naming what still fails beside the French stub.
+The rest does not depend on the language and runs once, in the English file: the other
+students' grading rules, the kit refusing a folder that is not empty, the assignments
+keeping together the notebooks that read one another, ``validate``'s success (here, the
+French notebook passing every check is the full marks of ``all_correct``). A file of its
+own, so that pytest-xdist (``--dist loadfile``) grades the two editions on two workers at
+once.
 """
 
 import pytest
-from test_teacher_kit import *  # noqa: F403 - the tests of the English kit, run again here
-from test_teacher_kit import CLASS, cell_points
+from test_teacher_kit import (  # noqa: F401 - the fixtures and tests collected again here
+    CLASS,
+    cell_points,
+    graded,
+    kit,
+    test_a_dead_kernel_is_reported_as_not_graded_not_as_zero,
+    test_an_endless_loop_costs_seconds_not_the_cell_time_limit,
+    test_autograde_has_no_warning_about_scores_that_are_not_numbers,
+    test_feedback_of_a_right_step_says_which_helper_to_fix_first,
+    test_feedback_shows_the_checks_report_and_the_headline,
+    test_kit_config_sets_the_course_and_the_cell_time_limit,
+    test_release_is_exercises_cell_by_cell,
+    test_untouched_written_answers_read_nbgraders_stub,
+    test_untouched_written_answers_score_zero_without_a_teacher,
+    test_validate_names_each_function_that_still_fails,
+)
 
-FRENCH_CLASS = ("all_correct", "untouched", "angle_sign", "endless_loop", "kernel_death")
+FRENCH_CLASS = ("all_correct", "untouched", "signs_reversed", "endless_loop", "kernel_death")
 
 
 @pytest.fixture(scope="module")
@@ -28,7 +46,7 @@ def students() -> dict:
 
 
 @pytest.mark.parametrize("student", [s for s in FRENCH_CLASS if CLASS[s][2] is not None])
-def test_each_student_gets_the_points_of_their_functions(kit, graded, student):
+def test_each_student_gets_the_points_of_their_functions(kit, graded, student):  # noqa: F811
     expected = CLASS[student][2]
     points = cell_points(kit, student)
     assert {name: points[name] for name in expected} == expected
