@@ -10,6 +10,7 @@ report finds.
 
 from __future__ import annotations
 
+import functools
 import html
 import re
 import types
@@ -67,17 +68,24 @@ def mistakes(report: CheckReport) -> tuple:
     return report.status, report.hint_codes, tuple(result.codes for result in report.cases)
 
 
+@functools.cache
+def report_of(function, language: str) -> CheckReport:
+    """The check's report on `function` with the messages in `language`, judged once for
+    the module (the endless loops among the wrong answers each take their time limit)."""
+    with speaking(language):
+        return check(function)
+
+
 ANSWERS = {**WRONG, "wrong_step_right_helper": notebook(angle=RIGHT, turn="-alpha")["ccd_step_2d"]}
 """The wrong answers, and a notebook's step that is wrong with a right helper."""
 
 
 @pytest.mark.parametrize("wrong", ANSWERS.values(), ids=ANSWERS.keys())
 def test_a_french_report_is_all_french_and_finds_the_same_mistakes(wrong, french, english_left):
-    report = check(wrong)
+    report = report_of(wrong, "fr")
     for kind, text in shown(report).items():
         assert english_left(text) == [], f"{kind}:\n{text}"
-    with speaking("en"):
-        english = check(wrong)
+    english = report_of(wrong, "en")
     assert mistakes(report) == mistakes(english)
     assert not report.passed or report.notes
 
@@ -98,7 +106,7 @@ def test_a_step_with_a_wrong_helper_says_in_french_what_to_fix_first(step, note,
 
 
 def test_the_words_around_the_cases_are_french(french):
-    text = str(check(inverse_half_circle))
+    text = str(report_of(inverse_half_circle, "fr"))
     assert text.startswith("✘ clock_inverse a échoué à 17 vérifications sur 37.")
     assert "\nLe plus probable : Pour y < 0, votre angle est positif" in text
     assert "    attendu : un angle θ dans [-π, π]" in text and "    obtenu :  θ = " in text
@@ -106,7 +114,7 @@ def test_the_words_around_the_cases_are_french(french):
     assert "indice [half_circle] : Même erreur que « Le plus probable » en haut." in text
     assert "… et 12 autres cas en échec (indices : half_circle ×12)." in text
     assert "✔ 20 autres cas réussis." in text
-    page = check(inverse_half_circle)._repr_html_()
+    page = report_of(inverse_half_circle, "fr")._repr_html_()
     for title in ("entrée", "attendu", "ce qui est revenu", "erreur probable"):
         assert f">{title}</th>" in page
     assert "cas réussis (cliquez pour les voir)" in page
@@ -147,7 +155,7 @@ def test_a_bug_of_the_check_itself_is_told_in_french(french, english_left, monke
 
 
 def test_the_guarded_call_speaks_french(french):
-    report = check(forward_endless)
+    report = report_of(forward_endless, "fr")
     got = report.cases[0].got
     assert got.startswith("une erreur : TimeLimit: elle a dépassé son temps limite"), got
     error = report.cases[0].error
