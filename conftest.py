@@ -30,8 +30,9 @@ Both are several times the time they take on two loaded cores, so that only a ha
 
 def why_slow(item: pytest.Item) -> str | None:
     """What makes `item` slow: ``"nbgrader"``, ``"browser"``, ``"notebook"``, or None."""
-    if "kit" in getattr(item, "fixturenames", ()):
-        return "nbgrader"
+    graded_class = item.nodeid.split("::")[0] in SLOWEST_FIRST
+    if graded_class and "kit" in getattr(item, "fixturenames", ()):
+        return "nbgrader"  # the kit's fixture runs nbgrader (the kit's files alone do not)
     if item.get_closest_marker("browser"):
         return "browser"
     if isinstance(item, IPyNbCell):
