@@ -3,12 +3,14 @@
 Every test gets a fresh browser context (``page``) whose JavaScript errors are recorded
 in ``console_log``; after the test the context is closed, the kernels are shut down and,
 if the test failed, a screenshot ``failed-<test>.png`` is saved to the artifacts folder.
+A module whose tests all read one notebook run whole opens it once, in ``module_page``.
 """
 
 from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -69,10 +71,9 @@ def console_log() -> lab.ConsoleLog:
     return lab.ConsoleLog(ignored=IGNORED_CONSOLE)
 
 
-@pytest.fixture
-def page(request: pytest.FixtureRequest, chromium: Any, lab_server: lab.LabServer,
-         console_log: lab.ConsoleLog) -> Iterator[Any]:
-    """A fresh page (own browser context) listening for JavaScript errors."""
+@contextmanager
+def fresh_page(chromium: Any, console_log: lab.ConsoleLog) -> Iterator[Any]:
+    """A page in a browser context of its own, listening for JavaScript errors."""
     context = chromium.new_context(viewport={"width": 1400, "height": 1000})
     context.set_default_timeout(30_000)
     page = context.new_page()
@@ -80,12 +81,37 @@ def page(request: pytest.FixtureRequest, chromium: Any, lab_server: lab.LabServe
     try:
         yield page
     finally:
-        report = getattr(request.node, "report_call", None)
-        if report is not None and report.failed:
-            name = re.sub(r"[^\w.-]+", "_", request.node.name)
-            lab.save_screenshot(page, f"failed-{name}")
         context.close()
-        lab.shutdown_kernels(lab_server)
+
+
+@pytest.fixture
+def page(request: pytest.FixtureRequest, chromium: Any, lab_server: lab.LabServer,
+         console_log: lab.ConsoleLog) -> Iterator[Any]:
+    """A fresh page (own browser context) listening for JavaScript errors."""
+    with fresh_page(chromium, console_log) as page:
+        try:
+            yield page
+        finally:
+            report = getattr(request.node, "report_call", None)
+            if report is not None and report.failed:
+                name = re.sub(r"[^\w.-]+", "_", request.node.name)
+                lab.save_screenshot(page, f"failed-{name}")
+    lab.shutdown_kernels(lab_server)
+
+
+@pytest.fixture(scope="module")
+def module_console_log() -> lab.ConsoleLog:
+    """The JavaScript errors of the module's page."""
+    return lab.ConsoleLog(ignored=IGNORED_CONSOLE)
+
+
+@pytest.fixture(scope="module")
+def module_page(chromium: Any, lab_server: lab.LabServer,
+                module_console_log: lab.ConsoleLog) -> Iterator[Any]:
+    """One page for all the tests of a module (they share its notebook, run once)."""
+    with fresh_page(chromium, module_console_log) as page:
+        yield page
+    lab.shutdown_kernels(lab_server)
 
 
 @pytest.fixture
@@ -96,11 +122,5 @@ def open_in_lab(page: Any, lab_server: lab.LabServer) -> Callable[..., str]:
     server root; returns ``name``.
     """
     def open_(source: Path, name: str, extra: tuple[Path, ...] = ()) -> str:
-        if not source.exists():
-            pytest.fail(f"notebook under test not found: {source}")
-        for path in extra:
-            lab.copy_notebook(path, lab_server.root_dir, str(Path(name).parent / path.name))
-        lab.copy_notebook(source, lab_server.root_dir, name)
-        lab.open_notebook(page, lab_server, name)
-        return name
+        return lab.open_course_notebook(page, lab_server, source, name, extra)
     return open_

@@ -393,6 +393,19 @@ def open_notebook(page: Any, server: LabServer, name: str, timeout: float = 60.0
     wait_kernel_idle(page, timeout)
 
 
+def open_course_notebook(page: Any, server: LabServer, source: Path, name: str,
+                         extra: tuple[Path, ...] = ()) -> str:
+    """Copy a notebook (and companion files, beside it) into the server root as `name`
+    (relative to the root) and open it; return `name`."""
+    if not source.exists():
+        raise AssertionError(f"notebook under test not found: {source}")
+    for path in extra:
+        copy_notebook(path, server.root_dir, str(Path(name).parent / path.name))
+    copy_notebook(source, server.root_dir, name)
+    open_notebook(page, server, name)
+    return name
+
+
 def wait_kernel_idle(page: Any, timeout: float = 60.0) -> NotebookState:
     """Wait until the kernel is idle and no cell is running; return the state."""
     def idle_state() -> NotebookState | None:

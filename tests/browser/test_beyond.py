@@ -1,15 +1,15 @@
 """Notebook 05 in a real JupyterLab: the race of CCD, FABRIK and DLS, moved with the keys.
 
-The solution notebook runs whole (its CCD comes from notebook 03, copied beside it); then
-the race scene is driven as a student would: a click on the canvas, the arrow keys. The
-three solvers chase the one target: the student's effector (``data-effector``) reaches it,
-the readout names every solver, and nothing shows an error.
+The solution notebook runs whole, once for the module (its CCD comes from notebook 03,
+copied beside it); then each scene is driven as a student would: a click on the canvas,
+the arrow keys. In the race the three solvers chase the one target: the student's
+effector (``data-effector``) reaches it, the readout names every solver; the limits scene
+plays and follows the keys; and nothing shows an error.
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
 from typing import Any
 
 import pytest
@@ -29,6 +29,15 @@ pytestmark = pytest.mark.browser
 SOLUTIONS = lab.REPO_ROOT / "solutions"
 
 
+@pytest.fixture(scope="module")
+def notebook_05(module_page: Any, lab_server: lab.LabServer) -> Any:
+    """The page of solution 05, run whole (once for every test of the module)."""
+    lab.open_course_notebook(module_page, lab_server, SOLUTIONS / "05_beyond.ipynb",
+                             "solutions/05_beyond.ipynb", extra=(SOLUTIONS / "03_ccd_2d.ipynb",))
+    run_notebook(module_page)
+    return module_page
+
+
 def settled_move(scene: Any, canvas: Any, key: str, times: int = 3) -> list[float]:
     """Press `key`, wait until the target has moved and stopped moving; return the move."""
     before = lab.scene_state(scene).target
@@ -45,12 +54,10 @@ def settled_move(scene: Any, canvas: Any, key: str, times: int = 3) -> list[floa
     return [a - b for a, b in zip(last, before, strict=True)]
 
 
-def test_the_race_follows_the_keys(page: Any, console_log: lab.ConsoleLog,
-                                   open_in_lab: Callable[..., str]) -> None:
+def test_the_race_follows_the_keys(notebook_05: Any,
+                                   module_console_log: lab.ConsoleLog) -> None:
     """Solution 05: arrows move the one target; CCD, FABRIK and DLS all chase it."""
-    open_in_lab(SOLUTIONS / "05_beyond.ipynb", "solutions/05_beyond.ipynb",
-                extra=(SOLUTIONS / "03_ccd_2d.ipynb",))
-    run_notebook(page)
+    page, console_log = notebook_05, module_console_log
     scene = lab.scene_locator(page, "race")
     lab.ensure_playing(page, scene)
     canvas = scene.locator("canvas").first
@@ -66,12 +73,10 @@ def test_the_race_follows_the_keys(page: Any, console_log: lab.ConsoleLog,
     lab.save_screenshot(lab.centre_in_view(scene).page, "05_beyond-race")
 
 
-def test_the_limits_scene_renders(page: Any, console_log: lab.ConsoleLog,
-                                  open_in_lab: Callable[..., str]) -> None:
-    """Solution 05: the limits scene draws, plays and shows no error."""
-    open_in_lab(SOLUTIONS / "05_beyond.ipynb", "solutions/05_beyond.ipynb",
-                extra=(SOLUTIONS / "03_ccd_2d.ipynb",))
-    run_notebook(page)
+def test_the_limits_scene_renders(notebook_05: Any,
+                                  module_console_log: lab.ConsoleLog) -> None:
+    """Solution 05: the limits scene draws, plays, follows the keys and shows no error."""
+    page, console_log = notebook_05, module_console_log
     scene = lab.scene_locator(page, "limits")
     lab.ensure_playing(page, scene)
     canvas = scene.locator("canvas").first

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import sys
-import time
 from pathlib import Path
 from typing import Any
 
@@ -25,6 +24,16 @@ DIRTY_JS = """() => {
   const panel = window.jupyterapp.shell.currentWidget;
   const tab = document.querySelector('.lm-TabBar-tab.lm-mod-current');
   return {model: panel.context.model.dirty, tab: !!tab && tab.classList.contains('jp-mod-dirty')};
+}"""
+#: JavaScript: resolves once JupyterLab has the kernel's info and spec (what it writes into
+#: the notebook's metadata when they differ from the file's), then one more second.
+KERNEL_KNOWN_JS = """async () => {
+  const panel = window.jupyterapp.shell.currentWidget;
+  await panel.sessionContext.ready;
+  const kernel = panel.sessionContext.session.kernel;
+  await Promise.all([kernel.info, kernel.spec]);
+  await new Promise(done => setTimeout(done, 1000));
+  return true;
 }"""
 WIDGET_OUTPUTS_JS = """() => [...document.querySelectorAll('.jp-OutputArea-output.jupyter-widgets')]
   .map(output => output.innerText.trim())"""
@@ -51,7 +60,7 @@ def test_a_course_notebook_opened_stays_unmodified(page: Any, lab_server: lab.La
     source = lab.REPO_ROOT / folder / "03_ccd_2d.ipynb"
     name = as_built_here(source, lab_server.root_dir, f"opened_{folder}.ipynb")
     lab.open_notebook(page, lab_server, name)
-    time.sleep(10)  # JupyterLab fills in the kernel's metadata within a second or two
+    page.evaluate(KERNEL_KNOWN_JS)  # JupyterLab fills in the kernel's metadata from these
     dirty = page.evaluate(DIRTY_JS)
     lab.save_screenshot(page, f"notebook-opened-{folder}")
     assert dirty == {"model": False, "tab": False}
