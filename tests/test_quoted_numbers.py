@@ -13,10 +13,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 from quoted_numbers import markdown_cells, notebook_quotes, quotes
-from test_figures_beyond import ccd_step_2d, ccd_step_2d_limited
 
 from ccd.figures_beyond import notebook_facts
 from ccd.solvers import two_bar_solutions
+from ccd.solvers.ccd import ccd_step_2d_limited
+from ccd.student import functions_from
 
 ROOT = Path(__file__).resolve().parents[1]
 BEYOND = {"en": ROOT / "notebooks" / "05_beyond.py",
@@ -55,9 +56,17 @@ def backed(quote, facts) -> bool:
     return any(quote.writes(x) for x in facts.numbers(*SECTIONS[sections()[quote.cell]]))
 
 
+SOLUTIONS = Path(__file__).resolve().parents[1] / "solutions"
+
+
 @pytest.fixture(scope="module")
 def facts():
-    return notebook_facts(ccd_step_2d, ccd_step_2d_limited)
+    """The facts as notebook 05 computes them: with the ccd_step_2d of 03's solution, which
+    05 reads (its numbers, down to the rounding errors, are that step's), and a right
+    ccd_step_2d_limited (exercise 5.3)."""
+    step = functions_from(str(SOLUTIONS / "03_ccd_2d.ipynb"), "compute_angle_2d",
+                          "ccd_step_2d")["ccd_step_2d"]
+    return notebook_facts(step, ccd_step_2d_limited)
 
 
 @pytest.mark.parametrize("language", BEYOND)

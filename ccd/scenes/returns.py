@@ -70,7 +70,7 @@ def as_theta(value, function: str) -> float:
     >>> as_theta(7.0, "clock_inverse")
     Traceback (most recent call last):
     ...
-    ValueError: clock_inverse must return an angle θ in radians in [−2π, 2π[; it returned 7.0
+    ValueError: clock_inverse must return an angle θ in radians in [−2π, 2π); it returned 7.0
     """
     what = say("scenes.returns.theta")
     reading = read_number(value)

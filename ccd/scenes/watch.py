@@ -191,7 +191,7 @@ def set_row_words() -> tuple[str, str]:
     Examples
     --------
     >>> set_row_words()
-    ('set to', 'h')
+    ('set to', ':')
     """
     return say("scenes.watch.set_to"), say("scenes.watch.hours")
 
