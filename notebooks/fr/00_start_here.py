@@ -89,10 +89,10 @@ check(clock_forward)
 # | vous faites | ce qui se passe |
 # |---|---|
 # | cliquer une fois sur la scène | la scène écoute le clavier : un contour bleu le montre (avant cela, les flèches déplacent la sélection de JupyterLab d'une cellule à l'autre, et la ligne sous la scène le rappelle) |
-# | ← → | se déplace le long de $\vec{Ox}$ |
-# | ↑ ↓ | se déplace le long de $\vec{Oy}$ |
-# | V, B | se déplace le long de $\vec{Oz}$ (scène 3D) |
-# | faire glisser les curseurs *cible x*, *cible y*, *cible z* | va à la valeur choisie |
+# | ← → | la cible se déplace le long de $\vec{Ox}$ |
+# | ↑ ↓ | la cible se déplace le long de $\vec{Oy}$ |
+# | V, B | la cible se déplace le long de $\vec{Oz}$ (scène 3D) |
+# | faire glisser les curseurs *cible x*, *cible y*, *cible z* | la cible va à la valeur choisie |
 # | faire glisser la souris (scène 3D) | fait tourner la vue autour de la chaîne |
 #
 # **Lecture / Pause** lance et arrête la boucle des images : à chaque image, votre pas de
@@ -100,7 +100,7 @@ check(clock_forward)
 # la distance $\|\overrightarrow{p_e p_t}\|$ de l'effecteur $e$ à la cible $t$ et le nombre
 # d'images.
 #
-# Si votre fonction lève une erreur pendant qu'une scène tourne, la scène se met en pause
+# Si votre fonction lève une erreur pendant la lecture d'une scène, la scène se met en pause
 # et affiche l'erreur, avec la ligne de *votre* code où elle s'est produite. Corrigez la
 # fonction, exécutez sa cellule et appuyez de nouveau sur **Lecture** : la scène prend
 # votre nouvelle version.

@@ -106,11 +106,11 @@ WatchScene(clock_forward)
 # multiplication par $\operatorname{sgn}(y) = -1$ le donne. Remarquez la convention
 # $\operatorname{sgn}(0) = 1$ : le point $(-1, 0)$ reçoit $\theta = \pi$, et non $-\pi$. Ainsi $f^{-1}$ répond dans $]-\pi, \pi]$ : $\pi$ en fait
 # partie, $-\pi$ non, et chaque point du cercle reçoit exactement un angle.
-# (Donc `np.sign` n'est pas $\operatorname{sgn}$ : `np.sign(0)` vaut 0.)
+# (`np.sign` n'est donc pas $\operatorname{sgn}$ : `np.sign(0)` vaut 0.)
 #
 # ⚠ Cette formule ne vaut **que pour les points du cercle trigonométrique** (les seuls que
 # l'aiguille peut atteindre). Pour un autre point, $\operatorname{acos}(x)$ ne tient pas
-# compte de sa distance à $O$ : $(0{,}5 ; 0{,}1)$ et $(0{,}5 ; 0{,}8)$ recevraient le même angle — et
+# compte de sa distance à $O$ : $(0{,}5\,; 0{,}1)$ et $(0{,}5\,; 0{,}8)$ recevraient le même angle — et
 # $\operatorname{acos}(x)$ n'est même pas défini quand $|x| > 1$.
 #
 # ### Exercice 1.2 — `clock_inverse(x, y)`

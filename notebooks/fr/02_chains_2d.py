@@ -95,7 +95,7 @@ assert report.passed, report.headline
 # Pour programmer un robot « par apprentissage », on lui montre ses gestes en tournant ses
 # articulations une à une. Ci-dessous, un curseur par angle d'articulation $\theta_i$ ; la
 # chaîne est dessinée à partir des points que renvoie **votre** `forward_kinematics_2d`.
-# Tournez $\theta_0$ : toute la chaîne tourne. Tournez $\theta_3$ : seule la dernière barre
+# Faites varier $\theta_0$ : toute la chaîne tourne. Faites varier $\theta_3$ : seule la dernière barre
 # bouge. Voilà ce que veut dire « angles relatifs ».
 
 # %%

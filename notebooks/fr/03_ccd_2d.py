@@ -110,9 +110,9 @@ replay_figure_9()
 
 # %%
 chain = Chain.straight([1.0, 1.0, 1.0])
-print("n =", chain.n_joints, " points :", chain.points.tolist())
+print("n =", chain.n_joints, " points :", chain.points.tolist())
 chain.rotate_around(1, np.pi / 2)
-print("après avoir fait tourner q_1 de π/2 :", (np.round(chain.points, 3) + 0.0).tolist())
+print("après avoir fait tourner q_1 de π/2 :", (np.round(chain.points, 3) + 0.0).tolist())
 
 # %% [markdown] translates="f04638236900"
 # **Votre réponse :**
@@ -161,7 +161,7 @@ print("après avoir fait tourner q_1 de π/2 :", (np.round(chain.points, 3) + 0.
 # <details><summary>Indice 2 : l'idée</summary>
 #
 # Le premier est le produit scalaire $\vec a \cdot \vec b$. Le second est le déterminant des
-# deux vecteurs, $\det(\vec a, \vec b)$, celui qui dit au lycée si deux vecteurs sont
+# deux vecteurs, $\det(\vec a, \vec b)$, celui qui, au lycée, dit si deux vecteurs sont
 # colinéaires : il est nul quand ils le sont, positif quand $\vec b$ est à gauche de $\vec a$
 # (une rotation dans le sens trigonométrique), négatif quand il est à droite. Son signe est
 # celui de $\alpha$. Les deux nombres ont le même facteur positif
@@ -173,7 +173,7 @@ print("après avoir fait tourner q_1 de π/2 :", (np.round(chain.points, 3) + 0.
 # <details><summary>Indice 3 : la formule</summary>
 #
 # $\vec a \cdot \vec b = a_x b_x + a_y b_y$ et $\det(\vec a, \vec b) = a_x b_y - a_y b_x$
-# (le produit vectoriel en 2D, $\vec a \wedge \vec b$). `np.arctan2(y, x)` est l'angle du
+# (le produit vectoriel en 2D, $\vec a \wedge \vec b$). `np.arctan2(y, x)` renvoie l'angle du
 # point $(x, y)$, dans $[-\pi, \pi]$ : $\alpha$ = `np.arctan2(det, dot)`. Pour des vecteurs
 # opposés, elle peut donner $-\pi$ : la vérification l'accepte, le cours le remplace par
 # $\pi$.
@@ -204,7 +204,7 @@ assert report.passed, report.headline
 #
 # Dans le projet Unity de la séance, la méthode `Update()` du script `CCD2d.cs` est appelée
 # une fois par image *(frame)*. Elle appelle à son tour la méthode `CCDStep2D`. Le pas est
-# **récursif** : après avoir fait tourner l'articulation courante (`joint` en anglais), il se
+# **récursif** : après avoir fait tourner l'articulation qu'il a reçue (`joint`), il se
 # rappelle lui-même avec le *parent* de cette articulation dans la hiérarchie, et ainsi de
 # suite. Ici, c'est la scène interactive de l'exercice 3.6 qui joue le rôle de `Update()` :
 # c'est la **boucle des images**. À chaque image, elle appelle une fois votre pas,
@@ -248,7 +248,7 @@ assert report.passed, report.headline
 
 # %%
 def ccd_step_2d(chain, target, joint):
-    """Un balayage de CCD vers target : q_joint, q_(joint-1), ... jusqu'à la racine q_0."""
+    """Un balayage de CCD vers target : q_joint, q_(joint-1), ... jusqu'à la racine q_0."""
     ### BEGIN SOLUTION
     pivot = chain.joint(joint)
     alpha = compute_angle_2d(chain.effector - pivot, np.asarray(target) - pivot)

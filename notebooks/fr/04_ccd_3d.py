@@ -4,9 +4,9 @@
 # *Séance de TP, §1.3, §2 et questions 6 et 7.*
 #
 # En 2D, toutes les articulations tournent autour du même axe, $\vec{Oz}$. En 3D, une
-# articulation peut tourner autour de n'importe quel axe. Cela ressemble à trois fois plus de
-# travail ; une seule bonne idée — une seule rotation autour d'un axe bien choisi — s'en
-# tient à une rotation par articulation, comme en 2D. Le pas de CCD change à peine ; calculer
+# articulation peut tourner autour de n'importe quel axe. On pourrait croire à trois fois plus
+# de travail ; une seule bonne idée — une seule rotation autour d'un axe bien choisi — permet
+# de s'en tenir à une rotation par articulation, comme en 2D. Le pas de CCD change à peine ; calculer
 # cette rotation, cas particuliers compris, est la fonction la plus difficile du cours.
 
 # %%
@@ -65,7 +65,7 @@ figure_8()
 #   et `np.arccos` de ce nombre donne NaN ;
 # - des vecteurs **colinéaires**, de même sens ou de sens contraires : $\vec a \wedge \vec b$
 #   est nul, et $\vec u$ n'a pas de direction ; avec les arrondis, il est souvent non pas nul
-#   mais tout petit, orienté n'importe comment : pour $\vec a = (-2{,}8 ; -1{,}88 ; 1{,}05)$
+#   mais tout petit, orienté n'importe comment : pour $\vec a = (-2{,}8\,; -1{,}88\,; 1{,}05)$
 #   et $\vec b = -2{,}4\,\vec a$, `np.cross(a, b)` a une longueur d'environ
 #   $2 \cdot 10^{-15}$ ;
 # - un **vecteur nul** (la cible ou l'effecteur sur l'articulation) : aucune direction.
@@ -180,8 +180,8 @@ assert report.passed, report.headline
 #
 # Le pas est celui de la 2D, à un changement près : la rotation autour de $q_i$ est donnée
 # par votre `compute_rotation_3d`, et `chain.rotate_around(i, angle, axis)` prend l'axe en
-# troisième argument (elle tourne selon la règle de la main droite, autour de l'axe qui passe
-# par $p_i$).
+# troisième argument (elle fait tourner selon la règle de la main droite, autour de l'axe qui
+# passe par $p_i$).
 
 # %%
 def ccd_step_3d(chain, target, joint):
@@ -229,8 +229,8 @@ def compare_2d_and_3d(step_2d, step_3d, points, target, joint):
     space = Chain.from_points([[x, y, 0.0] for x, y in points])
     step_2d(flat, np.array(target, dtype=float), joint)
     step_3d(space, np.array([*target, 0.0]), joint)
-    print("Pas 2D :", (np.round(flat.points, 3) + 0.0).tolist())
-    print("Pas 3D :", (np.round(space.points, 3) + 0.0).tolist())
+    print("Pas 2D :", (np.round(flat.points, 3) + 0.0).tolist())
+    print("Pas 3D :", (np.round(space.points, 3) + 0.0).tolist())
     return bool(np.allclose(space.points[:, :2], flat.points, atol=1e-9)
                 and np.allclose(space.points[:, 2], 0, atol=1e-9))
 
@@ -245,8 +245,8 @@ try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, straight, (0.4, 1.5)
 # Mais pas pour des vecteurs de sens contraires. Sur la chaîne $(0, 0)$, $(1, 0)$, $(1, 1)$,
 # $(2, 1)$, un balayage depuis $q_1$ vers la cible $p_t = (0, -1)$ commence par des vecteurs
 # de sens contraires : $\overrightarrow{q_1 p_e} = (1, 1)$ et
-# $\overrightarrow{q_1 p_t} = (-1, -1)$. Le pas 2D tourne de $\pi$ autour de $\vec{Oz}$ ; le
-# pas 3D tourne de $\pi$ autour de l'axe choisi par **votre** `compute_rotation_3d`, et tout
+# $\overrightarrow{q_1 p_t} = (-1, -1)$. Le pas 2D fait tourner la chaîne de $\pi$ autour de
+# $\vec{Oz}$ ; le pas 3D la fait tourner de $\pi$ autour de l'axe choisi par **votre** `compute_rotation_3d`, et tout
 # axe perpendiculaire à $\vec a$ est une bonne réponse.
 
 # %%
@@ -261,7 +261,7 @@ try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, bent, (0.0, -1.0), 1
 # suivent $q_1$, en passant par l'espace, pour les ramener dans le plan : $q_2$ arrive en
 # $(0, 0)$ au lieu de $(1, -1)$, son symétrique par rapport à la droite qui va de $q_1$ à la
 # cible, et vous lisez `False`. Les deux poses atteignent la cible : le pas 3D fait tourner
-# la chaîne comme le pas 2D, sauf là où le pas 2D tourne de $\pi$.
+# la chaîne comme le pas 2D, sauf là où le pas 2D la fait tourner de $\pi$.
 
 # %% [markdown] translates="4400cc193db3"
 # ### Exercice 4.4 — la scène 3D interactive *(séance, question 7)*

@@ -12,7 +12,7 @@
 # converge, **où** il reste bloqué, comment donner aux articulations des **butées
 # articulaires** *(joint limits)*, comme en ont les vrais coudes, et comment CCD se compare à
 # d'autres solveurs. Dans ce notebook, c'est votre propre `ccd_step_2d` qui répond à ces
-# questions, et qui affronte deux rivaux en direct.
+# questions, et qui affronte deux rivaux dans une scène interactive.
 
 # %%
 import numpy as np
@@ -170,8 +170,8 @@ print(found.problem or f"plus grand écart entre votre pas et le solveur par lot
 # angle relatif $\theta_i$ (`chain.thetas[i]`, mesuré depuis la direction de la barre
 # $c_{i-1}$, ou depuis $\vec{Ox}$ pour la racine) doit rester dans
 # $[\text{lower}_i\,; \text{upper}_i]$. Les moteurs de jeu donnent de telles butées à CCD. La
-# règle la plus simple, celle de cet exercice : à chaque articulation, la rotation $\alpha$
-# est **écrêtée** : l'articulation tourne vers $t$ comme dans `ccd_step_2d`, mais s'arrête à
+# règle la plus simple, celle de cet exercice, **écrête** la rotation $\alpha$ à chaque
+# articulation : l'articulation tourne vers $t$ comme dans `ccd_step_2d`, mais s'arrête à
 # la butée qu'elle rencontre en chemin, et $\theta_i$ reste entre ses butées. Les butées sont
 # des angles en radians, $-\pi < \text{lower}_i \le \text{upper}_i < \pi$, et la chaîne part
 # d'une pose qui les respecte.
@@ -242,21 +242,21 @@ assert report.passed, report.headline
 limits_figure(ccd_step_2d_limited, free_step=ccd_step_2d)
 
 # %% [markdown] translates="39a29f5f4884"
-# ### Ce que manque la règle la plus simple
+# ### Ce qui échappe à la règle la plus simple
 #
 # L'articulation tourne par le chemin le plus court, de $\alpha$, et s'arrête à la première
-# butée qu'elle rencontre. Tourner dans l'autre sens peut finir plus près. Une barre,
+# butée qu'elle rencontre. En tournant dans l'autre sens, elle peut finir plus près. Une barre,
 # $\theta = 0$, $\alpha = −3{,}0$ (la cible presque derrière elle), des butées
-# $[−0{,}1\,; 3{,}0]$ : la règle la plus simple s'arrête à $−0{,}1$, à 1,99 de $t$, alors qu'en
-# tournant dans l'autre sens jusqu'à la butée 3,0, elle finit à 0,28. Une meilleure règle
+# $[−0{,}1\,; 3{,}0]$ : la règle la plus simple arrête l'articulation à $−0{,}1$, à 1,99 de $t$,
+# alors qu'en tournant dans l'autre sens jusqu'à la butée 3,0, elle finirait à 0,28. Une meilleure règle
 # choisit, parmi les angles que permettent les butées, celui qui finit le plus près de la
 # cible : la direction de $\theta_i + \alpha$ elle-même quand les butées la permettent (à un
 # tour près), sinon la butée la plus proche d'elle sur le cercle. La vérification accepte les
 # deux règles.
 
 # %% [markdown] translates="50ee8cc1180f"
-# Et en direct : la scène appelle votre `ccd_step_2d_limited` une fois par image, et dessine
-# les butées en arcs aux articulations. Déplacez la cible avec les flèches du clavier
+# Et dans une scène interactive : elle appelle votre `ccd_step_2d_limited` une fois par
+# image, et dessine les butées en arcs aux articulations. Déplacez la cible avec les flèches du clavier
 # (cliquez d'abord sur la scène) ou avec les curseurs ; amenez-la derrière la racine, puis
 # tout près d'elle.
 
@@ -317,7 +317,7 @@ rivals_figure(ccd_step_2d)
 shapes_figure(ccd_step_2d)
 
 # %% [markdown] translates="bf5d72c4f6ca"
-# ### La course, en direct
+# ### La course interactive
 #
 # Trois chaînes, trois couleurs : **votre** CCD (bleu), FABRIK (orange) et les moindres carrés
 # amortis (violet) poursuivent **la même** cible, une itération chacun par image. Les mêmes
@@ -395,7 +395,8 @@ two_bar_figure(ccd_step_2d)
 # - L'ordre d'un balayage compte : « racine d'abord » replie la chaîne sur une droite
 #   qu'elle ne quitte plus.
 # - Les butées articulaires les plus simples tiennent en un `np.clip` par articulation (une
-#   meilleure règle tourne dans l'autre sens quand cela finit plus près), et elles font
+#   meilleure règle fait tourner l'articulation dans l'autre sens quand elle finit ainsi plus
+#   près), et elles font
 #   stagner CCD sur des cibles qu'il atteignait auparavant.
 # - FABRIK et les moindres carrés amortis atteignent les mêmes cibles avec d'autres formes de
 #   chaîne, et aucun des trois n'est le plus rapide partout.
