@@ -31,7 +31,7 @@ use_language("fr")  # la langue des vérifications, des scènes et des figures
 # droite). L'unité de longueur est celle de la grande aiguille : la longueur de l'aiguille
 # vaut 1.
 #
-# Nous appelons l'extrémité extérieure de l'aiguille **effecteur** *(effector)*. Quand
+# Nous appelons l'extrémité libre de l'aiguille **effecteur** *(effector)*. Quand
 # l'aiguille tourne, l'effecteur se déplace le long du cercle trigonométrique associé au
 # repère : ce déplacement est une rotation d'un angle $\theta$ autour d'un troisième axe,
 # $\vec{Oz} = \vec{Ox} \wedge \vec{Oy}$, qui prend son origine en $O$ et sort de l'écran.
@@ -50,7 +50,7 @@ figure_1()
 #
 # Pour $\theta = 0$, l'aiguille pointe le long de $\vec{Ox}$, vers le 3 du cadran : la
 # montre indique 2 h 15. En tournant dans l'autre sens, $\theta = -\pi/2$ place l'effecteur
-# en $(0, -1)$ : la montre indique maintenant 2 h 30 (figure 2).
+# en $(0\,; -1)$ : la montre indique maintenant 2 h 30 (figure 2).
 
 # %%
 figure_2()
@@ -91,7 +91,7 @@ WatchScene(clock_forward)
 # ## Cinématique inverse
 #
 # Considérons maintenant le problème inverse : on souhaite régler l'heure à 2 h 30,
-# c'est-à-dire que l'extrémité de la grande aiguille ait pour coordonnées $(0, -1)$. Quelle
+# c'est-à-dire que l'extrémité de la grande aiguille ait pour coordonnées $(0\,; -1)$. Quelle
 # valeur doit prendre l'angle $\theta$ pour atteindre cet objectif ?
 #
 # La séance définit
@@ -104,7 +104,7 @@ WatchScene(clock_forward)
 # moitié supérieure du cercle, où $y \ge 0$. Un point de la moitié inférieure ($y < 0$) a
 # le même $x$ que son symétrique par rapport à $\vec{Ox}$, à l'angle opposé : la
 # multiplication par $\operatorname{sgn}(y) = -1$ le donne. Remarquez la convention
-# $\operatorname{sgn}(0) = 1$ : le point $(-1, 0)$ reçoit $\theta = \pi$, et non $-\pi$. Ainsi $f^{-1}$ répond dans $]-\pi, \pi]$ : $\pi$ en fait
+# $\operatorname{sgn}(0) = 1$ : le point $(-1\,; 0)$ reçoit $\theta = \pi$, et non $-\pi$. Ainsi $f^{-1}$ répond dans $]-\pi, \pi]$ : $\pi$ en fait
 # partie, $-\pi$ non, et chaque point du cercle reçoit exactement un angle.
 # (`np.sign` n'est donc pas $\operatorname{sgn}$ : `np.sign(0)` vaut 0.)
 #
@@ -116,7 +116,7 @@ WatchScene(clock_forward)
 # ### Exercice 1.2 — `clock_inverse(x, y)`
 #
 # Écrivez `clock_inverse(x, y)` : elle renvoie $f^{-1}(x, y)$, l'angle de $]-\pi, \pi]$,
-# pour un point $(x, y)$ du cercle trigonométrique (donc $\pi$ en $(-1, 0)$, et non $-\pi$). `np.arccos` calcule acos.
+# pour un point $(x, y)$ du cercle trigonométrique (donc $\pi$ en $(-1\,; 0)$, et non $-\pi$). `np.arccos` calcule acos.
 
 # %%
 def clock_inverse(x, y):
@@ -137,7 +137,7 @@ assert report.passed, report.headline
 # ## Régler l'heure
 #
 # Avec votre `clock_inverse`, régler l'heure à 2 h 30 tient en un appel : l'effecteur doit
-# aller en $(0, -1)$.
+# aller en $(0\,; -1)$.
 
 # %%
 try_it(clock_inverse, 0.0, -1.0)
@@ -166,7 +166,7 @@ WatchScene(clock_forward, clock_inverse)
 #
 # ### Exercice 1.3 — une position, deux angles (réponse écrite)
 #
-# Quels sont les deux angles de $[-2\pi, 2\pi[$ qui placent l'effecteur en $(0, -1)$ ?
+# Quels sont les deux angles de $[-2\pi, 2\pi[$ qui placent l'effecteur en $(0\,; -1)$ ?
 # Quelle heure la montre indique-t-elle pour chacun ? Lequel $f^{-1}$ renvoie-t-elle ?
 # Écrivez votre réponse dans la cellule ci-dessous (double-cliquez dessus pour la
 # modifier).
@@ -176,7 +176,7 @@ WatchScene(clock_forward, clock_inverse)
 #
 # ### BEGIN SOLUTION
 # $\theta = -\pi/2$ et $\theta = -\pi/2 + 2\pi = 3\pi/2$ placent tous deux l'effecteur en
-# $(0, -1)$ : cos et sin ne changent pas quand on ajoute $2\pi$ à l'angle. Comme
+# $(0\,; -1)$ : cos et sin ne changent pas quand on ajoute $2\pi$ à l'angle. Comme
 # $\theta = 0$ indique 2 h 15 et qu'un quart de tour dans le sens des aiguilles d'une montre
 # ($-\pi/2$) vaut 15 minutes, $\theta = -\pi/2$ indique **2 h 30**, et $\theta = 3\pi/2$
 # (trois quarts de tour dans le sens inverse, 45 minutes en arrière) indique **1 h 30**.

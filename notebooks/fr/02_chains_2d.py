@@ -58,7 +58,7 @@ figure_4()
 #
 # Comme les angles sont relatifs, la direction de la barre $c_i$ est la **somme** des angles
 # jusqu'à elle, $\varphi_i = \theta_0 + \theta_1 + \dots + \theta_i$. En partant de la racine
-# $p_0 = (0, 0)$, chaque barre $c_i$, de longueur $l_i$, ajoute sa propre aiguille de montre :
+# $p_0 = (0\,; 0)$, chaque barre $c_i$, de longueur $l_i$, ajoute sa propre aiguille de montre :
 #
 # $$p_{i+1} = p_i + l_i \begin{pmatrix} \cos\varphi_i \\ \sin\varphi_i \end{pmatrix}.$$
 #
@@ -143,7 +143,7 @@ figure_6(forward_kinematics_2d)
 #
 # Une chaîne a des barres de longueurs 3, 1 et 0,5, et sa racine à l'origine. Quelles sont la
 # plus petite et la plus grande distance à la racine que son effecteur peut atteindre ? Le
-# point $(1, 0)$ est-il atteignable ? Et le point $(3, 3)$ ? Expliquez comment vous avez
+# point $(1\,; 0)$ est-il atteignable ? Et le point $(3\,; 3)$ ? Expliquez comment vous avez
 # trouvé vos réponses.
 
 # %% [markdown] translates="120e3372adc4"
@@ -154,7 +154,7 @@ figure_6(forward_kinematics_2d)
 # longueur 3 est plus longue que les deux autres réunies (1 + 0,5 = 1,5) : même en les
 # repliant complètement le long d'elle, l'effecteur reste à au moins 3 − 1,5 = **1,5** de la
 # racine. L'espace de travail est l'anneau $1{,}5 \le \|\overrightarrow{p_0 p_e}\| \le 4{,}5$ :
-# $(1, 0)$, à distance 1, n'est **pas atteignable** (il est dans le trou), et $(3, 3)$, à
+# $(1\,; 0)$, à distance 1, n'est **pas atteignable** (il est dans le trou), et $(3\,; 3)$, à
 # distance $3\sqrt 2 \approx 4{,}24$, **est atteignable**.
 # ### END SOLUTION
 

@@ -103,7 +103,7 @@ replay_figure_9()
 # $\overrightarrow{q_i p_e}$ est donc `chain.effector - chain.joint(i)`.
 #
 # La cellule ci-dessous construit une chaîne droite de trois barres de longueur 1,
-# $p_0 = (0, 0)$, $p_1 = (1, 0)$, $p_2 = (2, 0)$, $p_e = (3, 0)$, et la fait tourner de
+# $p_0 = (0\,; 0)$, $p_1 = (1\,; 0)$, $p_2 = (2\,; 0)$, $p_e = (3\,; 0)$, et la fait tourner de
 # $\pi/2$ autour de $q_1$. **Avant de l'exécuter**, notez où vous attendez chaque point
 # ensuite : quels points bougent, lesquels restent en place, et pourquoi ? Puis exécutez-la,
 # comparez, et expliquez toute différence.
@@ -118,10 +118,10 @@ print("après avoir fait tourner q_1 de π/2 :", (np.round(chain.points, 3) + 
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
-# $p_0 = (0, 0)$ et $p_1 = (1, 0)$ restent en place : la racine, et $q_1$, le centre de la
+# $p_0 = (0\,; 0)$ et $p_1 = (1\,; 0)$ restent en place : la racine, et $q_1$, le centre de la
 # rotation (la barre $c_0$ vient avant $q_1$). Tout ce qui suit $q_1$ tourne d'un quart de
-# tour, dans le sens trigonométrique, autour de $p_1$ : $p_2$ passe de $(2, 0)$ à $(1, 1)$,
-# et $p_e$ de $(3, 0)$ à $(1, 2)$. Les barres $c_1$ et $c_2$ tournent d'un seul bloc : elles
+# tour, dans le sens trigonométrique, autour de $p_1$ : $p_2$ passe de $(2\,; 0)$ à $(1\,; 1)$,
+# et $p_e$ de $(3\,; 0)$ à $(1\,; 2)$. Les barres $c_1$ et $c_2$ tournent d'un seul bloc : elles
 # sont toujours alignées, désormais selon $\vec{Oy}$ ; seul l'angle $\theta_1$ a changé, de
 # $\pi/2$.
 # ### END SOLUTION
@@ -149,12 +149,12 @@ print("après avoir fait tourner q_1 de π/2 :", (np.round(chain.points, 3) + 
 #
 # <details><summary>Indice 1 : une question</summary>
 #
-# Un angle est déterminé par son cosinus **et** son sinus ; l'un des deux seul laisse deux
+# Un angle est déterminé par son cosinus **et** son sinus ; un seul des deux laisse deux
 # angles possibles. Quels sont les deux nombres, calculés à partir de $a_x, a_y, b_x, b_y$
 # avec seulement des produits et des sommes, qui valent
 # $\|\vec a\|\,\|\vec b\| \cos\alpha$ et $\|\vec a\|\,\|\vec b\| \sin\alpha$ ? Testez votre
-# idée sur $\vec a = (1, 0)$, $\vec b = (0, 1)$, où $\alpha = \pi/2$, et sur
-# $\vec b = (0, -1)$, où $\alpha = -\pi/2$.
+# idée sur $\vec a = (1\,; 0)$, $\vec b = (0\,; 1)$, où $\alpha = \pi/2$, et sur
+# $\vec b = (0\,; -1)$, où $\alpha = -\pi/2$.
 #
 # </details>
 #

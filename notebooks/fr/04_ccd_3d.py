@@ -105,7 +105,7 @@ figure_8()
 # - l'angle : `np.arctan2(np.linalg.norm(np.cross(a, b)), np.dot(a, b))`, dans $[0, \pi]$
 #   (ou `np.arccos` du quotient passé par `np.clip(..., -1, 1)`) ;
 # - un vecteur nul, $\|\vec a\| < 10^{-9}$ ou $\|\vec b\| < 10^{-9}$ : renvoyez l'axe
-#   $\vec{Oz} = (0, 0, 1)$ et l'angle 0 ;
+#   $\vec{Oz} = (0\,; 0\,; 1)$ et l'angle 0 ;
 # - colinéaires, $\|\vec a \wedge \vec b\| \le 10^{-9}\, \|\vec a\|\,\|\vec b\|$ : prenez
 #   $\vec a \wedge \vec{Ox}$, ou $\vec a \wedge \vec{Oy}$ si $\vec a$ est dirigé selon
 #   $\vec{Ox}$, divisé par sa longueur ; l'angle ci-dessus vaut alors 0 ou $\pi$ de lui-même.
@@ -153,8 +153,8 @@ assert report.passed, report.headline
 # ### Exercice 4.2 — la première rotation d'un balayage *(séance, question 6 ; réponse écrite)*
 #
 # Une chaîne droite de trois barres de longueur 1 est posée le long de $\vec{Ox}$ :
-# $p_0 = (0, 0, 0)$, $p_1 = (1, 0, 0)$, $p_2 = (2, 0, 0)$, $p_e = (3, 0, 0)$, et la cible est
-# $p_t = (2, 0, 1)$. Quelle articulation un appel du pas 3D fait-il tourner en premier ?
+# $p_0 = (0\,; 0\,; 0)$, $p_1 = (1\,; 0\,; 0)$, $p_2 = (2\,; 0\,; 0)$, $p_e = (3\,; 0\,; 0)$, et la cible est
+# $p_t = (2\,; 0\,; 1)$. Quelle articulation un appel du pas 3D fait-il tourner en premier ?
 # Autour de quel axe $\vec u = \vec a \wedge \vec b$, de quel angle $\alpha$, et où est
 # $p_e$ après cette rotation ? Que font ensuite les autres rotations du balayage ? (Vous
 # pouvez calculer avec `np.cross` dans une cellule de code à vous, ou lancer votre pas sur
@@ -165,12 +165,12 @@ assert report.passed, report.headline
 #
 # ### BEGIN SOLUTION
 # D'abord $q_2$, le parent de l'effecteur (`joint` $= n - 1 = 2$). Là,
-# $\vec a = p_e - p_2 = (1, 0, 0)$ et $\vec b = p_t - p_2 = (0, 0, 1)$ :
-# $\vec u = \vec a \wedge \vec b = (0, -1, 0)$, c'est-à-dire $-\vec{Oy}$, et
+# $\vec a = p_e - p_2 = (1\,; 0\,; 0)$ et $\vec b = p_t - p_2 = (0\,; 0\,; 1)$ :
+# $\vec u = \vec a \wedge \vec b = (0\,; -1\,; 0)$, c'est-à-dire $-\vec{Oy}$, et
 # $\alpha = \pi/2$ ($\vec a \cdot \vec b = 0$). Un quart de tour autour de $-\vec{Oy}$ passant
-# par $p_2$ (règle de la main droite) amène $p_e$ en $p_2 + (0, 0, 1) = (2, 0, 1)$ :
+# par $p_2$ (règle de la main droite) amène $p_e$ en $p_2 + (0\,; 0\,; 1) = (2\,; 0\,; 1)$ :
 # l'effecteur est sur la cible dès la première rotation. Ensuite, $q_1$ voit
-# $\vec a = \vec b = (1, 0, 1)$ et $q_0$ voit $\vec a = \vec b = (2, 0, 1)$ : $\alpha = 0$,
+# $\vec a = \vec b = (1\,; 0\,; 1)$ et $q_0$ voit $\vec a = \vec b = (2\,; 0\,; 1)$ : $\alpha = 0$,
 # elles ne tournent pas. Le balayage se termine avec la chaîne pliée en $q_2$, sa dernière
 # barre dressée à la verticale.
 # ### END SOLUTION
@@ -242,10 +242,10 @@ try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, straight, (0.4, 1.5)
 # %% [markdown] translates="74d1c73198d4"
 # Vous devriez lire `True` : la même pose.
 #
-# Mais pas pour des vecteurs de sens contraires. Sur la chaîne $(0, 0)$, $(1, 0)$, $(1, 1)$,
-# $(2, 1)$, un balayage depuis $q_1$ vers la cible $p_t = (0, -1)$ commence par des vecteurs
-# de sens contraires : $\overrightarrow{q_1 p_e} = (1, 1)$ et
-# $\overrightarrow{q_1 p_t} = (-1, -1)$. Le pas 2D fait tourner la chaîne de $\pi$ autour de
+# Mais pas pour des vecteurs de sens contraires. Sur la chaîne $(0\,; 0)$, $(1\,; 0)$, $(1\,; 1)$,
+# $(2\,; 1)$, un balayage depuis $q_1$ vers la cible $p_t = (0\,; -1)$ commence par des vecteurs
+# de sens contraires : $\overrightarrow{q_1 p_e} = (1\,; 1)$ et
+# $\overrightarrow{q_1 p_t} = (-1\,; -1)$. Le pas 2D fait tourner la chaîne de $\pi$ autour de
 # $\vec{Oz}$ ; le pas 3D la fait tourner de $\pi$ autour de l'axe choisi par **votre** `compute_rotation_3d`, et tout
 # axe perpendiculaire à $\vec a$ est une bonne réponse.
 
@@ -254,12 +254,12 @@ bent = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [2.0, 1.0]]
 try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, bent, (0.0, -1.0), 1)
 
 # %% [markdown] translates="bbb3f692d482"
-# Les deux pas amènent l'effecteur sur la cible, en $(0, -1)$. Si votre axe est
+# Les deux pas amènent l'effecteur sur la cible, en $(0\,; -1)$. Si votre axe est
 # $\pm\vec{Oz}$, les deux poses sont les mêmes et vous lisez `True`. Avec tout autre axe
 # perpendiculaire à $\vec a$ (la solution du cours choisit $\vec a \wedge \vec{Oz}$,
-# c'est-à-dire $(1, -1, 0)/\sqrt 2$, dans le plan), le demi-tour retourne les barres qui
+# c'est-à-dire $(1\,; -1\,; 0)/\sqrt 2$, dans le plan), le demi-tour retourne les barres qui
 # suivent $q_1$, en passant par l'espace, pour les ramener dans le plan : $q_2$ arrive en
-# $(0, 0)$ au lieu de $(1, -1)$, son symétrique par rapport à la droite qui va de $q_1$ à la
+# $(0\,; 0)$ au lieu de $(1\,; -1)$, son symétrique par rapport à la droite qui va de $q_1$ à la
 # cible, et vous lisez `False`. Les deux poses atteignent la cible : le pas 3D fait tourner
 # la chaîne comme le pas 2D, sauf là où le pas 2D la fait tourner de $\pi$.
 
