@@ -146,7 +146,7 @@ print("after turning q_1 by π/2:", (np.round(chain.points, 3) + 0.0).tolist())
 # <details><summary>Hint 2: the idea</summary>
 #
 # The first is the dot product $\vec a \cdot \vec b$. The second is the determinant of the
-# two vectors, $\det(\vec a, \vec b)$, the one that tells at the lycée whether two vectors
+# two vectors, $\det(\vec a, \vec b)$, the one high school uses to tell whether two vectors
 # are collinear: it is 0 when they are, positive when $\vec b$ is to the left of $\vec a$
 # (a counter-clockwise turn), negative when it is to the right. Its sign is the sign of
 # $\alpha$. Both numbers carry the same positive factor $\|\vec a\|\,\|\vec b\|$, and numpy

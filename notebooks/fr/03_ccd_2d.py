@@ -126,7 +126,7 @@ print("après avoir fait tourner q_1 de π/2 :", (np.round(chain.points, 3) + 
 # $\pi/2$.
 # ### END SOLUTION
 
-# %% [markdown] translates="949bfca81c5e"
+# %% [markdown] translates="7738ba4f5043"
 # ## L'angle signé
 #
 # L'étape 1 de l'algorithme demande l'angle qui fait tourner le vecteur $\vec a$ vers la direction
