@@ -131,8 +131,8 @@ print("après avoir fait tourner q_1 de π/2 :", (np.round(chain.points, 3) + 
 #
 # L'étape 1 de l'algorithme demande l'angle qui fait tourner le vecteur $\vec a$ vers la direction
 # du vecteur $\vec b$. Cet angle doit être **signé** : positif quand la rotation se fait dans
-# le sens trigonométrique, négatif quand elle se fait dans le sens des aiguilles d'une
-# montre, et compris dans $]-\pi, \pi]$. L'angle entre les deux vecteurs,
+# le sens trigonométrique, négatif quand elle se fait dans le sens horaire (celui des
+# aiguilles d'une montre), et compris dans $]-\pi, \pi]$. L'angle entre les deux vecteurs,
 # $\operatorname{acos}\left(\frac{\vec a \cdot \vec b}{\|\vec a\|\,\|\vec b\|}\right)$, ne
 # suffit pas : il est toujours positif, et ne distingue pas un virage à gauche d'un virage à
 # droite.
@@ -204,7 +204,7 @@ assert report.passed, report.headline
 #
 # Dans le projet Unity de la séance, la méthode `Update()` du script `CCD2d.cs` est appelée
 # une fois par image *(frame)*. Elle appelle à son tour la méthode `CCDStep2D`. Le pas est
-# **récursif** : après avoir fait tourner l'articulation qu'il a reçue (`joint`), il se
+# **récursif** : après avoir fait tourner l'articulation courante (`joint` en anglais), il se
 # rappelle lui-même avec le *parent* de cette articulation dans la hiérarchie, et ainsi de
 # suite. Ici, c'est la scène interactive de l'exercice 3.6 qui joue le rôle de `Update()` :
 # c'est la **boucle des images**. À chaque image, elle appelle une fois votre pas,
