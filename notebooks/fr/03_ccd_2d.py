@@ -103,36 +103,36 @@ replay_figure_9()
 # $\overrightarrow{q_i p_e}$ est donc `chain.effector - chain.joint(i)`.
 #
 # La cellule ci-dessous construit une chaîne droite de trois barres de longueur 1,
-# $p_0 = (0, 0)$, $p_1 = (1, 0)$, $p_2 = (2, 0)$, $p_e = (3, 0)$, et la fait tourner de
+# $p_0 = (0\,; 0)$, $p_1 = (1\,; 0)$, $p_2 = (2\,; 0)$, $p_e = (3\,; 0)$, et la fait tourner de
 # $\pi/2$ autour de $q_1$. **Avant de l'exécuter**, notez où vous attendez chaque point
 # ensuite : quels points bougent, lesquels restent en place, et pourquoi ? Puis exécutez-la,
 # comparez, et expliquez toute différence.
 
 # %%
 chain = Chain.straight([1.0, 1.0, 1.0])
-print("n =", chain.n_joints, " points :", chain.points.tolist())
+print("n =", chain.n_joints, " points :", chain.points.tolist())
 chain.rotate_around(1, np.pi / 2)
-print("après avoir fait tourner q_1 de π/2 :", (np.round(chain.points, 3) + 0.0).tolist())
+print("après avoir fait tourner q_1 de π/2 :", (np.round(chain.points, 3) + 0.0).tolist())
 
 # %% [markdown] translates="f04638236900"
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
-# $p_0 = (0, 0)$ et $p_1 = (1, 0)$ restent en place : la racine, et $q_1$, le centre de la
+# $p_0 = (0\,; 0)$ et $p_1 = (1\,; 0)$ restent en place : la racine, et $q_1$, le centre de la
 # rotation (la barre $c_0$ vient avant $q_1$). Tout ce qui suit $q_1$ tourne d'un quart de
-# tour, dans le sens trigonométrique, autour de $p_1$ : $p_2$ passe de $(2, 0)$ à $(1, 1)$,
-# et $p_e$ de $(3, 0)$ à $(1, 2)$. Les barres $c_1$ et $c_2$ tournent d'un seul bloc : elles
+# tour, dans le sens trigonométrique, autour de $p_1$ : $p_2$ passe de $(2\,; 0)$ à $(1\,; 1)$,
+# et $p_e$ de $(3\,; 0)$ à $(1\,; 2)$. Les barres $c_1$ et $c_2$ tournent d'un seul bloc : elles
 # sont toujours alignées, désormais selon $\vec{Oy}$ ; seul l'angle $\theta_1$ a changé, de
 # $\pi/2$.
 # ### END SOLUTION
 
-# %% [markdown] translates="949bfca81c5e"
+# %% [markdown] translates="7738ba4f5043"
 # ## L'angle signé
 #
 # L'étape 1 de l'algorithme demande l'angle qui fait tourner le vecteur $\vec a$ vers la direction
 # du vecteur $\vec b$. Cet angle doit être **signé** : positif quand la rotation se fait dans
-# le sens trigonométrique, négatif quand elle se fait dans le sens des aiguilles d'une
-# montre, et compris dans $]-\pi, \pi]$. L'angle entre les deux vecteurs,
+# le sens trigonométrique, négatif quand elle se fait dans le sens horaire (celui des
+# aiguilles d'une montre), et compris dans $]-\pi, \pi]$. L'angle entre les deux vecteurs,
 # $\operatorname{acos}\left(\frac{\vec a \cdot \vec b}{\|\vec a\|\,\|\vec b\|}\right)$, ne
 # suffit pas : il est toujours positif, et ne distingue pas un virage à gauche d'un virage à
 # droite.
@@ -149,19 +149,19 @@ print("après avoir fait tourner q_1 de π/2 :", (np.round(chain.points, 3) + 0.
 #
 # <details><summary>Indice 1 : une question</summary>
 #
-# Un angle est déterminé par son cosinus **et** son sinus ; l'un des deux seul laisse deux
+# Un angle est déterminé par son cosinus **et** son sinus ; un seul des deux laisse deux
 # angles possibles. Quels sont les deux nombres, calculés à partir de $a_x, a_y, b_x, b_y$
 # avec seulement des produits et des sommes, qui valent
 # $\|\vec a\|\,\|\vec b\| \cos\alpha$ et $\|\vec a\|\,\|\vec b\| \sin\alpha$ ? Testez votre
-# idée sur $\vec a = (1, 0)$, $\vec b = (0, 1)$, où $\alpha = \pi/2$, et sur
-# $\vec b = (0, -1)$, où $\alpha = -\pi/2$.
+# idée sur $\vec a = (1\,; 0)$, $\vec b = (0\,; 1)$, où $\alpha = \pi/2$, et sur
+# $\vec b = (0\,; -1)$, où $\alpha = -\pi/2$.
 #
 # </details>
 #
 # <details><summary>Indice 2 : l'idée</summary>
 #
 # Le premier est le produit scalaire $\vec a \cdot \vec b$. Le second est le déterminant des
-# deux vecteurs, $\det(\vec a, \vec b)$, celui qui dit au lycée si deux vecteurs sont
+# deux vecteurs, $\det(\vec a, \vec b)$, celui qui, au lycée, dit si deux vecteurs sont
 # colinéaires : il est nul quand ils le sont, positif quand $\vec b$ est à gauche de $\vec a$
 # (une rotation dans le sens trigonométrique), négatif quand il est à droite. Son signe est
 # celui de $\alpha$. Les deux nombres ont le même facteur positif
@@ -173,7 +173,7 @@ print("après avoir fait tourner q_1 de π/2 :", (np.round(chain.points, 3) + 0.
 # <details><summary>Indice 3 : la formule</summary>
 #
 # $\vec a \cdot \vec b = a_x b_x + a_y b_y$ et $\det(\vec a, \vec b) = a_x b_y - a_y b_x$
-# (le produit vectoriel en 2D, $\vec a \wedge \vec b$). `np.arctan2(y, x)` est l'angle du
+# (le produit vectoriel en 2D, $\vec a \wedge \vec b$). `np.arctan2(y, x)` renvoie l'angle du
 # point $(x, y)$, dans $[-\pi, \pi]$ : $\alpha$ = `np.arctan2(det, dot)`. Pour des vecteurs
 # opposés, elle peut donner $-\pi$ : la vérification l'accepte, le cours le remplace par
 # $\pi$.
@@ -248,7 +248,7 @@ assert report.passed, report.headline
 
 # %%
 def ccd_step_2d(chain, target, joint):
-    """Un balayage de CCD vers target : q_joint, q_(joint-1), ... jusqu'à la racine q_0."""
+    """Un balayage de CCD vers target : q_joint, q_(joint-1), ... jusqu'à la racine q_0."""
     ### BEGIN SOLUTION
     pivot = chain.joint(joint)
     alpha = compute_angle_2d(chain.effector - pivot, np.asarray(target) - pivot)
