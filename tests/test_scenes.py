@@ -18,10 +18,12 @@ from ccd.scenes import ChainScene2D, ChainScene3D, TeachPanel, WatchScene
 from ccd.scenes import canvas as canvas_module
 from ccd.scenes.base import latest_definition
 from ccd.scenes.canvas import SceneCanvas
+from ccd.scenes.chain_controls import KEY_STEP
 from ccd.scenes.frame_diff import COUNTER_EVERY
 from ccd.scenes.returns import as_points
-from ccd.scenes.target_sliders import SLIDER_PERIOD, SLIDER_QUIET, TargetSliders
-from ccd.watch import WatchTime, angle_for_time, minute_hand_tip, watch_time
+from ccd.scenes.stuck import REACHED, STUCK_FRAMES, is_stuck
+from ccd.scenes.target_sliders import SLIDER_PERIOD, TargetSliders
+from ccd.watch import THETA_MAX, THETA_MIN, WatchTime, angle_for_time, minute_hand_tip, watch_time
 
 
 def reference_step_2d(chain, target, joint):
@@ -160,32 +162,119 @@ def test_the_sliders_echoing_an_old_value_are_not_the_students_move():
     assert moves == [(1, 0.5)]
 
 
-def test_while_keys_move_the_target_the_sliders_wait_for_the_keys_to_stop():
+def test_after_a_key_the_sliders_follow_one_period_later():
     clock = Clock()
     sliders = TargetSliders([1.2, 1.0], 3.3, lambda axis, value: None, clock=clock)
-    assert not sliders.due()
+    assert not sliders.due() and sliders.wait() is None
     sliders.keys_moved()
-    assert sliders.behind and not sliders.due()  # just after the key: too soon
-    clock.now += SLIDER_QUIET
+    assert sliders.behind and not sliders.due()  # just after the key: in a frame of its own
+    assert sliders.wait() == pytest.approx(SLIDER_PERIOD)
+    clock.now += SLIDER_PERIOD
     assert sliders.due()
     sliders.follow([1.25, 1.0])
     assert not sliders.behind and sliders.widgets[0].value == pytest.approx(1.25)
 
 
-def test_a_held_key_still_brings_the_sliders_along_every_period():
-    clock = Clock()
-    sliders = TargetSliders([0.0, 0.0], 3.3, lambda axis, value: None, clock=clock)
-    sliders.keys_moved()
-    for _ in range(int(SLIDER_PERIOD / 0.1) + 1):  # a key every 0.1 s, never quiet
-        clock.now += 0.1
-        sliders.keys_moved()
-    assert sliders.due()
+def test_a_held_key_brings_the_sliders_along_at_least_five_times_a_second():
+    """A key at 30 Hz (auto-repeat) for 2 s, the loop ticking at 60 Hz: the sliders are
+    never more than 7 key steps (0.35) behind the target (the issue saw −2.00 with t near
+    −1.35, 13 steps)."""
+    clock, target = Clock(), np.array([-2.0, 0.0])
+    sliders = TargetSliders(target, 3.3, lambda axis, value: None, clock=clock)
+    lags = []
+    for tick in range(120):
+        clock.now = tick / 60
+        if tick % 2 == 0:  # a key press every other tick
+            target = target + [0.05, 0.0]
+            sliders.keys_moved()
+        sliders.follow_if_due(target)
+        lags.append(abs(sliders.widgets[0].value - target[0]))
+    assert max(lags) <= 7 * KEY_STEP + 1e-9
+    assert sliders.widgets[0].value > -1.35  # where the issue's slider still read −2.00
+
+
+def test_every_slider_is_wide_enough_for_a_hundredth_of_its_range():
+    """Each slider is as wide as its canvas (560 px at least, 124 px of track before): its
+    track, the slider less its label and its readout, makes a pixel about a slider step
+    (tests/browser/test_live_scenes.py measures the real track)."""
+    chain = ChainScene2D(reference_step_2d, play=False)
+    watch = WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]))
+    teach = TeachPanel(fk, [1.0, 1.0])
+    for slider in [*chain.sliders, watch.slider, *teach.sliders]:
+        width = int(slider.layout.width.removesuffix("px"))
+        assert width >= 560, (slider.description, width)
+    assert chain.sliders[0].layout.width == f"{chain.canvas.config['width']}px"
 
 
 def test_while_paused_a_key_brings_the_sliders_along_without_an_event_loop():
     scene = ChainScene2D(reference_step_2d, play=False)
     scene.press("right")
     assert scene.sliders[0].value == pytest.approx(1.25)
+
+
+# ------------------------------------------------------------------ when CCD is stuck
+def skips_the_root(chain, target, joint):
+    """The issue's mistake: every joint turned but the root."""
+    for i in range(joint, 0, -1):
+        a, b = chain.effector - chain.joint(i), np.asarray(target) - chain.joint(i)
+        chain.rotate_around(i, math.atan2(a[0] * b[1] - a[1] * b[0], float(a @ b)))
+
+
+def test_a_chain_folded_flat_with_the_target_on_its_line_is_said_stuck():
+    """The issue's case: a root-skipping step leaves the chain folded flat along Ox, the
+    target on that line; the fixed step then stays at |p_e p_t| = 1.200."""
+    scene = ChainScene2D(skips_the_root, target=(-2.0, 0.0), play=False)
+    for _ in range(60):
+        scene.step()
+    scene._step = reference_step_2d  # the student fixes the step (and runs it again)
+    scene.press("down")
+    scene.press("up")  # the target back on Ox: the count of stuck frames starts again
+    for _ in range(STUCK_FRAMES - 1):
+        scene.step()
+    assert scene.distance == pytest.approx(1.2) and not scene.stuck
+    scene.step()
+    assert scene.stuck and scene.canvas.frame["note"] == (
+        "CCD is stuck: seen from every joint, e and t lie in the same direction, so no "
+        "rotation brings e closer to t. Move the target (keys or sliders) to get it going "
+        "again.")
+    scene.press("up")  # what gets it out
+    assert not scene.stuck and scene.canvas.frame["note"] == ""
+    for _ in range(40):
+        scene.step()
+    assert not scene.stuck and scene.distance < REACHED
+
+
+def test_a_chain_that_converges_is_never_said_stuck():
+    scene = ChainScene2D(reference_step_2d, target=(1.2, 1.0), play=False)
+    notes = []
+    for _ in range(60):
+        scene.step()
+        notes.append(scene.canvas.frame["note"])
+    assert scene.distance < REACHED and set(notes) == {""}
+
+
+@given(st.lists(st.floats(-3.0, 3.0), min_size=3, max_size=3), st.floats(0.05, 2.0))
+@settings(max_examples=60, deadline=None)
+def test_a_chain_is_stuck_only_where_no_joint_would_turn(thetas, beyond):
+    """Stuck ⇔ every joint would turn by 0 (up to 1e-6 rad), e not on t: CCD then stays."""
+    points = fk([1.0, 0.8, 0.6], thetas)
+    e = points[-1]
+    along = e + beyond * (e - points[0]) / max(np.linalg.norm(e - points[0]), 1e-12)
+    for target in (along, e + [0.0, beyond]):
+        angles = [math.atan2(*reversed(_turn(points[i], e, target))) for i in range(3)]
+        still = max(abs(a) for a in angles) <= 1e-6
+        assert is_stuck(points, target) == (still and np.linalg.norm(target - e) >= REACHED)
+
+
+def _turn(joint, effector, target):
+    a, b = effector - joint, target - joint
+    return float(a @ b), float(a[0] * b[1] - a[1] * b[0])
+
+
+def test_the_scenes_epsilon_is_the_courses():
+    from ccd.figures import EPSILON
+
+    assert REACHED == EPSILON
 
 
 def test_keys_along_oz_do_nothing_in_2d():
@@ -309,9 +398,33 @@ def test_set_the_watch_uses_clock_inverse():
     assert str(watch.reading) == "2h30"
     watch.set_time(2, 50)  # f⁻¹ gives 5π/6: the right minute hand, one hour early
     assert str(watch.reading) == "1h50"
-    assert "reads 2h50" in watch.message
+    assert "reads 1h50, not 2h50" in watch.message
     assert round(angle_for_time(math.pi, WatchTime(2, 45)), 6) == round(-math.pi, 6)
     np.testing.assert_allclose(minute_hand_tip(15), [1.0, 0.0], atol=1e-12)
+
+
+def numbers_in(text: str) -> set[float]:
+    return {float(n) for n in re.findall(r"-?\d+\.\d+", text)}
+
+
+@pytest.mark.parametrize("hours, minutes", [(h, m) for h in (1, 2, 3, 8) for m in (0, 15, 30, 50)])
+def test_setting_the_watch_never_says_the_other_angle(hours, minutes):
+    """Exercise 1.3 asks which two angles put e at (0, −1) and what each reads: setting the
+    watch to 1h30 printed "θ + 2π = 4.712 reads 1h30". The watch's message may only show
+    the tip (x, y) and the θ clock_inverse gave, never θ ± 2π."""
+    def clock_inverse(x, y):
+        return math.acos(x) * (-1 if y < 0 else 1)
+
+    watch = WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]), clock_inverse)
+    theta = watch.set_time(hours, minutes)
+    x, y = minute_hand_tip(minutes)
+    said = {round(v, 3) + 0.0 for v in (x, y, theta)}
+    assert numbers_in(watch.message) <= said, watch.message
+    assert "2π" not in watch.message
+    other = [theta + k * 2 * math.pi for k in (-1, 1)]
+    shown = " ".join([watch.message, *watch.canvas.frame["lines"]])
+    assert not any(f"{a:.3f}" in shown or f"{a:.2f}" in shown
+                   for a in other if THETA_MIN <= a < THETA_MAX)
 
 
 def test_watch_says_when_the_students_functions_fail():

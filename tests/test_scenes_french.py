@@ -30,6 +30,7 @@ from ccd.scenes.base import scene_texts
 from ccd.scenes.chain_controls import play_labels
 from ccd.scenes.race import _frames
 from ccd.scenes.returns import as_points, as_theta, as_tip
+from ccd.scenes.stuck import STUCK_FRAMES
 from ccd.scenes.verify import LockedChain, chain_problem
 from ccd.scenes.watch import set_row_words
 from ccd.values import read_array, read_number
@@ -149,7 +150,7 @@ def test_the_play_button_reads_lecture_then_pause(french):
 
 
 @pytest.mark.parametrize("kind, says", [
-    ("chain2d", "cliquez sur la scène pour déplacer la cible avec ← ↑ → ↓"),
+    ("chain2d", "placez le pointeur sur la scène, ou cliquez dessus, pour déplacer la cible"),
     ("chain3d", "V / B le long de Oz"),
     ("teach", "déplacez les curseurs θ_i"),
     ("watch", "réglez la montre à une heure"),
@@ -267,7 +268,18 @@ def test_the_locked_chain_refuses_in_french(french, english_left):
     with pytest.raises(AttributeError) as refused:
         chain._points = np.zeros((2, 2))
     assert str(refused.value).startswith("chain._points appartient à la chaîne : un pas de CCD")
+    assert "se contente de faire tourner des articulations" in str(refused.value)
     assert english_left(str(refused.value)) == []
+
+
+def test_a_stuck_chain_is_said_in_french(french, english_left):
+    scene = ChainScene2D(ccd_step_2d, lengths=(1.0, 0.8), target=(0.7, 0.0), play=False)
+    scene.chain = Chain.from_points([(0.0, 0.0), (1.0, 0.0), (0.2, 0.0)])  # folded flat
+    for _ in range(STUCK_FRAMES):
+        scene.step()
+    note = scene.canvas.frame["note"]
+    assert note.startswith("CCD est bloqué\u00a0: vus de chaque articulation, e et t")
+    assert "Déplacez la cible" in note and english_left(note) == []
 
 
 # ------------------------------------------------------------------ the watch
@@ -283,8 +295,10 @@ def test_the_watch_made_in_french_speaks_french(french, english_left):
                              "(0.000, -1.000) ; clock_inverse donne θ = -1.571, et la montre "
                              "indique 2h30.")
     watch.set_time(2, 50)  # f⁻¹ gives 5π/6: the right minute hand, one hour early
-    assert ("l'aiguille des minutes est bien placée, mais la montre indique 1h50 : f⁻¹ ne "
-            "voit que la position, pas l'heure ; θ − 2π") in watch.message
+    assert ("l'aiguille des minutes est bien placée, mais la montre indique 1h50 et non "
+            "2h50\u00a0: f⁻¹ ne voit que la position de l'aiguille des minutes, pas "
+            "l'heure.") in watch.message
+    assert "2π" not in watch.message  # θ + 2π would be exercise 1.3's answer
     assert [(text, english_left(text)) for text in words_shown(watch) + [watch.message]
             if english_left(text)] == []
 

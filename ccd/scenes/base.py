@@ -96,20 +96,37 @@ def banner_text(error: StudentError | None) -> str:
 def scene_texts(kind: str) -> dict[str, str]:
     """The words the browser writes under a scene of `kind`, in the notebook's language:
     ``hint``, the line under the canvas, and for the scenes driven by the keys
-    ``unfocused``, that line while the keys do not reach the scene.
+    ``unfocused``, that line while the keys do not reach the scene, and ``away``, the badge
+    on the canvas that says so.
 
     Examples
     --------
     >>> scene_texts("teach")
     {'hint': 'move the sliders θ_i'}
     >>> sorted(scene_texts("chain2d"))
-    ['hint', 'unfocused']
+    ['away', 'hint', 'unfocused']
     """
     texts = {"hint": say(f"scenes.hint.{kind}")}
     if kind in KEYED_KINDS:
         texts["unfocused"] = say(f"scenes.hint.{kind}_unfocused")
+        texts["away"] = say("scenes.hint.keys_away")
     return texts
 
+
+def widened(slider: ipywidgets.FloatSlider, width: int,
+            label_width: str | None = None) -> ipywidgets.FloatSlider:
+    """`slider`, made `width` pixels wide (its track takes what its label, `label_width` if
+    given, and its readout leave), so that one pixel of the track is a small step.
+
+    Examples
+    --------
+    >>> widened(ipywidgets.FloatSlider(), 640, "24px").layout.width
+    '640px'
+    """
+    slider.layout.width = f"{width}px"
+    if label_width is not None:
+        slider.style.description_width = label_width
+    return slider
 
 
 def function_name(function: Callable) -> str:

@@ -39,11 +39,14 @@ from .base import Scene, function_name, guard, guarded, latest_definition, scene
 from .chain_controls import ChainButtons, key_moved
 from .frame_diff import FrameDiff, Picture, moved
 from .loop import FrameLoop
+from .stuck import StuckWatch
 from .target_sliders import TargetSliders
 from .verify import LockedChain, chain_problem
 
 REST_AFTER = 30
 """After that many frames in a row in which nothing moved, the frame loop rests."""
+CANVAS_SIZE = (640, 480)
+"""The canvas's width and height in pixels (the sliders under it are as wide)."""
 
 
 class ChainScene(Scene):
@@ -64,8 +67,10 @@ class ChainScene(Scene):
         self._frame_count = self._still = 0
         self._playing = False
         self._frames = FrameDiff()
+        self._stuck = StuckWatch()
         self._loop = FrameLoop(self._tick)
-        self._sliders = TargetSliders(self._target, self._bound(), self._slider_moved)
+        self._sliders = TargetSliders(self._target, self._bound(), self._slider_moved,
+                                      width=CANVAS_SIZE[0])
         self._buttons = ChainButtons(
             guard(self, lambda playing: self.play() if playing else self.pause()),
             guard(self, self.step), guard(self, self.reset))
@@ -115,6 +120,12 @@ class ChainScene(Scene):
         return self._frame_count
 
     @property
+    def stuck(self) -> bool:
+        """True while CCD is stuck: for some frames, every joint has seen e and t in the same
+        direction, t not reached (:mod:`~ccd.scenes.stuck`); the scene then says so."""
+        return self._stuck.stuck
+
+    @property
     def distance(self) -> float:
         """|p_e p_t|, the distance from the effector to the target."""
         return self.chain.distance_to(self._target)
@@ -150,6 +161,7 @@ class ChainScene(Scene):
         self.chain = Chain.straight(self._lengths, dim=self.dim)
         self._frame_count = 0
         self.error = None
+        self._stuck.clear()
         self._wake()
         self._redraw(force=True)
 
@@ -183,6 +195,7 @@ class ChainScene(Scene):
             return
         still = not moved(self.chain.points, work.points)
         self.chain = work
+        self._stuck.frame(work.points, self._target)
         self._still = self._still + 1 if still else 0
         self._redraw()
 
@@ -229,6 +242,7 @@ class ChainScene(Scene):
             self._loop.start()
 
     def _target_moved(self) -> None:
+        self._stuck.clear()
         if self._playing:
             self._wake()
             self._advance()
@@ -243,14 +257,18 @@ class ChainScene(Scene):
         self._draw({
             "points": points.tolist(), "target": self._target.tolist(),
             "frame": self._frame_count, "distance": self.distance,
-            "playing": self._playing, "lines": self._readout_lines(),
+            "playing": self._playing, "lines": self._readout_lines(), "note": self._note(),
         })
 
     def _frame_due(self, points: np.ndarray, force: bool = False) -> bool:
         """True when the frame drawing `points` (and the target) must be sent."""
         picture = Picture(points, self._target.copy(), self._playing, self.banner,
-                          self.canvas.key_seq)
+                          self.canvas.key_seq, self._note())
         return self._frames.due(picture, force)
+
+    def _note(self) -> str:
+        """The calm line the scene shows over the canvas: what gets a stuck CCD out."""
+        return say("scenes.chain.stuck") if self._stuck.stuck else ""
 
     def _readout_lines(self) -> list[str]:
         return [f"|p_e p_t| = {self.distance:.3f}",
@@ -259,7 +277,8 @@ class ChainScene(Scene):
     def _config(self) -> dict:
         reach = self.chain.reach
         extent = self._bound() + 0.15
-        return {"width": 640, "height": 480, "extent": extent, "reach": reach,
+        return {"width": CANVAS_SIZE[0], "height": CANVAS_SIZE[1], "extent": extent,
+                "reach": reach,
                 "center": [0.0, 0.0, reach * 0.3]}
 
     def _bound(self) -> float:

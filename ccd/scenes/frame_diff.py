@@ -1,7 +1,7 @@
 """The frame diff of the live scenes: which frames are worth sending to the browser.
 
 A frame whose picture is the one last sent (every point within :data:`STILL` of where it
-was, the same target, Play state, banner and count of keys) is not sent again, except
+was, the same target, Play state, banner, count of keys and note) is not sent again, except
 every :data:`COUNTER_EVERY` frames, so that the frame counter still moves.
 """
 
@@ -39,11 +39,12 @@ class Picture:
     playing: bool
     banner: str
     key_seq: int
+    note: str = ""
 
     def differs(self, other: Picture | None) -> bool:
         """True when this picture is not `other` (None: nothing was sent yet)."""
         return (other is None or self.playing != other.playing or self.banner != other.banner
-                or self.key_seq != other.key_seq
+                or self.key_seq != other.key_seq or self.note != other.note
                 or not np.array_equal(self.target, other.target)
                 or moved(other.points, self.points))
 

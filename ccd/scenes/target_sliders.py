@@ -1,11 +1,14 @@
 """The target sliders of a chain scene, kept in step with a target the keys move.
 
 The keys move the target t at once (the canvas shows it in the next frame); the
-sliders "target x/y/z" follow *later*, once no key has moved t for
-:data:`SLIDER_QUIET` seconds (or at least every :data:`SLIDER_PERIOD` seconds while a
-key is held): a slider update landing next to a key's frame costs the browser more
-than drawing that frame. A value the browser sends back (the one set here, rounded
-to the slider's step) is not taken for the student's move.
+sliders "target x/y/z" follow :data:`SLIDER_PERIOD` seconds after the first key that left
+them behind, in a frame of their own: a slider update in the same message as a key's
+frame costs the browser more than drawing that frame, and five slider updates a second
+are enough for an eye. While a key is held (auto-repeat at about 30 Hz, one
+:data:`~ccd.scenes.chain_controls.KEY_STEP` each), the sliders are then never more than
+seven steps (0.35) behind t, and land on it once the key is released. A value the browser
+sends back (the one set here, rounded to the slider's step) is not taken for the
+student's move.
 """
 
 from __future__ import annotations
@@ -18,12 +21,11 @@ import ipywidgets
 import numpy as np
 
 from ..messages import say
+from .base import widened
 
-SLIDER_QUIET = 0.6
-"""The sliders follow the keys' target once no key has moved it for this long (seconds):
-with 0.2 s the key → redraw p90 went from 23 to 55 ms (benchmarks/scene_speed.py)."""
-SLIDER_PERIOD = 3.0
-"""While a key is held, the sliders still follow at least this often (seconds)."""
+SLIDER_PERIOD = 0.2
+"""The sliders follow the keys' target this long (seconds) after the first key that left
+them behind: at most five times a second while a key is held."""
 SLIDER_STEP = 0.01
 """The sliders' step; a slider value within half a step of the one last set here is
 that value coming back from the browser (rounded to the step), not the student's move."""
@@ -40,6 +42,8 @@ class TargetSliders:
         The sliders go from −bound to bound.
     on_move : callable
         Called with ``(axis, value)`` when the student moves a slider.
+    width : int
+        Each slider's width in pixels (that of the scene's canvas).
     clock : callable, optional
         Seconds, monotonic (tests give their own).
 
@@ -56,13 +60,13 @@ class TargetSliders:
     """
 
     def __init__(self, target: Sequence[float], bound: float,
-                 on_move: Callable[[int, float], None],
+                 on_move: Callable[[int, float], None], width: int = 640,
                  clock: Callable[[], float] = time.monotonic) -> None:
         self.widgets = [
-            ipywidgets.FloatSlider(value=float(np.clip(v, -bound, bound)), min=-bound,
-                                   max=bound, step=SLIDER_STEP,
-                                   description=say("scenes.chain.slider_target", axis=axis),
-                                   continuous_update=True, readout_format=".2f")
+            widened(ipywidgets.FloatSlider(
+                value=float(np.clip(v, -bound, bound)), min=-bound, max=bound, step=SLIDER_STEP,
+                description=say("scenes.chain.slider_target", axis=axis),
+                continuous_update=True, readout_format=".2f"), width)
             for axis, v in zip("xyz", target, strict=False)
         ]
         self._set = [slider.value for slider in self.widgets]  # the values set from here
@@ -70,7 +74,6 @@ class TargetSliders:
         self._clock = clock
         self._setting = False
         self._behind_since: float | None = None  # behind the keys' target since then
-        self._key_moved_at = 0.0
         for axis, slider in enumerate(self.widgets):
             slider.observe(lambda change, axis=axis: self._changed(axis, change["new"]),
                            names="value")
@@ -82,18 +85,20 @@ class TargetSliders:
 
     def keys_moved(self) -> None:
         """A key has just moved the target: the sliders are behind it from now on."""
-        self._key_moved_at = self._clock()
         if self._behind_since is None:
-            self._behind_since = self._key_moved_at
+            self._behind_since = self._clock()
+
+    def wait(self) -> float | None:
+        """Seconds until the sliders, behind, should follow (0: now), or None when they
+        are not behind."""
+        if self._behind_since is None:
+            return None
+        return max(0.0, SLIDER_PERIOD - (self._clock() - self._behind_since))
 
     def due(self) -> bool:
-        """True when the sliders, behind, should follow now (the keys are quiet, or the
-        sliders have waited :data:`SLIDER_PERIOD`)."""
-        if self._behind_since is None:
-            return False
-        now = self._clock()
-        return (now - self._key_moved_at >= SLIDER_QUIET
-                or now - self._behind_since >= SLIDER_PERIOD)
+        """True when the sliders, behind, should follow now: they have waited
+        :data:`SLIDER_PERIOD` since the keys left them behind."""
+        return self.wait() == 0.0
 
     def follow_if_due(self, target: Sequence[float]) -> None:
         """Follow `target` if the sliders should now (see :meth:`due`)."""
@@ -102,15 +107,22 @@ class TargetSliders:
 
     def follow_later(self, target: Callable[[], Sequence[float]],
                      guard: Callable[[Callable], Callable] = lambda callback: callback) -> None:
-        """Follow the target `target()` gives once the keys are quiet, :data:`SLIDER_QUIET`
-        seconds from now on the running event loop (through `guard`, the scene's guard of
-        its callbacks); at once where no event loop runs (plain Python, tests)."""
+        """Follow the target `target()` gives when the sliders are due (:meth:`wait`), on
+        the running event loop (through `guard`, the scene's guard of its callbacks); at
+        once where no event loop runs (plain Python, tests)."""
         try:
             loop = asyncio.get_running_loop()
         except RuntimeError:  # nothing to wait for
             self.follow(target())
             return
-        loop.call_later(SLIDER_QUIET, guard(lambda: self.follow_if_due(target())))
+        wait = self.wait()
+        if wait is not None:  # by then, the sliders are due (or have followed already)
+            loop.call_later(wait, guard(lambda: self.follow_if_behind(target())))
+
+    def follow_if_behind(self, target: Sequence[float]) -> None:
+        """Follow `target` if the keys have moved it since the sliders last did."""
+        if self.behind:
+            self.follow(target)
 
     def follow(self, target: Sequence[float], skip: int | None = None) -> None:
         """Set the sliders to `target` (all but the slider `skip`, which the student holds)."""

@@ -14,8 +14,11 @@ from .. import time_policy
 from ..chain import Chain
 from ..messages import say
 from ..sandbox import call_student
-from .base import Scene, checked, guarded, latest_definition, scene_error
+from .base import Scene, checked, guarded, latest_definition, scene_error, widened
 from .returns import as_points, bar_length_problem
+
+WIDTH = 560
+"""The canvas's width in pixels; each slider θ_i under it is as wide."""
 
 
 class TeachPanel(Scene):
@@ -50,7 +53,7 @@ class TeachPanel(Scene):
         self._thetas = self._as_thetas(np.zeros(len(self._lengths)) if thetas is None else thetas)
         self._points: np.ndarray | None = None
         reach = straight.reach
-        config = {"width": 560, "height": 480, "extent": reach + 0.3, "reach": reach}
+        config = {"width": WIDTH, "height": 480, "extent": reach + 0.3, "reach": reach}
         super().__init__("teach", config, self._controls())
         self._redraw()
 
@@ -119,9 +122,10 @@ class TeachPanel(Scene):
     def _controls(self) -> list:
         self._sliders = []
         for i, theta in enumerate(self._thetas):
-            slider = ipywidgets.FloatSlider(value=float(theta), min=-math.pi, max=math.pi,
-                                            step=0.01, description=f"θ_{i}",
-                                            readout_format=".2f", continuous_update=True)
+            slider = widened(ipywidgets.FloatSlider(
+                value=float(theta), min=-math.pi, max=math.pi, step=0.01,
+                description=f"θ_{i}", readout_format=".2f", continuous_update=True),
+                WIDTH, "40px")
             slider.observe(self._on_slider, names="value")
             self._sliders.append(slider)
         return self._sliders

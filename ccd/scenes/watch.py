@@ -22,16 +22,18 @@ from ..watch import (
     THETA_MAX,
     THETA_MIN,
     WatchTime,
-    angle_for_time,
     hour_hand_tip,
     minute_hand_tip,
     watch_time,
 )
-from .base import Scene, checked, guarded, latest_definition
+from .base import Scene, checked, guarded, latest_definition, widened
 from .returns import as_theta, as_tip
 
 SLIDER_STEP = 0.01
 """The θ slider moves by 0.01 rad from −6.28 to 6.28: 0 is on its grid."""
+SLIDER_WIDTH = 640
+"""The θ slider's width in pixels: its track, about 540 px for 4π, makes a pixel about
+0.023 rad, a quarter of a minute on the watch (the arrow keys on it step by 0.01)."""
 
 
 class WatchScene(Scene):
@@ -151,9 +153,9 @@ class WatchScene(Scene):
 
     # ------------------------------------------------------------ controls
     def _controls(self) -> list:
-        self._slider = ipywidgets.FloatSlider(value=0.0, min=-6.28, max=6.28,
-                                              step=SLIDER_STEP, description="θ",
-                                              readout_format=".2f", continuous_update=True)
+        self._slider = widened(ipywidgets.FloatSlider(
+            value=0.0, min=-6.28, max=6.28, step=SLIDER_STEP, description="θ",
+            readout_format=".2f", continuous_update=True), SLIDER_WIDTH, "24px")
         self._slider.observe(self._on_slider, names="value")
         before_hours, before_minutes = set_row_words()
         self._hours = ipywidgets.BoundedIntText(value=2, min=1, max=12, description=before_hours,
@@ -202,8 +204,5 @@ def _set_message(wanted: WatchTime, x: float, y: float, theta: float) -> str:
     if watch_time(theta).minutes != wanted.minutes:
         return say("scenes.watch.wrong_minutes", asked=asked, x=x, y=y, cx=math.cos(theta),
                    cy=math.sin(theta), reads=reads)
-    other = angle_for_time(theta, wanted)
-    if other is None:
-        return say("scenes.watch.wrong_hour", asked=asked, reads=reads)
-    return say("scenes.watch.wrong_hour_other", asked=asked, reads=reads,
-               sign="−" if other < theta else "+", other=other, time=wanted)
+    # Which other angle would read `wanted` is exercise 1.3's answer: never said here.
+    return say("scenes.watch.wrong_hour", asked=asked, reads=reads, time=wanted)

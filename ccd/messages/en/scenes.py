@@ -16,15 +16,18 @@ MESSAGES = {
     "scenes.offline.race": "The live race of CCD, FABRIK and damped least squares",
     "scenes.offline.limits": "The live scene with joint limits",
     # ---------------------------------------------------------------- the hint lines
-    "scenes.hint.chain2d": "← ↑ → ↓ move the target · click outside the scene to give the "
-                           "keys back",
-    "scenes.hint.chain2d_unfocused": "click the scene to move the target with ← ↑ → ↓ (until "
-                                     "then, they move JupyterLab's cells)",
-    "scenes.hint.chain3d": "← ↑ → ↓ move the target, V / B along Oz · drag to orbit · click "
-                           "outside to give the keys back",
-    "scenes.hint.chain3d_unfocused": "click the scene to move the target with ← ↑ → ↓, V / B "
-                                     "(until then, they move JupyterLab's cells) · drag to "
-                                     "orbit",
+    "scenes.hint.chain2d": "← ↑ → ↓ move the target · Esc, or a click outside the scene, "
+                           "gives the keys back to JupyterLab",
+    "scenes.hint.chain2d_unfocused": "put the pointer on the scene, or click it, to move the "
+                                     "target with ← ↑ → ↓ (until then, they move JupyterLab's "
+                                     "cells)",
+    "scenes.hint.chain3d": "← ↑ → ↓ move the target, V / B along Oz · drag to orbit · Esc, or "
+                           "a click outside, gives the keys back to JupyterLab",
+    "scenes.hint.chain3d_unfocused": "put the pointer on the scene, or click it, to move the "
+                                     "target with ← ↑ → ↓, V / B (until then, they move "
+                                     "JupyterLab's cells) · drag to orbit",
+    # the badge on the canvas while the keys do not reach the scene
+    "scenes.hint.keys_away": "the keys move JupyterLab's cells, not the target",
     "scenes.hint.teach": "move the sliders θ_i",
     "scenes.hint.watch": "move θ with the slider, or set the watch to a time",
     "scenes.hint.race": "click the scene, then use ← ↑ → ↓ to move the target: three solvers "
@@ -45,6 +48,9 @@ MESSAGES = {
     "scenes.chain.readout_frame": "frame {count}",
     "scenes.chain.broke": "{function} broke the chain: {problem}. The scene shows the chain as "
                           "it was before this frame.",
+    "scenes.chain.stuck": "CCD is stuck: seen from every joint, e and t lie in the same "
+                          "direction, so no rotation brings e closer to t. Move the target "
+                          "(keys or sliders) to get it going again.",
     "scenes.chain.not_a_step": "step must be the CCD step function, e.g. ccd_step_{dim}d, "
                                "got {got}",
     # ---------------------------------------------------------------- what broke a chain
@@ -87,11 +93,9 @@ MESSAGES = {
     "scenes.watch.wrong_minutes": "{asked}: the minute hand is not at ({x:.3f}, {y:.3f}) but "
                                   "at ({cx:.3f}, {cy:.3f}), and the watch reads {reads}. Check "
                                   "clock_inverse with check(clock_inverse).",
-    "scenes.watch.wrong_hour": "{asked}: the minute hand is right but the watch reads {reads}: "
-                               "f⁻¹ only sees the position, not the hour.",
-    "scenes.watch.wrong_hour_other": "{asked}: the minute hand is right but the watch reads "
-                                     "{reads}: f⁻¹ only sees the position, not the hour; "
-                                     "θ {sign} 2π = {other:.3f} reads {time}.",
+    "scenes.watch.wrong_hour": "{asked}: the minute hand is in the right place, but the watch "
+                               "reads {reads}, not {time}: f⁻¹ only sees where the minute hand "
+                               "is, not the hour.",
     "scenes.watch.theta_range": "θ must be in [−2π, 2π[, got {got}",
     "scenes.watch.time_range": "a time is 1 … 12 hours and 0 … 59 minutes, got "
                                "{hours}h{minutes}",

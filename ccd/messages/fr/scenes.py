@@ -17,16 +17,20 @@ MESSAGES = {
     "scenes.offline.race": "La course en direct de CCD, FABRIK et des moindres carrés amortis",
     "scenes.offline.limits": "La scène en direct avec butées articulaires",
     # ---------------------------------------------------------------- the hint lines
-    "scenes.hint.chain2d": "← ↑ → ↓ déplacent la cible · cliquez hors de la scène pour rendre "
-                           "les touches",
-    "scenes.hint.chain2d_unfocused": "cliquez sur la scène pour déplacer la cible avec ← ↑ → ↓ "
-                                     "(d'ici là, elles déplacent les cellules de JupyterLab)",
+    "scenes.hint.chain2d": "← ↑ → ↓ déplacent la cible · Échap, ou un clic hors de la scène, "
+                           "redonne les touches à JupyterLab",
+    "scenes.hint.chain2d_unfocused": "placez le pointeur sur la scène, ou cliquez dessus, pour "
+                                     "déplacer la cible avec ← ↑ → ↓ (d'ici là, elles "
+                                     "déplacent les cellules de JupyterLab)",
     "scenes.hint.chain3d": "← ↑ → ↓ déplacent la cible, V / B le long de Oz · faites glisser "
-                           "pour faire tourner la vue · cliquez hors de la scène pour rendre les "
-                           "touches",
-    "scenes.hint.chain3d_unfocused": "cliquez sur la scène pour déplacer la cible avec "
-                                     "← ↑ → ↓, V / B (d'ici là, elles déplacent les cellules "
-                                     "de JupyterLab) · faites glisser pour faire tourner la vue",
+                           "pour faire tourner la vue · Échap, ou un clic hors de la scène, "
+                           "redonne les touches à JupyterLab",
+    "scenes.hint.chain3d_unfocused": "placez le pointeur sur la scène, ou cliquez dessus, pour "
+                                     "déplacer la cible avec ← ↑ → ↓, V / B (d'ici là, elles "
+                                     "déplacent les cellules de JupyterLab) · faites glisser "
+                                     "pour faire tourner la vue",
+    # le badge sur le canevas tant que les touches n'atteignent pas la scène
+    "scenes.hint.keys_away": "les touches déplacent les cellules de JupyterLab, pas la cible",
     "scenes.hint.teach": "déplacez les curseurs θ_i",
     "scenes.hint.watch": "faites varier θ avec le curseur, ou réglez la montre à une heure",
     "scenes.hint.race": "cliquez sur la scène, puis déplacez la cible avec ← ↑ → ↓ : trois "
@@ -47,6 +51,9 @@ MESSAGES = {
     "scenes.chain.readout_frame": "image {count}",
     "scenes.chain.broke": "{function} a cassé la chaîne : {problem}. La scène montre la chaîne "
                           "telle qu'elle était avant cette image.",
+    "scenes.chain.stuck": "CCD est bloqué\u00a0: vus de chaque articulation, e et t sont dans "
+                          "la même direction, donc aucune rotation ne rapproche e de t. "
+                          "Déplacez la cible (touches ou curseurs) pour le relancer.",
     "scenes.chain.not_a_step": "step doit être la fonction du pas de CCD, par exemple "
                                "ccd_step_{dim}d, reçu : {got}",
     # ---------------------------------------------------------------- what broke a chain
@@ -64,8 +71,8 @@ MESSAGES = {
     "scenes.verify.said_length": "ses longueurs de barres disent que la barre c_{i} a pour "
                                  "longueur {found:.3f} au lieu de {length:.3f} : une rotation "
                                  "garde la longueur de chaque barre",
-    "scenes.verify.locked": "chain.{name} appartient à la chaîne : un pas de CCD ne fait que "
-                            "tourner des articulations, avec chain.rotate_around",
+    "scenes.verify.locked": "chain.{name} appartient à la chaîne : un pas de CCD se contente "
+                            "de faire tourner des articulations, avec chain.rotate_around",
     # ---------------------------------------------------------------- what a function returned
     "scenes.returns.refused": "{function} doit renvoyer {what} ; elle a renvoyé {reason}",
     "scenes.returns.tip": "le point (x, y), un tableau de 2 nombres",
@@ -93,12 +100,9 @@ MESSAGES = {
                                   "({x:.3f}, {y:.3f}) mais en ({cx:.3f}, {cy:.3f}), et la "
                                   "montre indique {reads}. Vérifiez clock_inverse avec "
                                   "check(clock_inverse).",
-    "scenes.watch.wrong_hour": "{asked} : l'aiguille des minutes est bien placée, mais la "
-                               "montre indique {reads} : f⁻¹ ne voit que la position, pas "
-                               "l'heure.",
-    "scenes.watch.wrong_hour_other": "{asked} : l'aiguille des minutes est bien placée, mais la "
-                                     "montre indique {reads} : f⁻¹ ne voit que la position, "
-                                     "pas l'heure ; θ {sign} 2π = {other:.3f} indique {time}.",
+    "scenes.watch.wrong_hour": "{asked}\u00a0: l'aiguille des minutes est bien placée, mais "
+                               "la montre indique {reads} et non {time}\u00a0: f⁻¹ ne voit que "
+                               "la position de l'aiguille des minutes, pas l'heure.",
     "scenes.watch.theta_range": "θ doit être dans [−2π, 2π[, reçu : {got}",
     "scenes.watch.time_range": "l'heure doit être entre 1 et 12 et les minutes entre 0 et 59 ; "
                                "reçu : {hours}h{minutes}",

@@ -14,6 +14,8 @@ const KEYS = {
   ArrowLeft: "left", ArrowRight: "right", ArrowUp: "up", ArrowDown: "down",
   v: "v", V: "v", b: "b", B: "b",
 };
+// The kinds of scene the keys drive (ccd.scenes.base.KEYED_KINDS, and notebook 05's).
+const KEYED = ["chain2d", "chain3d", "race", "limits"];
 const BEAT_MS = 1000; // the kernel counts a view silent for 3 s as gone (canvas.py)
 const READOUT_HZ = 12; // readout text changes per second, at most (the last one always shown)
 const FONT = '"DejaVu Sans", "Helvetica Neue", Arial, sans-serif';
@@ -42,41 +44,85 @@ function pointName(i, n) {
   return i === n ? ["e", ""] : ["q", String(i)];
 }
 
-// Where each point's label goes when joints bunch up: of eight places around its point,
-// the one least crowded by the labels placed before it and by the points, and nearer to
-// its own point than to any other (as the figures do, ccd/drawing_labels.py). The usual
-// place, below right, wins when nothing is near.
-const LABEL_PLACES = [[10, 18], [10, -14], [-24, 18], [-24, -14], [14, 2], [-30, 2],
-                      [-7, 24], [-7, -22]];
-const LABEL_ROOM = [24, 17];  // a label's width and height, about
+// Where each label goes: of eight places around its point (a box beside the point's
+// marker, right, up-right, down-right, up, down, left ...), the one that overlaps no label
+// placed before it, covers no other point, is nearer its own point than any other, and
+// stays on the canvas (as the figures do, ccd/drawing_labels.py). The target's label is
+// placed first, then e's, then the joints': once e reaches t, their labels sit side by
+// side, never on top of each other. Each label is {base, sub, colour, size, at: [x, y],
+// radius: its marker's}; the boxes come back as {name, left, top, width, height}.
+const LABEL_DIRECTIONS = [[1, 1], [1, -1], [1, 0], [-1, 1], [-1, -1], [-1, 0], [0, 1], [0, -1]];
+const LABEL_GAP = 4;  // px between a marker and its label
 
-function crowding(x, y, taken) {
-  let cost = 0;
-  for (const [u, v] of taken) {
-    const d = Math.hypot((x - u) / LABEL_ROOM[0], (y - v) / LABEL_ROOM[1]);
-    if (d < 1) cost += 200 * (1 - d) * (1 - d);
+function labelSize(ctx, item) {
+  ctx.font = `italic ${item.size}px ${FONT}`;
+  let width = ctx.measureText(item.base).width;
+  if (item.sub) {
+    ctx.font = `${Math.round(item.size * 0.7)}px ${FONT}`;
+    width += 1 + ctx.measureText(String(item.sub)).width;
   }
-  return cost;
+  return [Math.ceil(width) + 2, Math.ceil(item.size * 1.3)];
 }
 
-function closerToAnother(x, y, own, points) {
-  const mine = Math.hypot(x - own[0], y - own[1]);
-  return points.filter((p) => p !== own && Math.hypot(x - p[0], y - p[1]) < mine).length;
+function overlap(a, b) {
+  const w = Math.min(a.left + a.width, b.left + b.width) - Math.max(a.left, b.left);
+  const h = Math.min(a.top + a.height, b.top + b.height) - Math.max(a.top, b.top);
+  return w > 0 && h > 0 ? w * h : 0;
 }
 
-function labelPlaces(screen, extra = []) {
-  const points = screen.concat(extra), placed = [];
-  return screen.map((s) => {
+function boxAround(item, [ux, uy], [width, height]) {
+  const reach = item.radius + LABEL_GAP;
+  const cx = item.at[0] + ux * (reach + width / 2), cy = item.at[1] + uy * (reach + height / 2);
+  return { name: item.base + (item.sub || ""), left: cx - width / 2, top: cy - height / 2,
+    width, height };
+}
+
+function boxCost(box, k, item, placed, items, pen) {
+  const centre = [box.left + box.width / 2, box.top + box.height / 2];
+  const mine = Math.hypot(centre[0] - item.at[0], centre[1] - item.at[1]);
+  let cost = k;
+  for (const other of placed) cost += 1e4 * overlap(box, other) / (box.width * box.height);
+  for (const other of items) {
+    if (other === item) continue;
+    const r = other.radius;
+    const marker = { left: other.at[0] - r, top: other.at[1] - r, width: 2 * r, height: 2 * r };
+    if (overlap(box, marker) > 0) cost += 40;
+    if (Math.hypot(centre[0] - other.at[0], centre[1] - other.at[1]) < mine) cost += 2.5;
+  }
+  const outside = box.left < 0 || box.top < 0 || box.left + box.width > pen.width
+    || box.top + box.height > pen.height;
+  return cost + (outside ? 1e3 : 0);
+}
+
+function placeLabels(pen, items) {
+  const placed = [];
+  for (const item of items) {
+    const size = labelSize(pen.ctx, item);
     let best = null, bestCost = Infinity;
-    LABEL_PLACES.forEach(([dx, dy], k) => {
-      const x = s[0] + dx + 8, y = s[1] + dy;  // about the centre of the label
-      const cost = crowding(x, y, placed) + 0.5 * crowding(x, y, points)
-        + 2.5 * closerToAnother(x, y, s, points) + k;
-      if (cost < bestCost) { bestCost = cost; best = [x, y, s[0] + dx, s[1] + dy]; }
+    LABEL_DIRECTIONS.forEach((direction, k) => {
+      const box = boxAround(item, direction, size);
+      const cost = boxCost(box, k, item, placed, items, pen);
+      if (cost < bestCost) { bestCost = cost; best = box; }
     });
-    placed.push([best[0], best[1]]);
-    return [best[2], best[3]];
+    placed.push(best);
+    label(pen.ctx, item.base, item.sub, best.left + 1, best.top + best.height / 2, item.colour,
+      item.size);
+  }
+  return placed;
+}
+
+// The labels of a chain (screen points q_0 … e, markers of `radii` px) and of its target
+// (at `target`, a marker of `targetRadius` px), t first and e next.
+function chainLabels(pen, screen, radii, target, targetRadius) {
+  const { c } = pen;
+  const n = screen.length - 1;
+  const items = screen.map((at, i) => {
+    const [base, sub] = pointName(i, n);
+    return { base, sub, at, radius: radii[i], size: 16, colour: i === n ? c.effector_edge : c.text };
   });
+  const first = target ? [{ base: "t", sub: "", at: target, radius: targetRadius, size: 17,
+    colour: c.target }] : [];
+  return placeLabels(pen, first.concat([items[n]], items.slice(0, n)));
 }
 
 function disc(ctx, x, y, r, fill, edge, width = 2) {
@@ -160,14 +206,14 @@ function planeBackdrop(pen) {
 
 function drawTarget2d(pen, s) {
   const { ctx, c } = pen;
-  const h = 11;
+  const h = TARGET_HALF;
   ctx.fillStyle = c.target;
   faint(ctx, 0.15, () => ctx.fillRect(s[0] - h, s[1] - h, 2 * h, 2 * h));
   ctx.lineWidth = 2.5;
   ctx.strokeStyle = c.target;
   ctx.strokeRect(s[0] - h, s[1] - h, 2 * h, 2 * h);
-  label(ctx, "t", "", s[0] + h + 5, s[1] - h, c.target, 17);
 }
+const TARGET_HALF = 11;  // px: half the side of the target's square, in 2D
 
 function drawChain2d(pen, screen, target) {
   const { ctx, c } = pen;
@@ -180,10 +226,8 @@ function drawChain2d(pen, screen, target) {
   ctx.fillRect(r[0] - 9, r[1] - 9, 18, 18);
   disc(ctx, r[0], r[1], 5, c.joint_face);
   disc(ctx, screen[n][0], screen[n][1], 8, c.effector, c.effector_edge, 2);
-  labelPlaces(screen, target ? [target] : []).forEach(([x, y], i) => {
-    const [base, sub] = pointName(i, n);
-    label(ctx, base, sub, x, y, i === n ? c.effector_edge : c.text, 16);
-  });
+  const radii = screen.map((_, i) => (i === 0 ? 9 : i === n ? 9 : 8));
+  return chainLabels(pen, screen, radii, target, TARGET_HALF * Math.SQRT2);
 }
 
 function drawPlane(pen, frame) {
@@ -191,7 +235,7 @@ function drawPlane(pen, frame) {
   const screen = (frame.points || []).map(view.toScreen);
   const target = frame.target ? view.toScreen(frame.target) : null;
   if (target) drawTarget2d(pen, target);
-  if (screen.length > 1) drawChain2d(pen, screen, target);
+  return screen.length > 1 ? drawChain2d(pen, screen, target) : [];
 }
 
 // ---------------------------------------------------------------- 3D view
@@ -276,8 +320,14 @@ function sceneItems3d(pen, cam, points, target, size) {
   return items.sort((a, b) => b.depth - a.depth);
 }
 
+const TARGET_HALF_3D = 0.09;  // half the side of the target's cube, in the chain's units
+
+function sphereRadius(cam, s, i, n) {
+  return Math.max(4, (cam.focal * (i === 0 || i === n ? 0.075 : 0.06)) / s[2]);
+}
+
 function sphere(ctx, c, s, cam, i, n) {
-  const radius = Math.max(4, (cam.focal * (i === 0 || i === n ? 0.075 : 0.06)) / s[2]);
+  const radius = sphereRadius(cam, s, i, n);
   const fill = i === n ? c.effector : i === 0 ? c.root : c.joint_face;
   const g = ctx.createRadialGradient(s[0] - radius / 3, s[1] - radius / 3, radius / 5, s[0], s[1], radius);
   g.addColorStop(0, c.joint_face);
@@ -309,19 +359,20 @@ function drawShadows(pen, cam, points, target) {
 }
 
 function drawSpace(pen, frame) {
-  const { ctx, c } = pen;
+  const { ctx } = pen;
   const cam = camera(pen);
   const points = frame.points || [];
   const target = frame.target;
   drawShadows(pen, cam, points, target);
-  for (const item of sceneItems3d(pen, cam, points, target, 0.09)) item.draw(ctx);
+  for (const item of sceneItems3d(pen, cam, points, target, TARGET_HALF_3D)) item.draw(ctx);
+  if (points.length < 2) return [];
   const n = points.length - 1;
-  const extra = target ? [cam.project(target)] : [];
-  labelPlaces(points.map(cam.project), extra).forEach(([x, y], i) => {
-    const [base, sub] = pointName(i, n);
-    label(ctx, base, sub, x, y, i === n ? c.effector_edge : c.text, 16);
-  });
-  if (target) { const s = cam.project(target); label(ctx, "t", "", s[0] + 14, s[1] - 14, c.target, 17); }
+  const screen = points.map(cam.project);
+  const radii = screen.map((s, i) => sphereRadius(cam, s, i, n));
+  const t = target ? cam.project(target) : null;
+  // The cube's half side seen from the camera, up to its half diagonal (√3).
+  const half = t ? (cam.focal * TARGET_HALF_3D * Math.sqrt(3)) / t[2] : 0;
+  return chainLabels(pen, screen, radii, t, half);
 }
 
 // ---------------------------------------------------------------- watch
@@ -422,8 +473,10 @@ function drawRace(pen, frame) {
     drawChainIn(pen, rival.points.map(view.toScreen), pen.c[rival.colour]);
   }
   const screen = (frame.points || []).map(view.toScreen);
-  if (screen.length > 1) drawChain2d(pen, screen);
+  const target = frame.target ? view.toScreen(frame.target) : null;
+  const labels = screen.length > 1 ? drawChain2d(pen, screen, target) : [];
   drawRacers(pen, frame.racers || []);
+  return labels;
 }
 
 // The limits [lower_i, upper_i] of each joint q_i: a sector about the direction of bar
@@ -452,7 +505,8 @@ function drawLimits(pen, frame) {
   const points = frame.points || [];
   if (frame.target) drawTarget2d(pen, view.toScreen(frame.target));
   if (points.length > 1) drawLimitArcs(pen, view, points, (pen.config.limits || []).slice(0, points.length - 1));
-  if (points.length > 1) drawChain2d(pen, points.map(view.toScreen));
+  if (points.length < 2) return [];
+  return drawChain2d(pen, points.map(view.toScreen), frame.target ? view.toScreen(frame.target) : null);
 }
 
 // ---------------------------------------------------------------- the modes
@@ -474,7 +528,7 @@ function attributeWriter(root) {
     if (shown[name] !== value) { shown[name] = value; root.dataset[name] = value; }
   };
   const point = (p) => (p ? `[${p.join(",")}]` : "null");
-  return (frame) => {
+  const write = (frame) => {
     const points = frame.points || [];
     set("frame", String(frame.frame || 0));
     set("effector", point(points[points.length - 1]));
@@ -484,6 +538,10 @@ function attributeWriter(root) {
     set("error", frame.error || "");
     set("keys", String(frame.keys || 0));
   };
+  // The labels' boxes on the canvas, [name, left, top, width, height] in CSS px.
+  write.labels = (boxes) => set("labels", JSON.stringify(boxes.map((b) => [b.name,
+    ...[b.left, b.top, b.width, b.height].map((v) => Math.round(v * 10) / 10)])));
+  return write;
 }
 
 // The palette as CSS variables (--ccd-bar, --ccd-error, ...) for scene.css.
@@ -527,21 +585,17 @@ function paint(canvas, mode, config, frame, view, cache) {
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.drawImage(backdrop(cache, mode, pen, ratio), 0, 0);
   ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
-  mode.draw(pen, frame);
+  return mode.draw(pen, frame) || [];
 }
 
-// One pointerdown handler: take the focus (JupyterLab focuses the notebook on mousedown;
-// the click handler takes it back once the click is over) and, in 3D, start orbiting.
+// In 3D, dragging the canvas orbits the view.
 function pointer(canvas, mode, view, redraw, signal) {
+  if (!mode.orbits) return;
   let last = null;
   canvas.addEventListener("pointerdown", (event) => {
-    canvas.focus();
-    if (!mode.orbits) return;
     last = [event.clientX, event.clientY];
     canvas.setPointerCapture(event.pointerId);
   }, { signal });
-  canvas.addEventListener("click", () => canvas.focus(), { signal });
-  if (!mode.orbits) return;
   canvas.addEventListener("pointermove", (event) => {
     if (!last) return;
     view.yaw -= (event.clientX - last[0]) * 0.01;
@@ -555,16 +609,80 @@ function pointer(canvas, mode, view, redraw, signal) {
 }
 
 // Each key press (auto-repeats included) moves the target by one step in the kernel.
-function keyboard(canvas, send, signal) {
+// While the canvas has the keyboard, no key of the scene (← ↑ → ↓, V, B, with Shift or
+// not) goes on to JupyterLab, whose command mode would move, paste or insert cells; nor
+// does a key of the scene with Ctrl, Alt or Meta (Ctrl+V would paste cells). Escape gives
+// the keyboard back (`leave`).
+function keyboard(canvas, send, leave, signal) {
   let seq = 0;
   canvas.addEventListener("keydown", (event) => {
+    if (event.key === "Escape") {
+      event.preventDefault();
+      event.stopPropagation();
+      leave();
+      return;
+    }
     const key = KEYS[event.key];
-    if (!key || event.ctrlKey || event.metaKey || event.altKey) return;
+    if (!key) return;
     event.preventDefault();
     event.stopPropagation();
+    if (event.ctrlKey || event.metaKey || event.altKey) return;
     seq += 1;
     send({ type: "key", key, seq });
   }, { signal });
+}
+
+// Who has the keyboard. The scene takes it when the pointer comes over the canvas (and
+// gives it back to what had it when the pointer leaves the scene, unless the canvas was
+// clicked), when the canvas is clicked (kept until Escape or a click outside), and when
+// the scene starts playing, if it is on screen. It never takes the keyboard from a cell
+// being edited or a text box: the student is typing there.
+function typing(element) {
+  if (!element || element === document.body) return false;
+  return element.isContentEditable || ["INPUT", "TEXTAREA", "SELECT"].includes(element.tagName);
+}
+
+function onScreen(element) {
+  const box = element.getBoundingClientRect();
+  return box.bottom > 0 && box.right > 0 && box.top < window.innerHeight
+    && box.left < window.innerWidth && box.width > 0;
+}
+
+// Where the keyboard goes back to: the element that had it, or else the scene's cell (in
+// command mode, JupyterLab's keys work from there), or else the notebook.
+function giveBack(canvas, to) {
+  const cell = canvas.closest(".jp-Cell");
+  const notebook = canvas.closest(".jp-Notebook");
+  canvas.blur();
+  for (const element of [to, cell, notebook]) {
+    if (element && element.isConnected && element !== canvas && element.tabIndex >= 0) {
+      element.focus({ preventScroll: true });
+      if (document.activeElement === element) return;
+    }
+  }
+}
+
+function keyboardOwner(root, canvas, signal) {
+  let lentBy = null;  // what had the keyboard when the pointer took it, while only pointed at
+  const has = () => document.activeElement === canvas;
+  const take = () => {
+    if (has() || typing(document.activeElement)) return false;
+    canvas.focus({ preventScroll: true });
+    return has();
+  };
+  const leave = () => { const to = lentBy; lentBy = null; if (has()) giveBack(canvas, to); };
+  canvas.addEventListener("pointerenter", () => {
+    const before = document.activeElement;
+    if (take()) lentBy = before;
+  }, { signal });
+  root.addEventListener("pointerleave", () => { if (lentBy !== null) leave(); }, { signal });
+  // JupyterLab focuses the notebook on mousedown: the click takes the keyboard back once
+  // it is over.
+  const keep = () => { lentBy = null; canvas.focus({ preventScroll: true }); };
+  canvas.addEventListener("pointerdown", keep, { signal });
+  canvas.addEventListener("click", keep, { signal });
+  canvas.addEventListener("blur", () => { lentBy = null; }, { signal });
+  return { leave, onPlay: () => { if (onScreen(canvas)) take(); } };
 }
 
 // Beat every second, and at once when the page is shown again.
@@ -613,23 +731,34 @@ function elements(el, kind) {
   root.setAttribute("data-p-suppress-shortcuts", "true");
   root.dataset.kind = kind;
   const banner = makeElement("div", "ccd-banner", root);
-  const canvas = makeElement("canvas", "ccd-canvas", root);
+  const stage = makeElement("div", "ccd-stage", root);  // the canvas, and what lies on it
+  const canvas = makeElement("canvas", "ccd-canvas", stage);
   canvas.tabIndex = 0;
+  const away = makeElement("div", "ccd-away", stage);
+  const note = makeElement("div", "ccd-note", stage);
   const readout = makeElement("div", "ccd-readout", root);
   const hint = makeElement("div", "ccd-hint", root);
-  return { root, banner, canvas, readout, hint };
+  return { root, banner, note, canvas, away, readout, hint };
 }
 
-// The hint says whether the keys reach the scene: without the focus, the arrow keys move
-// JupyterLab's cell selection, and the scene says so (the scenes without keys send no
-// `unfocused` line: their hint never changes). The kernel sends both lines in config.texts.
-function focusHint(model, canvas, hint, signal) {
+// The scene says whether it has the keyboard: the hint line under the canvas, and, while
+// it does not, a badge on the canvas itself and a dimmed border (the scenes without keys
+// send no `unfocused` line: their hint never changes). The kernel sends the lines in
+// config.texts; data-keyboard says "scene" or "away" (for the tests).
+function focusHint(model, dom, signal) {
+  const { root, canvas, hint, away } = dom;
   const show = () => {
     const texts = (model.get("config") || {}).texts || {};
     const focused = document.activeElement === canvas;
-    const text = (focused || !texts.unfocused ? texts.hint : texts.unfocused) || "";
+    const keyed = Boolean(texts.unfocused);
+    const text = (focused || !keyed ? texts.hint : texts.unfocused) || "";
     if (hint.textContent !== text) hint.textContent = text;
-    hint.classList.toggle("ccd-unfocused", !focused && Boolean(texts.unfocused));
+    hint.classList.toggle("ccd-unfocused", !focused && keyed);
+    const badge = keyed && !focused ? texts.away || "" : "";
+    if (away.textContent !== badge) away.textContent = badge;
+    away.style.display = badge ? "block" : "none";
+    root.classList.toggle("ccd-keys-away", keyed && !focused);
+    if (keyed) root.dataset.keyboard = focused ? "scene" : "away";
   };
   canvas.addEventListener("focus", show, { signal });
   canvas.addEventListener("blur", show, { signal });
@@ -637,19 +766,32 @@ function focusHint(model, canvas, hint, signal) {
   return show;
 }
 
-// Draws the latest frame at the next animation frame, at most once per frame.
-function drawer(model, mode, dom, view, signal) {
+function noteWriter(note) {
+  return (text) => {
+    if (note.textContent === text) return;
+    note.textContent = text;
+    note.style.display = text ? "block" : "none";
+  };
+}
+
+// Draws the latest frame at the next animation frame, at most once per frame; `onPlay`
+// is called when a frame says the scene plays and the one before did not.
+function drawer(model, mode, dom, view, onPlay, signal) {
   const cache = {}, writeAttributes = attributeWriter(dom.root);
   const showBanner = bannerWriter(dom.banner), showReadout = readoutWriter(dom.readout, signal);
-  let frame = model.get("first_frame") || {}, pending = 0, coloured = null;
+  const showNote = noteWriter(dom.note);
+  let frame = model.get("first_frame") || {}, pending = 0, coloured = null, playing = false;
   const draw = () => {
     pending = 0;
     const config = model.get("config") || {};
     if (config !== coloured) { applyColours(dom.root, config.colours || {}); coloured = config; }
     writeAttributes(frame);
     showBanner(frame.error || "", Boolean(frame.calm));
+    showNote(frame.note || "");
     showReadout(frame.lines);
-    paint(dom.canvas, mode, config, frame, view, cache);
+    writeAttributes.labels(paint(dom.canvas, mode, config, frame, view, cache));
+    if (frame.playing && !playing) onPlay();
+    playing = Boolean(frame.playing);
   };
   const schedule = () => { if (!pending) pending = requestAnimationFrame(draw); };
   signal.addEventListener("abort", () => cancelAnimationFrame(pending));
@@ -667,11 +809,12 @@ function render({ model, el }) {
   const send = (content) => { try { model.send({ ...content, id }); } catch (e) { /* closed */ } };
   const stop = new AbortController();
   const view = { yaw: -2.2, pitch: 0.42 };
-  const scene = drawer(model, mode, dom, view, stop.signal);
+  const owner = KEYED.includes(kind) ? keyboardOwner(dom.root, dom.canvas, stop.signal) : null;
+  const scene = drawer(model, mode, dom, view, owner ? owner.onPlay : () => {}, stop.signal);
   const onMessage = (msg) => { if (msg && msg.type === "frame" && msg.frame) scene.show(msg.frame); };
   const onFirstFrame = () => scene.show(model.get("first_frame"));
-  keyboard(dom.canvas, send, stop.signal);
-  const showHint = focusHint(model, dom.canvas, dom.hint, stop.signal);
+  if (owner) keyboard(dom.canvas, send, owner.leave, stop.signal);
+  const showHint = focusHint(model, dom, stop.signal);
   const onConfig = () => { showHint(); scene.schedule(); };
   pointer(dom.canvas, mode, view, scene.schedule, stop.signal);
   heartbeat(send, stop.signal);
