@@ -22,7 +22,7 @@ from ccd.scenes.chain_controls import KEY_STEP
 from ccd.scenes.frame_diff import COUNTER_EVERY
 from ccd.scenes.returns import as_points
 from ccd.scenes.stuck import REACHED, STUCK_FRAMES, is_stuck
-from ccd.scenes.target_sliders import SLIDER_PERIOD, TargetSliders
+from ccd.scenes.target_sliders import ECHO_WINDOW, SLIDER_PERIOD, TargetSliders
 from ccd.watch import THETA_MAX, THETA_MIN, WatchTime, angle_for_time, minute_hand_tip, watch_time
 
 
@@ -160,6 +160,24 @@ def test_the_sliders_echoing_an_old_value_are_not_the_students_move():
     assert moves == []
     sliders.widgets[1].value = 0.5  # the student drags the slider
     assert moves == [(1, 0.5)]
+
+
+def test_a_late_echo_of_an_older_value_is_not_the_students_move():
+    """Seen in the browser: the sliders set to 1.25, then 0.95, then 1.25 came back (the
+    browser holds its updates while the kernel is busy) and moved the target back."""
+    clock, moves = Clock(), []
+    sliders = TargetSliders([1.5, 0.5], 3.3, lambda axis, value: moves.append((axis, value)),
+                            clock=clock)
+    sliders.follow([1.25, 0.5])
+    clock.now += 0.45
+    sliders.follow([0.95, 0.5])
+    clock.now += 0.3
+    sliders.widgets[0].value = 1.25  # the late echo
+    sliders.widgets[0].value = 0.95  # and the echo of the last one
+    assert moves == []
+    clock.now += ECHO_WINDOW
+    sliders.widgets[0].value = 1.25  # long after: the student's
+    assert moves == [(0, 1.25)]
 
 
 def test_after_a_key_the_sliders_follow_one_period_later():

@@ -176,6 +176,8 @@ class ChainScene(Scene):
         self._target = target
         self._target_moved()  # the frame is sent now; the sliders follow later
         self._sliders.keys_moved()
+        # After the frame: a kernel busy with keys leaves few ticks to bring them along.
+        self._sliders.follow_if_due(self._target)
         if not self._playing:  # no frame loop to bring the sliders along: a timer does
             self._sliders.follow_later(lambda: self._target, functools.partial(guard, self))
 

@@ -7,8 +7,9 @@ frame costs the browser more than drawing that frame, and five slider updates a 
 are enough for an eye. While a key is held (auto-repeat at about 30 Hz, one
 :data:`~ccd.scenes.chain_controls.KEY_STEP` each), the sliders are then never more than
 seven steps (0.35) behind t, and land on it once the key is released. A value the browser
-sends back (the one set here, rounded to the slider's step) is not taken for the
-student's move.
+sends back (one set here in the last :data:`ECHO_WINDOW` seconds, rounded to the slider's
+step) is not taken for the student's move: the browser holds its updates back while the
+kernel is busy, so an echo may come back after a newer value was set.
 """
 
 from __future__ import annotations
@@ -26,6 +27,8 @@ from .base import widened
 SLIDER_PERIOD = 0.2
 """The sliders follow the keys' target this long (seconds) after the first key that left
 them behind: at most five times a second while a key is held."""
+ECHO_WINDOW = 2.0
+"""Seconds during which a value set here, coming back from the browser, is its echo."""
 SLIDER_STEP = 0.01
 """The sliders' step; a slider value within half a step of the one last set here is
 that value coming back from the browser (rounded to the step), not the student's move."""
@@ -69,9 +72,11 @@ class TargetSliders:
                 continuous_update=True, readout_format=".2f"), width)
             for axis, v in zip("xyz", target, strict=False)
         ]
-        self._set = [slider.value for slider in self.widgets]  # the values set from here
         self._on_move = on_move
         self._clock = clock
+        # the values set from here (or moved to by the student), with when: their echoes
+        self._set: list[list[tuple[float, float]]] = [[(clock(), slider.value)]
+                                                      for slider in self.widgets]
         self._setting = False
         self._behind_since: float | None = None  # behind the keys' target since then
         for axis, slider in enumerate(self.widgets):
@@ -131,13 +136,25 @@ class TargetSliders:
         try:
             for axis, (slider, value) in enumerate(zip(self.widgets, target, strict=True)):
                 if axis != skip:
-                    slider.value = self._set[axis] = float(np.clip(value, slider.min,
-                                                                   slider.max))
+                    value = float(np.clip(value, slider.min, slider.max))
+                    self._remember(axis, value)
+                    slider.value = value
         finally:
             self._setting = False
 
+    def _remember(self, axis: int, value: float) -> None:
+        now = self._clock()
+        self._set[axis] = [(when, v) for when, v in self._set[axis]
+                           if now - when < ECHO_WINDOW] + [(now, value)]
+
+    def _echo(self, axis: int, value: float) -> bool:
+        """True when `value` is one set from here lately, coming back from the browser."""
+        now = self._clock()
+        return any(now - when < ECHO_WINDOW and abs(value - v) < SLIDER_STEP / 2
+                   for when, v in self._set[axis])
+
     def _changed(self, axis: int, value: float) -> None:
-        if self._setting or abs(value - self._set[axis]) < SLIDER_STEP / 2:
-            return  # the value set from here, echoed: the keys may have moved t since
-        self._set[axis] = value
+        if self._setting or self._echo(axis, value):
+            return  # a value set from here, echoed: the keys may have moved t since
+        self._remember(axis, value)
         self._on_move(axis, value)

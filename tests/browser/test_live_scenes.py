@@ -8,6 +8,7 @@ chain follows the target, with no error shown anywhere.
 
 from __future__ import annotations
 
+import json
 import math
 import time
 from collections.abc import Callable
@@ -204,3 +205,159 @@ def test_clock_hand_watch_renders(page: Any, console_log: lab.ConsoleLog,
     scene = lab.scene_locator(page, "watch")
     assert_no_errors(page, scene, console_log)
     lab.save_screenshot(lab.centre_in_view(scene).page, "01_clock_hand-watch")
+
+
+# ------------------------------------------------------------------ labels, sliders, stuck
+REFERENCE_2D = '''\
+import numpy as np
+from ccd.chain import Chain
+from ccd.scenes import ChainScene2D, ChainScene3D
+
+def ccd_step_2d(chain, target, joint):
+    a, b = chain.effector - chain.joint(joint), np.asarray(target) - chain.joint(joint)
+    chain.rotate_around(joint, np.arctan2(a[0] * b[1] - a[1] * b[0], a @ b))
+    if joint > 0:
+        ccd_step_2d(chain, target, joint - 1)
+
+def ccd_step_3d(chain, target, joint):
+    a, b = chain.effector - chain.joint(joint), np.asarray(target) - chain.joint(joint)
+    axis = np.cross(a, b)
+    if np.linalg.norm(axis) > 1e-9 * np.linalg.norm(a) * np.linalg.norm(b):
+        chain.rotate_around(joint, np.arctan2(np.linalg.norm(axis), a @ b), axis)
+    if joint > 0:
+        ccd_step_3d(chain, target, joint - 1)'''
+
+
+def label_boxes(scene: Any) -> list[list]:
+    """The labels drawn on the canvas: [name, left, top, width, height] (CSS px)."""
+    raw = scene.get_attribute("data-labels")
+    assert raw, "the scene writes no data-labels"
+    return json.loads(raw)
+
+
+def overlapping(boxes: list[list]) -> list[tuple[str, str]]:
+    """The pairs of labels whose boxes overlap (by more than half a pixel each way)."""
+    pairs = []
+    for i, (name, x, y, w, h) in enumerate(boxes):
+        for other, u, v, p, q in boxes[i + 1:]:
+            if min(x + w, u + p) - max(x, u) > 0.5 and min(y + h, v + q) - max(y, v) > 0.5:
+                pairs.append((name, other))
+    return pairs
+
+
+@pytest.mark.parametrize("kind, make, goal", [
+    ("chain2d", "ChainScene2D(ccd_step_2d, target=(1.2, 1.0))", [1.2, 1.0]),
+    ("chain3d", "ChainScene3D(ccd_step_3d, target=(1.0, 0.8, 0.6))", [1.0, 0.8, 0.6]),
+])
+def test_the_labels_never_overlap_once_the_target_is_reached(page: Any, lab_server: lab.LabServer,
+                                                             kind: str, make: str,
+                                                             goal: list[float]) -> None:
+    """The issue: the e and t labels overlapped once e reached t. Every label's box
+    (t, e, q_0 … q_3) is apart from every other, reached and, in 3D, from three views."""
+    name = lab.write_notebook(lab_server.root_dir, f"labels_{kind}.ipynb", [REFERENCE_2D, make])
+    lab.open_notebook(page, lab_server, name)
+    run_notebook(page)
+    scene = lab.centre_in_view(lab.scene_locator(page, kind))
+    lab.wait_converged(scene, goal, EPSILON)
+    time.sleep(0.3)
+    views = [label_boxes(scene)]
+    lab.save_screenshot(scene, f"labels-{kind}-reached")
+    if kind == "chain3d":
+        for dx, dy in [(160, 0), (-90, 70), (40, -140)]:
+            drag_on_canvas(page, scene.locator("canvas").first, dx, dy)
+            time.sleep(0.3)
+            views.append(label_boxes(scene))
+        lab.save_screenshot(scene, f"labels-{kind}-orbited")
+    for boxes in views:
+        assert sorted(b[0] for b in boxes) == ["e", "q0", "q1", "q2", "q3", "t"]
+        assert overlapping(boxes) == [], boxes
+
+
+FOLLOW_JS = """async ([canvas, readout, root, seconds]) => {
+  // A held ← (auto-repeat at 30 Hz) for `seconds`; every 50 ms, what the "target x"
+  // slider shows and the scene's target x.
+  const samples = [];
+  const fire = () => canvas.dispatchEvent(new KeyboardEvent('keydown',
+    { key: 'ArrowLeft', repeat: true, bubbles: true, cancelable: true }));
+  const keys = setInterval(fire, 1000 / 30);
+  const shown = () => Number((readout.textContent || readout.value).replace('\u2212', '-'));
+  const look = setInterval(() => samples.push([shown(), JSON.parse(root.dataset.target)[0]]),
+    50);
+  await new Promise(done => setTimeout(done, seconds * 1000));
+  clearInterval(keys);
+  clearInterval(look);
+  return samples;
+}"""
+
+
+def test_the_sliders_follow_the_target_while_a_key_is_held(page: Any,
+                                                          lab_server: lab.LabServer) -> None:
+    """The issue: a slider read −2.00 while the target was near −1.35. Held ←, the
+    "target x" slider moves along with t (about five times a second; before, not once
+    while the key was held), and lands on it."""
+    name = lab.write_notebook(lab_server.root_dir, "sliders_follow.ipynb",
+                              [REFERENCE_2D, "ChainScene2D(ccd_step_2d, target=(2.6, 0.3))"])
+    lab.open_notebook(page, lab_server, name)
+    run_notebook(page)
+    scene = lab.centre_in_view(lab.scene_locator(page, "chain2d"))
+    canvas = scene.locator("canvas").first
+    canvas.click()
+    readout = lab.slider(page, scene, "target x").locator(".widget-readout")
+    samples = page.evaluate(FOLLOW_JS, [canvas.element_handle(), readout.element_handle(),
+                                        scene.element_handle(), 1.2])
+    shown = [s for s, _ in samples]
+    lags = [abs(s - t) for s, t in samples]
+    changes = sum(1 for a, b in zip(shown, shown[1:], strict=False) if abs(a - b) > 1e-9)
+    print(f"slider lag while ← is held: max {max(lags):.2f}, "
+          f"median {sorted(lags)[len(lags) // 2]:.2f}; {changes} slider moves in 1.2 s")
+    assert changes >= 3, f"the slider moved {changes} times in 1.2 s of a held key: {samples}"
+    lab.wait_until(lambda: sliders_show_target(page, scene), 2.0,
+                   "the sliders to land on the target once the key is released")
+
+
+def test_the_sliders_give_a_pixel_about_a_hundredth(page: Any, lab_server: lab.LabServer) -> None:
+    """The issue: 124 px of track for the watch's 4π (0.1 rad a pixel). Measured here: the
+    track of each slider, and the range one pixel of it spans."""
+    cells = [REFERENCE_2D + "\nfrom ccd.scenes import WatchScene",
+             "ChainScene2D(ccd_step_2d, play=False)",
+             "WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]))"]
+    name = lab.write_notebook(lab_server.root_dir, "sliders_wide.ipynb", cells)
+    lab.open_notebook(page, lab_server, name)
+    run_notebook(page)
+    for kind, description, span, most in [("chain2d", "target x", 6.6, 0.015),
+                                          ("watch", "θ", 4 * math.pi, 0.025)]:
+        scene = lab.centre_in_view(lab.scene_locator(page, kind))
+        track = lab.slider(page, scene, description).locator(".slider-container").first
+        width = track.bounding_box()["width"]
+        print(f"{kind} slider {description!r}: track {width:.0f} px, "
+              f"{span / width:.4f} a pixel")
+        assert span / width <= most, (kind, width)
+
+
+STUCK = '''\
+scene = ChainScene2D(ccd_step_2d, target=(-2.0, 0.0), play=False)
+scene.chain = Chain.from_points([(0, 0), (1, 0), (0.2, 0), (-0.4, 0), (-0.8, 0)])
+scene.play()
+scene'''
+
+
+def test_a_stuck_chain_says_so_until_the_target_moves(page: Any,
+                                                     lab_server: lab.LabServer) -> None:
+    """The issue's pose: the chain folded flat along Ox, t on that line at 1.200 from e.
+    The scene says CCD is stuck and what gets it out; moving the target clears it."""
+    name = lab.write_notebook(lab_server.root_dir, "stuck.ipynb", [REFERENCE_2D, STUCK])
+    lab.open_notebook(page, lab_server, name)
+    run_notebook(page)
+    scene = lab.centre_in_view(lab.scene_locator(page, "chain2d"))
+    note = scene.locator(".ccd-note")
+    lab.wait_until(lambda: note.is_visible(), 10, "the scene to say it is stuck")
+    assert note.inner_text().startswith("CCD is stuck: seen from every joint")
+    assert "Move the target" in note.inner_text()
+    assert abs(lab.scene_state(scene).distance - 1.2) < 1e-9
+    lab.save_screenshot(scene, "scene-stuck")
+    canvas = scene.locator("canvas").first
+    canvas.click()
+    page.keyboard.press("ArrowUp")
+    lab.wait_until(lambda: not note.is_visible(), 5, "the note to go once the target moves")
+    lab.wait_until(lambda: lab.scene_state(scene).distance < EPSILON, 10, "e to reach t")
+    assert not note.is_visible()

@@ -1,9 +1,15 @@
-"""The scene says whether the keys reach it: until it is clicked, the arrow keys move
-JupyterLab's cell selection, and its hint says so; once clicked, the hint says what the
-keys do, and clicking elsewhere gives them back (and brings the first hint back)."""
+"""Who has the keyboard: the scene or JupyterLab.
+
+The scene takes the keyboard when the pointer comes over its canvas (and gives it back
+when the pointer leaves, unless the canvas was clicked), when it is clicked, and when it
+starts playing; Escape or a click outside gives it back. While it has the keyboard, no key
+of the scene (← ↑ → ↓, V, B) reaches JupyterLab's command mode, where V pastes cells and
+B inserts one; while it does not, its hint line and a badge on the canvas say so.
+"""
 
 from __future__ import annotations
 
+import time
 from typing import Any
 
 import pytest
@@ -12,8 +18,11 @@ from . import jupyterlab as lab
 
 pytestmark = pytest.mark.browser
 
-CELLS = ["from ccd.scenes import ChainScene2D\n\ndef still(chain, target, joint):\n    pass",
-         "ChainScene2D(still)"]
+STILL = "from ccd.scenes import {scene}\n\ndef still(chain, target, joint):\n    pass"
+CELLS = [STILL.format(scene="ChainScene2D"), "ChainScene2D(still, play=False)"]
+CELLS_3D = [STILL.format(scene="ChainScene3D"), "ChainScene3D(still, play=False)"]
+CELL_COUNT_JS = "() => window.jupyterapp.shell.currentWidget.content.model.cells.length"
+MODE_JS = "() => window.jupyterapp.shell.currentWidget.content.mode"
 
 
 def hint(scene: Any) -> tuple[str, bool]:
@@ -21,19 +30,117 @@ def hint(scene: Any) -> tuple[str, bool]:
     return element.inner_text(), "ccd-unfocused" in (element.get_attribute("class") or "")
 
 
-def test_the_hint_says_when_the_keys_do_not_reach_the_scene(page: Any, lab_server: lab.LabServer):
-    name = lab.write_notebook(lab_server.root_dir, "focus_hint.ipynb", CELLS)
-    lab.open_notebook(page, lab_server, name)
-    lab.run_all(page)
-    scene = lab.centre_in_view(lab.scene_locator(page, "chain2d"))
-    text, unfocused = hint(scene)
-    assert unfocused and text.startswith("click the scene") and "JupyterLab" in text
-    scene.locator("canvas").click(position={"x": 20, "y": 20})
-    lab.wait_until(lambda: not hint(scene)[1], 5, "the hint to follow the focus")
-    assert hint(scene)[0].startswith("← ↑ → ↓ move the target")
-    lab.save_screenshot(scene, "scene-focused-hint")
+def keyboard(scene: Any) -> str:
+    """"scene" while the scene has the keyboard, "away" while JupyterLab has it."""
+    return scene.get_attribute("data-keyboard") or ""
+
+
+def wait_keyboard(scene: Any, owner: str, what: str) -> None:
+    lab.wait_until(lambda: keyboard(scene) == owner, 5, what)
+
+
+def badge(scene: Any) -> str:
+    away = scene.locator(".ccd-away")
+    return away.inner_text() if away.is_visible() else ""
+
+
+def pointer_away(page: Any) -> None:
+    """The mouse off every scene (over JupyterLab's top bar)."""
+    page.mouse.move(700, 8)
+
+
+def command_mode(page: Any) -> None:
+    """JupyterLab in command mode on the first cell, as after Escape in an editor."""
     page.locator(".jp-CodeCell .jp-InputArea-editor").first.click()
-    lab.wait_until(lambda: hint(scene)[1], 5, "the hint to say the keys went back")
+    page.keyboard.press("Escape")
+    lab.wait_until(lambda: page.evaluate(MODE_JS) == "command", 5, "command mode")
+
+
+def open_scene(page: Any, server: lab.LabServer, name: str, cells: list[str],
+               kind: str) -> Any:
+    lab.open_notebook(page, server, lab.write_notebook(server.root_dir, name, cells))
+    lab.run_all(page)
+    return lab.centre_in_view(lab.scene_locator(page, kind))
+
+
+def test_the_hint_says_when_the_keys_do_not_reach_the_scene(page: Any, lab_server: lab.LabServer):
+    scene = open_scene(page, lab_server, "focus_hint.ipynb", CELLS, "chain2d")
+    pointer_away(page)
+    text, unfocused = hint(scene)
+    assert keyboard(scene) == "away" and unfocused
+    assert text.startswith("put the pointer on the scene, or click it") and "JupyterLab" in text
+    assert badge(scene) == "the keys move JupyterLab's cells, not the target"
+    lab.save_screenshot(scene, "scene-keys-away")
+    scene.locator("canvas").hover()  # the pointer over the scene: it takes the keyboard
+    wait_keyboard(scene, "scene", "the scene to take the keyboard under the pointer")
+    assert hint(scene) == ("← ↑ → ↓ move the target · Esc, or a click outside the scene, "
+                           "gives the keys back to JupyterLab", False)
+    assert badge(scene) == ""
+    pointer_away(page)  # only pointed at: leaving gives the keyboard back
+    wait_keyboard(scene, "away", "the keyboard back when the pointer leaves")
+    scene.locator("canvas").click(position={"x": 20, "y": 20})
+    wait_keyboard(scene, "scene", "the click to give the scene the keyboard")
+    lab.save_screenshot(scene, "scene-focused-hint")
+    pointer_away(page)  # clicked: the scene keeps the keyboard
+    time.sleep(0.3)
+    assert keyboard(scene) == "scene"
+    page.keyboard.press("Escape")
+    wait_keyboard(scene, "away", "Escape to give the keyboard back")
+    assert page.evaluate(MODE_JS) == "command"
+    scene.locator("canvas").click(position={"x": 20, "y": 20})
+    wait_keyboard(scene, "scene", "the click to give the scene the keyboard")
+    page.locator(".jp-CodeCell .jp-InputArea-editor").first.click()
+    wait_keyboard(scene, "away", "a click outside to give the keyboard back")
+    assert hint(scene)[1]
+
+
+def test_v_and_b_move_the_target_and_insert_no_cell(page: Any, lab_server: lab.LabServer):
+    """The issue: in 04, V and B pasted or inserted cells. Under the pointer the scene has
+    the keyboard: V, B (and Shift+V, the arrows) move the target and reach no cell; after
+    Escape, B is JupyterLab's again (it inserts a cell: the keys really went back)."""
+    scene = open_scene(page, lab_server, "focus_keys.ipynb", CELLS_3D, "chain3d")
+    command_mode(page)
+    cells = page.evaluate(CELL_COUNT_JS)
+    scene.locator("canvas").hover()
+    wait_keyboard(scene, "scene", "the scene to take the keyboard under the pointer")
+    active = page.evaluate("() => window.jupyterapp.shell.currentWidget.content.activeCellIndex")
+    z = lab.scene_state(scene).target[2]
+    for key in ["v", "v", "Shift+V", "b", "ArrowDown", "ArrowUp", "Shift+B", "v"]:
+        page.keyboard.press(key)
+        time.sleep(0.05)
+    lab.wait_until(lambda: abs(lab.scene_state(scene).target[2] - (z + 0.1)) < 1e-9, 5,
+                   "V, V, V, B, B, V to move the target up Oz by two steps")
+    time.sleep(0.5)
+    assert page.evaluate(CELL_COUNT_JS) == cells, "a key of the scene inserted or pasted a cell"
+    assert page.evaluate(
+        "() => window.jupyterapp.shell.currentWidget.content.activeCellIndex") == active
+    assert keyboard(scene) == "scene"
+    page.keyboard.press("Escape")
+    wait_keyboard(scene, "away", "Escape to give the keyboard back")
+    page.keyboard.press("b")  # JupyterLab's command mode: insert a cell below
+    lab.wait_until(lambda: page.evaluate(CELL_COUNT_JS) == cells + 1, 5,
+                   "B, back in JupyterLab's hands, to insert a cell")
+    assert abs(lab.scene_state(scene).target[2] - (z + 0.1)) < 1e-9
+
+
+def test_the_scene_takes_the_keyboard_when_it_starts_playing(page: Any,
+                                                            lab_server: lab.LabServer):
+    scene = open_scene(page, lab_server, "focus_play.ipynb", CELLS, "chain2d")
+    page.locator(".jp-CodeCell .jp-InputArea-editor").first.click()  # typing in a cell
+    scene.locator("canvas").hover()
+    time.sleep(0.5)
+    assert keyboard(scene) == "away", "the scene took the keyboard from a cell being edited"
+    command_mode(page)
+    pointer_away(page)
+    assert keyboard(scene) == "away"
+    cells = page.evaluate(CELL_COUNT_JS)
+    lab.ensure_playing(page, scene)  # a click on Play, the pointer off the canvas
+    wait_keyboard(scene, "scene", "the scene to take the keyboard when it plays")
+    before = lab.scene_state(scene).target
+    page.keyboard.press("ArrowUp")
+    lab.wait_until(lambda: lab.scene_state(scene).target[1] > before[1], 5,
+                   "↑ to move the target")
+    assert page.evaluate(CELL_COUNT_JS) == cells
 
 
 FRENCH_CELLS = ["from ccd import use_language\nuse_language('fr')",
@@ -43,14 +150,13 @@ FRENCH_CELLS = ["from ccd import use_language\nuse_language('fr')",
 
 
 def test_a_scene_made_after_use_language_fr_speaks_french(page: Any, lab_server: lab.LabServer):
-    name = lab.write_notebook(lab_server.root_dir, "scene_en_francais.ipynb", FRENCH_CELLS)
-    lab.open_notebook(page, lab_server, name)
-    lab.run_all(page)
-    scene = lab.centre_in_view(lab.scene_locator(page, "chain2d"))
+    scene = open_scene(page, lab_server, "scene_en_francais.ipynb", FRENCH_CELLS, "chain2d")
+    pointer_away(page)
     cell = lab.scene_cell(page, scene)
     text, unfocused = hint(scene)
-    assert unfocused and text.startswith("cliquez sur la scène pour déplacer la cible")
+    assert unfocused and text.startswith("placez le pointeur sur la scène, ou cliquez dessus")
     assert "cellules de JupyterLab" in text
+    assert badge(scene) == "les touches déplacent les cellules de JupyterLab, pas la cible"
     buttons = [b.strip() for b in cell.locator("button").all_inner_texts()]
     assert ["Lecture", "Une image", "Réinitialiser"] == [b for b in buttons if b]
     labels = cell.locator(".widget-label").all_inner_texts()
@@ -59,7 +165,7 @@ def test_a_scene_made_after_use_language_fr_speaks_french(page: Any, lab_server:
                    "the readout to count images")
     scene.locator("canvas").click(position={"x": 20, "y": 20})
     lab.wait_until(lambda: not hint(scene)[1], 5, "the hint to follow the focus")
-    assert hint(scene)[0].startswith("← ↑ → ↓ déplacent la cible")
+    assert hint(scene)[0].startswith("← ↑ → ↓ déplacent la cible · Échap")
     cell.locator("button", has_text="Lecture").first.click()
     lab.wait_until(lambda: lab.scene_state(scene).playing, 10, "the scene to play")
     lab.wait_until(lambda: cell.locator("button", has_text="Pause").count() == 1, 5,
