@@ -22,7 +22,7 @@ from ccd.scenes.chain_controls import KEY_STEP
 from ccd.scenes.frame_diff import COUNTER_EVERY
 from ccd.scenes.returns import as_points
 from ccd.scenes.stuck import REACHED, STUCK_FRAMES, is_stuck
-from ccd.scenes.target_sliders import ECHO_WINDOW, SLIDER_PERIOD, TargetSliders
+from ccd.scenes.target_sliders import AFTER_RELEASE, ECHO_WINDOW, SLIDER_PERIOD, TargetSliders
 from ccd.watch import THETA_MAX, THETA_MIN, WatchTime, angle_for_time, minute_hand_tip, watch_time
 
 
@@ -193,9 +193,9 @@ def test_after_a_key_the_sliders_follow_one_period_later():
     assert not sliders.behind and sliders.widgets[0].value == pytest.approx(1.25)
 
 
-def test_a_held_key_brings_the_sliders_along_at_least_five_times_a_second():
+def test_a_held_key_brings_the_sliders_along_four_times_a_second():
     """A key at 30 Hz (auto-repeat) for 2 s, the loop ticking at 60 Hz: the sliders are
-    never more than 7 key steps (0.35) behind the target (the issue saw −2.00 with t near
+    never more than 8 key steps (0.40) behind the target (the issue saw −2.00 with t near
     −1.35, 13 steps)."""
     clock, target = Clock(), np.array([-2.0, 0.0])
     sliders = TargetSliders(target, 3.3, lambda axis, value: None, clock=clock)
@@ -207,7 +207,7 @@ def test_a_held_key_brings_the_sliders_along_at_least_five_times_a_second():
             sliders.keys_moved()
         sliders.follow_if_due(target)
         lags.append(abs(sliders.widgets[0].value - target[0]))
-    assert max(lags) <= 7 * KEY_STEP + 1e-9
+    assert max(lags) <= 8 * KEY_STEP + 1e-9
     assert sliders.widgets[0].value > -1.35  # where the issue's slider still read −2.00
 
 
@@ -222,6 +222,30 @@ def test_every_slider_is_wide_enough_for_a_hundredth_of_its_range():
         width = int(slider.layout.width.removesuffix("px"))
         assert width >= 560, (slider.description, width)
     assert chain.sliders[0].layout.width == f"{chain.canvas.config['width']}px"
+
+
+def test_a_key_let_go_brings_the_sliders_along_soon_after():
+    clock = Clock()
+    sliders = TargetSliders([1.2, 1.0], 3.3, lambda axis, value: None, clock=clock)
+    sliders.keys_released()  # nothing to follow: no key moved the target
+    assert sliders.wait() is None
+    sliders.keys_moved()
+    clock.now += 0.02
+    sliders.keys_released()
+    assert not sliders.due() and sliders.wait() == pytest.approx(AFTER_RELEASE)
+    clock.now += AFTER_RELEASE
+    assert sliders.due() and AFTER_RELEASE + 0.02 < SLIDER_PERIOD
+    sliders.keys_moved()  # pressed again before they followed: held, the period rules
+    assert sliders.wait() == pytest.approx(SLIDER_PERIOD - AFTER_RELEASE - 0.02)
+
+
+def test_the_scene_takes_a_key_let_go_from_the_canvas():
+    scene = ChainScene2D(reference_step_2d, play=True)  # no event loop: nothing ticks
+    scene.canvas.receive({"type": "key", "key": "up", "seq": 1, "id": "a"})
+    assert scene._sliders.behind
+    scene.canvas.receive({"type": "release", "id": "a"})
+    np.testing.assert_allclose(scene.target, [1.2, 1.05])
+    assert scene.canvas.key_seq == 1
 
 
 def test_while_paused_a_key_brings_the_sliders_along_without_an_event_loop():

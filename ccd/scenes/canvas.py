@@ -6,7 +6,8 @@ draws when it opens). Every later frame (the points q_0 … e, the target t, the
 the banner) travels as a custom message ``{"type": "frame", "frame": {...}}``, drawn by
 ``static/scene.js`` at the next animation frame (the latest frame wins). Key presses come back as
 custom messages ``{"type": "key", "key": ..., "seq": n}``; each frame carries
-``keys``, the sequence number of the last key it answers.
+``keys``, the sequence number of the last key it answers. A key let go comes back as
+``{"type": "release"}``.
 
 Each view says ``{"type": "view", "open": true, "id": ...}`` when it opens,
 ``{"type": "beat", "id": ...}`` every second while it lives, and ``open: false``
@@ -43,7 +44,8 @@ class SceneCanvas(anywidget.AnyWidget):
         ``colours``, ``texts``: the hint lines, ``hint`` and ``unfocused``).
     on_key : callable, optional
         Called with ``"left"``, ``"right"``, ``"up"``, ``"down"``, ``"v"`` or ``"b"``
-        at each key press on the canvas (auto-repeats included).
+        at each key press on the canvas (auto-repeats included), and with ``"release"``
+        when the key is let go.
     on_views : callable, optional
         Called with the number of live views when a view opens, comes back or closes.
     clock : callable, optional
@@ -120,6 +122,8 @@ class SceneCanvas(anywidget.AnyWidget):
         if kind == "key" and self._on_key is not None:
             self.key_seq = int(content.get("seq", self.key_seq + 1))
             self._on_key(str(content.get("key", "")))
+        elif kind == "release" and self._on_key is not None:
+            self._on_key("release")
 
     def _alive(self, view: str, opened: bool) -> None:
         returning = self.views == 0  # a silent view speaks again (a tab shown again)

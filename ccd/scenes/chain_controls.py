@@ -20,6 +20,8 @@ KEY_STEP = 0.05
 KEY_MOVES = {"left": (0, -1), "right": (0, 1), "down": (1, -1), "up": (1, 1),
              "b": (2, -1), "v": (2, 1)}
 """Key → (axis, sign); V moves the target up Oz, B down (as TargetController.cs)."""
+RELEASE = "release"
+"""What the canvas sends when the key that moved the target is let go."""
 
 
 def key_moved(target: np.ndarray, key: str, bound: float) -> np.ndarray | None:

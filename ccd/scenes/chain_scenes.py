@@ -36,7 +36,7 @@ from ..geometry import as_vector
 from ..messages import say
 from ..sandbox import StudentError, call_student
 from .base import Scene, function_name, guard, guarded, latest_definition, scene_error
-from .chain_controls import ChainButtons, key_moved
+from .chain_controls import RELEASE, ChainButtons, key_moved
 from .frame_diff import FrameDiff, Picture, moved
 from .loop import FrameLoop
 from .stuck import StuckWatch
@@ -169,15 +169,19 @@ class ChainScene(Scene):
     def press(self, key: str) -> None:
         """A key pressed on the canvas: ``"left"``, ``"right"``, ``"up"``, ``"down"`` (and
         ``"v"``, ``"b"`` along Oz in 3D) move the target by
-        :data:`~ccd.scenes.chain_controls.KEY_STEP`."""
-        target = key_moved(self._target, key, self._bound())
-        if target is None:
-            return
-        self._target = target
-        self._target_moved()  # the frame is sent now; the sliders follow later
-        self._sliders.keys_moved()
-        # After the frame: a kernel busy with keys leaves few ticks to bring them along.
-        self._sliders.follow_if_due(self._target)
+        :data:`~ccd.scenes.chain_controls.KEY_STEP`; ``"release"``: the key is let go, the
+        sliders follow the target soon."""
+        if key == RELEASE:
+            self._sliders.keys_released()
+        else:
+            target = key_moved(self._target, key, self._bound())
+            if target is None:
+                return
+            self._target = target
+            self._target_moved()  # the frame is sent now; the sliders follow later
+            self._sliders.keys_moved()
+            # After the frame: a kernel busy with keys leaves few ticks to bring them along.
+            self._sliders.follow_if_due(self._target)
         if not self._playing:  # no frame loop to bring the sliders along: a timer does
             self._sliders.follow_later(lambda: self._target, functools.partial(guard, self))
 

@@ -1,12 +1,13 @@
 """The target sliders of a chain scene, kept in step with a target the keys move.
 
 The keys move the target t at once (the canvas shows it in the next frame); the
-sliders "target x/y/z" follow :data:`SLIDER_PERIOD` seconds after the first key that left
-them behind, in a frame of their own: a slider update in the same message as a key's
-frame costs the browser more than drawing that frame, and five slider updates a second
-are enough for an eye. While a key is held (auto-repeat at about 30 Hz, one
-:data:`~ccd.scenes.chain_controls.KEY_STEP` each), the sliders are then never more than
-seven steps (0.35) behind t, and land on it once the key is released. A value the browser
+sliders "target x/y/z" follow in a frame of their own, :data:`AFTER_RELEASE` seconds
+after the key is let go (the canvas has drawn its answer by then, and the next key
+press is still to come), or, while a key is held, :data:`SLIDER_PERIOD` seconds after the
+first key that left them behind: a slider update arriving with a key's frame costs the
+browser more than drawing that frame. Held (auto-repeat at about 30 Hz, one
+:data:`~ccd.scenes.chain_controls.KEY_STEP` each), the sliders are never more than about
+eight steps (0.40) behind t, and land on it once the key is released. A value the browser
 sends back (one set here in the last :data:`ECHO_WINDOW` seconds, rounded to the slider's
 step) is not taken for the student's move: the browser holds its updates back while the
 kernel is busy, so an echo may come back after a newer value was set.
@@ -24,9 +25,11 @@ import numpy as np
 from ..messages import say
 from .base import widened
 
-SLIDER_PERIOD = 0.2
-"""The sliders follow the keys' target this long (seconds) after the first key that left
-them behind: at most five times a second while a key is held."""
+SLIDER_PERIOD = 0.25
+"""While a key is held, the sliders follow the keys' target this long (seconds) after the
+first key that left them behind: four times a second."""
+AFTER_RELEASE = 0.05
+"""The sliders follow this long (seconds) after the key that moved the target is let go."""
 ECHO_WINDOW = 2.0
 """Seconds during which a value set here, coming back from the browser, is its echo."""
 SLIDER_STEP = 0.01
@@ -79,6 +82,7 @@ class TargetSliders:
                                                       for slider in self.widgets]
         self._setting = False
         self._behind_since: float | None = None  # behind the keys' target since then
+        self._released_at: float | None = None  # the key let go then
         for axis, slider in enumerate(self.widgets):
             slider.observe(lambda change, axis=axis: self._changed(axis, change["new"]),
                            names="value")
@@ -90,19 +94,31 @@ class TargetSliders:
 
     def keys_moved(self) -> None:
         """A key has just moved the target: the sliders are behind it from now on."""
+        self._released_at = None
         if self._behind_since is None:
             self._behind_since = self._clock()
+
+    def keys_released(self) -> None:
+        """The key that moved the target is let go: follow it :data:`AFTER_RELEASE` from
+        now."""
+        if self._behind_since is not None:
+            self._released_at = self._clock()
 
     def wait(self) -> float | None:
         """Seconds until the sliders, behind, should follow (0: now), or None when they
         are not behind."""
         if self._behind_since is None:
             return None
-        return max(0.0, SLIDER_PERIOD - (self._clock() - self._behind_since))
+        now = self._clock()
+        wait = SLIDER_PERIOD - (now - self._behind_since)
+        if self._released_at is not None:
+            wait = min(wait, AFTER_RELEASE - (now - self._released_at))
+        return max(0.0, wait)
 
     def due(self) -> bool:
-        """True when the sliders, behind, should follow now: they have waited
-        :data:`SLIDER_PERIOD` since the keys left them behind."""
+        """True when the sliders, behind, should follow now: the key was let go
+        :data:`AFTER_RELEASE` ago, or they have waited :data:`SLIDER_PERIOD` since the keys
+        left them behind."""
         return self.wait() == 0.0
 
     def follow_if_due(self, target: Sequence[float]) -> None:
@@ -131,7 +147,7 @@ class TargetSliders:
 
     def follow(self, target: Sequence[float], skip: int | None = None) -> None:
         """Set the sliders to `target` (all but the slider `skip`, which the student holds)."""
-        self._behind_since = None
+        self._behind_since = self._released_at = None
         self._setting = True
         try:
             for axis, (slider, value) in enumerate(zip(self.widgets, target, strict=True)):

@@ -630,6 +630,13 @@ function keyboard(canvas, send, leave, signal) {
     seq += 1;
     send({ type: "key", key, seq });
   }, { signal });
+  // The key let go: the kernel brings the sliders along once its frames are drawn.
+  canvas.addEventListener("keyup", (event) => {
+    if (!KEYS[event.key]) return;
+    event.preventDefault();
+    event.stopPropagation();
+    send({ type: "release" });
+  }, { signal });
 }
 
 // Who has the keyboard. The scene takes it when the pointer comes over the canvas (and
