@@ -46,8 +46,9 @@ function pointName(i, n) {
 
 // Where each label goes: of eight places around its point (a box beside the point's
 // marker, right, up-right, down-right, up, down, left ...), the one that overlaps no label
-// placed before it, covers no other point, is nearer its own point than any other, and
-// stays on the canvas (as the figures do, ccd/drawing_labels.py). The target's label is
+// placed before it (nor the axes' O), covers no other point and no bar, is nearer its own
+// point than any other, and stays on the canvas (as the figures do,
+// ccd/drawing_labels.py). The target's label is
 // placed first, then e's, then the joints': once e reaches t, their labels sit side by
 // side, never on top of each other. Each label is {base, sub, colour, size, at: [x, y],
 // radius: its marker's}; the boxes come back as {name, left, top, width, height}.
@@ -77,11 +78,22 @@ function boxAround(item, [ux, uy], [width, height]) {
     width, height };
 }
 
-function boxCost(box, k, item, placed, items, pen) {
+// True when the bar from a to b (about `half` px on each side of its axis) crosses `box`.
+function crosses(box, a, b, half) {
+  for (let k = 0; k <= 16; k++) {
+    const x = a[0] + ((b[0] - a[0]) * k) / 16, y = a[1] + ((b[1] - a[1]) * k) / 16;
+    if (x > box.left - half && x < box.left + box.width + half && y > box.top - half
+        && y < box.top + box.height + half) return true;
+  }
+  return false;
+}
+
+function boxCost(box, k, item, placed, items, pen, bars) {
   const centre = [box.left + box.width / 2, box.top + box.height / 2];
   const mine = Math.hypot(centre[0] - item.at[0], centre[1] - item.at[1]);
   let cost = k;
   for (const other of placed) cost += 1e4 * overlap(box, other) / (box.width * box.height);
+  for (const [a, b] of bars) if (crosses(box, a, b, 4)) cost += 30;
   for (const other of items) {
     if (other === item) continue;
     const r = other.radius;
@@ -94,26 +106,27 @@ function boxCost(box, k, item, placed, items, pen) {
   return cost + (outside ? 1e3 : 0);
 }
 
-function placeLabels(pen, items) {
-  const placed = [];
+// `fixed`: boxes already written on the canvas (the axes' O); `bars`: the chain's bars.
+function placeLabels(pen, items, fixed, bars) {
+  const placed = [...fixed];
   for (const item of items) {
     const size = labelSize(pen.ctx, item);
     let best = null, bestCost = Infinity;
     LABEL_DIRECTIONS.forEach((direction, k) => {
       const box = boxAround(item, direction, size);
-      const cost = boxCost(box, k, item, placed, items, pen);
+      const cost = boxCost(box, k, item, placed, items, pen, bars);
       if (cost < bestCost) { bestCost = cost; best = box; }
     });
     placed.push(best);
     label(pen.ctx, item.base, item.sub, best.left + 1, best.top + best.height / 2, item.colour,
       item.size);
   }
-  return placed;
+  return placed.slice(fixed.length);
 }
 
 // The labels of a chain (screen points q_0 … e, markers of `radii` px) and of its target
-// (at `target`, a marker of `targetRadius` px), t first and e next.
-function chainLabels(pen, screen, radii, target, targetRadius) {
+// (at `target`, a marker of `targetRadius` px), t first and e next; `fixed` as above.
+function chainLabels(pen, screen, radii, target, targetRadius, fixed = []) {
   const { c } = pen;
   const n = screen.length - 1;
   const items = screen.map((at, i) => {
@@ -122,7 +135,8 @@ function chainLabels(pen, screen, radii, target, targetRadius) {
   });
   const first = target ? [{ base: "t", sub: "", at: target, radius: targetRadius, size: 17,
     colour: c.target }] : [];
-  return placeLabels(pen, first.concat([items[n]], items.slice(0, n)));
+  const bars = screen.slice(1).map((p, i) => [screen[i], p]);
+  return placeLabels(pen, first.concat([items[n]], items.slice(0, n)), fixed, bars);
 }
 
 function disc(ctx, x, y, r, fill, edge, width = 2) {
@@ -227,7 +241,9 @@ function drawChain2d(pen, screen, target) {
   disc(ctx, r[0], r[1], 5, c.joint_face);
   disc(ctx, screen[n][0], screen[n][1], 8, c.effector, c.effector_edge, 2);
   const radii = screen.map((_, i) => (i === 0 ? 9 : i === n ? 9 : 8));
-  return chainLabels(pen, screen, radii, target, TARGET_HALF * Math.SQRT2);
+  // The axes' O, written by the backdrop at the root (every 2D chain's root is O).
+  const origin = { name: "O", left: r[0] - 21, top: r[1] + 6, width: 14, height: 20 };
+  return chainLabels(pen, screen, radii, target, TARGET_HALF * Math.SQRT2, [origin]);
 }
 
 function drawPlane(pen, frame) {
