@@ -133,7 +133,7 @@ def test_a_chain_scene_made_in_french_has_french_buttons_sliders_and_hints(
     assert [s.description for s in scene.sliders] == [f"cible {axis}" for axis in axes]
     texts = scene.canvas.config["texts"]
     assert texts == scene_texts(kind) and "la cible" in texts["hint"]
-    assert ("unfocused" in texts) is (kind in ("chain2d", "chain3d"))
+    assert "unfocused" in texts and "away" in texts  # every chain scene is driven by keys
     assert "image 1" in scene.canvas.frame["lines"]
     assert [(text, english_left(text)) for text in words_shown(scene) if english_left(text)] == []
 

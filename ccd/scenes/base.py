@@ -29,9 +29,9 @@ from .canvas import SceneCanvas
 
 SCENE_CODES = ("broken_chain", "wrong_value", "wrong_length", "scene")
 """Codes of the errors a scene finds itself (its banner shows their sentence as is)."""
-KEYED_KINDS = ("chain2d", "chain3d")
-"""The kinds of scene whose hint changes with the focus (their keys move JupyterLab's
-cells until the scene is clicked)."""
+KEYED_KINDS = ("chain2d", "chain3d", "race", "limits")
+"""The kinds of scene driven by the keys, whose hint changes with the focus (the keys move
+JupyterLab's cells until the scene has the keyboard); scene.js's KEYED."""
 
 
 def latest_definition(function: Callable) -> Callable:

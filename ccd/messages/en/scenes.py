@@ -30,10 +30,16 @@ MESSAGES = {
     "scenes.hint.keys_away": "the keys move JupyterLab's cells, not the target",
     "scenes.hint.teach": "move the sliders θ_i",
     "scenes.hint.watch": "move θ with the slider, or set the watch to a time",
-    "scenes.hint.race": "click the scene, then use ← ↑ → ↓ to move the target: three solvers "
-                        "chase it",
-    "scenes.hint.limits": "click the scene, then use ← ↑ → ↓ to move the target · arcs: the "
-                          "joints' limits",
+    "scenes.hint.race": "← ↑ → ↓ move the target: three solvers chase it · Esc, or a click "
+                        "outside the scene, gives the keys back to JupyterLab",
+    "scenes.hint.race_unfocused": "put the pointer on the scene, or click it, to move the "
+                                  "target with ← ↑ → ↓: three solvers chase it (until then, "
+                                  "the keys move JupyterLab's cells)",
+    "scenes.hint.limits": "← ↑ → ↓ move the target · arcs: the joints' limits · Esc, or a "
+                          "click outside the scene, gives the keys back to JupyterLab",
+    "scenes.hint.limits_unfocused": "put the pointer on the scene, or click it, to move the "
+                                    "target with ← ↑ → ↓ (until then, they move JupyterLab's "
+                                    "cells) · arcs: the joints' limits",
     # ---------------------------------------------------------------- the chain scenes
     # the Play button's tooltip, which names its two labels (not playing / playing) on
     # each side of " / "

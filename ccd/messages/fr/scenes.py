@@ -33,10 +33,19 @@ MESSAGES = {
     "scenes.hint.keys_away": "les touches déplacent les cellules de JupyterLab, pas la cible",
     "scenes.hint.teach": "déplacez les curseurs θ_i",
     "scenes.hint.watch": "faites varier θ avec le curseur, ou réglez la montre à une heure",
-    "scenes.hint.race": "cliquez sur la scène, puis déplacez la cible avec ← ↑ → ↓ : trois "
-                        "solveurs la poursuivent",
-    "scenes.hint.limits": "cliquez sur la scène, puis déplacez la cible avec ← ↑ → ↓ · arcs : "
-                          "les butées des articulations",
+    "scenes.hint.race": "← ↑ → ↓ déplacent la cible : trois solveurs la poursuivent · Échap, "
+                        "ou un clic hors de la scène, redonne les touches à JupyterLab",
+    "scenes.hint.race_unfocused": "placez le pointeur sur la scène, ou cliquez dessus, pour "
+                                  "déplacer la cible avec ← ↑ → ↓ : trois solveurs la "
+                                  "poursuivent (d'ici là, les touches déplacent les cellules "
+                                  "de JupyterLab)",
+    "scenes.hint.limits": "← ↑ → ↓ déplacent la cible · arcs : les butées des articulations · "
+                          "Échap, ou un clic hors de la scène, redonne les touches à "
+                          "JupyterLab",
+    "scenes.hint.limits_unfocused": "placez le pointeur sur la scène, ou cliquez dessus, pour "
+                                    "déplacer la cible avec ← ↑ → ↓ (d'ici là, elles "
+                                    "déplacent les cellules de JupyterLab) · arcs : les butées "
+                                    "des articulations",
     # ---------------------------------------------------------------- the chain scenes
     # the Play button's tooltip, which names its two labels (not playing / playing) on
     # each side of " / "

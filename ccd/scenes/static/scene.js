@@ -14,7 +14,7 @@ const KEYS = {
   ArrowLeft: "left", ArrowRight: "right", ArrowUp: "up", ArrowDown: "down",
   v: "v", V: "v", b: "b", B: "b",
 };
-// The kinds of scene the keys drive (ccd.scenes.base.KEYED_KINDS, and notebook 05's).
+// The kinds of scene the keys drive (ccd.scenes.base.KEYED_KINDS).
 const KEYED = ["chain2d", "chain3d", "race", "limits"];
 const BEAT_MS = 1000; // the kernel counts a view silent for 3 s as gone (canvas.py)
 const READOUT_HZ = 12; // readout text changes per second, at most (the last one always shown)
