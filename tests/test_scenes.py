@@ -12,6 +12,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from ccd.chain import Chain
 from ccd.geometry import PARALLEL
 from ccd.palette import scene_colours
 from ccd.scenes import ChainScene2D, ChainScene3D, TeachPanel, WatchScene
@@ -282,6 +283,19 @@ def test_a_chain_folded_flat_with_the_target_on_its_line_is_said_stuck():
     scene.press("up")  # what gets it out
     assert not scene.stuck and scene.canvas.frame["note"] == ""
     for _ in range(40):
+        scene.step()
+    assert not scene.stuck and scene.distance < REACHED
+
+
+def test_a_3d_chain_folded_along_ox_with_the_target_on_that_line_is_said_stuck():
+    scene = ChainScene3D(reference_step_3d, lengths=(1.0, 0.8), target=(0.7, 0.0, 0.0),
+                         play=False)
+    scene.chain = Chain.from_points([(0, 0, 0), (1, 0, 0), (0.2, 0, 0)])
+    for _ in range(STUCK_FRAMES):
+        scene.step()
+    assert scene.stuck and scene.canvas.frame["note"].startswith("CCD is stuck")
+    scene.press("v")
+    for _ in range(30):
         scene.step()
     assert not scene.stuck and scene.distance < REACHED
 

@@ -19,7 +19,9 @@ of the scene is alive.
 Its parts: :mod:`~ccd.scenes.chain_controls` (the keys and the buttons),
 :mod:`~ccd.scenes.target_sliders` (the sliders that follow the target),
 :mod:`~ccd.scenes.frame_diff` (which frames are sent), :mod:`~ccd.scenes.loop` (the frame
-loop) and :mod:`~ccd.scenes.verify` (the chain after each step).
+loop), :mod:`~ccd.scenes.verify` (the chain after each step) and :mod:`~ccd.scenes.stuck`
+(when no CCD step can move the chain: the scene then says so, and that moving the target
+gets it out).
 """
 
 from __future__ import annotations
