@@ -30,6 +30,7 @@ from ccd.scenes.base import scene_texts
 from ccd.scenes.chain_controls import play_labels
 from ccd.scenes.race import _frames
 from ccd.scenes.returns import as_points, as_theta, as_tip
+from ccd.scenes.stuck import STUCK_FRAMES
 from ccd.scenes.verify import LockedChain, chain_problem
 from ccd.scenes.watch import set_row_words
 from ccd.solvers.ccd import ccd_step_2d
@@ -126,7 +127,7 @@ def test_a_chain_scene_made_in_french_has_french_buttons_sliders_and_hints(
     assert [s.description for s in scene.sliders] == [f"cible {axis}" for axis in axes]
     texts = scene.canvas.config["texts"]
     assert texts == scene_texts(kind) and "la cible" in texts["hint"]
-    assert ("unfocused" in texts) is (kind in ("chain2d", "chain3d"))
+    assert "unfocused" in texts and "away" in texts  # every chain scene is driven by keys
     assert "image 1" in scene.canvas.frame["lines"]
     assert [(text, english_left(text)) for text in words_shown(scene) if english_left(text)] == []
 
@@ -143,7 +144,7 @@ def test_the_play_button_reads_lecture_then_pause(french):
 
 
 @pytest.mark.parametrize("kind, says", [
-    ("chain2d", "cliquez sur la scène pour déplacer la cible avec ← ↑ → ↓"),
+    ("chain2d", "placez le pointeur sur la scène, ou cliquez dessus, pour déplacer la cible"),
     ("chain3d", "V / B le long de Oz"),
     ("teach", "déplacez les curseurs θ_i"),
     ("watch", "réglez la montre à une heure"),
@@ -261,7 +262,18 @@ def test_the_locked_chain_refuses_in_french(french, english_left):
     with pytest.raises(AttributeError) as refused:
         chain._points = np.zeros((2, 2))
     assert str(refused.value).startswith("chain._points appartient à la chaîne : un pas de CCD")
+    assert "se contente de faire tourner des articulations" in str(refused.value)
     assert english_left(str(refused.value)) == []
+
+
+def test_a_stuck_chain_is_said_in_french(french, english_left):
+    scene = ChainScene2D(ccd_step_2d, lengths=(1.0, 0.8), target=(0.7, 0.0), play=False)
+    scene.chain = Chain.from_points([(0.0, 0.0), (1.0, 0.0), (0.2, 0.0)])  # folded flat
+    for _ in range(STUCK_FRAMES):
+        scene.step()
+    note = scene.canvas.frame["note"]
+    assert note.startswith("CCD est bloqué\u00a0: vus de chaque articulation, e et t")
+    assert "Déplacez la cible" in note and english_left(note) == []
 
 
 # ------------------------------------------------------------------ the watch
@@ -278,8 +290,9 @@ def test_the_watch_made_in_french_speaks_french(french, english_left):
                              "montre indique 2\u00a0h\u00a030.")
     watch.set_time(2, 50)  # f⁻¹ gives 5π/6: the right minute hand, one hour early
     assert ("l'aiguille des minutes est bien placée, mais la montre indique "
-            "1\u00a0h\u00a050\u202f: f⁻¹ ne voit que la position, pas l'heure\u202f; "
-            "θ − 2π") in watch.message
+            "1\u00a0h\u00a050 et non 2\u00a0h\u00a050\u202f: f⁻¹ ne voit que la position de "
+            "l'aiguille des minutes, pas l'heure.") in watch.message
+    assert "2π" not in watch.message  # θ + 2π would be exercise 1.3's answer
     assert [(text, english_left(text)) for text in words_shown(watch) + [watch.message]
             if english_left(text)] == []
 
