@@ -29,6 +29,7 @@ from .palette import PALETTE
 from .sandbox import (  # noqa: F401
     FAILS_THERE,
     NOT_WRITTEN_THERE,
+    UNREADABLE_THERE,
     Outcome,
     StudentError,
     call_student,
@@ -107,8 +108,8 @@ def functions_from(notebook: str, *names: str) -> dict[str, Callable]:
     --------
     >>> step = functions_from("no_such_notebook.ipynb", "ccd_step_2d")["ccd_step_2d"]
     >>> try_it(step)
-    ✘ ccd_step_2d raised LookupError: no_such_notebook.ipynb was not found next to this \
-notebook: save that notebook in this folder, then run this cell again.
+    ✘ no_such_notebook.ipynb was not found next to this notebook: save that notebook in this \
+folder, then run this cell again.
     """
     file = os.path.basename(notebook)
     try:
@@ -220,6 +221,13 @@ class NotWrittenThere(NotImplementedError):
     code = NOT_WRITTEN_THERE
 
 
+class UnreadableThere(LookupError):
+    """Raised by the stand-in of a function whose notebook is missing or cannot be read: its
+    message says which notebook, and what to do."""
+
+    code = UNREADABLE_THERE
+
+
 class FailsThere(Exception):
     """Raised by a function read from another notebook where it fails its check: its
     message names that notebook."""
@@ -230,7 +238,7 @@ class FailsThere(Exception):
 def _stand_in(name: str, problem: Callable[[], str], not_written: bool = False) -> Callable:
     """A function called `name` that raises `problem()` (as not written, if so): the
     sentence is formed when it is called, in the language of that moment."""
-    kind = NotWrittenThere if not_written else LookupError
+    kind = NotWrittenThere if not_written else UnreadableThere
 
     def stand_in(*args, **kwargs):
         raise kind(problem())

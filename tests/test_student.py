@@ -152,9 +152,8 @@ def test_try_it_speaks_french(french, english_left):
 def test_functions_from_speaks_french(tmp_path, french, english_left):
     missing = functions_from(str(tmp_path / "03_ccd_2d.ipynb"), "ccd_step_2d")["ccd_step_2d"]
     text = try_it(missing).text
-    assert text == ("✘ ccd_step_2d a levé LookupError: 03_ccd_2d.ipynb est "
-                    "introuvable à côté de ce notebook : enregistrez-le dans ce dossier, puis "
-                    "exécutez de nouveau cette cellule.")
+    assert text.startswith("✘ 03_ccd_2d.ipynb est introuvable à côté de ce notebook")
+    assert "LookupError" not in text and "a levé" not in text  # ccd_step_2d raised nothing
     notebook = tmp_path / "other.ipynb"
     write_notebook(notebook, ["x = 1", "def ccd_step_2d(chain, target, joint):\n    return ("])
     broken = try_it(functions_from(str(notebook), "ccd_step_2d")["ccd_step_2d"]).text

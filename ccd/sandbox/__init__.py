@@ -38,14 +38,15 @@ from .. import time_policy
 from .capture import PRINTED_LIMIT
 from .errors import TimeLimit, describe_error, error_code, line_of, too_slow
 from .outcome import Budget, Outcome
-from .wording import FAILS_THERE, NOT_WRITTEN_THERE, TEXT_LIMIT, StudentError
+from .wording import FAILS_THERE, NOT_WRITTEN_THERE, TEXT_LIMIT, UNREADABLE_THERE, StudentError
 from .worker import RESEND_EVERY, RUNNING, Job, Worker
 
 CALL_LIMIT = time_policy.CALL
 """Seconds one call of the student's function may take before it is stopped."""
 
 __all__ = ["CALL_LIMIT", "FAILS_THERE", "NOT_WRITTEN_THERE", "PRINTED_LIMIT", "RESEND_EVERY",
-           "RUNNING", "TEXT_LIMIT", "Budget", "Outcome", "StudentError", "TimeLimit",
+           "RUNNING", "TEXT_LIMIT", "UNREADABLE_THERE", "Budget", "Outcome", "StudentError",
+           "TimeLimit",
            "call_student", "describe_error", "error_code"]
 
 

@@ -17,6 +17,11 @@ NOT_WRITTEN_THERE = "not_written_there"
 """The code of a function read from another notebook where it is not written yet."""
 FAILS_THERE = "fails_there"
 """The code of a function read from another notebook where it fails its check."""
+UNREADABLE_THERE = "unreadable_there"
+"""The code of a function that could not be read: its notebook is missing or unreadable."""
+FROM_THERE = (NOT_WRITTEN_THERE, FAILS_THERE, UNREADABLE_THERE)
+"""The codes whose message is the course's own sentence about the other notebook (the
+student's function raised nothing: the sentence is shown alone)."""
 
 
 @dataclass(frozen=True)
@@ -64,7 +69,7 @@ class StudentError:
         >>> StudentError("f", "too_slow", "TimeLimit", 3, "while True:").summary
         'f ran longer than its time limit and was stopped (an endless loop?) at line 3: while True:'
         """
-        if self.code in (NOT_WRITTEN_THERE, FAILS_THERE):  # the course's sentence: which notebook
+        if self.code in FROM_THERE:  # the course's own sentence: which notebook, and why
             return self.exception.partition(": ")[2] or self.exception
         if self.not_implemented:
             return say("checks.sandbox.not_implemented", function=self.function)
