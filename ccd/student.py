@@ -252,7 +252,7 @@ def _run_cell(source: str, name: str, namespace: dict) -> str:
     """Run a cell of another notebook in the guard; "" or what went wrong, in one line."""
     outcome = call_student(_execute, source, name, namespace, limit=time_policy.OTHER_NOTEBOOK_CELL)
     return "" if outcome.ok else say("student.functions_from.cell_failed", cell=name,
-                                     problem=outcome.error.summary)
+                                     problem=outcome.error.exception)
 
 
 def _execute(source: str, name: str, namespace: dict) -> None:

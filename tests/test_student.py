@@ -157,7 +157,7 @@ def test_functions_from_speaks_french(tmp_path, french, english_left):
     notebook = tmp_path / "other.ipynb"
     write_notebook(notebook, ["x = 1", "def ccd_step_2d(chain, target, joint):\n    return ("])
     broken = try_it(functions_from(str(notebook), "ccd_step_2d")["ccd_step_2d"]).text
-    assert "LookupError: other.ipynb, cellule 2 n'a pas pu s'exécuter : " in broken
+    assert "✘ other.ipynb, cellule 2 n'a pas pu s'exécuter : SyntaxError" in broken
     assert english_left(text) == []
 
 
