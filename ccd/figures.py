@@ -169,8 +169,9 @@ def figure_5(lengths: Sequence[float] = (1.0, 0.8, 0.6),
     target = np.asarray(target, dtype=float)
     radii = workspace_radii(lengths)
     points = _closest_pose(lengths, target)
-    fig = CourseFigure(figsize=(7, 6.5), layout="constrained",
-                       alt=say("figures.alt.figure_5"))
+    in_hole = distance_between((0.0, 0.0), target) < radii.inner  # the pose is folded
+    alt = say("figures.alt.figure_5_folded" if in_hole else "figures.alt.figure_5")
+    fig = CourseFigure(figsize=(7, 6.5), layout="constrained", alt=alt)
     ax = fig.subplots()
     draw_workspace(ax, lengths, label=say("figures.figures.reachable_workspace"))
     draw_chain(ax, points, target)

@@ -231,7 +231,8 @@ def distance_map_figure(lengths: Sequence[float] = MAP_LENGTHS,
     """The plane coloured by |p_e p_t| left after k sweeps (batch CCD from the straight chain)."""
     fig = CourseFigure(figsize=(6 * len(sweeps) + 1, 5.6), layout="constrained",
                        alt=say("figures.alt.distance_map", lengths=_listed(lengths),
-                               sweeps=_listed(sweeps)))
+                               panels=", ".join(say("figures.figures_beyond.after_sweeps",
+                                                    sweeps=k) for k in sweeps)))
     axes = np.atleast_1d(fig.subplots(1, len(sweeps)))
     extent = workspace_radii(lengths).outer + 0.4
     xs = ys = np.linspace(-extent, extent, resolution)
@@ -312,9 +313,9 @@ def two_bar_figure(step: Callable, lengths: Sequence[float] = TWO_BARS["lengths"
     fig = CourseFigure(figsize=(7, 6), layout="constrained",
                        alt=say("figures.alt.two_bar", sweeps=sweeps))
     ax = fig.subplots()
-    colours = (PALETTE.bar, EXTRA_COLOURS["pose_2"])
-    for (name, thetas), colour in zip((("elbow_up", poses.elbow_up),
-                                       ("elbow_down", poses.elbow_down)), colours, strict=True):
+    colours = (PALETTE.bar, EXTRA_COLOURS["pose_2"])  # Figure 6's: elbow down, elbow up
+    for (name, thetas), colour in zip((("elbow_down", poses.elbow_down),
+                                       ("elbow_up", poses.elbow_up)), colours, strict=True):
         degrees = ", ".join(f"{np.degrees(t):.0f}°" for t in thetas)
         legend = say("figures.figures_beyond.exact_pose", name=say(f"figures.figures.{name}"),
                      degrees=degrees)

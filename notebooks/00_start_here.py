@@ -31,7 +31,8 @@
 # for trying a live scene. Where an exercise is one of the numbered questions of the
 # practical session, its title says which one, for example *(session, question 2)*.
 #
-# Do notebooks 01 to 04 in order: each one uses what you wrote in the one before.
+# Do notebooks 01 to 04 in order: each one builds on the ideas of the one before, and
+# notebooks 04 and 05 run the 2D functions you wrote in notebook 03.
 
 # %% [markdown]
 # ## How each notebook works: read, fill, check, play

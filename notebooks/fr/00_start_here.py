@@ -1,4 +1,4 @@
-# %% [markdown] translates="3660d9388bdc"
+# %% [markdown] translates="41883337a87f"
 # # 0 · Pour commencer
 #
 # Bienvenue dans ce cours de **cinématique inverse** *(inverse kinematics)* avec
@@ -32,8 +32,9 @@
 # exercice reprend l'une des questions numérotées de la séance de TP, son titre l'indique,
 # par exemple *(séance, question 2)*.
 #
-# Faites les notebooks 01 à 04 dans l'ordre : chacun se sert de ce que vous avez écrit dans le
-# précédent.
+# Faites les notebooks 01 à 04 dans l'ordre : chacun s'appuie sur les idées du précédent,
+# et les notebooks 04 et 05 reprennent les fonctions 2D que vous avez écrites dans le
+# notebook 03.
 
 # %% [markdown] translates="7a841cd48d21"
 # ## Comment marche chaque notebook : lire, compléter, vérifier, jouer

@@ -96,6 +96,10 @@ MESSAGES = {
                             "of the previous bar (from Ox for q₀).",
     "figures.alt.figure_5": "Figure 5: the reachable workspace of a chain around its root "
                             "q₀, and the chain stretched toward the target t.",
+    "figures.alt.figure_5_folded": "Figure 5: the reachable workspace of a chain around its "
+                                   "root q₀, a ring, and the target t in its hole: the longest "
+                                   "bar points toward t and the others fold back along it, as "
+                                   "close to t as e gets.",
     "figures.alt.figure_6": "Figure 6: the poses your forward_kinematics_2d gives for two "
                             "combinations of angles, drawn on the same chain.",
     "figures.alt.figure_7": "Figure 7: a joint in 3D with the axes Ox, Oy and Oz: it can "
@@ -119,8 +123,8 @@ MESSAGES = {
                                "for the three targets, on a logarithmic scale: solid lines "
                                "for the session's order (q_{{n−1}} first), dashed lines for "
                                "root first.",
-    "figures.alt.distance_map": "Maps of the plane around a chain of bars {lengths}, one after "
-                                "each of {sweeps} sweeps: each point is coloured by the "
+    "figures.alt.distance_map": "Maps of the plane around a chain of bars {lengths}, one per "
+                                "panel ({panels}): each point is coloured by the "
                                 "distance CCD leaves to it as a target (dark: reached); dashed "
                                 "circles mark the edges of the reachable workspace.",
     "figures.alt.rivals": "One panel per target ({targets}): the distance |p_e p_t| after each "

@@ -106,6 +106,10 @@ MESSAGES = {
                             "pour q₀).",
     "figures.alt.figure_5": "Figure 5\u202f: l'espace de travail atteignable d'une chaîne "
                             "autour de sa racine q₀, et la chaîne tendue vers la cible t.",
+    "figures.alt.figure_5_folded": "Figure 5\u202f: l'espace de travail atteignable d'une "
+                                   "chaîne autour de sa racine q₀, un anneau, et la cible t "
+                                   "dans son trou\u202f: la plus longue barre pointe vers t et "
+                                   "les autres se replient le long d'elle, e au plus près de t.",
     "figures.alt.figure_6": "Figure 6\u202f: les poses que donne votre forward_kinematics_2d "
                             "pour deux combinaisons d'angles, tracées sur la même chaîne.",
     "figures.alt.figure_7": "Figure 7\u202f: une articulation en 3D avec les axes Ox, Oy et "
@@ -132,8 +136,8 @@ MESSAGES = {
                                "trait plein l'ordre de la séance de TP (q_{{n−1}} d'abord), en "
                                "tirets la racine d'abord.",
     "figures.alt.distance_map": "Des cartes du plan autour d'une chaîne de barres {lengths}, "
-                                "une après chacun de ces nombres de balayages\u202f: "
-                                "{sweeps}\u202f; chaque point est coloré par la distance que "
+                                "une par case ({panels})\u202f; chaque point est coloré par "
+                                "la distance que "
                                 "CCD laisse quand il est la cible (sombre\u202f: atteint)\u202f; "
                                 "les cercles en tirets marquent les bords de l'espace de "
                                 "travail atteignable.",
