@@ -45,8 +45,8 @@ use_language("en")  # the language of the checks, scenes and figures
 # to while the first bar stays where it is. The root $q_0$ turns too: the sweep goes
 # $q_{n-1}, q_{n-2}, \dots, q_1, q_0$.
 #
-# Figure 9 shows CCD on a chain of three bars: each panel is one rotation, and 6 rotations
-# (two sweeps) bring the effector onto the target.
+# Figure 9 shows CCD on a chain of three bars: after the initial pose, each panel is one
+# rotation, and 6 rotations (two sweeps) bring the effector onto the target.
 
 # %%
 figure_9()

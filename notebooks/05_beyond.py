@@ -68,8 +68,9 @@ convergence_figure(ccd_step_2d)
 #
 # ### BEGIN SOLUTION
 # - **Reachable**: on the log scale the curve is almost a straight line: each sweep divides
-#   the distance by about the same factor (here 15 to 18, after the first sweep), until it
-#   reaches the size of the computer's rounding errors (about $10^{-16}$, after 13 sweeps).
+#   the distance by about the same factor (here 15 to 18, after the first sweep), until,
+#   after about a dozen sweeps, it reaches the size of the computer's rounding errors and
+#   levels off.
 #   3 sweeps bring $e$ within $\varepsilon = 0.01$ of $t$.
 # - **Near the edge**: the first sweeps gain a lot, then the curve flattens: to reach a
 #   point near the edge the chain must be almost straight, and CCD straightens it only a

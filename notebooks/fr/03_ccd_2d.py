@@ -20,7 +20,7 @@ from ccd.scenes import ChainScene2D
 
 use_language("fr")  # la langue des vérifications, des scènes et des figures
 
-# %% [markdown] translates="e031e1629b29"
+# %% [markdown] translates="a8ff15c74a82"
 # ## L'algorithme
 #
 # Définitions :
@@ -51,9 +51,9 @@ use_language("fr")  # la langue des vérifications, des scènes et des figures
 # amener l'effecteur tant que la première barre reste en place. La racine $q_0$ tourne elle
 # aussi : le balayage parcourt $q_{n-1}, q_{n-2}, \dots, q_1, q_0$.
 #
-# La figure 9 montre un exemple d'application de CCD sur une chaîne de trois barres : chaque
-# vignette est une rotation, et 6 rotations (deux balayages) sont nécessaires pour amener
-# l'effecteur sur la cible.
+# La figure 9 montre un exemple d'application de CCD sur une chaîne de trois barres :
+# après la pose initiale, chaque vignette est une rotation, et 6 rotations (deux
+# balayages) sont nécessaires pour amener l'effecteur sur la cible.
 
 # %%
 figure_9()

@@ -67,15 +67,15 @@ convergence_figure(ccd_step_2d)
 # atteignable, pour celle qui est près du bord de l'espace de travail, et pour celle qui est
 # hors d'atteinte ?
 
-# %% [markdown] translates="7b709015a32e"
+# %% [markdown] translates="23bc58f60456"
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
 # - **Atteignable** : en échelle logarithmique, la courbe est presque une droite : chaque
 #   balayage divise la distance par à peu près le même facteur (ici de 15 à 18, après le
-#   premier balayage), jusqu'à ce qu'elle atteigne la taille des erreurs d'arrondi de
-#   l'ordinateur (environ $10^{-16}$, après 13 balayages). 3 balayages suffisent pour amener
-#   $e$ à moins de $\varepsilon = 0{,}01$ de $t$.
+#   premier balayage), jusqu'à ce que, après une douzaine de balayages, elle atteigne la
+#   taille des erreurs d'arrondi de l'ordinateur et cesse de diminuer. 3 balayages suffisent
+#   pour amener $e$ à moins de $\varepsilon = 0{,}01$ de $t$.
 # - **Près du bord** : les premiers balayages gagnent beaucoup, puis la courbe s'aplatit :
 #   pour atteindre un point près du bord, la chaîne doit être presque droite, et CCD ne la
 #   redresse qu'un peu à chaque balayage (chaque articulation voit un petit angle $\alpha$).
