@@ -142,7 +142,7 @@ try_it(clock_inverse, 0.0, -1.0)
 #
 # In the watch below, choose a time and press **Set the watch**: the watch computes where
 # the tip of the minute hand must be for that time, asks **your** `clock_inverse` for the
-# angle, and turns the hand by it.
+# angle, and puts the hand at that angle $\theta$.
 
 # %%
 WatchScene(clock_forward, clock_inverse)

@@ -142,12 +142,12 @@ assert report.passed, report.headline
 # %%
 try_it(clock_inverse, 0.0, -1.0)
 
-# %% [markdown] translates="24a1dd12710c"
+# %% [markdown] translates="2740327a0494"
 # Vous devriez lire −1,5708…, c'est-à-dire $-\pi/2$ : l'angle de la figure 2.
 #
 # Dans la montre ci-dessous, choisissez une heure et appuyez sur **Régler la montre** : la
 # montre calcule où doit se trouver l'extrémité de la grande aiguille pour cette heure,
-# demande l'angle à **votre** `clock_inverse`, et fait tourner l'aiguille de cet angle.
+# demande l'angle à **votre** `clock_inverse`, et place l'aiguille à cet angle $\theta$.
 
 # %%
 WatchScene(clock_forward, clock_inverse)
