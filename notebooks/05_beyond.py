@@ -121,9 +121,10 @@ sweep_order_figure()
 distance_map_figure()
 
 # %% [markdown]
-# The batch solver must do exactly what your step does. The cell below runs your
-# `ccd_step_2d` and the batch solver, 10 sweeps each, on 20 random targets, and gives the
-# largest distance between the two effectors.
+# The batch solver must do what your step does, up to the computer's rounding errors. The
+# cell below runs your `ccd_step_2d` and the batch solver, 10 sweeps each, on 20 random
+# targets, and gives the largest distance between the two effectors: a tiny number means
+# they agree.
 
 # %%
 sample = np.random.default_rng(2005).uniform(-3.0, 3.0, size=(20, 2))

@@ -128,10 +128,11 @@ sweep_order_figure()
 # %%
 distance_map_figure()
 
-# %% [markdown] translates="a8e6821dabea"
-# Le solveur par lots doit faire exactement ce que fait votre pas. La cellule ci-dessous
-# exécute votre `ccd_step_2d` et le solveur par lots, 10 balayages chacun, sur 20 cibles
-# aléatoires, et donne la plus grande distance entre les deux effecteurs.
+# %% [markdown] translates="fd4c0bfa972c"
+# Le solveur par lots doit faire ce que fait votre pas, aux erreurs d'arrondi de
+# l'ordinateur près. La cellule ci-dessous exécute votre `ccd_step_2d` et le solveur par
+# lots, 10 balayages chacun, sur 20 cibles aléatoires, et donne la plus grande distance
+# entre les deux effecteurs : un nombre minuscule veut dire qu'ils sont d'accord.
 
 # %%
 sample = np.random.default_rng(2005).uniform(-3.0, 3.0, size=(20, 2))
