@@ -108,7 +108,8 @@ def functions_from(notebook: str, *names: str) -> dict[str, Callable]:
     >>> step = functions_from("no_such_notebook.ipynb", "ccd_step_2d")["ccd_step_2d"]
     >>> try_it(step)
     ✘ ccd_step_2d raised LookupError: no_such_notebook.ipynb was not found next to this \
-notebook: save that notebook in this folder, then run this cell again.
+notebook: save that notebook in this folder, then run the cells again from the one that \
+reads no_such_notebook.ipynb.
     """
     file = os.path.basename(notebook)
     try:

@@ -75,7 +75,7 @@ def test_functions_from_says_what_is_missing(tmp_path):
     status = try_it(step)
     assert status.calm and status.text == (
         "✎ ccd_step_2d is not written in other.ipynb yet: write it there, save that notebook, "
-        "then run this cell again.")
+        "then run the cells again from the one that reads other.ipynb.")
 
 
 def test_a_skeleton_read_from_another_notebook_says_which_notebook_holds_it(tmp_path):
@@ -153,12 +153,13 @@ def test_functions_from_speaks_french(tmp_path, french, english_left):
     missing = functions_from(str(tmp_path / "03_ccd_2d.ipynb"), "ccd_step_2d")["ccd_step_2d"]
     text = try_it(missing).text
     assert text == ("✘ ccd_step_2d a levé LookupError: 03_ccd_2d.ipynb est "
-                    "introuvable à côté de ce notebook : enregistrez-le dans ce dossier, puis "
-                    "exécutez de nouveau cette cellule.")
+                    "introuvable à côté de ce notebook\u202f: enregistrez-le dans ce dossier, "
+                    "puis exécutez de nouveau les cellules à partir de celle qui lit "
+                    "03_ccd_2d.ipynb.")
     notebook = tmp_path / "other.ipynb"
     write_notebook(notebook, ["x = 1", "def ccd_step_2d(chain, target, joint):\n    return ("])
     broken = try_it(functions_from(str(notebook), "ccd_step_2d")["ccd_step_2d"]).text
-    assert "LookupError: other.ipynb, cellule 2 n'a pas pu s'exécuter : " in broken
+    assert "LookupError: other.ipynb, cellule 2 n'a pas pu s'exécuter\u202f: " in broken
     assert english_left(text) == []
 
 
@@ -169,13 +170,15 @@ def test_a_stand_in_says_what_is_missing_in_the_language_it_is_called_in(tmp_pat
     with speaking("fr"):
         error = call_student(step).error
     assert error.exception == ("NotImplementedError: ccd_step_2d n'est pas encore écrite dans "
-                               "other.ipynb : écrivez-la là-bas, enregistrez ce notebook, puis "
-                               "exécutez de nouveau cette cellule.")
+                               "other.ipynb\u202f: écrivez-la là-bas, enregistrez ce notebook, "
+                               "puis exécutez de nouveau les cellules à partir de celle qui lit "
+                               "other.ipynb.")
 
 
 def test_the_offline_notice_speaks_french(french, english_left):
     assert notice_text("La montre interactive") == (
-        "[La montre interactive : exécutez le notebook (Run → Run All Cells) pour l'essayer.]")
-    assert "▶ La montre interactive : exécutez le notebook (<i>Run → Run All Cells</i>)" in (
+        "[La montre interactive\u202f: exécutez le notebook (Run → Run All Cells) pour "
+        "l'essayer.]")
+    assert "▶ La montre interactive\u202f: exécutez le notebook (<i>Run → Run All Cells</i>)" in (
         notice_html("La montre interactive"))
     assert english_left(notice_text("La montre").replace(RUN_ALL_MENU, "")) == []

@@ -4,18 +4,18 @@ MESSAGES = {
     # ---------------------------------------------------------------- what went wrong
     # ---------------------------------------------------------------- functions_from
     "student.functions_from.not_found": "{notebook} was not found next to this notebook: save "
-                                        "that notebook in this folder, then run this cell "
-                                        "again.",
+                                        "that notebook in this folder, then run the cells "
+                                        "again from the one that reads {notebook}.",
     "student.functions_from.unreadable": "{notebook} could not be read ({problem})",
     "student.functions_from.not_written": "{function} is not written in {notebook} yet: write "
-                                          "it there, save that notebook, then run this cell "
-                                          "again.",
+                                          "it there, save that notebook, then run the cells "
+                                          "again from the one that reads {notebook}.",
     "student.functions_from.cell": "{notebook}, cell {number}",
     "student.functions_from.cell_failed": "{cell} could not run: {problem}",
     "student.functions_from.fails_check": "{function} from {notebook} fails its check: fix it "
                                           "there first (check({function}) says what is "
-                                          "wrong), save that notebook, then run this cell "
-                                          "again.",
+                                          "wrong), save that notebook, then run the cells "
+                                          "again from the one that reads {notebook}.",
     # ---------------------------------------------------------------- the replay
     "student.replay.slider": "rotation",
     "student.replay.previous": "◀ previous",
