@@ -39,8 +39,8 @@ use_language("en")  # the language of the checks, scenes and figures
 #
 # The cell below takes **your** `compute_angle_2d` and `ccd_step_2d` from the file
 # `03_ccd_2d.ipynb`, as you last **saved** it (save notebook 03 first). If the figures below
-# say that a function is not implemented yet, write it in notebook 03, save that notebook,
-# and run this cell again.
+# say that a function is not written yet (or fails its check), fix it in notebook 03, save
+# that notebook, and run this cell and the ones after it again.
 
 # %%
 mine = functions_from("03_ccd_2d.ipynb", "compute_angle_2d", "ccd_step_2d")

@@ -35,14 +35,14 @@ from ccd.student import functions_from
 
 use_language("fr")  # la langue des vérifications, des scènes et des figures
 
-# %% [markdown] translates="5c9ced22314f"
+# %% [markdown] translates="bafdf9634039"
 # ## Votre CCD, venu du notebook 03
 #
 # La cellule ci-dessous reprend **vos** `compute_angle_2d` et `ccd_step_2d` dans le fichier
 # `03_ccd_2d.ipynb`, tel que vous l'avez **enregistré** pour la dernière fois (enregistrez
 # d'abord le notebook 03). Si les figures ci-dessous indiquent qu'une fonction n'est pas
-# encore écrite, écrivez-la dans le notebook 03, enregistrez ce notebook, puis exécutez de
-# nouveau cette cellule.
+# encore écrite (ou ne passe pas sa vérification), corrigez-la dans le notebook 03,
+# enregistrez ce notebook, puis exécutez de nouveau cette cellule et les suivantes.
 
 # %%
 mine = functions_from("03_ccd_2d.ipynb", "compute_angle_2d", "ccd_step_2d")
