@@ -39,8 +39,8 @@ use_language("en")  # the language of the checks, scenes and figures
 #
 # The cell below takes **your** `compute_angle_2d` and `ccd_step_2d` from the file
 # `03_ccd_2d.ipynb`, as you last **saved** it (save notebook 03 first). If the figures below
-# say that a function is not implemented yet, write it in notebook 03, save that notebook,
-# and run this cell again.
+# say that a function is not written yet (or fails its check), fix it in notebook 03, save
+# that notebook, and run this cell and the ones after it again.
 
 # %%
 mine = functions_from("03_ccd_2d.ipynb", "compute_angle_2d", "ccd_step_2d")
@@ -68,8 +68,9 @@ convergence_figure(ccd_step_2d)
 #
 # ### BEGIN SOLUTION
 # - **Reachable**: on the log scale the curve is almost a straight line: each sweep divides
-#   the distance by about the same factor (here 15 to 18, after the first sweep), until it
-#   reaches the size of the computer's rounding errors (about $10^{-16}$, after 13 sweeps).
+#   the distance by about the same factor (here 15 to 18, after the first sweep), until,
+#   after about a dozen sweeps, it reaches the size of the computer's rounding errors and
+#   levels off.
 #   3 sweeps bring $e$ within $\varepsilon = 0.01$ of $t$.
 # - **Near the edge**: the first sweeps gain a lot, then the curve flattens: to reach a
 #   point near the edge the chain must be almost straight, and CCD straightens it only a
@@ -120,9 +121,10 @@ sweep_order_figure()
 distance_map_figure()
 
 # %% [markdown]
-# The batch solver must do exactly what your step does. The cell below runs your
-# `ccd_step_2d` and the batch solver, 10 sweeps each, on 20 random targets, and gives the
-# largest distance between the two effectors.
+# The batch solver must do what your step does, up to the computer's rounding errors. The
+# cell below runs your `ccd_step_2d` and the batch solver, 10 sweeps each, on 20 random
+# targets, and gives the largest distance between the two effectors: a tiny number means
+# they agree.
 
 # %%
 sample = np.random.default_rng(2005).uniform(-3.0, 3.0, size=(20, 2))

@@ -35,14 +35,14 @@ from ccd.student import functions_from
 
 use_language("fr")  # la langue des vérifications, des scènes et des figures
 
-# %% [markdown] translates="5c9ced22314f"
+# %% [markdown] translates="bafdf9634039"
 # ## Votre CCD, venu du notebook 03
 #
 # La cellule ci-dessous reprend **vos** `compute_angle_2d` et `ccd_step_2d` dans le fichier
 # `03_ccd_2d.ipynb`, tel que vous l'avez **enregistré** pour la dernière fois (enregistrez
 # d'abord le notebook 03). Si les figures ci-dessous indiquent qu'une fonction n'est pas
-# encore écrite, écrivez-la dans le notebook 03, enregistrez ce notebook, puis exécutez de
-# nouveau cette cellule.
+# encore écrite (ou ne passe pas sa vérification), corrigez-la dans le notebook 03,
+# enregistrez ce notebook, puis exécutez de nouveau cette cellule et les suivantes.
 
 # %%
 mine = functions_from("03_ccd_2d.ipynb", "compute_angle_2d", "ccd_step_2d")
@@ -67,15 +67,15 @@ convergence_figure(ccd_step_2d)
 # atteignable, pour celle qui est près du bord de l'espace de travail, et pour celle qui est
 # hors d'atteinte ?
 
-# %% [markdown] translates="7b709015a32e"
+# %% [markdown] translates="23bc58f60456"
 # **Votre réponse :**
 #
 # ### BEGIN SOLUTION
 # - **Atteignable** : en échelle logarithmique, la courbe est presque une droite : chaque
 #   balayage divise la distance par à peu près le même facteur (ici de 15 à 18, après le
-#   premier balayage), jusqu'à ce qu'elle atteigne la taille des erreurs d'arrondi de
-#   l'ordinateur (environ $10^{-16}$, après 13 balayages). 3 balayages suffisent pour amener
-#   $e$ à moins de $\varepsilon = 0{,}01$ de $t$.
+#   premier balayage), jusqu'à ce que, après une douzaine de balayages, elle atteigne la
+#   taille des erreurs d'arrondi de l'ordinateur et cesse de diminuer. 3 balayages suffisent
+#   pour amener $e$ à moins de $\varepsilon = 0{,}01$ de $t$.
 # - **Près du bord** : les premiers balayages gagnent beaucoup, puis la courbe s'aplatit :
 #   pour atteindre un point près du bord, la chaîne doit être presque droite, et CCD ne la
 #   redresse qu'un peu à chaque balayage (chaque articulation voit un petit angle $\alpha$).
@@ -128,10 +128,11 @@ sweep_order_figure()
 # %%
 distance_map_figure()
 
-# %% [markdown] translates="a8e6821dabea"
-# Le solveur par lots doit faire exactement ce que fait votre pas. La cellule ci-dessous
-# exécute votre `ccd_step_2d` et le solveur par lots, 10 balayages chacun, sur 20 cibles
-# aléatoires, et donne la plus grande distance entre les deux effecteurs.
+# %% [markdown] translates="fd4c0bfa972c"
+# Le solveur par lots doit faire ce que fait votre pas, aux erreurs d'arrondi de
+# l'ordinateur près. La cellule ci-dessous exécute votre `ccd_step_2d` et le solveur par
+# lots, 10 balayages chacun, sur 20 cibles aléatoires, et donne la plus grande distance
+# entre les deux effecteurs : un nombre minuscule veut dire qu'ils sont d'accord.
 
 # %%
 sample = np.random.default_rng(2005).uniform(-3.0, 3.0, size=(20, 2))
