@@ -45,3 +45,13 @@ def test_the_button_the_second_watch_shows_sets_it():
     hours.value, minutes.value = 2, 30
     button.click()
     assert watch.reading.minutes == 30 and watch.error is None and watch.message
+
+
+@pytest.mark.parametrize("language", ["en", "fr"])
+def test_the_first_watch_s_hint_offers_the_slider_only(language):
+    with speaking(language):
+        first = WatchScene(clock_forward)
+        second = WatchScene(clock_forward, clock_inverse)
+        slider_only, with_set = say("scenes.hint.watch_slider"), say("scenes.hint.watch")
+    assert first.canvas.config["texts"] == {"hint": slider_only}
+    assert second.canvas.config["texts"] == {"hint": with_set}

@@ -63,6 +63,9 @@ class WatchScene(Scene):
         self._tip: np.ndarray | None = None
         self._said = ""
         super().__init__("watch", {"width": 460, "height": 460}, self._controls())
+        if clock_inverse is None:  # no set row: the hint speaks of the slider only
+            self.canvas.config = {**self.canvas.config,
+                                  "texts": {"hint": say("scenes.hint.watch_slider")}}
         self._redraw()
 
     @property

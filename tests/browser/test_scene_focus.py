@@ -69,7 +69,7 @@ def test_the_hint_says_when_the_keys_do_not_reach_the_scene(page: Any, lab_serve
     text, unfocused = hint(scene)
     assert keyboard(scene) == "away" and unfocused
     assert text.startswith("put the pointer on the scene, or click it") and "JupyterLab" in text
-    assert badge(scene) == "the keys move JupyterLab's cells, not the target"
+    assert badge(scene) == "the keys go to JupyterLab, not to the target"
     lab.save_screenshot(scene, "scene-keys-away")
     scene.locator("canvas").hover()  # the pointer over the scene: it takes the keyboard
     wait_keyboard(scene, "scene", "the scene to take the keyboard under the pointer")
@@ -156,7 +156,7 @@ def test_a_scene_made_after_use_language_fr_speaks_french(page: Any, lab_server:
     text, unfocused = hint(scene)
     assert unfocused and text.startswith("placez le pointeur sur la scène, ou cliquez dessus")
     assert "cellules de JupyterLab" in text
-    assert badge(scene) == "les touches déplacent les cellules de JupyterLab, pas la cible"
+    assert badge(scene) == "les touches vont à JupyterLab, pas à la cible"
     buttons = [b.strip() for b in cell.locator("button").all_inner_texts()]
     assert ["Lecture", "Une image", "Réinitialiser"] == [b for b in buttons if b]
     labels = cell.locator(".widget-label").all_inner_texts()

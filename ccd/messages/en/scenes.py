@@ -20,26 +20,28 @@ MESSAGES = {
                            "gives the keys back to JupyterLab",
     "scenes.hint.chain2d_unfocused": "put the pointer on the scene, or click it, to move the "
                                      "target with ← ↑ → ↓ (until then, they move JupyterLab's "
-                                     "cells)",
+                                     "selection from cell to cell)",
     "scenes.hint.chain3d": "← ↑ → ↓ move the target, V / B along Oz · drag to orbit · Esc, or "
                            "a click outside, gives the keys back to JupyterLab",
     "scenes.hint.chain3d_unfocused": "put the pointer on the scene, or click it, to move the "
-                                     "target with ← ↑ → ↓, V / B (until then, they move "
-                                     "JupyterLab's cells) · drag to orbit",
+                                     "target with ← ↑ → ↓, V / B (until then, JupyterLab takes "
+                                     "them: the arrows move from cell to cell, V and B paste "
+                                     "or insert cells) · drag to orbit",
     # the badge on the canvas while the keys do not reach the scene
-    "scenes.hint.keys_away": "the keys move JupyterLab's cells, not the target",
+    "scenes.hint.keys_away": "the keys go to JupyterLab, not to the target",
     "scenes.hint.teach": "move the sliders θ_i",
     "scenes.hint.watch": "move θ with the slider, or set the watch to a time",
+    "scenes.hint.watch_slider": "move θ with the slider",
     "scenes.hint.race": "← ↑ → ↓ move the target: three solvers chase it · Esc, or a click "
                         "outside the scene, gives the keys back to JupyterLab",
     "scenes.hint.race_unfocused": "put the pointer on the scene, or click it, to move the "
                                   "target with ← ↑ → ↓: three solvers chase it (until then, "
-                                  "the keys move JupyterLab's cells)",
+                                  "the arrows move JupyterLab's selection from cell to cell)",
     "scenes.hint.limits": "← ↑ → ↓ move the target · arcs: the joints' limits · Esc, or a "
                           "click outside the scene, gives the keys back to JupyterLab",
     "scenes.hint.limits_unfocused": "put the pointer on the scene, or click it, to move the "
                                     "target with ← ↑ → ↓ (until then, they move JupyterLab's "
-                                    "cells) · arcs: the joints' limits",
+                                    "selection from cell to cell) · arcs: the joints' limits",
     # ---------------------------------------------------------------- the chain scenes
     # the Play button's tooltip, which names its two labels (not playing / playing) on
     # each side of " / "

@@ -20,32 +20,35 @@ MESSAGES = {
     "scenes.hint.chain2d": "← ↑ → ↓ déplacent la cible · Échap, ou un clic hors de la scène, "
                            "redonne les touches à JupyterLab",
     "scenes.hint.chain2d_unfocused": "placez le pointeur sur la scène, ou cliquez dessus, pour "
-                                     "déplacer la cible avec ← ↑ → ↓ (d'ici là, elles "
-                                     "déplacent les cellules de JupyterLab)",
+                                     "déplacer la cible avec ← ↑ → ↓ (d'ici là, elles font "
+                                     "passer JupyterLab d'une cellule à l'autre)",
     "scenes.hint.chain3d": "← ↑ → ↓ déplacent la cible, V / B le long de Oz · faites glisser "
                            "pour faire tourner la vue · Échap, ou un clic hors de la scène, "
                            "redonne les touches à JupyterLab",
     "scenes.hint.chain3d_unfocused": "placez le pointeur sur la scène, ou cliquez dessus, pour "
-                                     "déplacer la cible avec ← ↑ → ↓, V / B (d'ici là, elles "
-                                     "déplacent les cellules de JupyterLab) · faites glisser "
+                                     "déplacer la cible avec ← ↑ → ↓, V / B (d'ici là, "
+                                     "JupyterLab les prend : les flèches passent d'une "
+                                     "cellule à l'autre, V et B collent ou insèrent des "
+                                     "cellules) · faites glisser "
                                      "pour faire tourner la vue",
     # le badge sur le canevas tant que les touches n'atteignent pas la scène
-    "scenes.hint.keys_away": "les touches déplacent les cellules de JupyterLab, pas la cible",
+    "scenes.hint.keys_away": "les touches vont à JupyterLab, pas à la cible",
     "scenes.hint.teach": "déplacez les curseurs θ_i",
     "scenes.hint.watch": "faites varier θ avec le curseur, ou réglez la montre à une heure",
+    "scenes.hint.watch_slider": "faites varier θ avec le curseur",
     "scenes.hint.race": "← ↑ → ↓ déplacent la cible : trois solveurs la poursuivent · Échap, "
                         "ou un clic hors de la scène, redonne les touches à JupyterLab",
     "scenes.hint.race_unfocused": "placez le pointeur sur la scène, ou cliquez dessus, pour "
                                   "déplacer la cible avec ← ↑ → ↓ : trois solveurs la "
-                                  "poursuivent (d'ici là, les touches déplacent les cellules "
-                                  "de JupyterLab)",
+                                  "poursuivent (d'ici là, les flèches font passer JupyterLab "
+                                  "d'une cellule à l'autre)",
     "scenes.hint.limits": "← ↑ → ↓ déplacent la cible · arcs : les butées des articulations · "
                           "Échap, ou un clic hors de la scène, redonne les touches à "
                           "JupyterLab",
     "scenes.hint.limits_unfocused": "placez le pointeur sur la scène, ou cliquez dessus, pour "
-                                    "déplacer la cible avec ← ↑ → ↓ (d'ici là, elles "
-                                    "déplacent les cellules de JupyterLab) · arcs : les butées "
-                                    "des articulations",
+                                    "déplacer la cible avec ← ↑ → ↓ (d'ici là, elles font "
+                                    "passer JupyterLab d'une cellule à l'autre) · arcs : les "
+                                    "butées des articulations",
     # ---------------------------------------------------------------- the chain scenes
     # the Play button's tooltip, which names its two labels (not playing / playing) on
     # each side of " / "
