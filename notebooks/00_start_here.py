@@ -84,7 +84,7 @@ check(clock_forward)
 #
 # | you do | what happens |
 # |---|---|
-# | click the scene once | the scene listens to the keyboard: a blue outline shows it (until then, the arrow keys move JupyterLab's selection from cell to cell, and the line under the scene says so) |
+# | point at the scene, or click it | the scene listens to the keyboard: a blue outline shows it (until then, the arrow keys move JupyterLab's selection from cell to cell, and a badge on the scene says so); Esc, or a click outside the scene, gives the keys back to JupyterLab |
 # | ← → | moves along $\vec{Ox}$ |
 # | ↑ ↓ | moves along $\vec{Oy}$ |
 # | V, B | moves along $\vec{Oz}$ (3D scene) |

@@ -282,7 +282,7 @@ replay_step(ccd_step_2d, Chain.from_points(FIGURE_9_POINTS), FIGURE_9_TARGET, sw
 # ### Exercise 3.6 — the live scene *(session, question 5)*
 #
 # The scene below is the Unity scene: a chain, a target, and a frame loop that calls
-# **your** `ccd_step_2d` once per frame. Click it, then move the target with the arrow keys,
+# **your** `ccd_step_2d` once per frame. Point at it, or click it, then move the target with the arrow keys,
 # or drag the sliders. Things to try:
 #
 # - a target within reach, then one out of reach: what does the chain do?

@@ -240,7 +240,7 @@ limits_figure(ccd_step_2d_limited, free_step=ccd_step_2d)
 
 # %% [markdown]
 # And live: the scene calls your `ccd_step_2d_limited` once per frame, with the limits
-# drawn as arcs at the joints. Move the target with the arrow keys (click the scene first)
+# drawn as arcs at the joints. Move the target with the arrow keys (point at the scene first, or click it)
 # or the sliders; bring it behind the root, then close to it.
 
 # %%

@@ -80,7 +80,7 @@ def clock_forward(theta):
 
 check(clock_forward)
 
-# %% [markdown] translates="f9eacaf035d3"
+# %% [markdown] translates="a7aa46b66aad"
 # ## Les scènes interactives et le clavier
 #
 # La séance de TP dans Unity avait un script, `TargetController.cs`, qui déplaçait la
@@ -89,7 +89,7 @@ check(clock_forward)
 #
 # | vous faites | ce qui se passe |
 # |---|---|
-# | cliquer une fois sur la scène | la scène écoute le clavier : un contour bleu le montre (avant cela, les flèches déplacent la sélection de JupyterLab d'une cellule à l'autre, et la ligne sous la scène le rappelle) |
+# | placer le pointeur sur la scène, ou cliquer dessus | la scène écoute le clavier : un contour bleu le montre (avant cela, les flèches déplacent la sélection de JupyterLab d'une cellule à l'autre, et une étiquette sur la scène le rappelle) ; Échap, ou un clic hors de la scène, rend les touches à JupyterLab |
 # | ← → | la cible se déplace le long de $\vec{Ox}$ |
 # | ↑ ↓ | la cible se déplace le long de $\vec{Oy}$ |
 # | V, B | la cible se déplace le long de $\vec{Oz}$ (scène 3D) |

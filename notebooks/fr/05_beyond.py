@@ -255,10 +255,10 @@ limits_figure(ccd_step_2d_limited, free_step=ccd_step_2d)
 # tour près), sinon la butée la plus proche d'elle sur le cercle. La vérification accepte les
 # deux règles.
 
-# %% [markdown] translates="50ee8cc1180f"
+# %% [markdown] translates="643bc6fe5210"
 # Et dans une scène interactive : elle appelle votre `ccd_step_2d_limited` une fois par
 # image, et dessine les butées en arcs aux articulations. Déplacez la cible avec les flèches du clavier
-# (cliquez d'abord sur la scène) ou avec les curseurs ; amenez-la derrière la racine, puis
+# (placez d'abord le pointeur sur la scène, ou cliquez dessus) ou avec les curseurs ; amenez-la derrière la racine, puis
 # tout près d'elle.
 
 # %%
