@@ -16,7 +16,7 @@ target effector step steps sweep chain bar bars angle's nothing yet write run
 """.split())
 """English words that a French sentence of the course never holds (outside its code)."""
 
-_CODE = re.compile(r"`[^`]*`|\S*[_(=\[]\S*|\b[A-Z][a-z]+[A-Z]\w*")
+_CODE = re.compile(r"`[^`]*`|\S*[_(=\[]\S*|\S*\w\.\w\S*|\b[A-Z][a-z]+[A-Z]\w*")
 
 
 def english_words(text: str) -> list[str]:

@@ -128,7 +128,10 @@ def test_the_joint_argument_case_exists_and_catches_ignoring_it():
 
 def test_recursion_past_the_root_shows_the_student_line():
     result = ccd.check(step_past_root).failures[0]
-    assert result.error is not None and result.error.line == "q = chain.joint(i)"
+    # the line of the step checked, then where inside the helper it calls it raised
+    assert result.error is not None and result.error.line == "turn_toward(chain, target, joint)"
+    assert result.error.within.function == "turn_toward"
+    assert result.error.within.line == "q = chain.joint(i)"
     assert result.error.line_number is not None
 
 

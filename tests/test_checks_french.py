@@ -54,7 +54,8 @@ def _not_the_checks(report: CheckReport) -> list[str]:
 def shown(report: CheckReport) -> dict[str, str]:
     """The texts a student sees, the student's own text set aside: the text report, the
     headline and the HTML report without its tags."""
-    page = html.unescape(re.sub(r"<[^>]+>", " ", report._repr_html_()))
+    page = re.sub(r"<code[^>]*>.*?</code>", " ", report._repr_html_())  # code, not prose
+    page = html.unescape(re.sub(r"<[^>]+>", " ", page))
     texts = {"text": str(report), "headline": report.headline, "html": page}
     for theirs in _not_the_checks(report):
         texts = {kind: text.replace(theirs, " ") for kind, text in texts.items()}
@@ -100,14 +101,14 @@ def test_a_step_with_a_wrong_helper_says_in_french_what_to_fix_first(step, note,
 def test_the_words_around_the_cases_are_french(french):
     text = str(check(inverse_half_circle))
     assert text.startswith("✘ clock_inverse a échoué à 17 vérifications sur 37.")
-    assert "\nLe plus probable : Pour y < 0, votre angle est positif" in text
-    assert "    attendu : l'angle θ de ]-π, π]" in text and "    obtenu :  θ = " in text
+    assert "\nLe plus probable\u202f: Pour y < 0, votre angle est positif" in text
+    assert "    attendu\u202f: l'angle θ de ]-π, π]" in text and "    obtenu\u202f:  θ = " in text
     assert "[régler la montre à 2\u00a0h\u00a030 (figure 2)]" in text and "[aléatoire]" in text
-    assert "indice [half_circle] : Même erreur que « Le plus probable » en haut." in text
-    assert "… et 12 autres cas en échec (indices : half_circle ×12)." in text
+    assert "indice\u202f: Même erreur que «\u202fLe plus probable\u202f» en haut." in text
+    assert "… et 12 autres cas en échec, chacun avec l'une des erreurs montrées ci-dessus." in text
     assert "✔ 20 autres cas réussis." in text
     page = check(inverse_half_circle)._repr_html_()
-    for title in ("entrée", "attendu", "ce qui est revenu", "erreur probable"):
+    for title in ("entrée", "attendu", "obtenu", "erreur probable"):
         assert f">{title}</th>" in page
     assert "cas réussis (cliquez pour les voir)" in page
 
@@ -149,11 +150,11 @@ def test_a_bug_of_the_check_itself_is_told_in_french(french, english_left, monke
 def test_the_guarded_call_speaks_french(french):
     report = check(forward_endless)
     got = report.cases[0].got
-    assert got.startswith("une erreur : TimeLimit: elle a dépassé son temps limite"), got
+    assert got.startswith("aucun résultat\u202f: elle a été arrêtée"), got
     error = report.cases[0].error
     assert error.summary.startswith("clock_forward a dépassé son temps limite")
     unwritten = check(inverse_unwritten).message
-    assert "n'est pas encore écrite : écrivez-la dans sa cellule" in unwritten
+    assert "n'est pas encore écrite\u202f: écrivez-la dans sa cellule" in unwritten
 
 
 # ------------------------------------------------------------------ nothing frozen in English

@@ -90,9 +90,9 @@ def test_the_html_report_of_a_failure_shows_crosses_and_the_hint():
     report = ccd.check(forward_swapped)
     html = report._repr_html_()
     assert "✘" in html and report.main_hint.message.split(":")[0] in html
-    assert "cos_sin_swapped" in html and "<details" not in html  # no passing case to fold
+    assert "cos_sin_swapped" not in html  # the hint's words, never its code
     assert html.count("<tr>") == 1 + 5  # the header and the first failures only
-    assert "more failing cases" in html
+    assert "more failing cases" in html and html.count("<details") == 1  # the rest, folded
 
 
 def test_a_row_points_to_most_likely_only_when_it_is_that_very_hint():
@@ -116,7 +116,8 @@ def test_the_html_table_wraps_long_inputs_in_fixed_columns():
 
 def test_the_text_report_of_a_failure_shows_crosses_and_the_hint():
     text = str(ccd.check(forward_swapped))
-    assert text.startswith("✘") and "[cos_sin_swapped]" in text
+    assert text.startswith("✘") and "cos_sin_swapped" not in text
+    assert "x and y are swapped" in text
     assert "expected:" in text and "got:" in text
 
 

@@ -14,6 +14,7 @@ import pytest
 from nbclient import NotebookClient
 from nbformat.v4 import new_code_cell, new_notebook
 
+from ccd.course.typography import french_typography_problems
 from ccd.messages import (
     LANGUAGES,
     LOCALE,
@@ -78,6 +79,20 @@ FRENCH_AS_IN_ENGLISH = {
     "course.kit.autograde",  # nbgrader's command, named as it is
     "scenes.chain.button_pause",  # the same word in French
 }
+
+
+TYPOGRAPHY_NOT_YET = ("scenes.",)
+"""The one section whose French is not held to French typography yet: another branch is
+rewording it; once merged, its French gets the same fix (the maintainers' typography script),
+and this exception goes."""
+
+
+def test_every_french_message_follows_french_typography():
+    problems = [f"{key}: {problem}" for key, text in catalogue("fr").items()
+                if not key.startswith(TYPOGRAPHY_NOT_YET)
+                for problem in french_typography_problems(text, markdown=False)]
+    assert problems == []
+    assert french_typography_problems("Essayez : 0.5", markdown=False)  # it can fail
 
 
 def test_every_key_starts_with_a_section():
@@ -190,7 +205,7 @@ def test_a_fuzzy_translation_is_not_shown(locale):
     po.update(locale)
     french = gettext.GNUTranslations(io.BytesIO(po.compiled_bytes("fr", locale)))
     assert french.pgettext("checks.case.random", "picked at random") == "picked at random"
-    assert french.pgettext("checks.render.expected", "expected:") == "attendu :"  # the others are
+    assert french.pgettext("checks.render.expected", "expected:") == "attendu\u202f:"  # others are
 
 
 # ---------------------------------------------------------------------- the language

@@ -89,6 +89,30 @@ def test_the_line_where_an_endless_loop_was_stopped_is_named():
     assert "ran longer than its time limit" in error.summary
 
 
+def slow_helper(a):
+    total = 0
+    for _ in range(10**6):  # most of the time is spent here
+        total += 1
+    return total
+
+
+def loops_calling_a_helper():
+    while True:
+        slow_helper(1)
+
+
+def test_the_time_limit_names_the_checked_functions_line_then_where_inside_it_was():
+    error = call_student(loops_calling_a_helper, limit=0.2).error
+    lines, first = inspect.getsourcelines(loops_calling_a_helper)
+    assert first < error.line_number < first + len(lines)  # a line of the loop, not the helper's
+    assert error.line in ("while True:", "slow_helper(1)")
+    assert error.within is not None and error.within.function == "slow_helper"
+    helper_lines, helper_first = inspect.getsourcelines(slow_helper)
+    assert helper_first < error.within.number < helper_first + len(helper_lines)
+    summary = error.summary
+    assert summary.index(f"at line {error.line_number}") < summary.index("slow_helper")
+
+
 @pytest.mark.parametrize("kind, code", [
     (SystemExit(3), "exit"), (KeyboardInterrupt(), "interrupted"), (GeneratorExit(), "raised"),
     (Weird("odd"), "raised"), (NotImplementedError(), "not_implemented"),

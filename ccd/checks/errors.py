@@ -33,6 +33,5 @@ def error_hints(error: StudentError) -> tuple[Hint, ...]:
         return (Hint(error.code, say(f"checks.errors.{error.code}")),)
     if error.exception == f"ValueError: {MATH_DOMAIN}":  # Python's own, stable message
         return (Hint("acos_domain", say("checks.errors.acos_domain")),)
-    where = (" (" + say("checks.errors.raised_at", number=error.line_number, line=error.line)
-             + ")" if error.line_number else "")
+    where = f" ({error.where.strip()})" if error.where else ""
     return (Hint("raised", say("checks.errors.raised", exception=error.exception, where=where)),)

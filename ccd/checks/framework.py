@@ -90,10 +90,16 @@ def run_check(function: Callable, check: Check,
 
 def _result(case: Case, check: Check, args: tuple, outcome) -> CaseResult:
     verdict = (_judged(check, case, args, outcome.value) if outcome.ok
-               else Verdict(say("checks.framework.raised", exception=outcome.error.exception),
-                            error_hints(outcome.error)))
+               else Verdict(_what_came_back(outcome.error), error_hints(outcome.error)))
     return CaseResult(case, verdict.passed, check.expected(case), verdict.got,
                       verdict.hints, outcome.error, verdict.detail)
+
+
+def _what_came_back(error) -> str:
+    """The "what came back" of a call that gave no value: the error, or that it was stopped."""
+    if error.code == "too_slow":
+        return say("checks.framework.stopped_got")
+    return say("checks.framework.raised", exception=error.exception)
 
 
 def _judged(check: Check, case: Case, args: tuple, value) -> Verdict:

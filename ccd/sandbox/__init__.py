@@ -36,16 +36,16 @@ from collections.abc import Callable
 
 from .. import time_policy
 from .capture import PRINTED_LIMIT
-from .errors import TimeLimit, describe_error, error_code, line_of, too_slow
+from .errors import TimeLimit, describe_error, error_code, too_slow
 from .outcome import Budget, Outcome
-from .wording import NOT_WRITTEN_THERE, TEXT_LIMIT, StudentError
+from .wording import NOT_WRITTEN_THERE, TEXT_LIMIT, Place, StudentError
 from .worker import RESEND_EVERY, RUNNING, Job, Worker
 
 CALL_LIMIT = time_policy.CALL
 """Seconds one call of the student's function may take before it is stopped."""
 
 __all__ = ["CALL_LIMIT", "NOT_WRITTEN_THERE", "PRINTED_LIMIT", "RESEND_EVERY", "RUNNING",
-           "TEXT_LIMIT", "Budget", "Outcome", "StudentError", "TimeLimit", "call_student",
+           "TEXT_LIMIT", "Budget", "Outcome", "Place", "StudentError", "TimeLimit", "call_student",
            "describe_error", "error_code"]
 
 
@@ -80,7 +80,7 @@ def call_student(function: Callable, *args, limit: float = time_policy.CALL,
     """
     seconds = min(limit, budget.left()) if budget is not None else limit
     if seconds <= 0:
-        return Outcome(error=too_slow(function, None))
+        return Outcome(error=too_slow(function))
     job = Job(function, args, kwargs)
     worker = Worker.take()
     worker.run(job)
@@ -90,10 +90,8 @@ def call_student(function: Callable, *args, limit: float = time_policy.CALL,
         worker.abandon()
         raise
     if not finished:
-        where = worker.student_line()
-        worker.abandon()
-        if where[0] is not None and not where[1]:  # the worker is being stopped: read it now
-            where = (where[0], line_of(function, where[0]))
-        return Outcome(error=too_slow(function, where), seconds=seconds)
+        stack = worker.stack()
+        worker.abandon()  # the worker is being stopped: its lines can be read now
+        return Outcome(error=too_slow(function, stack), seconds=seconds)
     Worker.give_back(worker)
     return job.outcome

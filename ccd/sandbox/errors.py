@@ -1,8 +1,10 @@
 """Error description: the :class:`~ccd.sandbox.StudentError` of what the student's code
 raised, or of a call stopped by its limit, with a stable ``code`` and the student's line.
 
-Hints match on the code, never on a message. The student's line is the deepest frame of
-the traceback that is neither in this package nor in a library.
+Hints match on the code, never on a message. The student's line is the line of the
+function being run (its deepest frame, when it calls itself); when the code was deeper, in
+another of the student's functions (a helper it calls), that place is said too, as `within`.
+A frame is the student's when it is neither in this package nor in a library.
 """
 
 from __future__ import annotations
@@ -10,11 +12,12 @@ from __future__ import annotations
 import builtins
 import linecache
 import os
+import re
 import traceback
 from collections.abc import Callable
 
 from ..messages import say
-from .wording import TEXT_LIMIT, StudentError, bounded
+from .wording import TEXT_LIMIT, Place, StudentError, bounded
 
 _PACKAGE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 """The ``ccd`` package: no line of it is the student's."""
@@ -42,9 +45,10 @@ def describe_error(function: Callable, exc: BaseException) -> StudentError:
     name = name if isinstance(name, str) else type(function).__name__
     if isinstance(exc, NotImplementedError):
         name = _raising_function(exc) or name
-    number, text = deepest_student_line(traceback.extract_tb(exc.__traceback__))
+    own, within = student_places(traceback.extract_tb(exc.__traceback__), function)
     return StudentError(function=name, code=error_code(exc), exception=_exception_text(exc),
-                        line_number=number, line=text)
+                        line_number=own.number if own else None, line=own.line if own else "",
+                        within=within)
 
 
 def error_code(exc: BaseException) -> str:
@@ -72,27 +76,22 @@ _CODES = ((NotImplementedError, "not_implemented"), (RecursionError, "endless_re
           (KeyboardInterrupt, "interrupted"), (TimeLimit, "too_slow"))
 
 
-def too_slow(function: Callable, where: tuple[int | None, str] | None) -> StudentError:
-    """The error of a call of `function` stopped by its limit, at `where` (line, text).
+def too_slow(function: Callable, frames=None) -> StudentError:
+    """The error of a call of `function` stopped by its limit, whose stack was `frames`
+    (outermost first; None when it was never called).
 
     Examples
     --------
-    >>> too_slow(abs, (3, "while True:")).code
+    >>> too_slow(abs).code
     'too_slow'
     """
-    number, text = where or (None, "")
+    own, within = student_places(frames or (), function)
     name = getattr(function, "__name__", None)
     return StudentError(function=name if isinstance(name, str)
                         else say("checks.sandbox.your_function"), code="too_slow",
-                        exception=f"TimeLimit: {say('checks.sandbox.time_limit')}",
-                        line_number=number, line=text)
-
-
-def line_of(function: Callable, number: int) -> str:
-    """The text of line `number` of the file `function` was defined in ("" if unknown)."""
-    code = getattr(function, "__code__", None)
-    filename = getattr(code, "co_filename", "")
-    return bounded(linecache.getline(filename, number).strip(), TEXT_LIMIT) if filename else ""
+                        exception=say("checks.sandbox.time_limit"),
+                        line_number=own.number if own else None, line=own.line if own else "",
+                        within=within)
 
 
 def _exception_text(exc: BaseException) -> str:
@@ -109,8 +108,30 @@ def _exception_text(exc: BaseException) -> str:
         message = str(exc) if type(exc).__str__ in _SAFE_STR else not_shown
     except BaseException:  # noqa: B036 — a broken __str__ of the student's exception
         message = not_shown
+    for internal, known in _course_names(exc).items():  # 'RecordingChain' object → 'Chain'
+        message = re.sub(rf"\b{re.escape(internal)}\b", known, message)
     text = f"{kind}: {message}" if message else kind
     return bounded(text, TEXT_LIMIT)
+
+
+def _course_names(exc: BaseException) -> dict[str, str]:
+    """The course's own classes behind the objects the student's code had in hand when
+    `exc` was raised (e.g. the chain a check records), each with the name the student knows
+    it by: the course's class it derives from (a recording chain is a ``Chain``).
+
+    Only types are looked at: nothing of the student's objects is called.
+    """
+    seen = [getattr(exc, "obj", None)]  # an AttributeError's object
+    frame = exc.__traceback__
+    while frame is not None:
+        seen += list(frame.tb_frame.f_locals.values())
+        frame = frame.tb_next
+    names = {}
+    for value in seen:
+        course = [kind for kind in type(value).__mro__ if kind.__module__.startswith("ccd.")]
+        if course and course[-1] is not type(value):
+            names[type(value).__name__] = course[-1].__name__
+    return names
 
 
 _SAFE_STR = frozenset(kind.__str__ for kind in vars(builtins).values()
@@ -119,21 +140,31 @@ _SAFE_STR = frozenset(kind.__str__ for kind in vars(builtins).values()
 a student's own ``__str__`` is never run outside the guard."""
 
 
-def deepest_student_line(frames, read: bool = True) -> tuple[int | None, str]:
-    """The deepest frame that is not in this package nor in a library: (line, text).
+def student_places(frames, function: Callable,
+                   read: bool = True) -> tuple[Place | None, Place | None]:
+    """Where the student's code was, from `frames` (a traceback's or a stack's, outermost
+    first): the line of `function` itself (its deepest frame), and the deepest of the
+    student's lines when that is in another function (None when it is in `function`).
 
     With `read` False, only lines already in memory (a notebook's cells) are shown.
     """
-    found = None
-    for frame in frames:
-        if _is_student_file(frame.filename):
-            found = frame
-    if found is None:
-        return None, ""
-    text = (found.line or "") if read else ""
-    if not text and (read or found.filename in linecache.cache):
-        text = linecache.getline(found.filename, found.lineno or 0)
-    return found.lineno, bounded(text.strip(), TEXT_LIMIT)
+    mine = [frame for frame in frames if _is_student_file(frame.filename)]
+    if not mine:
+        return None, None
+    code = getattr(function, "__code__", None)
+    own = [frame for frame in mine if code is not None and frame.name == code.co_name
+           and frame.filename == code.co_filename]
+    top = own[-1] if own else mine[-1]
+    within = _place(mine[-1], read) if mine[-1] is not top else None
+    return _place(top, read), within
+
+
+def _place(frame, read: bool) -> Place:
+    """The :class:`Place` of one frame, its line read as :func:`student_places` says."""
+    text = (frame.line or "") if read else ""
+    if not text and (read or frame.filename in linecache.cache):
+        text = linecache.getline(frame.filename, frame.lineno or 0)
+    return Place(frame.name, frame.lineno, bounded(text.strip(), TEXT_LIMIT))
 
 
 def _raising_function(exc: BaseException) -> str | None:

@@ -18,6 +18,21 @@ NOT_WRITTEN_THERE = "not_written_there"
 
 
 @dataclass(frozen=True)
+class Place:
+    """A line of the student's code: the function it is in, its number and its text.
+
+    Examples
+    --------
+    >>> Place("compute_angle_2d", 3, "if np.linalg.norm(a) < 1e-9:").number
+    3
+    """
+
+    function: str
+    number: int | None
+    line: str = ""
+
+
+@dataclass(frozen=True)
 class StudentError:
     """What went wrong when the student's function ran.
 
@@ -38,6 +53,10 @@ class StudentError:
         The line, in the student's cell, where it was raised (or where it was stopped).
     line : str
         The text of that line ("" when unknown).
+    within : Place or None
+        Where, deeper down, the code was when it raised or was stopped, when that is in
+        another of the student's functions (e.g. the ``compute_angle_2d`` a step calls):
+        `line_number` and `line` stay those of `function` itself, the one being run.
     """
 
     function: str
@@ -45,6 +64,7 @@ class StudentError:
     exception: str
     line_number: int | None = None
     line: str = ""
+    within: Place | None = None
 
     @property
     def not_implemented(self) -> bool:
@@ -61,22 +81,42 @@ class StudentError:
         'clock_forward is not implemented yet: write it in its cell, run the cell, then try again.'
         >>> StudentError("f", "too_slow", "TimeLimit", 3, "while True:").summary
         'f ran longer than its time limit and was stopped (an endless loop?) at line 3: while True:'
+        >>> inside = Place("angle", 4, "x = 1")
+        >>> StudentError("step", "too_slow", "", 2, "while True:", inside).summary
+        'step ran longer than its time limit and was stopped (an endless loop?) at line 2: \
+while True: (it was then running angle, at line 4: x = 1)'
         """
         if self.code == NOT_WRITTEN_THERE:  # the course's own sentence: which notebook
             return self.exception.partition(": ")[2] or self.exception
         if self.not_implemented:
             return say("checks.sandbox.not_implemented", function=self.function)
         key = "checks.sandbox.too_slow" if self.code == "too_slow" else "checks.sandbox.raised"
-        return say(key, function=self.function, exception=self.exception, where=self._where())
+        return say(key, function=self.function, exception=self.exception, where=self.where)
 
-    def _where(self) -> str:
-        """Where it happened, with a leading space (`` at line 3: x = 1``), or ``""``."""
-        if not self.line_number:
-            return ""
-        if self.line:
-            return " " + say("checks.sandbox.at_line_text", number=self.line_number,
-                             line=self.line)
-        return " " + say("checks.sandbox.at_line", number=self.line_number)
+    @property
+    def where(self) -> str:
+        """Where it happened, with a leading space (`` at line 3: x = 1``), or ``""``: the
+        line of the function being run, then where inside another function it was."""
+        where = " " + at_line(self.line_number, self.line) if self.line_number else ""
+        if self.within is not None and self.within.number:
+            key = "checks.sandbox.then_in" if self.code == "too_slow" else \
+                "checks.sandbox.raised_in"
+            where += " " + say(key, function=self.within.function,
+                               where=at_line(self.within.number, self.within.line))
+        return where
+
+
+def at_line(number: int, line: str = "") -> str:
+    """``at line 3: x = 1`` (``at line 3`` when the text of the line is not known).
+
+    Examples
+    --------
+    >>> at_line(3, "x = 1"), at_line(3)
+    ('at line 3: x = 1', 'at line 3')
+    """
+    if line:
+        return say("checks.sandbox.at_line_text", number=number, line=line)
+    return say("checks.sandbox.at_line", number=number)
 
 
 def bounded(text: str, limit: int) -> str:

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .capture import PRINTED_LIMIT, captured
-from .errors import TimeLimit, deepest_student_line, describe_error
+from .errors import TimeLimit, describe_error
 from .outcome import Outcome
 from .wording import TEXT_LIMIT, bounded
 
@@ -113,16 +113,13 @@ class Worker:
             used = now
             job.done.wait(RESEND_EVERY)
 
-    def student_line(self) -> tuple[int | None, str]:
-        """The line of the student's code this worker is running now.
-
-        Read from memory only (no source file is opened while the student's code runs:
-        each read would hand it the interpreter for a while).
-        """
+    def stack(self) -> list[traceback.FrameSummary]:
+        """The frames this worker is running now, outermost first (their lines not read:
+        no source file is opened while the student's code runs, as each read would hand
+        it the interpreter for a while)."""
         frame = sys._current_frames().get(self._thread.ident)
         walked = traceback.walk_stack(frame) if frame is not None else iter(())
-        frames = traceback.StackSummary.extract(walked, lookup_lines=False)
-        return deepest_student_line(reversed(frames), read=False)
+        return list(reversed(traceback.StackSummary.extract(walked, lookup_lines=False)))
 
 
 def cpu_clock(ident: int | None) -> Callable[[], float | None] | None:

@@ -2,7 +2,9 @@
 
 The reports of ``check(f)`` (:mod:`ccd.checks`), their case labels, what the judges say was
 expected and came back, the hints, and the guarded call's own words (:mod:`ccd.sandbox`).
-A key ending in ``_one`` is the form for a count of 1 (French needs it; English says the
+Code is written between backquotes only where a number or a sign of code would read as
+prose (the HTML report sets it as code, the plain text drops the backquotes), in both
+languages. A key ending in ``_one`` is the form for a count of 1 (French needs it; English says the
 same as the plural).
 """
 
@@ -29,11 +31,18 @@ MESSAGES = {
     "checks.render.expected": "expected:",
     "checks.render.got": "got:",
     "checks.render.at_line": "at line {number}:",
-    "checks.render.hint": "hint [{code}]: {text}",
+    "checks.render.inside": "inside {function}, at line {number}:",
+    "checks.render.hint": "hint: {text}",
     "checks.render.others_passed": "{count} other cases passed.",
     "checks.render.others_passed_one": "{count} other case passed.",
-    "checks.render.more_failures": "… and {count} more failing cases (hints: {detail}).",
-    "checks.render.more_failures_one": "… and {count} more failing case (hint: {detail}).",
+    "checks.render.more_failures": "… and {count} more failing cases, each with one of the "
+                                   "mistakes shown above.",
+    "checks.render.more_failures_one": "… and {count} more failing case, with one of the "
+                                       "mistakes shown above.",
+    "checks.render.more_failures_fold": "{count} more failing cases, each with one of the "
+                                        "mistakes above (click to see them)",
+    "checks.render.more_failures_fold_one": "{count} more failing case, with one of the "
+                                            "mistakes above (click to see it)",
     "checks.render.column_input": "input",
     "checks.render.column_expected": "expected",
     "checks.render.column_got": "what came back",
@@ -47,6 +56,7 @@ MESSAGES = {
 
     # ------------------------------------------------------------ running the cases
     "checks.framework.raised": "an error: {exception}",
+    "checks.framework.stopped_got": "no result: it was stopped, past its time limit",
     "checks.framework.unreadable_got": "a value the check could not read in time",
     "checks.framework.unreadable": "What your function returned could not be read.",
     "checks.framework.judge_failed": "the judge failed: {exception}",
@@ -71,14 +81,14 @@ MESSAGES = {
     "checks.errors.zero_division": "Division by zero: test for a zero vector (or x = 0) before "
                                    "you divide.",
     "checks.errors.exit": "Your function called sys.exit() (or raised SystemExit): a function "
-                          "returns its result with `return`, it never ends the program.",
+                          "gives its result back to the one who called it, it never ends the "
+                          "program.",
     "checks.errors.interrupted": "Your function raised KeyboardInterrupt itself: remove that "
                                  "raise.",
     "checks.errors.acos_domain": "math.acos got a number outside [-1, 1]: a cosine of "
-                                 "1.0000000000000002 from rounding? Clip it into [-1, 1] first "
-                                 "(np.clip).",
+                                 "`1.0000000000000002` from rounding? Bring it back into [-1, 1] "
+                                 "before taking its acos.",
     "checks.errors.raised": "Your function raised {exception}{where}.",
-    "checks.errors.raised_at": "line {number}: {line}",
 
     # ------------------------------------------------------------ shared judging
     "checks.judging.returned_none": "Your function returned {nothing}.",
@@ -200,17 +210,16 @@ MESSAGES = {
                                        "turn to: return 0.",
     "checks.angles.angle.nan_zero_vector": "Your angle is NaN for a zero vector (0 / 0): test "
                                            "whether a or b is zero first, and return 0 then.",
-    "checks.angles.angle.rounding_past_one": "Your angle is NaN for (nearly) parallel vectors: "
-                                             "a · b / (|a| |b|) came out as 1.0000000000000002 "
-                                             "by rounding, and acos of a number > 1 is NaN. Clip "
-                                             "it into [-1, 1] first (np.clip).",
+    "checks.angles.angle.rounding_past_one": "Your angle is NaN for (nearly) parallel vectors: a · "
+                                             "b / (|a| |b|) came out as `1.0000000000000002` by "
+                                             "rounding, and acos of a number > 1 is NaN. Bring the "
+                                             "cosine back into [-1, 1] first.",
     "checks.angles.angle.not_normalised": "acos needs the cosine a · b / (|a| |b|): divide the "
                                           "dot product by the lengths of a and b (here they are "
                                           "not of length 1).",
     "checks.angles.angle.sign_of_zero": "For opposite vectors a ∧ b = 0, and np.sign(0) is 0, so "
                                         "your angle became 0. This is notebook 01's sgn again: "
-                                        "there sgn(0) = 1. Use `1 if cross >= 0 else -1` instead "
-                                        "of np.sign, and opposite vectors get π.",
+                                        "there sgn(0) = 1, and so opposite vectors get π.",
     "checks.angles.angle.wrong_angle": "Turning a by your angle does not give b's direction.",
 
     # ------------------------------------------------------------ compute_rotation_3d
@@ -236,11 +245,10 @@ MESSAGES = {
                                          "turns a to the direction {direction}",
     "checks.angles.rotation_not_finite": "Your axis or angle is NaN (not a number): look for a "
                                          "division by zero, or acos of a number outside [-1, 1].",
-    "checks.angles.rotation.wrong_return": "Return two values, the axis then the angle: "
-                                           "`return axis, angle`, with the axis an array of "
-                                           "shape (3,).",
-    "checks.angles.rotation.swapped_return": "You returned the angle first: the contract is "
-                                             "`return axis, angle`.",
+    "checks.angles.rotation.wrong_return": "Return two values, the axis then the angle, the axis "
+                                           "an array of shape (3,).",
+    "checks.angles.rotation.swapped_return": "You returned the angle first: the contract asks for "
+                                             "the axis, then the angle.",
     "checks.angles.rotation.axis_not_unit": "Your axis is not of length 1: divide a ∧ b by its "
                                             "length.",
     "checks.angles.rotation.axis_zero": "Your axis is the zero vector (a ∧ b = 0 when a and b "
@@ -257,35 +265,32 @@ MESSAGES = {
                                            "Parallel: return angle 0 with any unit axis. "
                                            "Opposite: angle π about any unit axis perpendicular "
                                            "to a.",
-    "checks.angles.rotation.rounding_past_one": "NaN for (nearly) parallel vectors: "
-                                                "a · b / (|a| |b|) came out as "
-                                                "1.0000000000000002 (or below -1) by rounding, "
-                                                "and acos of it is NaN. Clip it into [-1, 1] "
-                                                "first (np.clip).",
+    "checks.angles.rotation.rounding_past_one": "NaN for (nearly) parallel vectors: a · b / (|a| "
+                                                "|b|) came out as `1.0000000000000002` (or below "
+                                                "-1) by rounding, and acos of it is NaN. Bring the "
+                                                "cosine back into [-1, 1] first.",
     "checks.angles.rotation.nan_zero_vector": "NaN when a or b is the zero vector: test for it "
                                               "first and return angle 0 (with any unit axis).",
     "checks.angles.rotation.zero_vector": "When a or b is the zero vector there is nothing to "
                                           "align: the angle must be 0.",
     "checks.angles.rotation.opposite_axis": "For opposite vectors the angle π is right, but your "
                                             "axis is not perpendicular to a. Here a ∧ b is not "
-                                            "exactly 0 but a rounding error (like 2e-15), which "
-                                            "has no reliable direction: test whether ‖a ∧ b‖ is "
-                                            "tiny compared with ‖a‖ ‖b‖ (say ≤ 1e-9 · ‖a‖ ‖b‖), "
-                                            "not a ∧ b == 0, and then take a unit axis "
-                                            "perpendicular to a (a ∧ Ox, or a ∧ Oy when a is "
-                                            "along Ox).",
+                                            "exactly 0 but a rounding error (like `2e-15`), which "
+                                            "has no reliable direction: a ∧ b counts as zero when "
+                                            "it is tiny compared with ‖a‖ ‖b‖, and then any unit "
+                                            "axis perpendicular to a will do.",
     "checks.angles.rotation.not_aligned": "Turning a about your axis by your angle does not give "
                                           "b's direction.",
 
     # ------------------------------------------------------------ ccd_step_2d, ccd_step_3d
     "checks.steps.note_straight_above": "a straight chain of 3 bars, the target above it",
     "checks.steps.note_bent_four": "a bent chain of four bars",
-    "checks.steps.note_joint_one": "joint = 1: only q_1 and q_0 turn",
+    "checks.steps.note_joint_one": "joint=1: only q_1 and q_0 turn",
     "checks.steps.note_clock_hand": "one bar, the clock hand: set it to 2:30",
     "checks.steps.note_target_on_q1": "the target on the joint q_1",
     "checks.steps.note_target_on_root": "the target on the root q_0",
     "checks.steps.note_effector_on_q1": "the effector on the joint q_1 (a folded chain)",
-    "checks.steps.note_joint_one_folded": "joint = 1 with the effector on q_1",
+    "checks.steps.note_joint_one_folded": "joint=1 with the effector on q_1",
     "checks.steps.note_out_of_reach_stretch": "a target out of reach: the chain stretches toward "
                                               "it",
     "checks.steps.note_out_of_reach_behind": "a target out of reach, behind the root",
@@ -296,16 +301,15 @@ MESSAGES = {
     "checks.steps.note_along_oz": "the target moved along Oz (keys V and B)",
     "checks.steps.note_on_line": "out of reach, on the chain's line: nothing to turn",
     "checks.steps.note_behind_opposite": "out of reach, behind the root: opposite vectors",
-    "checks.steps.note_joint_one_folded_3d": "joint = 1 with the effector on q_1 (a folded "
-                                             "chain)",
+    "checks.steps.note_joint_one_folded_3d": "joint=1 with the effector on q_1 (a folded chain)",
     "checks.steps.note_out_of_reach": "a target out of reach",
     "checks.steps.expected": "{order} turned once each, in this order; each turn about q_i makes "
                              "q_i p_e point toward q_i p_t",
     "checks.sweep_order.nothing": "nothing",
     "checks.sweep_order.nothing_turned": "Your step turned no joint: call chain.rotate_around "
                                          "for each joint, from q_{joint} down to q_0.",
-    "checks.sweep_order.joint_ignored": "Your step turned q_{first}, but joint = {joint}: start "
-                                        "at the joint you are given (it is not always n − 1).",
+    "checks.sweep_order.joint_ignored": "Your step turned q_{first}, but joint={joint}: start at "
+                                        "the joint you are given (it is not always n − 1).",
     "checks.sweep_order.same_joint_twice": "A joint turned more than once ({mine}): in one "
                                            "step, each of {wanted} turns exactly once.",
     "checks.sweep_order.from_root": "Your step goes from the root up ({mine}): CCD starts at "
@@ -319,8 +323,8 @@ MESSAGES = {
                                         "joint down to q_0 (no ε test is needed: see the stop "
                                         "condition ε in notebook 03).",
     "checks.sweep_order.root_skipped": "The root q_0 never turned: the practical session's test "
-                                       "'if i > 1' stops one joint too early. The course turns "
-                                       "q_0 too: go on while joint > 0, with joint − 1.",
+                                       "stops one joint too early. The course turns q_0 too: the "
+                                       "sweep goes on down to the root, joint 0 included.",
     "checks.sweep_order.missing_joints": "Your step turned only {mine}; it must go on down to "
                                          "q_0.",
     "checks.sweep_order.no_recursion": "Only q_{joint} turned: after it, the step must go on "
@@ -358,9 +362,10 @@ MESSAGES = {
     "checks.evidence.moved_outside": "The chain moved without chain.rotate_around (or something "
                                      "of the chain was written to): move it only with "
                                      "chain.rotate_around.",
-    "checks.evidence.target_changed": "Your step wrote into the target array t: leave it as it "
-                                      "is. `v = target; v -= pivot` changes target itself; write "
-                                      "`v = target - pivot`, which makes a new array.",
+    "checks.evidence.target_changed": "Your step wrote into the target array t: leave it as it is. "
+                                      "A subtraction in place (-=) on the target changes the "
+                                      "target itself; a subtraction that makes a new array leaves "
+                                      "it alone.",
 
     # ------------------------------------------------------------ ccd_step_2d_limited
     "checks.limits.note_straight": "a straight chain of 3 bars, each joint within ±π/4",
@@ -368,17 +373,16 @@ MESSAGES = {
     "checks.limits.note_behind": "a target behind the root: the limits stop the chain folding",
     "checks.limits.note_locked": "q_1 locked (lower[1] = upper[1] = 0)",
     "checks.limits.note_one_side": "limits on one side: it bends left only",
-    "checks.limits.note_joint_one": "joint = 1: only q_1 and q_0 turn",
+    "checks.limits.note_joint_one": "joint=1: only q_1 and q_0 turn",
     "checks.limits.note_root_limit": "the root q_0 within ±0.3: it stops at its limit",
     "checks.limits.note_target_on_q1": "the target on the joint q_1",
     "checks.limits.note_reached": "the target already reached",
-    "checks.limits.limits_ignored": "q_{i} turned by the whole angle α, past its limits: cut the "
-                                    "turn so that θ_{i} stays in [lower[{i}], upper[{i}]]: "
-                                    "np.clip(theta + alpha, lower[i], upper[i]) - theta.",
-    "checks.limits.limits_on_alpha": "Your limits cut the rotation α itself (np.clip(alpha, "
-                                     "lower[i], upper[i])); they bound the angle θ_{i} of the "
-                                     "joint after the turn: clip θ_{i} + α, then turn by the "
-                                     "difference with θ_{i}.",
+    "checks.limits.limits_ignored": "q_{i} turned by the whole angle α, past its limits: the "
+                                    "limits bound the joint's angle θ_{i} after the turn, so the "
+                                    "turn must stop where θ_{i} reaches lower[{i}] or upper[{i}].",
+    "checks.limits.limits_on_alpha": "Your limits cut the rotation α itself; they bound the angle "
+                                     "θ_{i} of the joint after the turn: keep θ_{i} + α within the "
+                                     "limits, then turn by its difference with θ_{i}.",
     "checks.limits.absolute_direction": "Your limits were applied to the direction of bar c_{i} "
                                         "measured from Ox (θ_0 + … + θ_{i}); they bound the "
                                         "relative angle θ_{i} = chain.thetas[{i}], measured from "
@@ -388,17 +392,18 @@ MESSAGES = {
                                  "the joint turned.",
     "checks.limits.degrees": "Angles and limits are in radians (chain.thetas, lower, upper, "
                              "chain.rotate_around): no conversion to degrees is needed.",
-    "checks.limits.wrong_turn": "q_{i} did not turn by clip(θ_{i} + α, lower[{i}], upper[{i}]) "
-                                "− θ_{i}, where α turns q_{i} p_e toward q_{i} p_t and θ_{i} = "
+    "checks.limits.wrong_turn": "q_{i} did not turn to the angle the limits allow: clip(θ_{i} + α, "
+                                "lower[{i}], upper[{i}]), or the allowed angle nearest the target, "
+                                "where α turns q_{i} p_e toward q_{i} p_t and θ_{i} = "
                                 "chain.thetas[{i}] before the turn (see what your step did).",
     "checks.limits.limits_changed": "Your step wrote into lower or upper: leave the limits as "
                                     "they are.",
     "checks.limits.none_turned": "no joint turned",
     "checks.limits.turned": "turned {turns}{more}; |p_e p_t|: {before} → {after}",
     "checks.limits.turn": "q_{joint} by {angle} (θ_{joint} then {theta})",
-    "checks.limits.expected": "{order} turned once each, in this order; each q_i by "
-                              "clip(θ_i + α, lower[i], upper[i]) − θ_i, α turning q_i p_e toward "
-                              "q_i p_t",
+    "checks.limits.expected": "{order} turned once each, in this order; each q_i to clip(θ_i + α, "
+                              "lower[i], upper[i]) or the allowed angle nearest the target, α "
+                              "turning q_i p_e toward q_i p_t",
 
     # ------------------------------------------------------------ a step and its helper
     "checks.dependencies.not_defined": "is not defined (its cell has an error, or has not run)",
@@ -419,6 +424,8 @@ MESSAGES = {
     "checks.sandbox.at_line": "at line {number}",
     "checks.sandbox.at_line_text": "at line {number}: {line}",
     "checks.sandbox.time_limit": "it ran past its time limit",
+    "checks.sandbox.then_in": "(it was then running {function}, {where})",
+    "checks.sandbox.raised_in": "(raised inside {function}, {where})",
     "checks.sandbox.message_not_shown": "<message not shown>",
     "checks.sandbox.more_characters": "{count} more characters",
     "checks.sandbox.your_function": "your function",
