@@ -235,6 +235,6 @@ def test_a_misuse_of_the_model_is_told_in_french_with_the_same_class_and_code(
 def test_a_joint_index_past_the_root_in_french(french):
     error = raised_by(lambda: Chain.straight([1.0, 1.0]).rotate_around(-1, 0.1))
     assert type(error).__name__ == "PastRootError" and error.code == "past_root"
-    assert str(error) == ("indice d'articulation -1 hors limites : cette chaîne a les "
+    assert str(error) == ("indice d'articulation -1 hors limites\u202f: cette chaîne a les "
                           "articulations q_0 … q_1 — la récursion serait-elle allée au-delà "
-                          "de la racine q_0 ?")
+                          "de la racine q_0\u202f?")

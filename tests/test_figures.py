@@ -258,7 +258,7 @@ def test_a_figure_speaks_the_language_of_the_moment_it_is_drawn(name):
 
 def test_figure_9_in_french_reads_the_sessions_words(french):
     shown = " ".join(every_text(figures.figure_9()))
-    for words in ("pose initiale", "rotation 1 (balayage 1) :", "deux fois", "cible t",
+    for words in ("pose initiale", "rotation 1 (balayage 1)\u202f:", "deux fois", "cible t",
                   "pose avant la rotation"):
         assert words in shown
     assert "< \\varepsilon" in figures.figure_9()._suptitle.get_text()
@@ -266,7 +266,7 @@ def test_figure_9_in_french_reads_the_sessions_words(french):
 
 def test_figures_1_and_2_read_the_time_as_the_session_writes_it(french):
     assert "Une montre indiquant 2\u00a0h\u00a015" in every_text(figures.figure_1())
-    shows = r"$\theta = -\pi/2$ : la montre indique " "2\u00a0h\u00a030"
+    shows = r"$\theta = -\pi/2$ : la montre indique " "2\u00a0h\u00a030"
     assert shows in every_text(figures.figure_2())
 
 

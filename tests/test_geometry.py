@@ -90,7 +90,7 @@ def test_a_refusal_of_the_geometry_speaks_french_and_keeps_its_class_and_code(
 
 def test_a_french_refusal_calls_the_value_by_its_french_name(french):
     assert str(refusal(lambda: as_vector((1, 2), 3, "target"))) == (
-        "la cible doit être un vecteur (x, y, z) de 3 nombres finis, reçu : (1, 2) "
+        "la cible doit être un vecteur (x, y, z) de 3 nombres finis, reçu\u202f: (1, 2) "
         "(de forme (2,))")
     assert str(refusal(lambda: as_angle(float("inf"), "theta"))).startswith(
         "theta doit être un nombre fini de radians")

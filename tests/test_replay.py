@@ -129,8 +129,8 @@ def test_replay_figure_9_made_in_french_speaks_french(french, english_left):
     assert (replay.slider.description, replay.previous.description,
             replay.next.description) == ("rotation n°", "◀ précédente", "suivante ▶")
     replay.next.click()
-    assert replay.label.value.startswith("rotation 1 sur 6 : q₂, α = ")
-    assert replay.figure(6).axes[0].get_title() == "rotation 6 sur 6 : q₀, α = 4.1°"
+    assert replay.label.value.startswith("rotation 1 sur 6\u202f: q₂, α = ")
+    assert replay.figure(6).axes[0].get_title() == "rotation 6 sur 6\u202f: q₀, α = 4.1°"
     shown = [replay.label.value, replay.slider.description, replay.previous.description,
              replay.next.description, replay.figure(0).axes[0].get_title()]
     assert [text for text in shown if english_left(text)] == []
@@ -138,15 +138,15 @@ def test_replay_figure_9_made_in_french_speaks_french(french, english_left):
 
 def test_the_replay_notice_is_french(french, english_left):
     notice = repr(replay_figure_9())
-    assert notice == ("[Les rotations, rejouées une par une : exécutez le notebook "
+    assert notice == ("[Les rotations, rejouées une par une\u202f: exécutez le notebook "
                       "(Run → Run All Cells) pour l'essayer.]")
     assert english_left(notice.replace("Run → Run All Cells", "")) == []
 
 
 @pytest.mark.parametrize("step, expected, calm", [
-    (unwritten, "unwritten n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la "
+    (unwritten, "unwritten n'est pas encore écrite\u202f: écrivez-la dans sa cellule, exécutez la "
                 "cellule, puis réessayez.", True),
-    (does_nothing, "does_nothing n'a fait aucune rotation : il faut appeler "
+    (does_nothing, "does_nothing n'a fait aucune rotation\u202f: il faut appeler "
                    "chain.rotate_around(joint, angle).", False),
 ])
 def test_replay_step_says_the_students_mistake_in_french(step, expected, calm, french,
@@ -163,14 +163,14 @@ def test_replay_step_stops_an_endless_step_in_french(french, english_left):
 
     message = replay_step(endless, Chain.straight([1.0, 1.0]), (1.0, 1.0))
     assert message.text.startswith("endless a dépassé son temps limite et a été arrêtée (une "
-                                   "boucle sans fin ?) à la ligne ")
+                                   "boucle sans fin\u202f?) à la ligne ")
     assert english_left(message.text) == []
 
 
 def test_replay_refuses_wrong_arguments_in_french(french):
-    with pytest.raises(ValueError, match="sweeps doit être un entier positif, reçu : 0"):
+    with pytest.raises(ValueError, match="sweeps doit être un entier positif, reçu\u202f: 0"):
         replay_step(does_nothing, Chain.straight([1.0]), (1.0, 0.0), sweeps=0)
-    with pytest.raises(ValueError, match="k doit aller de 0 à 6, reçu : 7"):
+    with pytest.raises(ValueError, match="k doit aller de 0 à 6, reçu\u202f: 7"):
         replay_figure_9().figure(7)
     with pytest.raises(ValueError, match="donnez les points de départ `start`"):
         RotationReplay([], (1, 1))

@@ -125,13 +125,13 @@ ERRORS = [
 
 
 @pytest.mark.parametrize("error, said", list(zip(ERRORS, [
-    "f n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la cellule, puis "
+    "f n'est pas encore écrite\u202f: écrivez-la dans sa cellule, exécutez la cellule, puis "
     "réessayez.",
-    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin ?)",
-    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin ?) à la ligne 3",
-    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin ?) à la ligne 3 : "
+    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin\u202f?)",
+    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin\u202f?) à la ligne 3",
+    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin\u202f?) à la ligne 3\u202f: "
     "while True:",
-    "f a levé ZeroDivisionError: division by zero à la ligne 2 : return 1 / 0",
+    "f a levé ZeroDivisionError: division by zero à la ligne 2\u202f: return 1 / 0",
     "f a levé SystemExit: 1",
 ], strict=True)), ids=lambda e: getattr(e, "code", ""))
 def test_the_summary_in_french(error, said, french, english_left):
@@ -141,7 +141,7 @@ def test_the_summary_in_french(error, said, french, english_left):
 def test_try_it_speaks_french(french, english_left):
     status = try_it(unwritten_inner, 1)
     assert status.calm and status.text == (
-        "✎ unwritten_inner n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la "
+        "✎ unwritten_inner n'est pas encore écrite\u202f: écrivez-la dans sa cellule, exécutez la "
         "cellule, puis réessayez.")
     raised = try_it(lambda: 1 / 0)
     assert not raised.calm and raised.text.startswith(
@@ -153,12 +153,12 @@ def test_functions_from_speaks_french(tmp_path, french, english_left):
     missing = functions_from(str(tmp_path / "03_ccd_2d.ipynb"), "ccd_step_2d")["ccd_step_2d"]
     text = try_it(missing).text
     assert text == ("✘ ccd_step_2d a levé LookupError: 03_ccd_2d.ipynb est "
-                    "introuvable à côté de ce notebook : enregistrez-le dans ce dossier, puis "
+                    "introuvable à côté de ce notebook\u202f: enregistrez-le dans ce dossier, puis "
                     "exécutez de nouveau cette cellule.")
     notebook = tmp_path / "other.ipynb"
     write_notebook(notebook, ["x = 1", "def ccd_step_2d(chain, target, joint):\n    return ("])
     broken = try_it(functions_from(str(notebook), "ccd_step_2d")["ccd_step_2d"]).text
-    assert "LookupError: other.ipynb, cellule 2 n'a pas pu s'exécuter : " in broken
+    assert "LookupError: other.ipynb, cellule 2 n'a pas pu s'exécuter\u202f: " in broken
     assert english_left(text) == []
 
 
@@ -169,13 +169,13 @@ def test_a_stand_in_says_what_is_missing_in_the_language_it_is_called_in(tmp_pat
     with speaking("fr"):
         error = call_student(step).error
     assert error.exception == ("NotImplementedError: ccd_step_2d n'est pas encore écrite dans "
-                               "other.ipynb : écrivez-la là-bas, enregistrez ce notebook, puis "
+                               "other.ipynb\u202f: écrivez-la là-bas, enregistrez ce notebook, puis "
                                "exécutez de nouveau cette cellule.")
 
 
 def test_the_offline_notice_speaks_french(french, english_left):
     assert notice_text("La montre interactive") == (
-        "[La montre interactive : exécutez le notebook (Run → Run All Cells) pour l'essayer.]")
-    assert "▶ La montre interactive : exécutez le notebook (<i>Run → Run All Cells</i>)" in (
+        "[La montre interactive\u202f: exécutez le notebook (Run → Run All Cells) pour l'essayer.]")
+    assert "▶ La montre interactive\u202f: exécutez le notebook (<i>Run → Run All Cells</i>)" in (
         notice_html("La montre interactive"))
     assert english_left(notice_text("La montre").replace(RUN_ALL_MENU, "")) == []

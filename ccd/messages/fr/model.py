@@ -56,7 +56,7 @@ MESSAGES = {
                                       "chaîne a les articulations q_0 … q_{last}",
     "model.chain.joint_is_effector": "indice d'articulation {index} hors limites\u202f: cette "
                                      "chaîne a les articulations q_0 … q_{last} — l'effecteur "
-                                     "est chain.effector, ce n'est pas une articulation",
+                                     "est `chain.effector`, ce n'est pas une articulation",
     "model.chain.joint_past_root": "indice d'articulation {index} hors limites\u202f: cette "
                                    "chaîne a les articulations q_0 … q_{last} — la récursion "
                                    "serait-elle allée au-delà de la racine q_0\u202f?",
@@ -115,7 +115,7 @@ MESSAGES = {
     "model.solvers.dls_2d": "les moindres carrés amortis travaillent ici sur des chaînes en 2D "
                             "(angles relatifs θ_i), reçu\u202f: une chaîne en 3D",
     "model.solvers.fabrik_2d": "fabrik_step déplace des chaînes en 2D (par leurs angles "
-                               "θ_i)\u202f; en 3D, fabrik_iteration(points, lengths, target) "
+                               "θ_i)\u202f; en 3D, `fabrik_iteration(points, lengths, target)` "
                                "déplace les points",
     # ------------------------------------------------------------ ccd.watch
     # « 2 h 15 » : une espace insécable de part et d'autre de « h »
