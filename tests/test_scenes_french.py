@@ -201,10 +201,10 @@ def test_the_literal_finder_finds_a_sentence():
     lambda step: LimitsScene2D(step, play=False),
 ], ids=["chain2d", "chain3d", "race", "limits"])
 @pytest.mark.parametrize("step, says", [
-    (unwritten, "unwritten n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la "
+    (unwritten, "unwritten n'est pas encore écrite\u202f: écrivez-la dans sa cellule, exécutez la "
                 "cellule, puis réessayez."),
     (raises, "raises a levé ZeroDivisionError: division by zero à la ligne "),
-    (loops, "loops a dépassé son temps limite et a été arrêtée (une boucle sans fin ?) à la "
+    (loops, "loops a dépassé son temps limite et a été arrêtée (une boucle sans fin\u202f?) à la "
             "ligne "),
     (breaks_the_root, "breaks_the_root a cassé la chaîne : la racine q_0 vaut NaN ou l'infini. "
                       "La scène montre la chaîne telle qu'elle était avant cette image. À la "
@@ -440,7 +440,8 @@ def test_a_step_that_is_not_a_function_is_refused_in_french(french):
 ])
 def test_the_offline_notice_of_each_scene_is_french(make, name, french, english_left):
     scene = make()
-    assert repr(scene) == f"[{name} : exécutez le notebook (Run → Run All Cells) pour l'essayer.]"
+    assert repr(scene) == (f"[{name}\u202f: exécutez le notebook (Run → Run All Cells) pour "
+                           "l'essayer.]")
     html = scene._repr_mimebundle_()[0]["text/html"] if isinstance(
         scene._repr_mimebundle_(), tuple) else scene._repr_mimebundle_()["text/html"]
     assert html == notice_html(name) and "exécutez le notebook (<i>Run" in html
@@ -451,7 +452,7 @@ def test_a_scene_made_in_english_says_its_notice_in_the_language_it_is_shown_in(
     scene = ChainScene2D(ccd_step_2d, play=False)
     assert repr(scene).startswith("[The live 2D scene: run the notebook")
     with speaking("fr"):
-        assert repr(scene).startswith("[La scène 2D interactive : exécutez le notebook")
+        assert repr(scene).startswith("[La scène 2D interactive\u202f: exécutez le notebook")
 
 
 # ------------------------------------------------------------------ said when shown

@@ -129,8 +129,8 @@ ERRORS = [
     "réessayez.",
     "f a dépassé son temps limite et a été arrêtée (une boucle sans fin\u202f?)",
     "f a dépassé son temps limite et a été arrêtée (une boucle sans fin\u202f?) à la ligne 3",
-    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin\u202f?) à la ligne 3\u202f: "
-    "while True:",
+    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin\u202f?) à la ligne "
+    "3\u202f: while True:",
     "f a levé ZeroDivisionError: division by zero à la ligne 2\u202f: return 1 / 0",
     "f a levé SystemExit: 1",
 ], strict=True)), ids=lambda e: getattr(e, "code", ""))
@@ -169,8 +169,8 @@ def test_a_stand_in_says_what_is_missing_in_the_language_it_is_called_in(tmp_pat
     with speaking("fr"):
         error = call_student(step).error
     assert error.exception == ("NotImplementedError: ccd_step_2d n'est pas encore écrite dans "
-                               "other.ipynb\u202f: écrivez-la là-bas, enregistrez ce notebook, puis "
-                               "exécutez de nouveau cette cellule.")
+                               "other.ipynb\u202f: écrivez-la là-bas, enregistrez ce notebook, "
+                               "puis exécutez de nouveau cette cellule.")
 
 
 def test_the_offline_notice_speaks_french(french, english_left):
