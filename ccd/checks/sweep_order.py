@@ -128,12 +128,22 @@ def expected_order(joint: int) -> str:
     return joint_list(range(joint, -1, -1))
 
 
+LISTED = 12
+"""At most this many turns are named in a hint (a step that loops may make hundreds)."""
+
+
 def joint_list(joints) -> str:
-    """The joints named q_j, in the given order (the catalogue's word when there is none).
+    """The joints named q_j, in the given order (the catalogue's word when there is none),
+    the first :data:`LISTED` of them when there are more.
 
     Examples
     --------
     >>> joint_list([1, 2]), joint_list([])
     ('q_1, q_2', 'nothing')
+    >>> joint_list([1, 0] * 10)[-29:]
+    'q_1, q_0, … (20 turns in all)'
     """
-    return ", ".join(f"q_{j}" for j in joints) or say("checks.sweep_order.nothing")
+    joints = list(joints)
+    named = ", ".join(f"q_{j}" for j in joints[:LISTED]) or say("checks.sweep_order.nothing")
+    return named + (say("checks.steps.more_turns", count=len(joints))
+                    if len(joints) > LISTED else "")
