@@ -258,7 +258,7 @@ def hint_text(hint: Hint, main: Hint | None) -> str:
 
 def _failure_row(result: CaseResult, main: Hint | None) -> str:
     call = f'{_code(result.case.call)}<br><span style="color:{_MUTED}">' \
-           f'{escape(result.case.note)}</span>'
+           f'{typeset(result.case.note)}</span>'
     got = typeset(result.got) + "".join(
         f'<br><span style="color:{_MUTED}">{escape(label)}</span> {_code(line)}'
         for label, line in _places(result))
@@ -275,7 +275,7 @@ def _more_failures_block(report: CheckReport, shown: tuple[CaseResult, ...]) -> 
     if not rest:
         return ""
     items = "".join(f'<div><span style="color:{_FAILED}">✘</span> {_code(r.case.call)}'
-                    f' <span style="color:{_MUTED}">{escape(r.case.note)}</span> — '
+                    f' <span style="color:{_MUTED}">{typeset(r.case.note)}</span> — '
                     + " ".join(typeset(hint_text(h, report.main_hint)) for h in r.hints)
                     + "</div>" for r in rest)
     label = escape(counted("checks.render.more_failures_fold", len(rest), count=len(rest)))
@@ -289,7 +289,7 @@ def _passing_block(report: CheckReport) -> str:
     if not passing:
         return ""
     items = "".join(f'<div><span style="color:{_PASSED}">✔</span> {_code(r.case.call)}'
-                    f' <span style="color:{_MUTED}">{escape(r.case.note)}</span></div>'
+                    f' <span style="color:{_MUTED}">{typeset(r.case.note)}</span></div>'
                     for r in passing)
     key = "checks.render.passing" if report.failures else "checks.render.all_passing"
     label = escape(counted(key, len(passing), count=len(passing)))

@@ -140,10 +140,10 @@ def joint_list(joints) -> str:
     --------
     >>> joint_list([1, 2]), joint_list([])
     ('q_1, q_2', 'nothing')
-    >>> joint_list([1, 0] * 10)[-29:]
-    'q_1, q_0, … (20 turns in all)'
+    >>> joint_list([1, 0] * 10)[-22:]
+    'q_1, q_0, … and 8 more'
     """
     joints = list(joints)
     named = ", ".join(f"q_{j}" for j in joints[:LISTED]) or say("checks.sweep_order.nothing")
-    return named + (say("checks.steps.more_turns", count=len(joints))
+    return named + (say("checks.sweep_order.more", count=len(joints) - LISTED)
                     if len(joints) > LISTED else "")

@@ -306,6 +306,7 @@ MESSAGES = {
     "checks.steps.expected": "{order} turned once each, in this order; each turn about q_i makes "
                              "q_i p_e point toward q_i p_t",
     "checks.sweep_order.nothing": "nothing",
+    "checks.sweep_order.more": ", … and {count} more",
     "checks.sweep_order.nothing_turned": "Your step turned no joint: call chain.rotate_around "
                                          "for each joint, from q_{joint} down to q_0.",
     "checks.sweep_order.joint_ignored": "Your step turned q_{first}, but joint={joint}: start at "

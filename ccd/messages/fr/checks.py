@@ -341,6 +341,7 @@ MESSAGES = {
     "checks.steps.expected": "{order} tournées une fois chacune, dans cet ordre\u202f; chaque "
                              "rotation autour de q_i fait pointer q_i p_e vers q_i p_t",
     "checks.sweep_order.nothing": "rien",
+    "checks.sweep_order.more": ", … et {count} autres",
     "checks.sweep_order.nothing_turned": "Votre pas n'a fait tourner aucune articulation\u202f: "
                                          "appelez chain.rotate_around pour chaque articulation, "
                                          "de q_{joint} jusqu'à q_0.",
