@@ -258,3 +258,12 @@ def test_a_time_limit_that_reached_several_threads_is_undone_then_fails():
     with pytest.raises(SystemError, match="reached 2 threads"):
         send_time_limit(123, reaches_two)
     assert calls == [TimeLimit, None]
+
+
+def test_a_scenes_banner_says_the_same_place_as_the_check():
+    from ccd.scenes.base import banner_text
+
+    error = call_student(loops_calling_a_helper, limit=0.2).error
+    banner = banner_text(error)
+    assert banner == error.summary and f"at line {error.line_number}" in banner
+    assert "slow_helper" in banner
