@@ -150,7 +150,7 @@ def test_the_replay_notice_is_french(french, english_left):
 
 
 @pytest.mark.parametrize("step, expected, calm", [
-    (unwritten, "unwritten n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la "
+    (unwritten, "unwritten n'est pas encore écrite\u202f: écrivez-la dans sa cellule, exécutez la "
                 "cellule, puis réessayez.", True),
     (does_nothing, "does_nothing n'a fait aucune rotation\u202f: il faut appeler "
                    "chain.rotate_around(joint, angle).", False),
@@ -169,7 +169,7 @@ def test_replay_step_stops_an_endless_step_in_french(french, english_left):
 
     message = replay_step(endless, Chain.straight([1.0, 1.0]), (1.0, 1.0))
     assert message.text.startswith("endless a dépassé son temps limite et a été arrêtée (une "
-                                   "boucle sans fin ?) à la ligne ")
+                                   "boucle sans fin\u202f?) à la ligne ")
     assert english_left(message.text) == []
 
 

@@ -122,7 +122,7 @@ def test_a_chain_scene_made_in_french_has_french_buttons_sliders_and_hints(
     scene.step()
     shown = labels(scene)
     assert shown["Lecture"] == "Lecture / Pause"
-    assert shown["Une image"] == "pause, puis une image : un appel de la fonction de pas"
+    assert shown["Une image"] == "pause, puis une image\u202f: un appel de la fonction de pas"
     assert shown["Réinitialiser"] == "chaîne droite, compteur d'images à 0"
     assert [s.description for s in scene.sliders] == [f"cible {axis}" for axis in axes]
     texts = scene.canvas.config["texts"]
@@ -149,7 +149,7 @@ def test_the_play_button_reads_lecture_then_pause(french):
     ("teach", "déplacez les curseurs θ_i"),
     ("watch", "réglez la montre à une heure"),
     ("race", "trois solveurs la poursuivent"),
-    ("limits", "arcs : les butées des articulations"),
+    ("limits", "arcs\u202f: les butées des articulations"),
 ])
 def test_every_hint_line_is_french(kind, says, french, english_left):
     texts = scene_texts(kind)
@@ -196,14 +196,14 @@ def test_the_literal_finder_finds_a_sentence():
     lambda step: LimitsScene2D(step, play=False),
 ], ids=["chain2d", "chain3d", "race", "limits"])
 @pytest.mark.parametrize("step, says", [
-    (unwritten, "unwritten n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la "
+    (unwritten, "unwritten n'est pas encore écrite\u202f: écrivez-la dans sa cellule, exécutez la "
                 "cellule, puis réessayez."),
     (raises, "raises a levé ZeroDivisionError: division by zero à la ligne "),
-    (loops, "loops a dépassé son temps limite et a été arrêtée (une boucle sans fin ?) à la "
+    (loops, "loops a dépassé son temps limite et a été arrêtée (une boucle sans fin\u202f?) à la "
             "ligne "),
-    (breaks_the_root, "breaks_the_root a cassé la chaîne : la racine q_0 vaut NaN ou l'infini. "
-                      "La scène montre la chaîne telle qu'elle était avant cette image. À la "
-                      "ligne "),
+    (breaks_the_root, "breaks_the_root a cassé la chaîne\u202f: la racine q_0 vaut NaN ou "
+                      "l'infini. La scène montre la chaîne telle qu'elle était avant cette "
+                      "image. À la ligne "),
 ], ids=["unwritten", "raises", "loops", "breaks"])
 def test_a_failing_step_gets_a_french_banner(make, step, says, french, english_left):
     scene = make(step)
@@ -229,7 +229,7 @@ def test_an_unexpected_problem_is_said_in_french(french, english_left):
     scene.canvas.receive({"type": "view", "open": True, "id": "test"})
     scene.canvas.send = broken_send
     scene.press("up")
-    assert scene.banner == ("la scène a rencontré un problème inattendu : "
+    assert scene.banner == ("la scène a rencontré un problème inattendu\u202f: "
                             "RuntimeError: canal fermé")
     assert scene.error.function == "la scène" and english_left(scene.banner) == []
 
@@ -237,10 +237,10 @@ def test_an_unexpected_problem_is_said_in_french(french, english_left):
 @pytest.mark.parametrize("break_it, says", [
     (lambda c: c._points.__setitem__(2, np.nan), "l'effecteur e vaut NaN ou l'infini"),
     (lambda c: c._points.__setitem__(1, np.nan), "l'articulation q_1 vaut NaN ou l'infini"),
-    (lambda c: c._points.__iadd__(1.0), "la racine q_0 a bougé en [1.0, 1.0] : elle doit "
+    (lambda c: c._points.__iadd__(1.0), "la racine q_0 a bougé en [1.0, 1.0]\u202f: elle doit "
                                         "rester fixe"),
     (lambda c: c._points.__setitem__(2, [3.0, 0.0]), "la barre c_1 a pour longueur 2.000 au "
-                                                     "lieu de 1.000 : une rotation garde la "
+                                                     "lieu de 1.000\u202f: une rotation garde la "
                                                      "longueur de chaque barre"),
     (lambda c: c._lengths.__imul__(2), "ses longueurs de barres disent que la barre c_0 a pour "
                                        "longueur 2.000 au lieu de 1.000"),
@@ -261,7 +261,8 @@ def test_the_locked_chain_refuses_in_french(french, english_left):
     chain = LockedChain.of(Chain.straight([1.0]))
     with pytest.raises(AttributeError) as refused:
         chain._points = np.zeros((2, 2))
-    assert str(refused.value).startswith("chain._points appartient à la chaîne : un pas de CCD")
+    assert str(refused.value).startswith(
+        "chain._points appartient à la chaîne\u202f: un pas de CCD")
     assert "se contente de faire tourner des articulations" in str(refused.value)
     assert english_left(str(refused.value)) == []
 
@@ -311,7 +312,7 @@ def test_the_watch_says_a_wrong_minute_hand_in_french(french, english_left):
 
 
 @pytest.mark.parametrize("forward, says", [
-    (lambda theta: None, "<lambda> doit renvoyer le point (x, y), un tableau de 2 nombres ; "
+    (lambda theta: None, "<lambda> doit renvoyer le point (x, y), un tableau de 2 nombres\u202f; "
                          "elle a renvoyé "),
     (lambda theta: 1 / 0, "<lambda> a levé ZeroDivisionError: division by zero à "
                           "la ligne "),
@@ -329,7 +330,7 @@ def test_the_watch_gets_a_french_banner_when_clock_inverse_returns_nothing(frenc
                                                                            english_left):
     watch = WatchScene(clock_forward, lambda x, y: None)
     assert watch.set_time(2, 30) is None
-    said = ("<lambda> doit renvoyer un angle θ en radians dans [−2π, 2π[ ; elle a renvoyé "
+    said = ("<lambda> doit renvoyer un angle θ en radians dans [−2π, 2π[\u202f; elle a renvoyé "
             + read_number(None).reason)
     assert watch.banner == said
     assert english_left(watch.banner.replace(read_number(None).reason, "")) == []
@@ -354,10 +355,10 @@ def test_the_teach_panel_made_in_french_speaks_french(french, english_left):
 
 @pytest.mark.parametrize("function, says", [
     (lambda lengths, thetas: None, "<lambda> doit renvoyer les 3 points q_0 … e, un tableau de "
-                                   "forme (3, 2) ; elle a renvoyé "),
+                                   "forme (3, 2)\u202f; elle a renvoyé "),
     (lambda lengths, thetas: fk(lengths, thetas) + 1.0,
-     "<lambda> doit renvoyer les 3 points q_0 … e, un tableau de forme (3, 2) ; elle a renvoyé "
-     "q_0 (ligne 0) en (1, 1) : la racine doit être à l'origine (0, 0)"),
+     "<lambda> doit renvoyer les 3 points q_0 … e, un tableau de forme (3, 2)\u202f; "
+     "elle a renvoyé q_0 (ligne 0) en (1, 1)\u202f: la racine doit être à l'origine (0, 0)"),
     (lambda lengths, thetas: 2 * fk(lengths, thetas),
      "la barre c_0 a pour longueur 2.000, mais lengths[0] = 1.000"),
     (lambda lengths, thetas: loops(None, None, None), "<lambda> a dépassé son temps limite"),
@@ -386,8 +387,8 @@ def test_the_returns_helpers_speak_french(french, english_left):
         as_points([[1, 0], [2, 0]], np.array([1.0]))
     assert str(tip.value).startswith("clock_forward doit renvoyer le point (x, y)")
     assert str(theta.value) == ("clock_inverse doit renvoyer un angle θ en radians dans "
-                                "[−2π, 2π[ ; elle a renvoyé 7.0")
-    assert str(points.value).endswith("q_0 (ligne 0) en (1, 0) : la racine doit être à "
+                                "[−2π, 2π[\u202f; elle a renvoyé 7.0")
+    assert str(points.value).endswith("q_0 (ligne 0) en (1, 0)\u202f: la racine doit être à "
                                       "l'origine (0, 0)")
     assert english_left(str(theta.value)) == english_left(str(points.value)) == []
 
@@ -398,8 +399,8 @@ def test_the_race_reads_in_french(french, english_left):
     for _ in range(30):
         scene.step()
     lines = scene.canvas.frame["lines"]
-    assert lines[0].startswith("CCD (le vôtre) : ") and "(cible atteinte en " in lines[1]
-    assert lines[2].startswith("moindres carrés amortis : ") and lines[3].startswith("image ")
+    assert lines[0].startswith("CCD (le vôtre)\u202f: ") and "(cible atteinte en " in lines[1]
+    assert lines[2].startswith("moindres carrés amortis\u202f: ") and lines[3].startswith("image ")
     rows = [racer["text"] for racer in scene.canvas.frame["racers"]]
     assert rows[0].startswith("CCD (le vôtre)  ") and rows[1].startswith("FABRIK  ")
     assert re.search(r"  \d+ images?$", rows[1])
@@ -429,7 +430,7 @@ def test_wrong_limits_are_refused_in_french(french):
 
 def test_a_step_that_is_not_a_function_is_refused_in_french(french):
     with pytest.raises(ValueError, match="step doit être la fonction du pas de CCD, par exemple "
-                                         "ccd_step_3d, reçu : 42"):
+                                         "ccd_step_3d, reçu\u202f: 42"):
         ChainScene3D(42)
 
 

@@ -125,13 +125,13 @@ ERRORS = [
 
 
 @pytest.mark.parametrize("error, said", list(zip(ERRORS, [
-    "f n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la cellule, puis "
+    "f n'est pas encore écrite\u202f: écrivez-la dans sa cellule, exécutez la cellule, puis "
     "réessayez.",
-    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin ?)",
-    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin ?) à la ligne 3",
-    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin ?) à la ligne 3 : "
-    "while True:",
-    "f a levé ZeroDivisionError: division by zero à la ligne 2 : return 1 / 0",
+    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin\u202f?)",
+    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin\u202f?) à la ligne 3",
+    "f a dépassé son temps limite et a été arrêtée (une boucle sans fin\u202f?) à la ligne "
+    "3\u202f: while True:",
+    "f a levé ZeroDivisionError: division by zero à la ligne 2\u202f: return 1 / 0",
     "f a levé SystemExit: 1",
 ], strict=True)), ids=lambda e: getattr(e, "code", ""))
 def test_the_summary_in_french(error, said, french, english_left):
@@ -141,7 +141,7 @@ def test_the_summary_in_french(error, said, french, english_left):
 def test_try_it_speaks_french(french, english_left):
     status = try_it(unwritten_inner, 1)
     assert status.calm and status.text == (
-        "✎ unwritten_inner n'est pas encore écrite : écrivez-la dans sa cellule, exécutez la "
+        "✎ unwritten_inner n'est pas encore écrite\u202f: écrivez-la dans sa cellule, exécutez la "
         "cellule, puis réessayez.")
     raised = try_it(lambda: 1 / 0)
     assert not raised.calm and raised.text.startswith(
