@@ -300,7 +300,7 @@ def test_figure_6_names_the_elbows_in_french_unless_given_names(french):
 
 
 def test_the_refusal_of_figure_8_speaks_french(french, english_left):
-    with pytest.raises(ValueError, match="non parallèles") as raised:
+    with pytest.raises(ValueError, match="non colinéaires") as raised:
         figures.figure_8(a=(1, 0, 0), b=(2, 0, 0))
     assert english_left(str(raised.value)) == []
 

@@ -77,9 +77,9 @@ MESSAGES = {
                               "y a-t-il une boucle qui ne se termine jamais\u202f?",
     "checks.errors.nan_angle": "Votre pas a donné un angle NaN (pas un nombre) à "
                                "chain.rotate_around\u202f: vérifiez d'abord la fonction d'angle, "
-                               "sur des vecteurs nuls et parallèles.",
+                               "sur des vecteurs nuls et colinéaires.",
     "checks.errors.zero_axis": "Votre pas a donné un axe nul à chain.rotate_around\u202f: a ∧ b "
-                               "est nul quand les vecteurs sont parallèles, et la fonction de "
+                               "est nul quand les vecteurs sont colinéaires, et la fonction de "
                                "rotation doit quand même renvoyer un axe unitaire dans ce cas.",
     "checks.errors.zero_division": "Division par zéro\u202f: testez si le vecteur est nul (ou si "
                                    "x = 0) avant de diviser.",
@@ -182,7 +182,7 @@ MESSAGES = {
     "checks.kinematics.fk.cos_sin_swapped": "x et y sont inversés\u202f: une barre d'angle φ "
                                             "avance de (cos φ, sin φ).",
     "checks.kinematics.fk.clockwise": "Votre chaîne tourne dans le sens horaire\u202f: un θ "
-                                      "positif tourne dans le sens trigonométrique.",
+                                      "positif la fait tourner dans le sens trigonométrique.",
     "checks.kinematics.fk.degrees": "Degrés et radians sont mélangés\u202f: les θ_i sont en "
                                     "radians, comme np.cos les attend.",
     "checks.kinematics.wrong_shape": "Renvoyez un tableau de forme (n + 1, 2) = ({rows}, "
@@ -206,7 +206,7 @@ MESSAGES = {
     "checks.angles.note_a_zero": "a est nul\u202f: 0",
     "checks.angles.note_b_zero": "b est nul\u202f: 0",
     "checks.angles.note_both_zero": "les deux sont nuls\u202f: 0",
-    "checks.angles.note_parallel_rounding": "parallèles\u202f: l'arrondi peut donner un cosinus "
+    "checks.angles.note_parallel_rounding": "colinéaires\u202f: l'arrondi peut donner un cosinus "
                                             "supérieur à 1",
     "checks.angles.expected_zero": "0 (a ou b est le vecteur nul)",
     "checks.angles.expected": "un angle de ]-π, π] qui fait tourner a vers la direction de b, "
@@ -230,7 +230,7 @@ MESSAGES = {
                                            "0)\u202f: testez d'abord si a ou b est nul, et "
                                            "renvoyez alors 0.",
     "checks.angles.angle.rounding_past_one": "Votre angle vaut NaN pour des vecteurs (presque) "
-                                             "parallèles : a · b / (|a| |b|) a donné "
+                                             "colinéaires : a · b / (|a| |b|) a donné "
                                              "`1.0000000000000002` à cause de l'arrondi, et l'acos "
                                              "d'un nombre > 1 vaut NaN. Ramenez d'abord le cosinus "
                                              "dans [-1, 1].",
@@ -247,7 +247,7 @@ MESSAGES = {
     # ------------------------------------------------------------ compute_rotation_3d
     "checks.angles.note_3d_quarter": "un quart de tour de Ox vers Oy\u202f: u = a ∧ b = Oz",
     "checks.angles.note_a_length_2": "a de longueur 2",
-    "checks.angles.note_parallel": "parallèles\u202f: 0",
+    "checks.angles.note_parallel": "colinéaires, de même sens\u202f: 0",
     "checks.angles.note_3d_opposite": "opposés\u202f: π autour d'un axe ⟂ a",
     "checks.angles.note_opposite_oz": "opposés, selon Oz",
     "checks.angles.note_nearly_opposite": "presque opposés",
@@ -293,7 +293,7 @@ MESSAGES = {
                                            "axe unitaire. De sens contraires\u202f: l'angle π "
                                            "autour de n'importe quel axe unitaire "
                                            "perpendiculaire à a.",
-    "checks.angles.rotation.rounding_past_one": "NaN pour des vecteurs (presque) parallèles : a · "
+    "checks.angles.rotation.rounding_past_one": "NaN pour des vecteurs (presque) colinéaires : a · "
                                                 "b / (|a| |b|) a donné `1.0000000000000002` (ou "
                                                 "moins de -1) à cause de l'arrondi, et son acos "
                                                 "vaut NaN. Ramenez d'abord le cosinus dans [-1, "
@@ -332,7 +332,7 @@ MESSAGES = {
     "checks.steps.note_straight_3d": "une chaîne droite, la cible au-dessus",
     "checks.steps.note_along_oz": "la cible déplacée le long de Oz (touches V et B)",
     "checks.steps.note_on_line": "inatteignable, dans le prolongement de la chaîne\u202f: rien à "
-                                 "tourner",
+                                 "faire tourner",
     "checks.steps.note_behind_opposite": "inatteignable, derrière la racine\u202f: vecteurs "
                                          "opposés",
     "checks.steps.note_joint_one_folded_3d": "avec joint=1 et l'effecteur sur q_1 (une chaîne "

@@ -14,7 +14,7 @@ MESSAGES = {
     "figures.figures.watch_shows": "$\\theta = -\\pi/2$\u202f: la montre indique {time}",
     "figures.figures.root_q0": "racine $q_0$",
     "figures.figures.effector": "effecteur",
-    "figures.figures.one_bar": "L'aiguille des minutes\u202f: une chaîne d'une seule barre",
+    "figures.figures.one_bar": "L'aiguille des minutes, une chaîne d'une barre",
     "figures.figures.four_bars":
         r"Une chaîne de quatre barres $c_i$, articulations $q_i$, angles relatifs $\theta_i$",
     "figures.figures.reachable_workspace": "espace de travail atteignable",
@@ -36,7 +36,7 @@ MESSAGES = {
     "figures.figures.three_rotations": "Une articulation en 3D\u202f: trois rotations sont "
                                        "possibles",
     "figures.figures.parallel":
-        "a et b doivent être non nuls et non parallèles, pour que a ∧ b ≠ 0",
+        "a et b doivent être non nuls et non colinéaires, pour que a ∧ b ≠ 0",
     "figures.figures.one_rotation":
         r"Une seule rotation d'angle $\alpha$ autour de $\vec{{u}}$ amène $\vec{{a}}$ "
         r"sur $\vec{{b}}$",
@@ -121,7 +121,7 @@ MESSAGES = {
                             "l'angle α de l'unique rotation autour de u qui amène a sur b.",
     "figures.alt.figure_9": "Figure 9\u202f: CCD en 2D sur une chaîne de trois barres, case "
                             "par case\u202f: la pose initiale, puis les six rotations de deux "
-                            "balayages (q₂, q₁, q₀, deux fois), chacune tournant l'effecteur e "
+                            "balayages (q₂, q₁, q₀, deux fois), chacune orientant l'effecteur e "
                             "vers la cible t de son angle α\u202f; la dernière case est la "
                             "légende.",
     "figures.alt.replay_initial": "La chaîne avant le pas, son effecteur e, la cible t et la "
@@ -153,7 +153,7 @@ MESSAGES = {
                            "(par la loi des cosinus), et la pose où arrivent {sweeps} "
                            "balayages de votre CCD.",
     "figures.alt.limits": "À gauche, la pose que laisse votre ccd_step_2d_limited, les "
-                          "limites de chaque articulation tracées en secteur\u202f; à droite, "
+                          "butées de chaque articulation tracées en secteur\u202f; à droite, "
                           "la distance |p_e p_t| après chaque balayage, en échelle "
                           "logarithmique.",
 }
