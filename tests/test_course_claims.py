@@ -73,5 +73,7 @@ def test_opposite_vectors_give_the_same_effector_and_the_mirrored_pose(course, l
     axis, angle = course["compute_rotation_3d"]([1.0, 1.0, 0.0], [-1.0, -1.0, 0.0])
     assert np.allclose(axis, np.array([1, -1, 0]) / np.sqrt(2)) and angle == pytest.approx(np.pi)
     prose = _prose("04_ccd_3d.py", language)
-    assert r"$(0, 0)$" in prose and r"$(1, -1)$" in prose and r"(1, -1, 0)/\sqrt 2" in prose
+    quoted = {"en": (r"$(0, 0)$", r"$(1, -1)$", r"(1, -1, 0)/\sqrt 2"),  # French: ";" between
+              "fr": (r"$(0\,; 0)$", r"$(1\,; -1)$", r"(1\,; -1\,; 0)/\sqrt 2")}  # coordinates
+    assert all(point in prose for point in quoted[language])
     assert "simpler than 2D" not in prose and "plus simple qu'en 2D" not in prose

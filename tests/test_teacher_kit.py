@@ -300,7 +300,7 @@ def test_each_student_gets_the_points_of_their_functions(kit, graded, student):
 
 def test_untouched_written_answers_score_zero_without_a_teacher(kit, graded):
     untouched = answers_of(kit, "untouched")
-    assert untouched == [(0.0, False)] * 3  # 03's two written answers, 04's one
+    assert untouched == [(0.0, False)] * 4  # 03's three written answers (3.1, 3.3, 3.5), 04's 4.2
     assert all(needs for _, needs in answers_of(kit, "all_correct"))
 
 

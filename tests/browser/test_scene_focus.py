@@ -155,7 +155,7 @@ def test_a_scene_made_after_use_language_fr_speaks_french(page: Any, lab_server:
     cell = lab.scene_cell(page, scene)
     text, unfocused = hint(scene)
     assert unfocused and text.startswith("placez le pointeur sur la scène, ou cliquez dessus")
-    assert "cellules de JupyterLab" in text
+    assert "JupyterLab d'une cellule à l'autre" in text
     assert badge(scene) == "les touches vont à JupyterLab, pas à la cible"
     buttons = [b.strip() for b in cell.locator("button").all_inner_texts()]
     assert ["Lecture", "Une image", "Réinitialiser"] == [b for b in buttons if b]
