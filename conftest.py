@@ -3,7 +3,8 @@
 Which notebook outputs nbval compares is said by the notebooks themselves (the
 ``nbval-check-output`` tag on every code cell of ``solutions/``, see pyproject.toml),
 not by a hook here. What is slow is said here: a test that starts nbgrader (it uses the
-teacher kit), drives the browser, or runs a whole notebook (nbval) is marked ``slow``, and
+teacher kit), drives the browser, or runs a whole notebook (nbval, or a test that asks for
+one of :data:`WHOLE_RUNS`) or a whole command in a subprocess is marked ``slow``, and
 ``python -m pytest -m "not slow"`` runs everything else in under a minute.
 """
 
@@ -21,22 +22,32 @@ settings.load_profile("course")
 # around them.
 SLOWEST_FIRST = ("tests/test_teacher_kit.py", "tests/test_teacher_kit_fr.py")
 
-TIME_LIMITS = {"nbgrader": 900, "browser": 300}
+WHOLE_RUNS = ("run_command", "run_notebook")
+"""The fixtures of tests/conftest.py that run a whole command or notebook in a subprocess:
+each costs a new Python (and often a kernel), seconds where a test in one process takes
+milliseconds."""
+
+TIME_LIMITS = {"nbgrader": 900, "browser": 300, "whole run": 900}
 """Seconds a slow test may take (setup included) before pytest-timeout fails it, beyond the
 default of pyproject.toml. A class graded by nbgrader runs about fifteen notebooks in the
-first test that needs it; a browser test may start JupyterLab, then runs a notebook whole.
+first test that needs it; a browser test may start JupyterLab, then runs a notebook whole; a
+whole run may check every function of the handed-out package.
 Both are several times the time they take on two loaded cores, so that only a hang fails."""
 
 
 def why_slow(item: pytest.Item) -> str | None:
-    """What makes `item` slow: ``"nbgrader"``, ``"browser"``, ``"notebook"``, or None."""
+    """What makes `item` slow: ``"nbgrader"``, ``"browser"``, ``"notebook"``,
+    ``"whole run"``, or None."""
     graded_class = item.nodeid.split("::")[0] in SLOWEST_FIRST
-    if graded_class and "kit" in getattr(item, "fixturenames", ()):
+    fixtures = getattr(item, "fixturenames", ())
+    if graded_class and "kit" in fixtures:
         return "nbgrader"  # the kit's fixture runs nbgrader (the kit's files alone do not)
     if item.get_closest_marker("browser"):
         return "browser"
     if isinstance(item, IPyNbCell):
         return "notebook"
+    if any(name in fixtures for name in WHOLE_RUNS):
+        return "whole run"
     return None
 
 

@@ -18,7 +18,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-import nbformat
 import numpy as np
 
 from . import time_policy
@@ -182,6 +181,10 @@ def _raised_in(error: BaseException, namespace: dict) -> str | None:
 
 
 def _code_cells(notebook: str) -> list[str]:
+    # Imported here: nbformat's validator (jsonschema and its format grammars) costs seconds,
+    # and every kernel that imports ccd would pay them before its first cell.
+    import nbformat
+
     with warnings.catch_warnings():  # an older notebook's missing cell ids: not the student's
         warnings.simplefilter("ignore")
         cells = nbformat.read(notebook, as_version=4).cells

@@ -1,8 +1,10 @@
-"""Fixtures of the package's tests: the French edition's messages and a leak detector."""
+"""Fixtures of the package's tests: the French edition's messages, a leak detector, and the
+runs of a whole command or notebook (which make a test ``slow``, see conftest.py)."""
 
 from __future__ import annotations
 
 import re
+import subprocess
 
 import pytest
 
@@ -45,3 +47,24 @@ def french():
 def english_left():
     """:func:`english_words`, for a test that reads French text."""
     return english_words
+
+
+@pytest.fixture(scope="session")
+def run_command():
+    """Run a whole command (a script, ``python -m ccd``, pytest itself) in a subprocess, its
+    output captured as text: a test that asks for it is ``slow`` (conftest.py)."""
+    def run(command: list[str], **options) -> subprocess.CompletedProcess:
+        return subprocess.run(command, capture_output=True, text=True,
+                              **{"timeout": 900, **options})
+    return run
+
+
+@pytest.fixture(scope="session")
+def run_notebook():
+    """Execute a whole notebook in a new kernel: a test that asks for it is ``slow``."""
+    from nbclient import NotebookClient
+
+    def run(notebook):
+        NotebookClient(notebook, timeout=120, kernel_name="python3").execute()
+        return notebook
+    return run

@@ -8,7 +8,6 @@ import re
 import nbformat
 import pytest
 from bs4 import BeautifulSoup
-from nbclient import NotebookClient
 from nbconvert import HTMLExporter
 
 from ccd.figures import figure_1
@@ -47,21 +46,19 @@ def sentence_starts(language: str) -> list[str]:
             if key.startswith("figures.alt.")]
 
 
-def executed(language: str) -> nbformat.NotebookNode:
-    """A notebook that shows every figure of the course, run in `language`."""
+def every_figure(language: str) -> nbformat.NotebookNode:
+    """A notebook that shows every figure of the course in `language` (not yet run)."""
     cells = [nbformat.v4.new_code_cell(
         "import numpy as np\nfrom ccd import use_language\nfrom ccd.figures import *\n"
         f"from ccd.figures_beyond import *\nuse_language({language!r})\n{STEP}")]
     cells += [nbformat.v4.new_code_cell(figure) for figure in FIGURES]
-    notebook = nbformat.v4.new_notebook(cells=cells)
-    NotebookClient(notebook, timeout=120, kernel_name="python3").execute()
-    return notebook
+    return nbformat.v4.new_notebook(cells=cells)
 
 
 @pytest.fixture(scope="module", params=["en", "fr"])
-def exported(request):
+def exported(request, run_notebook):
     """(language, the exported HTML, what nbconvert warned)."""
-    notebook = executed(request.param)
+    notebook = run_notebook(every_figure(request.param))
     exporter = HTMLExporter()
     warned = []
     handler = logging.Handler()

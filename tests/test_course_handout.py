@@ -119,9 +119,9 @@ def test_the_handout_is_in_one_language_readme_included(handout):
         assert "# YOUR CODE HERE" in readme and "The notebooks" in readme
 
 
-def test_the_handout_command_writes_the_french_edition(tmp_path):
-    done = subprocess.run([sys.executable, "-m", "ccd", "handout", str(tmp_path / "cours"),
-                           "--lang", "fr", "--root", str(ROOT)], capture_output=True, text=True)
+def test_the_handout_command_writes_the_french_edition(tmp_path, run_command):
+    done = run_command([sys.executable, "-m", "ccd", "handout", str(tmp_path / "cours"),
+                        "--lang", "fr", "--root", str(ROOT)])
     assert done.returncode == 0, done.stderr
     text = (tmp_path / "cours" / "notebooks" / "03_ccd_2d.ipynb").read_text(encoding="utf-8")
     assert "# VOTRE CODE ICI" in text and "YOUR CODE HERE" not in text
@@ -200,22 +200,21 @@ def test_handout_that_fails_midway_leaves_nothing_behind(tmp_path, monkeypatch):
     assert list(tmp_path.iterdir()) == []
 
 
-def answers_in(folder: Path, scratch: Path, package: str = "ccd") -> list[str]:
+def answers_in(run_command, folder: Path, scratch: Path, package: str = "ccd") -> list[str]:
     """What tests/handout_answers.py finds in the ``ccd`` of `folder` (or in its subpackage
     `package`): the functions that pass the check of a function the student writes. It runs
     in `scratch`, so that a function called with a check's arguments writes nothing elsewhere.
     """
     script = Path(__file__).with_name("handout_answers.py")
-    done = subprocess.run([sys.executable, str(script), package], cwd=scratch,
-                          capture_output=True, text=True, timeout=900,
-                          env={**os.environ, "PYTHONPATH": str(folder)})
+    done = run_command([sys.executable, str(script), package], cwd=scratch,
+                       env={**os.environ, "PYTHONPATH": str(folder)})
     assert done.returncode == 0, done.stderr
     first, *found = done.stdout.splitlines()
     assert first == f"ccd from {folder / 'ccd'}"  # that folder's package, not another
     return found
 
 
-def test_no_function_of_the_handout_passes_the_check_of_an_exercise(tmp_path):
+def test_no_function_of_the_handout_passes_the_check_of_an_exercise(tmp_path, run_command):
     """Behaviour, not text: a helper of the checks that answers an exercise is a leak too.
 
     (The package is the same in both editions' handouts: one is enough.)
@@ -223,13 +222,13 @@ def test_no_function_of_the_handout_passes_the_check_of_an_exercise(tmp_path):
     handout = write_handout(ROOT, tmp_path / "course")
     scratch = tmp_path / "scratch"
     scratch.mkdir()
-    assert answers_in(handout.folder, scratch) == []
+    assert answers_in(run_command, handout.folder, scratch) == []
     assert list(scratch.iterdir()) == []
 
 
-def test_the_behavioural_leak_test_finds_the_answers_of_the_reference_ccd(tmp_path):
+def test_the_behavioural_leak_test_finds_the_answers_of_the_reference_ccd(tmp_path, run_command):
     """Where the answers are (the reference CCD, never handed out), the test finds them."""
-    found = answers_in(ROOT, tmp_path, "ccd.solvers")
+    found = answers_in(run_command, ROOT, tmp_path, "ccd.solvers")
     steps = [f"ccd.solvers.ccd.{step} passes check({name})"  # the same sweep in 2D and 3D
              for step in ("ccd_step_2d", "ccd_step_3d") for name in ("ccd_step_2d", "ccd_step_3d")]
     assert sorted(found) == sorted([

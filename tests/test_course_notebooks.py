@@ -1,7 +1,6 @@
 """The one-source build: student and teacher versions, nbgrader metadata, stale files."""
 
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -86,15 +85,15 @@ def test_solutions_are_tagged_for_nbval_and_exercises_are_not():
         assert tagged == [path.relative_to(ROOT).parts[0] == "solutions"] * len(code)
 
 
-def test_nbval_lax_compares_the_outputs_of_a_reference_notebook_only(tmp_path):
+def test_nbval_lax_compares_the_outputs_of_a_reference_notebook_only(tmp_path, run_command):
     wrong = notebook(new_code_cell("print(1 + 1)", execution_count=1,
                                    outputs=[new_output("stream", name="stdout", text="3\n")]))
     nbformat.write(reference_version(wrong), tmp_path / "solution.ipynb")
     nbformat.write(wrong, tmp_path / "exercise.ipynb")
-    result = subprocess.run(
+    result = run_command(
         [sys.executable, "-m", "pytest", "--nbval-lax", "--nbval-current-env", "-p",
          "no:cacheprovider", "-rf", "-q", "solution.ipynb", "exercise.ipynb"],
-        cwd=tmp_path, capture_output=True, text=True, timeout=120)
+        cwd=tmp_path, timeout=120)
     assert "1 failed, 1 passed" in result.stdout, result.stdout
     assert "FAILED solution.ipynb::Cell 0" in result.stdout
 
