@@ -166,9 +166,11 @@ def students() -> dict:
 def kit(tmp_path_factory, language) -> Path:
     course = write_kit(ROOT, tmp_path_factory.mktemp(f"teacher-{language}") / "course",
                        language=language).folder
-    for assignment in ASSIGNMENTS:
-        done = nbgrader(course, "generate_assignment", assignment, "--create")
-        assert done.returncode == 0, done.stderr
+    # One nbgrader for every assignment ("*" is a glob of source/): each is released as by
+    # the README's `nbgrader generate_assignment ccd --create`, nbgrader started once.
+    done = nbgrader(course, "generate_assignment", "*", "--create")
+    assert done.returncode == 0, done.stderr
+    assert sorted(p.name for p in (course / "release").iterdir()) == sorted(ASSIGNMENTS)
     return course
 
 

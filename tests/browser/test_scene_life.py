@@ -85,7 +85,9 @@ def test_closing_the_page_stops_the_frame_loop_and_a_new_view_starts_it(
         lab.wait_until(lambda: lab.kernel_eval(client, "scene.ticking"), 10, "the loop to tick")
         context = page.context
         page.close()  # as a closed tab: no cleanup runs, the view just falls silent
-        time.sleep(4.5)
+        lab.wait_until(lambda: not lab.kernel_eval(client, "scene.ticking"), 15,
+                       "the loop to stop once no view is heard from")
+        time.sleep(0.3)  # the tick under way when it stopped, if any, finishes
         before = frame_count(client)
         time.sleep(1.5)
         assert frame_count(client) == before, "the frame loop kept stepping for nobody"
