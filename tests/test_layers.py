@@ -35,6 +35,7 @@ LOADS = [
     ("import ccd.replay", "anywidget"),
     ("import ccd.replay", "ccd.scenes"),
     ("import ccd", "anywidget"),
+    ("import ccd", "nbformat"),  # its validator costs each kernel seconds before cell one
     ("import ccd.course.__main__", "nbgrader"),  # the handout and kit commands need none
     ("import ccd.beyond, ccd.figures_beyond, ccd.scenes.race, ccd.scenes.limits, "
      "ccd.checks.limits", "ccd.solvers.ccd"),  # what notebook 05 imports
