@@ -174,8 +174,8 @@ def test_an_unwritten_step_in_french_leaves_only_the_guarded_calls_words(name, f
 
 def test_the_runs_sentences_are_french(french):
     assert student_sweeps(stretches, [1.0], (0.0, 1.0), 2).problem == (
-        "le pas a cassé la chaîne\u202f: la barre c_0 a pour longueur 2.000 au lieu de "
-        "1.000\u202f: une rotation garde la longueur de chaque barre")
+        "le pas a cassé la chaîne\u202f: la barre c_0 a pour longueur 2,000 au lieu de "
+        "1,000\u202f: une rotation garde la longueur de chaque barre")
     assert student_sweeps(moves_the_root, [1.0], (0.0, 1.0), 2).problem == (
         "le pas a cassé la chaîne\u202f: la racine q_0 a bougé en [1.0, 1.0]\u202f: elle doit "
         "rester fixe")

@@ -136,7 +136,7 @@ def test_replay_figure_9_made_in_french_speaks_french(french, english_left):
             replay.next.description) == ("rotation n°", "◀ précédente", "suivante ▶")
     replay.next.click()
     assert replay.label.value.startswith("rotation 1 sur 6\u202f: q₂, α = ")
-    assert replay.figure(6).axes[0].get_title() == "rotation 6 sur 6\u202f: q₀, α = 4.1°"
+    assert replay.figure(6).axes[0].get_title() == "rotation 6 sur 6\u202f: q₀, α = 4,1°"
     shown = [replay.label.value, replay.slider.description, replay.previous.description,
              replay.next.description, replay.figure(0).axes[0].get_title()]
     assert [text for text in shown if english_left(text)] == []

@@ -215,7 +215,7 @@ def test_a_failing_step_gets_a_french_banner(make, step, says, french, english_l
 def test_a_step_past_its_limits_gets_a_french_banner(french, english_left):
     scene = LimitsScene2D(turns_too_far, (1.0, 1.0), [-0.5, -0.5], [0.5, 0.5], play=False)
     scene.step()
-    assert scene.banner == ("turns_too_far a laissé θ_1 = 1 sortir de ses butées [-0.5, 0.5]. "
+    assert scene.banner == ("turns_too_far a laissé θ_1 = 1 sortir de ses butées [-0,5, 0,5]. "
                             "La scène montre la chaîne telle qu'elle était avant cette image.")
     assert english_left(scene.banner) == []
 
@@ -239,11 +239,11 @@ def test_an_unexpected_problem_is_said_in_french(french, english_left):
     (lambda c: c._points.__setitem__(1, np.nan), "l'articulation q_1 vaut NaN ou l'infini"),
     (lambda c: c._points.__iadd__(1.0), "la racine q_0 a bougé en [1.0, 1.0]\u202f: elle doit "
                                         "rester fixe"),
-    (lambda c: c._points.__setitem__(2, [3.0, 0.0]), "la barre c_1 a pour longueur 2.000 au "
-                                                     "lieu de 1.000\u202f: une rotation garde la "
+    (lambda c: c._points.__setitem__(2, [3.0, 0.0]), "la barre c_1 a pour longueur 2,000 au "
+                                                     "lieu de 1,000\u202f: une rotation garde la "
                                                      "longueur de chaque barre"),
     (lambda c: c._lengths.__imul__(2), "ses longueurs de barres disent que la barre c_0 a pour "
-                                       "longueur 2.000 au lieu de 1.000"),
+                                       "longueur 2,000 au lieu de 1,000"),
     (lambda c: c._directions.__setitem__(0, 0.0), "les directions de ses barres ne "
                                                   "correspondent plus à ses points"),
     (lambda c: setattr(c, "_points", "n'importe quoi"), "les points de la chaîne ne sont plus "
@@ -287,8 +287,8 @@ def test_the_watch_made_in_french_speaks_french(french, english_left):
     assert watch.canvas.config["texts"] == {"hint": say("scenes.hint.watch")}
     watch.set_time(2, 30)
     assert watch.message == ("2\u00a0h\u00a030\u202f: l'extrémité de l'aiguille des minutes est "
-                             "en (0.000, -1.000)\u202f; clock_inverse donne θ = -1.571, et la "
-                             "montre indique 2\u00a0h\u00a030.")
+                             "en (0,000\u202f; -1,000)\u202f; clock_inverse donne θ = -1,571, "
+                             "et la montre indique 2\u00a0h\u00a030.")
     watch.set_time(2, 50)  # f⁻¹ gives 5π/6: the right minute hand, one hour early
     assert ("l'aiguille des minutes est bien placée, mais la montre indique "
             "1\u00a0h\u00a050 et non 2\u00a0h\u00a050\u202f: f⁻¹ ne voit que la position de "
@@ -301,8 +301,8 @@ def test_the_watch_made_in_french_speaks_french(french, english_left):
 def test_the_watch_says_a_wrong_minute_hand_in_french(french, english_left):
     watch = WatchScene(clock_forward, lambda x, y: 0.0)
     watch.set_time(2, 30)
-    assert "l'aiguille des minutes n'est pas en (0.000, -1.000) mais en (1.000, 0.000)" in (
-        watch.message)
+    assert ("l'aiguille des minutes n'est pas en (0,000\u202f; -1,000) mais en "
+            "(1,000\u202f; 0,000)") in watch.message
     assert watch.message.endswith("Vérifiez clock_inverse avec check(clock_inverse).")
     assert english_left(watch.message) == []
     alone = WatchScene(clock_forward)
@@ -358,9 +358,10 @@ def test_the_teach_panel_made_in_french_speaks_french(french, english_left):
                                    "forme (3, 2)\u202f; elle a renvoyé "),
     (lambda lengths, thetas: fk(lengths, thetas) + 1.0,
      "<lambda> doit renvoyer les 3 points q_0 … e, un tableau de forme (3, 2)\u202f; "
-     "elle a renvoyé q_0 (ligne 0) en (1, 1)\u202f: la racine doit être à l'origine (0, 0)"),
+     "elle a renvoyé q_0 (ligne 0) en (1\u202f; 1)\u202f: la racine doit être à l'origine "
+     "(0\u202f; 0)"),
     (lambda lengths, thetas: 2 * fk(lengths, thetas),
-     "la barre c_0 a pour longueur 2.000, mais lengths[0] = 1.000"),
+     "la barre c_0 a pour longueur 2,000, mais lengths[0] = 1,000"),
     (lambda lengths, thetas: loops(None, None, None), "<lambda> a dépassé son temps limite"),
 ])
 def test_the_teach_panel_gets_a_french_banner(function, says, french, english_left):
@@ -388,8 +389,8 @@ def test_the_returns_helpers_speak_french(french, english_left):
     assert str(tip.value).startswith("clock_forward doit renvoyer le point (x, y)")
     assert str(theta.value) == ("clock_inverse doit renvoyer un angle θ en radians dans "
                                 "[−2π, 2π[\u202f; elle a renvoyé 7.0")
-    assert str(points.value).endswith("q_0 (ligne 0) en (1, 0)\u202f: la racine doit être à "
-                                      "l'origine (0, 0)")
+    assert str(points.value).endswith("q_0 (ligne 0) en (1\u202f; 0)\u202f: la racine doit être à "
+                                      "l'origine (0\u202f; 0)")
     assert english_left(str(theta.value)) == english_left(str(points.value)) == []
 
 

@@ -34,6 +34,7 @@ Examples
 from __future__ import annotations
 
 import gettext
+import numbers
 import string
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
@@ -103,7 +104,39 @@ def say(key: str, /, **fields: object) -> str:
     KeyError
         When no catalogue has `key` (a bug of the course, found by the tests).
     """
-    return template(key).format(**fields)
+    return filled(template(key), fields)
+
+
+def filled(text: str, fields: Mapping[str, object]) -> str:
+    """`text` with its ``{fields}`` filled in, a real number written with the current
+    language's decimal mark (French: a comma; a field given as text is left as it is).
+
+    Examples
+    --------
+    >>> filled("θ = {theta:.3f}", {"theta": 1.5})
+    'θ = 1.500'
+    >>> with speaking("fr"):
+    ...     filled("θ = {theta:.3f}, {name}", {"theta": 1.5, "name": "f(0.5)"})
+    'θ = 1,500, f(0.5)'
+    """
+    return _Numbers(DECIMAL_MARKS[language()]).vformat(text, (), fields)
+
+
+DECIMAL_MARKS = {"en": ".", "fr": ","}
+"""The decimal mark of each language's prose (code keeps the point)."""
+
+
+class _Numbers(string.Formatter):
+    """Fills a message's fields, a real number with the language's decimal mark."""
+
+    def __init__(self, mark: str) -> None:
+        super().__init__()
+        self.mark = mark
+
+    def format_field(self, value: object, spec: str) -> str:
+        text = super().format_field(value, spec)
+        is_real = isinstance(value, numbers.Real) and not isinstance(value, numbers.Integral)
+        return text.replace(".", self.mark) if is_real else text
 
 
 def counted(key: str, number: int, /, **fields: object) -> str:
@@ -119,7 +152,7 @@ def counted(key: str, number: int, /, **fields: object) -> str:
     '0 image'
     """
     one, many = _english().forms[key]
-    return _translation(language()).npgettext(key, one, many, number).format(**fields)
+    return filled(_translation(language()).npgettext(key, one, many, number), fields)
 
 
 def template(key: str) -> str:
