@@ -41,7 +41,7 @@ from .geometry import (
     perpendicular,
     unit,
 )
-from .messages import say
+from .messages import DECIMAL_MARKS, language, say
 from .palette import PALETTE
 
 #: The colours of :data:`PALETTE` that only the figures use, by name.
@@ -323,6 +323,8 @@ def draw_distance(ax: Axes, effector, target, where=(0.98, 0.98)) -> float:
     distance = distance_between(effector, target)
     ax.plot(*np.transpose([effector, target]), ":", color=PALETTE.target, lw=2, zorder=4)
     shown = f"{distance:.3f}" if distance >= 0.01 else f"{distance:.1e}"
+    if DECIMAL_MARKS[language()] == ",":  # French: a decimal comma, unspaced in mathtext
+        shown = shown.replace(".", "{,}")
     ax.text(*where, rf"$|p_e p_t| = {shown}$", transform=ax.transAxes,
             fontsize=PALETTE.small_text + 1, color=PALETTE.text, ha="right", va="top",
             bbox=dict(boxstyle="round", facecolor=PALETTE.paper, edgecolor=PALETTE.ghost))
