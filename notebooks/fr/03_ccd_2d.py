@@ -74,12 +74,12 @@ replay_figure_9()
 #
 # ```text
 # testScene
-# ├── root              la première sphère : l'articulation q_0
+# ├── root              la première sphère : l'articulation q_0
 # │   └── sphere        q_1, enfant de root
 # │       └── sphere    q_2, enfant de q_1
 # │           └── …
-# │               └── effector   la dernière sphère : l'effecteur e
-# └── target            le cube : la cible t
+# │               └── effector   la dernière sphère : l'effecteur e
+# └── target            le cube : la cible t
 # ```
 #
 # Faire tourner une sphère fait tourner tous ses enfants avec elle, comme faire tourner l'articulation
@@ -186,10 +186,10 @@ def compute_angle_2d(a, b):
     ### BEGIN SOLUTION
     ax, ay = a
     bx, by = b
-    if np.hypot(ax, ay) < 1e-9 or np.hypot(bx, by) < 1e-9:  # un vecteur nul : pas de direction
+    if np.hypot(ax, ay) < 1e-9 or np.hypot(bx, by) < 1e-9:  # un vecteur nul : pas de direction
         return 0.0
     angle = float(np.arctan2(ax * by - ay * bx, ax * bx + ay * by))
-    return angle if angle > -np.pi else np.pi  # vecteurs opposés : π, jamais -π
+    return angle if angle > -np.pi else np.pi  # vecteurs opposés : π, jamais -π
     ### END SOLUTION
 
 

@@ -125,11 +125,11 @@ def compute_rotation_3d(a, b):
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)
     norm_a, norm_b = np.linalg.norm(a), np.linalg.norm(b)
-    if norm_a < 1e-9 or norm_b < 1e-9:  # un vecteur nul : rien à aligner
+    if norm_a < 1e-9 or norm_b < 1e-9:  # un vecteur nul : rien à aligner
         return np.array([0.0, 0.0, 1.0]), 0.0
     axis = np.cross(a, b)
     sine, cosine = np.linalg.norm(axis), np.dot(a, b)  # |a||b| sin α et |a||b| cos α
-    if sine <= 1e-9 * norm_a * norm_b:  # colinéaires : a ∧ b est (presque) nul
+    if sine <= 1e-9 * norm_a * norm_b:  # colinéaires : a ∧ b est (presque) nul
         shortest = np.eye(3)[np.argmin(np.abs(a))]  # l'axe où a a sa plus petite composante
         axis = np.cross(a, shortest)  # perpendiculaire à a
     return axis / np.linalg.norm(axis), float(np.arctan2(sine, cosine))

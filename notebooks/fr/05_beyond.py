@@ -218,7 +218,7 @@ def ccd_step_2d_limited(chain, target, joint, lower, upper):
     alpha = compute_angle_2d(chain.effector - pivot, np.asarray(target) - pivot)
     theta = chain.thetas[joint]
     # La règle la plus simple. Une meilleure, que la vérification accepte aussi, finit au plus
-    # près de la cible : theta + cut = ccd.beyond.nearest_within(theta + alpha, lower[joint],
+    # près de la cible : theta + cut = ccd.beyond.nearest_within(theta + alpha, lower[joint],
     # upper[joint]).
     cut = float(np.clip(theta + alpha, lower[joint], upper[joint]) - theta)
     chain.rotate_around(joint, cut)
