@@ -48,7 +48,7 @@ def step_case(points, target, joint: int, note: str, dim: int) -> Case:
 def make_step_check(cases: list[Case], dim: int) -> Check:
     """The check of a CCD step on `cases` (built by :func:`step_case`)."""
     return Check(cases, _expected, partial(_judge, dim=dim), prepare=_prepare,
-                 refine=partial(_refine, dim=dim))
+                 refine=_refine)
 
 
 def _prepare(case: Case) -> tuple:
@@ -71,7 +71,7 @@ def _judge(case: Case, args: tuple, value, dim: int) -> Verdict:
     start, target = np.array(case.inputs[0]), np.array(case.inputs[1])
     turns = turns_made(chain, start)
     rotations, tampered = list(turns.rotations), turns.tampered
-    hints = _order_hints(rotations, start, target, joint, dim)
+    hints = _order_hints(rotations, start, target, joint)
     hints += tuple(h for h in (_turn_hint(r, target, dim, start[-1]) for r in rotations)
                    if h is not None)
     hints += (moved_outside(),) if tampered else ()
@@ -82,7 +82,7 @@ def _judge(case: Case, args: tuple, value, dim: int) -> Verdict:
 
 
 # ------------------------------------------------------------------ order of the turns
-def _order_hints(rotations: list[Rotation], start, target, joint: int, dim: int) -> tuple:
+def _order_hints(rotations: list[Rotation], start, target, joint: int) -> tuple:
     sweep = walk(start, rotations, joint, partial(_needs_no_turn, target=target))
     hint = order_hint(sweep, start, target)
     return () if hint is None else (hint,)
@@ -102,7 +102,7 @@ _step_hint = partial(hint_from, "checks.steps")
 """The hint `code` of a step, its message the catalogue's ``checks.steps.<code>``."""
 
 
-def _refine(results: list[CaseResult], dim: int) -> list[CaseResult]:
+def _refine(results: list[CaseResult]) -> list[CaseResult]:
     """Only the given joint ever turned: say "no recursion" on every case, joint = 1 too.
 
     Per case, turning only q_1 for joint = 1 looks like the session's 'if i > 1'
@@ -113,10 +113,10 @@ def _refine(results: list[CaseResult], dim: int) -> list[CaseResult]:
     if not never_recursed or any(r.detail is None or len(r.detail) != 1 for r in stopped):
         return results
     ids = {id(r) for r in stopped}
-    return [_as_no_recursion(r, dim) if id(r) in ids else r for r in results]
+    return [_as_no_recursion(r) if id(r) in ids else r for r in results]
 
 
-def _as_no_recursion(result: CaseResult, dim: int) -> CaseResult:
+def _as_no_recursion(result: CaseResult) -> CaseResult:
     hint = no_recursion_hint(result.case.inputs[2])
     hints = tuple(hint if h.code in STOPPED else h for h in result.hints)
     return replace(result, hints=tuple({h.code: h for h in hints}.values()))
