@@ -71,7 +71,8 @@ def clock_forward(theta):
 # %%
 report = check(clock_forward, show=True)
 ### BEGIN HIDDEN TESTS
-assert report.passed, report.headline
+from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+hidden_test(report, clock_forward)
 ### END HIDDEN TESTS
 
 # %% [markdown]
@@ -125,7 +126,8 @@ def clock_inverse(x, y):
 # %%
 report = check(clock_inverse, show=True)
 ### BEGIN HIDDEN TESTS
-assert report.passed, report.headline
+from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+hidden_test(report, clock_inverse)
 ### END HIDDEN TESTS
 
 # %% [markdown]

@@ -83,7 +83,8 @@ def forward_kinematics_2d(lengths, thetas):
 # %%
 report = check(forward_kinematics_2d, show=True)
 ### BEGIN HIDDEN TESTS
-assert report.passed, report.headline
+from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+hidden_test(report, forward_kinematics_2d)
 ### END HIDDEN TESTS
 
 # %% [markdown]

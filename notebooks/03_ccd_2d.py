@@ -179,7 +179,8 @@ def compute_angle_2d(a, b):
 # %%
 report = check(compute_angle_2d, show=True)
 ### BEGIN HIDDEN TESTS
-assert report.passed, report.headline
+from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+hidden_test(report, compute_angle_2d)
 ### END HIDDEN TESTS
 
 # %% [markdown]
@@ -241,7 +242,8 @@ def ccd_step_2d(chain, target, joint):
 # %%
 report = check(ccd_step_2d, show=True)
 ### BEGIN HIDDEN TESTS
-assert report.passed, report.headline
+from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+hidden_test(report, ccd_step_2d)
 ### END HIDDEN TESTS
 
 # %% [markdown]

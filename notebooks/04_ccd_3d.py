@@ -134,7 +134,8 @@ def compute_rotation_3d(a, b):
 # %%
 report = check(compute_rotation_3d, show=True)
 ### BEGIN HIDDEN TESTS
-assert report.passed, report.headline
+from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+hidden_test(report, compute_rotation_3d)
 ### END HIDDEN TESTS
 
 # %% [markdown]
@@ -191,7 +192,8 @@ def ccd_step_3d(chain, target, joint):
 # %%
 report = check(ccd_step_3d, show=True)
 ### BEGIN HIDDEN TESTS
-assert report.passed, report.headline
+from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+hidden_test(report, ccd_step_3d)
 ### END HIDDEN TESTS
 
 # %% [markdown]

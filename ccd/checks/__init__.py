@@ -35,6 +35,7 @@ from ..sandbox import Budget
 from .dependencies import judged_with_course_helper
 from .framework import CHECK_BUDGET, Check, run_check
 from .grading import show as show_report
+from .hidden_test import issued, remember_the_course
 from .report import Case, CaseResult, CheckReport, Hint
 from .statuses import INTERNAL_ERROR, NOT_CALLABLE, UNKNOWN_FUNCTION
 
@@ -64,8 +65,8 @@ def check(function: Any, show: bool = False) -> CheckReport:
         The student's function, e.g. ``clock_inverse`` (the function itself, no quotes).
     show : bool
         Display the report at once (the graded check cells: ``report = check(f, show=True)``,
-        then the hidden test ``assert report.passed, report.headline``); see
-        :mod:`ccd.checks.grading`.
+        then the hidden test ``hidden_test(report, f)``); see :mod:`ccd.checks.grading`
+        and :mod:`ccd.checks.hidden_test`.
 
     Returns
     -------
@@ -73,7 +74,7 @@ def check(function: Any, show: bool = False) -> CheckReport:
         ``report.passed`` says whether it passed; a notebook shows the report as HTML.
     """
     __tracebackhide__ = True  # under nbgrader validate: the student's cell, not this frame
-    report = _checked(function)
+    report = issued(_checked(function), function)  # what the hidden test accepts
     if show:
         show_report(report)
     return report
@@ -113,3 +114,6 @@ def _internal_error(name: str, exc: Exception) -> str:
     where = say("checks.call.where", file=os.path.basename(frame.filename), line=frame.lineno)
     return say("checks.call.internal_error", function=name,
                error=f"{type(exc).__name__}: {exc}", where=where)
+
+
+remember_the_course()  # the course as imported: what the hidden tests compare it with

@@ -4,7 +4,8 @@ A graded check cell of the course reads::
 
     report = check(clock_forward, show=True)
 
-and the teacher's copy adds a hidden test, ``assert report.passed, report.headline``.
+and the teacher's copy adds a hidden test, ``hidden_test(report, clock_forward)``
+(:mod:`ccd.checks.hidden_test`: the course's verdict, which the student's cells cannot replace).
 nbgrader grades a test cell by its outputs: an error (or anything written to stderr)
 scores 0, a last expression whose text is a number is a partial score, anything else
 scores full points. So the report is *displayed* (not the cell's value, which nbgrader

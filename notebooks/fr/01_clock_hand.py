@@ -73,7 +73,8 @@ def clock_forward(theta):
 # %%
 report = check(clock_forward, show=True)
 ### BEGIN HIDDEN TESTS
-assert report.passed, report.headline
+from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+hidden_test(report, clock_forward)
 ### END HIDDEN TESTS
 
 # %% [markdown] translates="84d9482fc9a1"
@@ -130,7 +131,8 @@ def clock_inverse(x, y):
 # %%
 report = check(clock_inverse, show=True)
 ### BEGIN HIDDEN TESTS
-assert report.passed, report.headline
+from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+hidden_test(report, clock_inverse)
 ### END HIDDEN TESTS
 
 # %% [markdown] translates="0907751f56be"

@@ -196,7 +196,8 @@ def compute_angle_2d(a, b):
 # %%
 report = check(compute_angle_2d, show=True)
 ### BEGIN HIDDEN TESTS
-assert report.passed, report.headline
+from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+hidden_test(report, compute_angle_2d)
 ### END HIDDEN TESTS
 
 # %% [markdown] translates="4cafc43aed1b"
@@ -261,7 +262,8 @@ def ccd_step_2d(chain, target, joint):
 # %%
 report = check(ccd_step_2d, show=True)
 ### BEGIN HIDDEN TESTS
-assert report.passed, report.headline
+from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+hidden_test(report, ccd_step_2d)
 ### END HIDDEN TESTS
 
 # %% [markdown] translates="fbd34f7a8448"

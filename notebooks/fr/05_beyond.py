@@ -230,7 +230,8 @@ def ccd_step_2d_limited(chain, target, joint, lower, upper):
 # %%
 report = check(ccd_step_2d_limited, show=True)
 ### BEGIN HIDDEN TESTS
-assert report.passed, report.headline
+from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+hidden_test(report, ccd_step_2d_limited)
 ### END HIDDEN TESTS
 
 # %% [markdown] translates="7af22ec6c185"
