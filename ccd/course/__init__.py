@@ -5,5 +5,6 @@
 student and teacher notebooks, with nbgrader's preprocessors), :mod:`~ccd.course.build`
 (``python -m ccd build``), :mod:`~ccd.course.handout` (``python -m ccd handout``),
 :mod:`~ccd.course.kit` (``python -m ccd teacher-kit``, an nbgrader course directory, with
-its script :mod:`~ccd.course.not_graded`), :mod:`~ccd.course.__main__` (the command line).
+its scripts :mod:`~ccd.course.not_graded` and :mod:`~ccd.course.gradebook`),
+:mod:`~ccd.course.__main__` (the command line).
 """

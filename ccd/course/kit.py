@@ -7,6 +7,7 @@
     DEST/source/<assignment>/*.ipynb nbgrader's source notebooks (the solutions, no outputs)
     DEST/README.md                   the commands from the kit to the grades, the points
     DEST/not_graded.py               lists the submissions autograde could not grade
+    DEST/gradebook.py                the class's gradebook CSV, from nbgrader's export
 
 The source notebooks are ``solutions/`` less their outputs: the same build made
 ``exercises/``, which nbgrader's ``generate_assignment`` releases again, cell by cell
@@ -48,6 +49,7 @@ OPTIONAL_READS = {"05_beyond": ("03_ccd_2d",)}
 """Notebooks an assignment's notebook reads when they are there (calm notes otherwise)."""
 README = Path(__file__).with_name("KIT_README.md")
 NOT_GRADED = Path(__file__).with_name("not_graded.py")
+GRADEBOOK = Path(__file__).with_name("gradebook.py")
 
 CONFIG = Template('''"""$doc"""
 
@@ -154,6 +156,7 @@ def _fill(folder: Path, notebooks: dict[str, nbformat.NotebookNode], language: s
         settings, assignments=assignments, points=points_table(notebooks))
     (folder / "README.md").write_text(readme, encoding="utf-8")
     (folder / "not_graded.py").write_text(not_graded_script(), encoding="utf-8")
+    _write_gradebook_script(folder)
 
 
 def _config_comments() -> dict[str, str]:
@@ -173,6 +176,24 @@ def not_graded_script() -> str:
     words = {name: template(f"course.not_graded.{name}") for name in not_graded.TEXT}
     if english not in source:
         raise CourseError(f"{NOT_GRADED.name}: its TEXT must be one line of a dict")
+    return source.replace(english, f"TEXT = {words!r}")
+
+
+def _write_gradebook_script(folder: Path) -> None:
+    """Write ``gradebook.py`` (:mod:`.gradebook`) in the current language, beside
+    ``not_graded.py``, which it reads."""
+    (folder / GRADEBOOK.name).write_text(gradebook_script(), encoding="utf-8")
+
+
+def gradebook_script() -> str:
+    """``gradebook.py`` with its words (its CSV's header) in the current language."""
+    from . import gradebook
+
+    source = GRADEBOOK.read_text(encoding="utf-8")
+    english = f"TEXT = {gradebook.TEXT!r}"
+    words = {name: template(f"course.gradebook.{name}") for name in gradebook.TEXT}
+    if english not in source:
+        raise CourseError(f"{GRADEBOOK.name}: its TEXT must be one line of a dict")
     return source.replace(english, f"TEXT = {words!r}")
 
 
