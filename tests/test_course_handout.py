@@ -5,6 +5,7 @@ import re
 import shutil
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
 import nbformat
@@ -96,6 +97,16 @@ def test_handout_holds_notebooks_package_readme_and_install_file(handout):
     assert notebooks == {f"notebooks/{s.stem}.ipynb" for s in sources(ROOT)}
     assert not any(f.startswith(("solutions/", "tests/")) for f in files)
     assert handout.archive.exists()
+
+
+def test_the_zip_unzips_into_one_folder_named_as_the_handout(handout, tmp_path):
+    with zipfile.ZipFile(handout.archive) as bundle:
+        names = bundle.namelist()
+        bundle.extractall(tmp_path)
+    assert sorted(names) == sorted(f"course/{name}" for name in handout.files)
+    assert [p.name for p in tmp_path.iterdir()] == ["course"]
+    assert (tmp_path / "course" / "README.md").read_bytes() == \
+        (handout.folder / "README.md").read_bytes()
 
 
 def chosen_language(notebook: Path) -> str:

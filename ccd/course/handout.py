@@ -72,7 +72,7 @@ def write_handout(root: Path, dest: Path, archive: bool = False,
     dest : Path
         A new folder (or an empty one) outside the repository and the package.
     archive : bool
-        Also write ``dest.zip``, which must not exist.
+        Also write ``dest.zip``, which must not exist (it unzips into one folder, ``dest``).
     language : str
         The edition handed out: ``"en"`` (``exercises/``) or ``"fr"`` (``exercises/fr/``).
 
@@ -153,8 +153,11 @@ def _fill(folder: Path, root: Path, notebooks: list[Path], language: str) -> Non
 
 
 def _zip(folder: Path, files: tuple[str, ...], archive: Path, made: list[Path]) -> None:
-    """Write `files` of `folder` into `archive`; mode "x" fails rather than replace a file."""
+    """Write `files` of `folder` into `archive`, in one top-level folder named as the
+    handout (``DEST.zip`` unzips into ``DEST/``, never scattered in the current folder);
+    mode "x" fails rather than replace a file."""
+    top = archive.name.removesuffix(".zip")
     with zipfile.ZipFile(archive, "x", compression=zipfile.ZIP_DEFLATED) as bundle:
         made.append(archive)
         for name in files:
-            bundle.write(folder / name, name)
+            bundle.write(folder / name, f"{top}/{name}")
