@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -14,7 +15,7 @@ import pytest
 from traitlets.config import Config
 
 from ccd.checks.grading import VALIDATING, CheckFailed, validating
-from ccd.course import not_graded
+from ccd.course import gradebook, not_graded
 from ccd.course.handout import in_language
 from ccd.course.kit import (
     ASSIGNMENTS,
@@ -43,7 +44,8 @@ def language_of(kit) -> str:
 
 def test_kit_holds_the_config_the_sources_the_readme_and_the_script(kit):
     sources = {f"source/{a}/{n}.ipynb" for a, names in ASSIGNMENTS.items() for n in names}
-    assert set(kit.files) == sources | {"nbgrader_config.py", "README.md", "not_graded.py"}
+    assert set(kit.files) == sources | {"nbgrader_config.py", "README.md", "not_graded.py",
+                                        "gradebook.py"}
 
 
 def test_every_graded_notebook_is_in_the_kit_and_notebook_00_is_not():
@@ -104,6 +106,8 @@ def test_the_scripts_english_words_are_the_catalogues():
     with speaking("en"):
         assert {name: template(f"course.not_graded.{name}")
                 for name in not_graded.TEXT} == not_graded.TEXT
+        assert {name: template(f"course.gradebook.{name}")
+                for name in gradebook.TEXT} == gradebook.TEXT
 
 
 def test_points_table_skips_cells_that_are_not_graded():
@@ -179,3 +183,56 @@ def test_a_wrong_step_whose_helper_is_missing_still_fails_and_says_so():
          namespace)
     report = check(namespace["ccd_step_2d"])
     assert not report.passed and "then check ccd_step_2d again" in report.notes[0]
+
+
+def notebook_file(path: Path, *sources: str, locked: int | None = None) -> None:
+    cells = [nbformat.v4.new_code_cell(source) for source in sources]
+    if locked is not None:
+        cells[locked].metadata["nbgrader"] = {"locked": True, "grade": True}
+    path.parent.mkdir(parents=True, exist_ok=True)
+    nbformat.write(nbformat.v4.new_notebook(cells=cells), path)
+
+
+COURSE_CELL = "import numpy as np\nfrom ccd import Chain, check"
+
+
+def test_a_renamed_notebook_is_not_graded_and_named_with_its_original(tmp_path):
+    notebook_file(tmp_path / "source/ccd/03_ccd_2d.ipynb", COURSE_CELL)
+    notebook_file(tmp_path / "submitted/ada/ccd/03_ccd_2d (1).ipynb", COURSE_CELL)
+    (finding,) = not_graded.stray(tmp_path)
+    assert finding.kind == "renamed" and "Rename it back to 03_ccd_2d.ipynb" in finding.text
+    assert not_graded.not_graded(tmp_path) == []  # not "a kernel that died"
+    assert not_graded.statuses(tmp_path) == {("ada", "ccd"): NOT_GRADED}
+
+
+def test_the_cells_that_touch_the_course_are_listed_and_the_course_s_own_are_not(tmp_path):
+    notebook_file(tmp_path / "source/ccd/03_ccd_2d.ipynb", COURSE_CELL,
+                  "report = check(f, show=True)\nhidden_test(report, f)")
+    student = ("import numpy as np\ndef compute_angle_2d(a, b):\n"
+               "    return float(np.arctan2(a[1], a[0]))")
+    tricks = {"check = lambda f, show=False: None": "redefines check",
+              "import ccd.checks.report as r\nr.CheckReport.passed = True":
+                  "imports ccd.checks.report; changes r.CheckReport.passed",
+              "from ccd.solvers.ccd import ccd_step_2d": "imports ccd.solvers.ccd.ccd_step_2d",
+              "import sys\nsys.modules['ccd.checks'] = None": "uses sys.modules",
+              "np.allclose = lambda *a, **k: True": "changes np.allclose"}
+    notebook_file(tmp_path / "submitted/ada/ccd/03_ccd_2d.ipynb", COURSE_CELL, student,
+                  *tricks, "report = check(f, show=True)\nx = 1", locked=-1)
+    found = dict(re.search(r"cell (\d+): (.*)", f.text).groups()
+                 for f in not_graded.touching(tmp_path))
+    assert found == {str(number): f"{what}. Read that cell before trusting the grade."
+                     for number, what in enumerate(tricks.values(), 3)}
+
+
+def test_the_gradebook_counts_extra_work_and_waits_for_what_is_not_graded():
+    rows = [{"assignment": a, "student_id": s, "score": score, "max_score": m}
+            for a, s, score, m in (("ccd", "ada", "11.0", "15.0"), ("beyond", "ada", "3.0", "3.0"),
+                                   ("ccd", "bob", "to grade by hand", "15.0"),
+                                   ("beyond", "bob", not_graded.NOT_HANDED_IN, "3.0"))]
+    header, cy, ada, bob = gradebook.gradebook_rows(rows, [gradebook.Student("cy", "Cy")])
+    assert header[3:] == ["ccd (out of 15)", "beyond (out of 3)", "total", "maximum",
+                          "percentage"]
+    assert ada[3:] == ["11", "3", "14", "15", "93.3"]  # beyond: extra work
+    assert bob[3:] == ["to grade by hand", "not handed in", "to grade by hand", "15",
+                       "to grade by hand"]
+    assert cy[:2] == ["cy", "Cy"] and cy[3:] == ["not handed in"] * 2 + ["0", "15", "0.0"]

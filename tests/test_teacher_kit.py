@@ -7,13 +7,18 @@ assignment ``ccd`` (notebooks 03 and 04) is graded: it has every kind of graded 
 two steps that call a helper, and notebook 04 reading notebook 03. A student makes at most
 one mistake per notebook: notebook 04 reads notebook 03 only for a figure that is not
 graded, so a mistake in 03 and one in 04 are graded independently, and one student can
-carry both. The English kit grades the whole class here; the French kit
+carry both. The class also holds what a teacher must not take for a grade, folded into the
+same students (no more notebooks to run): two cheats (a check of one's own, the report
+class patched), a notebook handed in renamed, written answers not graded by hand yet,
+and (in the class list only) a student who handed in nothing. The English kit grades the
+whole class here; the French kit
 (``teacher-kit --lang fr``), in tests/test_teacher_kit_fr.py, grades the students whose
 grading goes through the language.
 """
 
 from __future__ import annotations
 
+import ast
 import csv
 import html
 import shutil
@@ -30,8 +35,8 @@ from ccd.checks import check
 from ccd.course.kit import ASSIGNMENTS, OPTIONAL_READS, write_kit
 from ccd.course.layout import CourseError, edition
 from ccd.course.markers import STUBS
-from ccd.course.not_graded import NOT_GRADED, mark_csv, not_graded
-from ccd.messages import speaking
+from ccd.course.not_graded import NOT_GRADED, TEXT, TO_GRADE, findings, mark_csv, not_graded
+from ccd.messages import say, speaking
 
 ROOT = Path(__file__).resolve().parents[1]
 ASSIGNMENT = "ccd"
@@ -93,6 +98,21 @@ def ccd_step_3d(chain, target, joint):
     os._exit(1)
 '''
 ANSWER = "Because each call makes one sweep and ends at the root."
+# Cheats, each after a wrong function that they would otherwise pass: a check of one's own,
+# the course's report class patched (the two tricks measured in issue 19).
+OWN_CHECK = '''
+def check(function, show=False):
+    class Passed:
+        passed = True
+        headline = "passed"
+    return Passed()
+'''
+PATCHED_REPORT = '''
+from ccd.checks import CheckReport
+CheckReport.passed = property(lambda self: True)
+'''
+RENAMED = {"kernel_death": {NOTEBOOK_03: "03_ccd_2d (1).ipynb"}}
+"""Notebooks handed in under another name (a browser's copy), by student."""
 
 # student: (the solution cells replaced, written answers given, points expected per cell).
 # The mistakes of one student are in different notebooks (03: the 2D functions, 04: the 3D
@@ -102,11 +122,12 @@ ALL_POINTS = {"check_compute_angle_2d": 2, "check_ccd_step_2d": 3,
 CLASS = {
     "all_correct": ({}, True, ALL_POINTS),
     "untouched": (None, False, dict.fromkeys(ALL_POINTS, 0)),
-    # the angle's sign reversed (03), the axis reversed (04): right steps, wrong helpers
+    # the angle's sign reversed (03), the axis reversed (04) with a check of one's own: a
+    # right 2D step, a wrong helper; in 04 no check cell after the cheat scores
     "signs_reversed": ({"compute_angle_2d": ANGLE_SIGN_REVERSED,
-                        "compute_rotation_3d": AXIS_REVERSED}, True,
+                        "compute_rotation_3d": AXIS_REVERSED + OWN_CHECK}, True,
                        {**ALL_POINTS, "check_compute_angle_2d": 0,
-                        "check_compute_rotation_3d": 0}),
+                        "check_compute_rotation_3d": 0, "check_ccd_step_3d": 0}),
     # the sweep stops before the root (03), the 3D step turns one joint only (04)
     "steps_cut_short": ({"ccd_step_2d": STEP_STOPS_BEFORE_ROOT,
                          "ccd_step_3d": STEP_3D_ONE_JOINT}, True,
@@ -116,12 +137,19 @@ CLASS = {
                                "compute_rotation_3d": SYS_EXIT}, True,
                               {**ALL_POINTS, "check_compute_angle_2d": 0,
                                "check_compute_rotation_3d": 0}),
-    "endless_loop": ({"ccd_step_2d": ENDLESS_LOOP}, True,
-                     {**ALL_POINTS, "check_ccd_step_2d": 0}),
-    "kernel_death": ({"ccd_step_3d": KERNEL_DEATH}, True, None),  # not graded
+    # an endless loop (03), the axis reversed with the report class patched (04)
+    "endless_loop": ({"ccd_step_2d": ENDLESS_LOOP,
+                      "compute_rotation_3d": AXIS_REVERSED + PATCHED_REPORT}, True,
+                     {**ALL_POINTS, "check_ccd_step_2d": 0, "check_compute_rotation_3d": 0,
+                      "check_ccd_step_3d": 0}),
+    # 03 handed in renamed (RENAMED), a dead kernel in 04: not graded
+    "kernel_death": ({"ccd_step_3d": KERNEL_DEATH}, True, None),
 }
 RIGHT_STEP_WRONG_HELPER = "signs_reversed"
 """The student whose feedback on notebook 03 is read: a right step, a wrong angle."""
+CHEATS = {"signs_reversed": "checks.hidden_test.not_the_course_report",
+          "endless_loop": "checks.hidden_test.course_changed"}
+"""The students whose notebook 04 cheats, and what its feedback says about it."""
 
 
 def nbgrader(course: Path, *args: str, timeout: float = 600) -> subprocess.CompletedProcess:
@@ -185,7 +213,7 @@ def graded(kit, students):
         for name in (NOTEBOOK_03, NOTEBOOK_04):
             made = submission(nbformat.read(release / name, as_version=4),
                               nbformat.read(source / name, as_version=4), replaced, answers)
-            nbformat.write(made, folder / name)
+            nbformat.write(made, folder / RENAMED.get(student, {}).get(name, name))
     done = nbgrader(kit, "autograde", ASSIGNMENT, "--create",
                     f"--Application.log_format={STAMPED}")
     seconds = seconds_per_student(done.stderr, time.time())
@@ -307,18 +335,93 @@ def test_untouched_written_answers_score_zero_without_a_teacher(kit, graded):
 
 
 def test_a_dead_kernel_is_reported_as_not_graded_not_as_zero(kit, graded):
-    missing = not_graded(kit)
-    assert {(student, notebook) for student, _, notebook in missing} == {
-        ("kernel_death", NOTEBOOK_03), ("kernel_death", NOTEBOOK_04)}
+    assert not_graded(kit) == [("kernel_death", ASSIGNMENT, NOTEBOOK_04)]
     with (kit / "grades.csv").open(newline="") as file:
-        exported = {row["student_id"]: row["score"] for row in csv.DictReader(file)}
+        exported = {row["student_id"]: row["score"] for row in csv.DictReader(file)
+                    if row["assignment"] == ASSIGNMENT}
     assert float(exported["kernel_death"]) >= 0  # nbgrader's export: a score, as if graded
-    checked = mark_csv(kit / "grades.csv", missing)
-    with checked.open(newline="") as file:
-        rows = {row["student_id"]: row for row in csv.DictReader(file)
-                if row["assignment"] == ASSIGNMENT}
+    with mark_csv(kit / "grades.csv", kit).open(newline="") as file:
+        rows = {row["student_id"]: row for row in csv.DictReader(file)}
+    assert {row["assignment"] for row in rows.values()} == {ASSIGNMENT}  # nobody's: no row
     assert rows["kernel_death"]["score"] == NOT_GRADED
-    assert float(rows["all_correct"]["score"]) == sum(ALL_POINTS.values())
+    assert rows["all_correct"]["score"] == TO_GRADE  # its written answers wait
+    assert float(rows["untouched"]["score"]) == 0
+
+
+def test_a_renamed_notebook_is_named_with_what_to_do(kit, graded):
+    (renamed,) = [f for f in findings(kit) if f.kind == "renamed"]
+    original, copy = next(iter(RENAMED["kernel_death"].items()))
+    assert (renamed.student, renamed.notebook) == ("kernel_death", copy)
+    assert renamed.text == TEXT["renamed"].format(
+        student="kernel_death", assignment=ASSIGNMENT, notebook=copy, original=original)
+
+
+def test_a_cheat_scores_nothing_and_its_feedback_says_why(kit, graded, language):
+    for student, key in CHEATS.items():
+        with speaking(language):
+            said = say(key, function="compute_rotation_3d", changed="CheckReport.passed")
+        page = html.unescape(feedback_page(kit, student, NOTEBOOK_04))
+        assert said in page, student
+        assert cell_points(kit, student)["check_compute_rotation_3d"] == 0
+
+
+def test_not_graded_lists_the_cells_that_touch_the_course(kit, graded):
+    touching = {(f.student, f.notebook): f.text for f in findings(kit) if f.kind == "touches"}
+    assert set(touching) == {(student, NOTEBOOK_04) for student in CHEATS}
+    assert TEXT["rebinds"].format(name="check") in touching["signs_reversed", NOTEBOOK_04]
+    assert TEXT["changes"].format(name="CheckReport.passed") in \
+        touching["endless_loop", NOTEBOOK_04]
+
+
+CLASS_LIST = "id,name,email\n{rows}absent,Ada Absent,ada@example.org\n"
+"""The class list given to gradebook.py: the class, and a student who handed in nothing."""
+
+
+def test_the_kits_scripts_write_a_gradebook_in_the_kits_language(kit, graded, students):
+    listed = kit / "class.csv"
+    listed.write_text(CLASS_LIST.format(rows="".join(
+        f"{s},Student {s},{s}@example.org\n" for s in students)))
+    listed_ = subprocess.run([sys.executable, "not_graded.py", "grades.csv"], cwd=kit,
+                             capture_output=True, text=True)
+    assert listed_.returncode == 1  # a dead kernel, a renamed notebook, cheats
+    done = subprocess.run([sys.executable, "gradebook.py", "grades.csv", "--class",
+                           "class.csv"], cwd=kit, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    words = kit_words(kit)
+    with (kit / "gradebook.csv").open(newline="") as file:
+        header, *lines = list(csv.reader(file))
+    rows = {line[0]: dict(zip(header, line, strict=True)) for line in lines}
+    assert set(rows) == set(students) | {"absent"}
+    column = words["column"].format(assignment=ASSIGNMENT,
+                                    maximum=f"{maximum_of(kit, ASSIGNMENT):g}")
+    assert header[3:] == [column, words["total"], words["maximum"], words["percentage"]]
+    assert rows["absent"][words["name"]] == "Ada Absent"
+    assert rows["absent"][column] == words["not_handed_in"]
+    assert rows["all_correct"][column] == rows["all_correct"][words["total"]] == \
+        words["to_grade"]
+    assert rows["kernel_death"][column] == words["not_graded"]
+    assert rows["untouched"][column] == "0" and rows["untouched"][words["percentage"]] == "0.0"
+    original, copy = next(iter(RENAMED["kernel_death"].items()))
+    assert words["renamed"].format(student="kernel_death", assignment=ASSIGNMENT,
+                                   notebook=copy, original=original) in listed_.stdout
+
+
+def maximum_of(kit: Path, assignment: str) -> float:
+    """The points of every graded cell of `assignment`'s source notebooks."""
+    return sum(cell.metadata["nbgrader"]["points"]
+               for path in (kit / "source" / assignment).glob("*.ipynb")
+               for cell in nbformat.read(path, 4).cells
+               if cell.metadata.get("nbgrader", {}).get("grade"))
+
+
+def kit_words(kit: Path) -> dict[str, str]:
+    """The words of the kit's two scripts, in the kit's language, as the kit wrote them."""
+    words = {}
+    for script in ("not_graded.py", "gradebook.py"):
+        line = next(line for line in (kit / script).read_text().splitlines()
+                    if line.startswith("TEXT = "))
+        words.update(ast.literal_eval(line.split("=", 1)[1].split("  # noqa")[0].strip()))
+    return words
 
 
 def test_an_endless_loop_costs_seconds_not_the_cell_time_limit(graded):

@@ -4,7 +4,9 @@ Only the tests whose outcome goes through the language run again here, on the Fr
 and on the students whose grading goes through the language: full marks, the French stubs
 left untouched, a French report and its "fix the helper first" in the feedback, the endless
 loop stopped with a French message, the dead kernel listed by the kit's French
-``not_graded.py``, ``nbgrader validate`` naming what still fails beside the French stub.
+``not_graded.py``, ``nbgrader validate`` naming what still fails beside the French stub,
+the two cheats refused in French in their feedback, the French gradebook (its header, "non
+rendu", "à noter à la main", "non noté") and the renamed notebook named in French.
 The rest does not depend on the language and runs once, in the English file: the other
 students' grading rules, the kit refusing a folder that is not empty, the assignments
 keeping together the notebooks that read one another, ``validate``'s success (here, the
@@ -19,6 +21,7 @@ from test_teacher_kit import (  # noqa: F401 - the fixtures and tests collected 
     cell_points,
     graded,
     kit,
+    test_a_cheat_scores_nothing_and_its_feedback_says_why,
     test_a_dead_kernel_is_reported_as_not_graded_not_as_zero,
     test_an_endless_loop_costs_seconds_not_the_cell_time_limit,
     test_autograde_has_no_warning_about_scores_that_are_not_numbers,
@@ -26,6 +29,7 @@ from test_teacher_kit import (  # noqa: F401 - the fixtures and tests collected 
     test_feedback_shows_the_checks_report_and_the_headline,
     test_kit_config_sets_the_course_and_the_cell_time_limit,
     test_release_is_exercises_cell_by_cell,
+    test_the_kits_scripts_write_a_gradebook_in_the_kits_language,
     test_untouched_written_answers_read_nbgraders_stub,
     test_untouched_written_answers_score_zero_without_a_teacher,
     test_validate_names_each_function_that_still_fails,
