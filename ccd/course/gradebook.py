@@ -133,8 +133,9 @@ def gradebook_rows(rows: list[dict], listed: list[Student],
     for student in students_of(rows, listed):
         scores = {a: _shown(score.get((student.id, a), NOT_HANDED_IN)) for a in maximum}
         cells = [not_handed_in if s == NOT_HANDED_IN else s for s in scores.values()]
+        points, percentage = total(scores, maximum)
         lines.append([student.id, student.name, student.email, *cells,
-                      total(scores, maximum)[0], f"{counted:g}", total(scores, maximum)[1]])
+                      points, f"{counted:g}", percentage])
     return lines
 
 
