@@ -13,6 +13,12 @@ holds it. Elsewhere it shows something else, and each case gets the same calm no
   HTML output (empty to the eye) carries a script that, in that case only, puts the
   notice in place of the error. Live, it does nothing.
 
+- a static rendering (nbgrader's feedback page, nbconvert's HTML, a notebook viewed on a
+  forge) has no widget code at all: it shows the output's HTML, which is the picture of
+  the widget as it stood when the cell ran (:meth:`OfflineNotice.offline_picture`, a PNG
+  also given as ``image/png``) above the notice. A widget without a picture shows the
+  notice alone.
+
 It imports neither ipywidgets nor anywidget: the replay (:mod:`ccd.replay`) and the
 live scenes (:mod:`ccd.scenes`) both use it without loading each other. Its one sentence
 is the message ``student.offline.notice`` (:func:`notice_text`), in the notebook's language.
@@ -20,6 +26,7 @@ is the message ``student.offline.notice`` (:func:`notice_text`), in the notebook
 
 from __future__ import annotations
 
+import base64
 import html
 import json
 
@@ -83,6 +90,25 @@ def notice_html(name: str) -> str:
     return f'<div style="{NOTICE_STYLE}">▶ {text}</div>'
 
 
+def still_html(name: str, picture: bytes | None) -> str:
+    """The HTML of a widget where no widget can be drawn: its `picture` (a PNG, as it stood
+    when the cell ran) above its notice, or the notice alone when there is no picture.
+
+    Examples
+    --------
+    >>> still_html("The live scene", None) == notice_html("The live scene")
+    True
+    >>> still_html("The live scene", b"PNG").startswith('<div class="ccd-still"><img src="data:')
+    True
+    """
+    if not picture:
+        return notice_html(name)
+    source = "data:image/png;base64," + base64.b64encode(picture).decode("ascii")
+    alt = html.escape(say("student.offline.still", name=name), quote=True)
+    return (f'<div class="ccd-still"><img src="{source}" alt="{alt}" '
+            f'style="max-width:100%">{notice_html(name)}</div>')
+
+
 def revive_html(name: str) -> str:
     """The HTML output shown just before a widget: nothing visible, and a script that
     replaces JupyterLab's "model not found" error by :func:`notice_html` when the notebook
@@ -113,13 +139,29 @@ class OfflineNotice:
         """The widget's name in its notice, in the notebook's language."""
         return say(self.offline_name_key)
 
+    def offline_picture(self) -> bytes | None:
+        """The widget as it stands, as a PNG, for the renderings that cannot draw it
+        (subclasses; None: the notice alone)."""
+        return None
+
+    def _still_picture(self) -> bytes | None:
+        """:meth:`offline_picture`, or None when drawing it failed: a picture never stops
+        the widget from being shown."""
+        try:
+            return self.offline_picture()
+        except Exception:  # the live widget matters more than its still picture
+            return None
+
     def __repr__(self) -> str:
         return notice_text(self.offline_name)
 
     def _repr_mimebundle_(self, **kwargs):
         bundle = super()._repr_mimebundle_(**kwargs)
         data = bundle[0] if isinstance(bundle, tuple) else bundle
-        data["text/html"] = notice_html(self.offline_name)
+        picture = self._still_picture()
+        data["text/html"] = still_html(self.offline_name, picture)
+        if picture:
+            data["image/png"] = base64.b64encode(picture).decode("ascii")
         return bundle
 
     def _ipython_display_(self) -> None:

@@ -119,7 +119,12 @@ class RotationReplay(OfflineNotice, widgets.VBox):
         self.label.value = self._caption(k)
         self.output.outputs = ()
         image = AltImage(to_png(self.figure(k), dpi=REPLAY_DPI), self.alt_text(k))
+        self._shown = image.png
         self.output.append_display_data(image)
+
+    def offline_picture(self) -> bytes:
+        """The panel shown now, as a PNG: what a static rendering of the notebook shows."""
+        return self._shown
 
     def alt_text(self, k: int) -> str:
         """What the panel of rotation k shows, in one sentence (its alternative text)."""

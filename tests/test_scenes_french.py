@@ -453,7 +453,8 @@ def test_the_offline_notice_of_each_scene_is_french(make, name, french, english_
                            "l'essayer.]")
     html = scene._repr_mimebundle_()[0]["text/html"] if isinstance(
         scene._repr_mimebundle_(), tuple) else scene._repr_mimebundle_()["text/html"]
-    assert html == notice_html(name) and "exécutez le notebook (<i>Run" in html
+    assert html.endswith(notice_html(name) + ("</div>" if "ccd-still" in html else ""))
+    assert "exécutez le notebook (<i>Run" in html
     assert english_left(repr(scene).replace(RUN_ALL_MENU, "")) == []
 
 

@@ -41,6 +41,7 @@ from .base import Scene, function_name, guard, guarded, latest_definition, scene
 from .chain_controls import RELEASE, ChainButtons, key_moved
 from .frame_diff import FrameDiff, Picture, moved
 from .loop import FrameLoop
+from .still import chain_picture
 from .stuck import StuckWatch
 from .target_sliders import TargetSliders
 from .verify import LockedChain, chain_problem
@@ -281,6 +282,11 @@ class ChainScene(Scene):
     def _readout_lines(self) -> list[str]:
         return [f"|p_e p_t| = {self.distance:.3f}",
                 say("scenes.chain.readout_frame", count=self._frame_count)]
+
+    def offline_picture(self) -> bytes:
+        """The chain and the target as the scene drew them last, as a PNG (what a static
+        rendering of the notebook shows, :mod:`ccd.scenes.still`)."""
+        return chain_picture(self.canvas.frame["points"], self.canvas.frame["target"])
 
     def _config(self) -> dict:
         reach = self.chain.reach
