@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from ..messages import say
 from ..sandbox import StudentError
 from . import render
+from .record import RECORD_MIME, report_record
 from .statuses import (  # noqa: F401 — the statuses are read from here too
     FAILED,
     INTERNAL_ERROR,
@@ -163,3 +164,8 @@ class CheckReport:
 
     def _repr_html_(self) -> str:
         return render.to_html(self)
+
+    def _repr_mimebundle_(self, include=None, exclude=None) -> dict:
+        """The report's record (:mod:`ccd.checks.record`); IPython adds the HTML and the
+        text beside it."""
+        return {RECORD_MIME: report_record(self)}
