@@ -1,5 +1,6 @@
 """The course's command line: ``python -m ccd build``, ``handout DEST``, ``teacher-kit DEST``
-and ``messages ACTION`` (the translators' review of the French edition).
+``messages ACTION`` (the translators' review of the French edition) and
+``class-report COURSE_DIR`` (what the class got wrong, :mod:`ccd.course.class_report`).
 
 Every error is one line on stderr: exit status 2 for a command the tooling cannot carry
 out as asked (bad option, bad folder), 1 for ``build --check`` finding stale notebooks
@@ -12,6 +13,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from ..messages import say
 from .handout import write_handout
 from .kit import write_kit
 from .layout import ENGLISH, LANGUAGES, PACKAGE, SOURCES, CourseError, course_root, edition, sources
@@ -113,6 +115,32 @@ def _teacher_kit(args: argparse.Namespace) -> int:
     return 0
 
 
+def _class_report(args: argparse.Namespace) -> int:
+    from ..messages import speaking
+    from .class_report import write_class_report
+
+    with speaking(args.lang):
+        text, chart = write_class_report(args.course, args.chart)
+        print(text)
+        print(say("course.class_report.wrote", path=chart))
+    return 0
+
+
+def _class_report_parser(commands) -> argparse.ArgumentParser:
+    report = commands.add_parser(
+        "class-report", help="what the class got wrong, from nbgrader's graded notebooks",
+        description="For each function, the students behind each mistake its check named, "
+        "read from COURSE_DIR/autograded/; and one chart (PNG) of them.")
+    report.add_argument("course", type=Path, metavar="COURSE_DIR",
+                        help="the nbgrader course directory (the teacher kit), autograded")
+    report.add_argument("--lang", choices=LANGUAGES, default=ENGLISH,
+                        help="the language of the report: en (the default) or fr")
+    report.add_argument("--chart", type=Path, metavar="PNG",
+                        help="where to write the chart (default: COURSE_DIR/class_report.png)")
+    report.set_defaults(run=_class_report)
+    return report
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = _Parser(prog=PROG, description="The course's tooling, for teachers and maintainers.")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -137,6 +165,7 @@ def _parser() -> argparse.ArgumentParser:
         command.add_argument("--lang", choices=LANGUAGES, default=ENGLISH,
                              help="the edition: en (English, the default) or fr (French)")
     words = _messages_parser(commands)
+    _class_report_parser(commands)
     for command, run in ((make, _build), (give, _handout), (kit, _teacher_kit),
                          (words, _messages)):
         command.add_argument("--root", type=Path, default=Path.cwd(),

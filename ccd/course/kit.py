@@ -28,6 +28,7 @@ import nbformat
 
 from .. import time_policy
 from ..messages import say, speaking, template
+from .feedback_labels import feedback_config
 from .handout import in_language, refuse, remove_made
 from .layout import ENGLISH, SOLUTIONS, CourseError, course_root, edition
 from .markers import NBVAL_CHECK, nbgrader_config
@@ -147,6 +148,7 @@ def _fill(folder: Path, notebooks: dict[str, nbformat.NotebookNode], language: s
         nbformat.write(notebook, folder / path)
     settings = {"course_id": COURSE_ID, "timeout": CELL_TIMEOUT}
     config = CONFIG.substitute(settings, markers=_markers(language), **_config_comments())
+    config += feedback_config(language) + "\n"
     (folder / "nbgrader_config.py").write_text(config, encoding="utf-8")
     assignments = "\n".join(f"- `{name}`: {', '.join(f'`{n}.ipynb`' for n in names)}"
                             for name, names in ASSIGNMENTS.items())
