@@ -178,7 +178,8 @@ def gist(words: str, width: int = 60) -> str:
 
 def chart_rows(report: ClassReport) -> list[tuple[str, int]]:
     """(label, students) for each bar of the chart, function by function."""
-    return [(f"{function.function}: {gist(line.words)}", len(line.students))
+    return [(say("course.class_report.bar", function=function.function,
+                 mistake=gist(line.words)), len(line.students))
             for function in report.functions.values() for line in function.lines]
 
 
