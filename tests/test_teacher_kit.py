@@ -360,3 +360,92 @@ def test_validate_says_success_for_a_notebook_that_passes_everything(kit, graded
     notebook = kit / "submitted" / "all_correct" / ASSIGNMENT / NOTEBOOK_03
     done = nbgrader(kit, "validate", str(notebook))
     assert "Success! Your notebook passes all the tests." in done.stdout, done.stdout
+
+
+# --- what the class got wrong, and the feedback pages seen in Chromium (issue 19, §4–5) --
+
+CHECKED = ("compute_angle_2d", "ccd_step_2d", "compute_rotation_3d", "ccd_step_3d")
+STOPPED = (ENDLESS_LOOP, SYS_EXIT)
+"""Mistakes whose check stops the student's function (their hint is the course's stop)."""
+
+
+def expected_mistake(function: str, code: str) -> str:
+    """The code of the likely mistake the course's check finds in `code` (run here, beside
+    the course's helpers, as the student's other cells are the solution)."""
+    from ccd.solvers.ccd import angle_2d, rotation_3d
+
+    namespace = {"np": np, "compute_angle_2d": angle_2d, "compute_rotation_3d": rotation_3d}
+    exec(code, namespace)
+    return check(namespace[function]).main_hint.code
+
+
+def test_class_report_counts_each_known_mistake_for_its_students(kit, graded, students,
+                                                                 language):
+    from ccd.course.class_report import (
+        NO_HINT,
+        NO_RECORD,
+        NOT_WRITTEN,
+        class_report,
+        graded_notebooks,
+    )
+
+    report = class_report(graded_notebooks(kit))
+    mistakes = {(function, student): line.key for function in CHECKED
+                for line in report.functions[function].lines for student in line.students}
+    with speaking(language):
+        for student, (replaced, _, points) in students.items():
+            if points is None:  # a dead kernel: nothing graded, nothing counted
+                assert student not in report.students
+                continue
+            for function in CHECKED:
+                found, code = mistakes.get((function, student)), (replaced or {}).get(function)
+                if points[f"check_{function}"]:
+                    assert found is None and student in report.functions[function].passed
+                elif replaced is None:
+                    assert found == NOT_WRITTEN, (student, function)
+                elif code == SYNTAX_ERROR:
+                    assert found == NO_RECORD, (student, function)
+                elif code in STOPPED:
+                    assert found not in (None, NO_RECORD, NOT_WRITTEN, NO_HINT), (student, function)
+                else:
+                    assert found == expected_mistake(function, code), (student, function)
+
+
+def test_feedback_and_nbconvert_pages_show_each_scene_as_it_stood_in_chromium(kit, graded,
+                                                                              language):
+    from browser import jupyterlab as lab
+    from nbconvert import HTMLExporter
+
+    reason = lab.skip_reason()
+    if reason:
+        pytest.skip(reason)
+    from playwright.sync_api import sync_playwright
+
+    feedback = kit / "feedback" / RIGHT_STEP_WRONG_HELPER / ASSIGNMENT / "03_ccd_2d.html"
+    solution = edition(ROOT / "solutions", language) / NOTEBOOK_03
+    converted = kit / "03_ccd_2d.nbconvert.html"  # nbconvert's own page (the lab template)
+    converted.write_text(HTMLExporter().from_filename(str(solution))[0], encoding="utf-8")
+    outputs = [output for cell in nbformat.read(solution, 4).cells
+               for output in cell.get("outputs", [])]
+    widgets = sum("application/vnd.jupyter.widget-view+json" in o.get("data", {}) for o in outputs)
+    label = {"en": "Student's answer", "fr": "Réponse de l'étudiant"}[language]
+    with sync_playwright() as playwright:
+        browser = lab.launch_chromium(playwright)
+        try:
+            page = browser.new_page(viewport={"width": 1200, "height": 900})
+            for shown in (feedback, converted):
+                page.goto(shown.as_uri())
+                stills = page.locator(".ccd-still")
+                assert stills.count() == widgets == 3, shown  # 2 replays and the live scene
+                for k in range(widgets):
+                    still = stills.nth(k)
+                    still.scroll_into_view_if_needed()
+                    assert still.locator("img").evaluate("i => i.complete && i.naturalWidth") > 300
+                    assert still.locator("img").is_visible()
+                    assert "Run → Run All Cells" in still.inner_text()
+                lab.save_screenshot(stills.nth(widgets - 1), f"feedback-scene-{language}-"
+                                    f"{'nbgrader' if shown == feedback else 'nbconvert'}")
+            page.goto(feedback.as_uri())
+            assert page.get_by_text(label, exact=True).first.is_visible()
+        finally:
+            browser.close()

@@ -50,3 +50,8 @@ def test_each_student_gets_the_points_of_their_functions(kit, graded, student): 
     expected = CLASS[student][2]
     points = cell_points(kit, student)
     assert {name: points[name] for name in expected} == expected
+
+from test_teacher_kit import (  # noqa: E402, F401 - issue 19, §4–5, in the French kit too
+    test_class_report_counts_each_known_mistake_for_its_students,
+    test_feedback_and_nbconvert_pages_show_each_scene_as_it_stood_in_chromium,
+)
