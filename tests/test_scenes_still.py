@@ -13,9 +13,15 @@ from matplotlib.image import imread
 
 from ccd.offline import notice_html
 from ccd.replay import replay_figure_9
-from ccd.scenes import ChainScene2D, ChainScene3D
+from ccd.scenes import ChainScene2D, ChainScene3D, TeachPanel
 from ccd.scenes.still import chain_picture
 from ccd.solvers.ccd import ccd_step_2d, ccd_step_3d
+
+
+def forward_kinematics_2d(lengths, thetas):
+    angles = np.cumsum(thetas)
+    steps = np.column_stack([np.cos(angles), np.sin(angles)]) * np.asarray(lengths)[:, None]
+    return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
 
 
 def bundle_of(widget) -> dict:
@@ -29,7 +35,9 @@ def pixels(png: bytes) -> np.ndarray:
 
 @pytest.mark.parametrize("make", [lambda: ChainScene2D(ccd_step_2d, play=False),
                                   lambda: ChainScene3D(ccd_step_3d, play=False),
-                                  replay_figure_9], ids=["2d", "3d", "replay"])
+                                  replay_figure_9,
+                                  lambda: TeachPanel(forward_kinematics_2d, [1.0, 0.5])],
+                         ids=["2d", "3d", "replay", "teach"])
 def test_the_bundle_holds_the_picture_as_html_above_the_notice_and_as_png(make):
     widget = make()
     data = bundle_of(widget)
@@ -64,3 +72,12 @@ def test_a_picture_that_cannot_be_drawn_leaves_the_notice_alone(monkeypatch):
     monkeypatch.setattr(type(scene), "offline_picture", lambda self: 1 / 0)
     data = bundle_of(scene)
     assert data["text/html"] == notice_html(scene.offline_name) and "image/png" not in data
+
+
+def test_a_panel_whose_function_drew_nothing_shows_its_notice_alone():
+    def forward_kinematics_2d(lengths, thetas):
+        raise NotImplementedError()
+
+    panel = TeachPanel(forward_kinematics_2d, [1.0])
+    data = bundle_of(panel)
+    assert data["text/html"] == notice_html(panel.offline_name) and "image/png" not in data

@@ -25,12 +25,13 @@ STILL_SIZE = (4.2, 4.2)
 STILL_DPI = 80
 
 
-def chain_picture(points, target) -> bytes:
-    """The PNG of a chain (points q_0 … e, 2D or 3D) and its target, in a view that holds
-    them all."""
-    points, target = np.asarray(points, dtype=float), np.asarray(target, dtype=float)
+def chain_picture(points, target=None) -> bytes:
+    """The PNG of a chain (points q_0 … e, 2D or 3D) and its target (if any), in a view
+    that holds them all."""
+    points = np.asarray(points, dtype=float)
+    target = None if target is None else np.asarray(target, dtype=float)
     figure = Figure(figsize=STILL_SIZE)
-    if target.shape == (3,):
+    if points.shape[-1] == 3:
         ax3d = figure.add_axes((0, 0, 1, 1), projection="3d")
         draw_chain_3d(ax3d, points, target)
         every = np.vstack([points, target])
@@ -40,6 +41,7 @@ def chain_picture(points, target) -> bytes:
     else:
         ax = figure.add_axes((0.02, 0.02, 0.96, 0.96))
         draw_chain(ax, points, target)
-        draw_distance(ax, points[-1], target)
-        tidy_axes(ax, [points, target], margin=0.5)
+        if target is not None:
+            draw_distance(ax, points[-1], target)
+        tidy_axes(ax, [points] if target is None else [points, target], margin=0.5)
     return to_png(figure, dpi=STILL_DPI)

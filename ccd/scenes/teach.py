@@ -16,6 +16,7 @@ from ..messages import say
 from ..sandbox import call_student
 from .base import Scene, checked, guarded, latest_definition, scene_error, widened
 from .returns import as_points, bar_length_problem
+from .still import chain_picture
 
 WIDTH = 560
 """The canvas's width in pixels; each slider θ_i under it is as wide."""
@@ -109,6 +110,11 @@ class TeachPanel(Scene):
         self._draw({"points": [] if self._points is None else self._points.tolist(),
                     "target": None, "frame": 0, "distance": 0.0, "playing": False,
                     "lines": self._readout_lines(effector)})
+
+    def offline_picture(self) -> bytes | None:
+        """The chain the student's function drew last, as a PNG (None when it drew none):
+        what a static rendering of the notebook shows (:mod:`ccd.scenes.still`)."""
+        return None if self._points is None else chain_picture(self._points)
 
     def _readout_lines(self, effector) -> list[str]:
         lines = [f"θ_{i} = {_unsigned_zero(t, 2):+.2f} rad "
