@@ -449,3 +449,6 @@ def test_feedback_and_nbconvert_pages_show_each_scene_as_it_stood_in_chromium(ki
             assert page.get_by_text(label, exact=True).first.is_visible()
         finally:
             browser.close()
+    untouched = feedback_page(kit, "untouched", NOTEBOOK_03)  # answers left: nbgrader's comment
+    no_response = {"en": "No response.", "fr": "Pas de réponse."}[language]
+    assert untouched.count(no_response) >= 3 and ("No response." in untouched) == (language == "en")
