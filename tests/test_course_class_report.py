@@ -79,6 +79,14 @@ def test_an_unwritten_function_and_a_check_that_did_not_run_have_their_own_lines
                                                        (NOT_WRITTEN, ("ben",))]
 
 
+def test_the_mistakes_come_before_the_functions_not_written_however_many():
+    unwritten = record("compute_angle_2d", status="not_implemented")
+    report = class_report([graded(name, check_cell("compute_angle_2d", unwritten))
+                           for name in ("eli", "fay")] + [CLASS[2]])
+    assert lines_of(report, "compute_angle_2d") == [("degrees", ("cleo",)),
+                                                    (NOT_WRITTEN, ("eli", "fay"))]
+
+
 def test_the_text_says_the_hints_words_and_the_students_never_a_code():
     text = report_text(class_report(CLASS))
     assert "compute_angle_2d: 1 of 4 students passed its check" in text
@@ -100,7 +108,7 @@ def test_the_chart_has_one_bar_per_mistake_labelled_by_its_gist():
     rows = chart_rows(class_report(CLASS))
     assert rows[:2] == [("compute_angle_2d: Your angle is never negative", 2),
                         ("compute_angle_2d: Your angle is in degrees", 1)]
-    assert len(rows) == 4
+    assert len(rows) == 2  # not written, did not run: in the text only
 
 
 def write_class(folder, notebooks):

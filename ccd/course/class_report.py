@@ -42,6 +42,8 @@ CHECK_PREFIX = "check_"
 """The grade id of a check cell: ``check_<function>`` (the build names them so)."""
 NOT_WRITTEN, NO_RECORD, NO_HINT = "not_implemented", "no_record", "no_hint"
 """The lines of a function that are not a hint of the check."""
+NOT_MISTAKES = (NOT_WRITTEN, NO_RECORD, NO_HINT)
+"""Those lines come after the mistakes, in the text only: the chart shows the mistakes."""
 CHART_NAME = "class_report.png"
 
 
@@ -129,7 +131,7 @@ def _function_lines(function: str, records: dict[str, dict | None]) -> FunctionL
         if not (record and record.get("passed")):
             students[_mistake_of(record)].append(student)
     lines = [MistakeLine(key, words, tuple(names)) for (key, words), names in students.items()]
-    lines.sort(key=lambda line: (-len(line.students), line.key))
+    lines.sort(key=lambda line: (line.key in NOT_MISTAKES, -len(line.students), line.key))
     return FunctionLines(function, tuple(sorted(records)), passed, tuple(lines))
 
 
@@ -177,14 +179,17 @@ def gist(words: str, width: int = 60) -> str:
 
 
 def chart_rows(report: ClassReport) -> list[tuple[str, int]]:
-    """(label, students) for each bar of the chart, function by function."""
+    """(label, students) for each bar of the chart, function by function: each mistake a
+    hint named (a function not written, a check that did not run are in the text only)."""
     return [(say("course.class_report.bar", function=function.function,
                  mistake=gist(line.words)), len(line.students))
-            for function in report.functions.values() for line in function.lines]
+            for function in report.functions.values() for line in function.lines
+            if line.key not in NOT_MISTAKES]
 
 
 def draw_chart(report: ClassReport, path: Path) -> Path:
-    """One horizontal bar per mistake (its students), written to `path` as a PNG."""
+    """One horizontal bar per mistake (its students, never their names: the chart is for
+    the lecture), written to `path` as a PNG."""
     from matplotlib.figure import Figure
 
     from ..palette import PALETTE
