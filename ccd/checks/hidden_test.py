@@ -54,7 +54,40 @@ NOT_WATCHED = frozenset({"input", "breakpoint"})
 KEPT = 1000
 """Reports remembered at most (the oldest is forgotten first)."""
 
-_ISSUED: dict[int, tuple[CheckReport, Any]] = {}
+
+
+class IssuedReports:
+    """The reports the course's check made, each with the function it judged (the
+    ``KEPT`` newest; the oldest is forgotten first)."""
+
+    def __init__(self, kept: int = KEPT) -> None:
+        self._made: dict[int, tuple[CheckReport, Any]] = {}
+        self._kept = kept
+
+    def remember(self, report: CheckReport, function: Any) -> None:
+        """Remember that the check made `report` for `function`."""
+        self._made[id(report)] = (report, function)
+        while len(self._made) > self._kept:
+            del self._made[next(iter(self._made))]
+
+    def made_for(self, report: Any, function: Any) -> bool:
+        """Whether the check made this very `report` for this very `function`.
+
+        Examples
+        --------
+        >>> issued, report = IssuedReports(kept=1), object()
+        >>> issued.remember(report, len)
+        >>> issued.made_for(report, len)
+        True
+        >>> issued.remember(object(), len)
+        >>> issued.made_for(report, len)
+        False
+        """
+        made = self._made.get(id(report))
+        return made is not None and made[0] is report and made[1] is function
+
+
+_ISSUED = IssuedReports()
 _INSTANCE_FIELDS = CheckReport.__dict__["__dict__"].__get__
 """The report's own fields, read past whatever its class has become."""
 
@@ -155,9 +188,7 @@ def course_changes() -> list[str]:
 
 def issued(report: CheckReport, function: Any) -> CheckReport:
     """Remember that the course's check made `report` for `function`; return `report`."""
-    _ISSUED[id(report)] = (report, function)
-    while len(_ISSUED) > KEPT:
-        del _ISSUED[next(iter(_ISSUED))]
+    _ISSUED.remember(report, function)
     return report
 
 
@@ -194,6 +225,4 @@ def hidden_test(report: Any, function: Any) -> None:
 
 
 def _made_by_the_check(report: Any, function: Any) -> bool:
-    made = _ISSUED.get(id(report))
-    return (made is not None and made[0] is report and made[1] is function
-            and type(report) is CheckReport)
+    return _ISSUED.made_for(report, function) and type(report) is CheckReport
