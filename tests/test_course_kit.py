@@ -43,15 +43,17 @@ def language_of(kit) -> str:
 
 def test_kit_holds_the_config_the_sources_the_readme_and_the_script(kit):
     sources = {f"source/{a}/{n}.ipynb" for a, names in ASSIGNMENTS.items() for n in names}
-    assert set(kit.files) == sources | {"nbgrader_config.py", "README.md", "not_graded.py"}
+    assert set(kit.files) == sources | {"nbgrader_config.py", "README.md", "not_graded.py",
+                                        "students_nbgrader_config.py"}
 
 
-def test_every_graded_notebook_is_in_the_kit_and_notebook_00_is_not():
+def test_every_graded_notebook_is_in_the_kit_and_notebook_00_travels_with_the_first():
     graded = {path.stem for path in (ROOT / "solutions").glob("*.ipynb")
               if any(cell.metadata.get("nbgrader", {}).get("grade")
                      for cell in nbformat.read(path, 4).cells)}
     in_kit = [name for names in ASSIGNMENTS.values() for name in names]
-    assert sorted(in_kit) == sorted(graded) and "00_start_here" not in in_kit
+    assert sorted(in_kit) == sorted(graded | {"00_start_here"})
+    assert next(iter(ASSIGNMENTS.values()))[0] == "00_start_here"
 
 
 def test_config_is_what_nbgrader_reads(kit):

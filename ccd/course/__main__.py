@@ -1,5 +1,6 @@
-"""The course's command line: ``python -m ccd build``, ``handout DEST``, ``teacher-kit DEST``
-and ``messages ACTION`` (the translators' review of the French edition).
+"""The course's command line: ``python -m ccd build``, ``handout DEST``, ``teacher-kit DEST``,
+``hub-link HUB_URL REPO_URL`` and ``messages ACTION`` (the translators' review of the French
+edition).
 
 Every error is one line on stderr: exit status 2 for a command the tooling cannot carry
 out as asked (bad option, bad folder), 1 for ``build --check`` finding stale notebooks
@@ -12,7 +13,9 @@ import argparse
 import sys
 from pathlib import Path
 
+from .exchange import HUB_ROOT, Exchange
 from .handout import write_handout
+from .hub_link import hub_link
 from .kit import write_kit
 from .layout import ENGLISH, LANGUAGES, PACKAGE, SOURCES, CourseError, course_root, edition, sources
 
@@ -107,9 +110,18 @@ def _handout(args: argparse.Namespace) -> int:
 
 
 def _teacher_kit(args: argparse.Namespace) -> int:
-    kit = write_kit(args.root, args.dest, language=args.lang)
+    if args.local_exchange and args.exchange:
+        raise CourseError("--local-exchange puts the exchange in the kit: give no --exchange")
+    exchange = Exchange(args.exchange or HUB_ROOT, args.course_id, args.local_exchange)
+    kit = write_kit(args.root, args.dest, language=args.lang, exchange=exchange)
     print(f"wrote the nbgrader course directory in {kit.folder} ({len(kit.files)} files): "
           f"see {kit.folder / 'README.md'}")
+    print(f"nbgrader's exchange: {exchange.placed(kit.folder).root}")
+    return 0
+
+
+def _hub_link(args: argparse.Namespace) -> int:
+    print(hub_link(args.hub_url, args.repo_url, args.lang, args.branch))
     return 0
 
 
@@ -133,16 +145,40 @@ def _parser() -> argparse.ArgumentParser:
                               description="Write an nbgrader course directory, ready to grade.")
     kit.add_argument("dest", type=Path, metavar="DEST",
                      help="a new (or empty) folder outside the repository")
-    for command in (give, kit):
+    _exchange_options(kit)
+    link = _hub_link_parser(commands)
+    for command in (give, kit, link):
         command.add_argument("--lang", choices=LANGUAGES, default=ENGLISH,
                              help="the edition: en (English, the default) or fr (French)")
     words = _messages_parser(commands)
+    link.set_defaults(run=_hub_link)
     for command, run in ((make, _build), (give, _handout), (kit, _teacher_kit),
                          (words, _messages)):
         command.add_argument("--root", type=Path, default=Path.cwd(),
                              help="the clone of the course (default: the current folder)")
         command.set_defaults(run=run)
     return parser
+
+
+def _exchange_options(kit: argparse.ArgumentParser) -> None:
+    kit.add_argument("--exchange", metavar="ROOT",
+                     help=f"nbgrader's exchange folder, shared by the hub's users "
+                     f"(default: {HUB_ROOT}, nbgrader's)")
+    kit.add_argument("--course-id", default=Exchange().course_id, metavar="ID",
+                     help="nbgrader's course id (default: %(default)s)")
+    kit.add_argument("--local-exchange", action="store_true",
+                     help="without a hub: the exchange is the kit's folder DEST/exchange")
+
+
+def _hub_link_parser(commands) -> argparse.ArgumentParser:
+    link = commands.add_parser("hub-link", help="print the students' nbgitpuller link",
+                               description="Print the nbgitpuller link that opens the "
+                               "handout's first notebook on a JupyterHub.")
+    link.add_argument("hub_url", metavar="HUB_URL", help="the hub, e.g. https://hub.example.org")
+    link.add_argument("repo_url", metavar="REPO_URL",
+                      help="a git repository of the handout (python -m ccd handout)")
+    link.add_argument("--branch", help="the repository's branch (default: its own default)")
+    return link
 
 
 MESSAGES_HELP = """ACTION is one of:

@@ -7,13 +7,15 @@
     DEST/source/<assignment>/*.ipynb nbgrader's source notebooks (the solutions, no outputs)
     DEST/README.md                   the commands from the kit to the grades, the points
     DEST/not_graded.py               lists the submissions autograde could not grade
+    DEST/students_nbgrader_config.py the exchange, for the students' environment (exchange.py)
 
 The source notebooks are ``solutions/`` less their outputs: the same build made
 ``exercises/``, which nbgrader's ``generate_assignment`` releases again, cell by cell
 (a test holds it). Notebooks that read one another stay in one assignment: notebook 04
-reads the student's functions from ``03_ccd_2d.ipynb``. Notebook 00 has no graded cell
-and stays out. Like the handout, the kit never writes over a file: DEST must be new (or
-an empty folder), outside the repository.
+reads the student's functions from ``03_ccd_2d.ipynb``. Notebook 00 has no graded cell:
+it travels with the first assignment, so that the students fetch it too. Like the handout,
+the kit never writes over a file: DEST must be new (or an empty folder), outside the
+repository.
 """
 
 from __future__ import annotations
@@ -28,15 +30,16 @@ import nbformat
 
 from .. import time_policy
 from ..messages import say, speaking, template
+from .exchange import COURSE_ID as COURSE_ID  # the kit's default, re-exported
+from .exchange import Exchange, add_exchange
 from .handout import in_language, refuse, remove_made
 from .layout import ENGLISH, SOLUTIONS, CourseError, course_root, edition
 from .markers import NBVAL_CHECK, nbgrader_config
 
-COURSE_ID = "ccd-course"
 CELL_TIMEOUT = time_policy.GRADING_CELL
 """Seconds nbgrader lets a cell run (:mod:`ccd.time_policy`)."""
 ASSIGNMENTS = {
-    "clock_hand": ("01_clock_hand",),
+    "clock_hand": ("00_start_here", "01_clock_hand"),
     "chains_2d": ("02_chains_2d",),
     "ccd": ("03_ccd_2d", "04_ccd_3d"),
     "beyond": ("05_beyond",),
@@ -69,9 +72,11 @@ class Kit:
     files: tuple[str, ...]
 
 
-def write_kit(root: Path, dest: Path, language: str = ENGLISH) -> Kit:
+def write_kit(root: Path, dest: Path, language: str = ENGLISH,
+              exchange: Exchange | None = None) -> Kit:
     """Write the nbgrader course directory of the course found in `root` into `dest`, in
-    the edition `language` (``"en"`` or ``"fr"``).
+    the edition `language` (``"en"`` or ``"fr"``), with nbgrader's `exchange` (default:
+    a hub's, :mod:`.exchange`).
 
     Raises
     ------
@@ -88,7 +93,7 @@ def write_kit(root: Path, dest: Path, language: str = ENGLISH) -> Kit:
         staging = Path(tempfile.mkdtemp(prefix=f".{dest.name}.partial-", dir=dest.parent))
         made.append(staging)
         with speaking(language):
-            _fill(staging, notebooks, language)
+            _fill(staging, notebooks, language, (exchange or Exchange()).placed(dest))
         files = tuple(sorted(str(p.relative_to(staging))
                              for p in staging.rglob("*") if p.is_file()))
         if dest.exists():
@@ -141,13 +146,16 @@ def points_table(notebooks: dict[str, nbformat.NotebookNode]) -> str:
     return "\n".join(rows)
 
 
-def _fill(folder: Path, notebooks: dict[str, nbformat.NotebookNode], language: str) -> None:
+def _fill(folder: Path, notebooks: dict[str, nbformat.NotebookNode], language: str,
+          exchange: Exchange) -> None:
     for path, notebook in notebooks.items():
         (folder / path).parent.mkdir(parents=True, exist_ok=True)
         nbformat.write(notebook, folder / path)
-    settings = {"course_id": COURSE_ID, "timeout": CELL_TIMEOUT}
-    config = CONFIG.substitute(settings, markers=_markers(language), **_config_comments())
+    settings = {"course_id": exchange.course_id, "timeout": CELL_TIMEOUT}
+    config = CONFIG.substitute(settings, markers=_markers(language),
+                               **_config_comments(exchange.course_id))
     (folder / "nbgrader_config.py").write_text(config, encoding="utf-8")
+    add_exchange(folder, exchange)
     assignments = "\n".join(f"- `{name}`: {', '.join(f'`{n}.ipynb`' for n in names)}"
                             for name, names in ASSIGNMENTS.items())
     readme = Template(in_language(README, language).read_text(encoding="utf-8")).substitute(
@@ -156,9 +164,9 @@ def _fill(folder: Path, notebooks: dict[str, nbformat.NotebookNode], language: s
     (folder / "not_graded.py").write_text(not_graded_script(), encoding="utf-8")
 
 
-def _config_comments() -> dict[str, str]:
+def _config_comments(course_id: str) -> dict[str, str]:
     """The docstring and comments of nbgrader_config.py, in the current language."""
-    return {"doc": say("course.kit.config_doc", course_id=COURSE_ID),
+    return {"doc": say("course.kit.config_doc", course_id=course_id),
             "timeout_comment": say("course.kit.config_timeout"),
             "markers_comment": say("course.kit.config_markers")}
 
