@@ -20,14 +20,14 @@ settings.load_profile("course")
 # minutes where every other file takes seconds: collected first, they are the first files
 # pytest-xdist hands out (``--dist loadfile``), one to each worker, and the rest fills in
 # around them.
-SLOWEST_FIRST = ("tests/test_teacher_kit.py", "tests/test_teacher_kit_fr.py")
+SLOWEST_FIRST = ("tests/test_teacher_kit.py", "tests/test_teacher_kit_fr.py", "tests/test_hub.py")
 
 WHOLE_RUNS = ("run_command", "run_notebook")
 """The fixtures of tests/conftest.py that run a whole command or notebook in a subprocess:
 each costs a new Python (and often a kernel), seconds where a test in one process takes
 milliseconds."""
 
-TIME_LIMITS = {"nbgrader": 900, "browser": 300, "whole run": 900}
+TIME_LIMITS = {"nbgrader": 900, "browser": 300, "whole run": 900, "hub": 1800}
 """Seconds a slow test may take (setup included) before pytest-timeout fails it, beyond the
 default of pyproject.toml. A class graded by nbgrader runs about fifteen notebooks in the
 first test that needs it; a browser test may start JupyterLab, then runs a notebook whole; a
@@ -37,11 +37,13 @@ Both are several times the time they take on two loaded cores, so that only a ha
 
 def why_slow(item: pytest.Item) -> str | None:
     """What makes `item` slow: ``"nbgrader"``, ``"browser"``, ``"notebook"``,
-    ``"whole run"``, or None."""
+    ``"whole run"``, ``"hub"``, or None."""
     graded_class = item.nodeid.split("::")[0] in SLOWEST_FIRST
     fixtures = getattr(item, "fixturenames", ())
     if graded_class and "kit" in fixtures:
         return "nbgrader"  # the kit's fixture runs nbgrader (the kit's files alone do not)
+    if "hub" in fixtures:
+        return "hub"  # a real JupyterHub (tests/hub.py); its first run makes its environment
     if item.get_closest_marker("browser"):
         return "browser"
     if isinstance(item, IPyNbCell):

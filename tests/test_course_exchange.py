@@ -41,6 +41,14 @@ def local_kit(tmp_path_factory) -> Path:
     return dest
 
 
+def test_a_local_exchange_needs_no_hint(tmp_path, capsys):
+    assert main(["teacher-kit", str(tmp_path / "k"), "--root", str(ROOT),
+                 "--local-exchange"]) == 0
+    printed = capsys.readouterr().out
+    assert f"nbgrader's exchange: {tmp_path / 'k' / LOCAL_FOLDER}\n" in printed
+    assert "does not exist" not in printed
+
+
 def test_by_default_the_exchange_is_the_hubs_and_the_students_share_it(tmp_path):
     kit = write_kit(ROOT, tmp_path / "course").folder
     teacher, students = (read_config(kit / name) for name in ("nbgrader_config.py",
@@ -58,7 +66,9 @@ def test_the_exchange_root_and_the_course_id_are_options(tmp_path, capsys):
         config = read_config(dest / name)
         assert (config.Exchange.root, config.CourseDirectory.course_id) == ("/srv/ex", "ik-101")
     assert "sudo install -d -m 1777 /srv/ex" in (dest / "nbgrader_config.py").read_text()
-    assert capsys.readouterr().out.endswith("nbgrader's exchange: /srv/ex\n")
+    printed = capsys.readouterr().out
+    assert "nbgrader's exchange: /srv/ex\nit does not exist yet" in printed
+    assert "sudo install -d -m 1777 /srv/ex" in printed
 
 
 def test_a_local_exchange_is_the_kits_folder_and_formgrader_finds_it(local_kit):

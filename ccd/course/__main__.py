@@ -116,7 +116,11 @@ def _teacher_kit(args: argparse.Namespace) -> int:
     kit = write_kit(args.root, args.dest, language=args.lang, exchange=exchange)
     print(f"wrote the nbgrader course directory in {kit.folder} ({len(kit.files)} files): "
           f"see {kit.folder / 'README.md'}")
-    print(f"nbgrader's exchange: {exchange.placed(kit.folder).root}")
+    root = exchange.placed(kit.folder).root
+    print(f"nbgrader's exchange: {root}")
+    if not Path(root).is_dir():
+        print(f"it does not exist yet: make it once, writable by all (sudo install -d -m 1777 "
+              f"{root}), or use --local-exchange without a hub")
     return 0
 
 
