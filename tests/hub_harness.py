@@ -165,7 +165,8 @@ TEST_CONFIG = """
 c = get_config()  # noqa: F821
 load_subconfig({deploy!r})
 # What only a test sets: ports on 127.0.0.1, its own files, its users, an authenticator it
-# drives (any password), a service token to call the hub's API and the users' servers.
+# drives (any password), a service token to call the hub's API and the users' servers, and
+# JupyterLab's state open to the browser test.
 c.JupyterHub.ip = "127.0.0.1"
 c.JupyterHub.port = {port}
 c.JupyterHub.hub_port = {hub_port}
@@ -181,6 +182,7 @@ c.JupyterHub.services = [{{"name": "course-test", "api_token": {token!r}}}]
 c.JupyterHub.load_roles = [{{"name": "course-test", "services": ["course-test"],
     "scopes": ["admin:users", "admin:servers", "access:servers", "read:users"]}}]
 c.Spawner.http_timeout = 180
+c.Spawner.args = ["--LabApp.expose_app_in_browser=True"]  # the browser test reads JupyterLab
 c.Spawner.start_timeout = 240
 """
 

@@ -7,7 +7,8 @@ the feedback through nbgrader's REST API on their own server, the one the Assign
 calls, and writes the work through the server's contents API. The cycle runs on the
 smallest assignment, ``clock_hand`` (notebooks 00 and 01): the exchange does not depend on
 the assignment. The students' link (``python -m ccd hub-link``) is opened on the same hub,
-from a git repository of the handout served by git's daemon.
+from a git repository of the handout served by git's daemon. Last, Chromium logs in as a
+student and drives the live scene of their fetched 03 through the hub's proxy.
 """
 
 from __future__ import annotations
@@ -221,3 +222,56 @@ def test_the_students_link_puts_the_handout_in_their_home(hub, served_handout):
     opened = running.server(student, "GET", f"api/contents/{notebook}")
     assert opened.ok, opened.text[:500]
     assert opened.json()["name"] == "00_start_here.ipynb"
+
+
+@pytest.fixture(scope="module")
+def fetched_03(hub):
+    """The correct student's fetched 03 (assignment ``ccd``), their functions written."""
+    import nbformat
+
+    running, course, student = hub["hub"], hub["course"], "ccd-correct"
+    teacher(hub, "generate_assignment", "ccd", "--create")
+    teacher(hub, "release_assignment", "ccd")
+    harness.assignments(running, student, "fetch", COURSE, "ccd")
+    path = "ccd/03_ccd_2d.ipynb"
+    source = nbformat.read(course / "source" / "ccd" / "03_ccd_2d.ipynb", 4)
+    harness.write_notebook(running, student, path, student_work(
+        harness.notebook_of(running, student, path), source, {}))
+    return student, path
+
+
+@pytest.mark.browser
+def test_the_live_scene_follows_the_arrow_keys_behind_the_hubs_proxy(hub, fetched_03):
+    """Chromium logs in as the student, runs their fetched 03 through the hub's proxy:
+    the scene's messages and heartbeat pass it, and the target follows the arrow keys."""
+    from browser import jupyterlab as lab
+    from browser.test_live_scenes import check_arrow_keys
+    from playwright.sync_api import sync_playwright
+
+    if lab.skip_reason():
+        pytest.skip(lab.skip_reason())
+    student, path = fetched_03
+    running = hub["hub"]
+    with sync_playwright() as playwright:
+        browser = lab.launch_chromium(playwright)
+        try:
+            page = browser.new_page(viewport={"width": 1400, "height": 1000})
+            page.set_default_timeout(60_000)
+            page.goto(f"{running.url}/hub/login")
+            page.fill("#username_input", student)
+            page.fill("#password_input", "any")
+            page.click("#login_submit")
+            page.goto(f"{running.url}/user/{student}/lab/tree/{path}", timeout=120_000)
+            page.wait_for_function(lab.CURRENT_PATH_IS_JS, arg=path, timeout=120_000)
+            lab.wait_kernel_idle(page, 120)
+            ran = lab.run_all(page, timeout=300)
+            assert ran.unexecuted == [], ran
+            scene = lab.scene_locator(page, "chain2d")
+            lab.ensure_playing(page, scene)
+            canvas = scene.locator("canvas").first
+            canvas.click()
+            check_arrow_keys(scene, canvas)
+            assert not lab.error_outputs(page)
+            lab.save_screenshot(lab.centre_in_view(scene).page, "hub-03_ccd_2d-scene")
+        finally:
+            browser.close()
