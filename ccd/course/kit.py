@@ -7,6 +7,7 @@
     DEST/source/<assignment>/*.ipynb nbgrader's source notebooks (the solutions, no outputs)
     DEST/README.md                   the commands from the kit to the grades, the points
     DEST/not_graded.py               lists the submissions autograde could not grade
+    DEST/gradebook.py                the class's gradebook CSV, from nbgrader's export
     DEST/students_nbgrader_config.py the exchange, for the students' environment (exchange.py)
 
 The source notebooks are ``solutions/`` less their outputs: the same build made
@@ -32,6 +33,7 @@ from .. import time_policy
 from ..messages import say, speaking, template
 from .exchange import COURSE_ID as COURSE_ID  # the kit's default, re-exported
 from .exchange import Exchange, add_exchange
+from .feedback_labels import feedback_config
 from .handout import in_language, refuse, remove_made
 from .layout import ENGLISH, SOLUTIONS, CourseError, course_root, edition
 from .markers import NBVAL_CHECK, nbgrader_config
@@ -51,6 +53,7 @@ OPTIONAL_READS = {"05_beyond": ("03_ccd_2d",)}
 """Notebooks an assignment's notebook reads when they are there (calm notes otherwise)."""
 README = Path(__file__).with_name("KIT_README.md")
 NOT_GRADED = Path(__file__).with_name("not_graded.py")
+GRADEBOOK = Path(__file__).with_name("gradebook.py")
 
 CONFIG = Template('''"""$doc"""
 
@@ -154,6 +157,7 @@ def _fill(folder: Path, notebooks: dict[str, nbformat.NotebookNode], language: s
     settings = {"course_id": exchange.course_id, "timeout": CELL_TIMEOUT}
     config = CONFIG.substitute(settings, markers=_markers(language),
                                **_config_comments(exchange.course_id))
+    config += feedback_config(language) + "\n"
     (folder / "nbgrader_config.py").write_text(config, encoding="utf-8")
     add_exchange(folder, exchange)
     assignments = "\n".join(f"- `{name}`: {', '.join(f'`{n}.ipynb`' for n in names)}"
@@ -162,6 +166,7 @@ def _fill(folder: Path, notebooks: dict[str, nbformat.NotebookNode], language: s
         settings, assignments=assignments, points=points_table(notebooks))
     (folder / "README.md").write_text(readme, encoding="utf-8")
     (folder / "not_graded.py").write_text(not_graded_script(), encoding="utf-8")
+    _write_gradebook_script(folder)
 
 
 def _config_comments(course_id: str) -> dict[str, str]:
@@ -181,6 +186,24 @@ def not_graded_script() -> str:
     words = {name: template(f"course.not_graded.{name}") for name in not_graded.TEXT}
     if english not in source:
         raise CourseError(f"{NOT_GRADED.name}: its TEXT must be one line of a dict")
+    return source.replace(english, f"TEXT = {words!r}")
+
+
+def _write_gradebook_script(folder: Path) -> None:
+    """Write ``gradebook.py`` (:mod:`.gradebook`) in the current language, beside
+    ``not_graded.py``, which it reads."""
+    (folder / GRADEBOOK.name).write_text(gradebook_script(), encoding="utf-8")
+
+
+def gradebook_script() -> str:
+    """``gradebook.py`` with its words (its CSV's header) in the current language."""
+    from . import gradebook
+
+    source = GRADEBOOK.read_text(encoding="utf-8")
+    english = f"TEXT = {gradebook.TEXT!r}"
+    words = {name: template(f"course.gradebook.{name}") for name in gradebook.TEXT}
+    if english not in source:
+        raise CourseError(f"{GRADEBOOK.name}: its TEXT must be one line of a dict")
     return source.replace(english, f"TEXT = {words!r}")
 
 
