@@ -92,6 +92,15 @@ def single_user_env() -> Path:
     return env
 
 
+def prepare() -> str:
+    """Install what the hub test needs before the tests run (`.ci/run` calls it, so the
+    minute of installing is not counted as the tests' time); say what was done."""
+    reason = why_no_hub()
+    if reason:
+        return f"no hub test here: {reason}"
+    return f"hub test ready: {proxy_command()}, {single_user_env()}"
+
+
 def make_user(name: str) -> pwd.struct_passwd:
     """A new Unix user with a home (an old one of the same name is removed first)."""
     remove_user(name)
