@@ -22,7 +22,7 @@ from ccd.scenes.chain_controls import KEY_STEP
 from ccd.scenes.frame_diff import COUNTER_EVERY
 from ccd.scenes.returns import as_points
 from ccd.scenes.stuck import REACHED, STUCK_FRAMES, is_stuck
-from ccd.scenes.target_sliders import AFTER_RELEASE, ECHO_WINDOW, SLIDER_PERIOD, TargetSliders
+from ccd.scenes.target_sliders import AFTER_RELEASE, SLIDER_PERIOD, TargetSliders
 from ccd.solvers.ccd import ccd_step_2d as reference_step_2d
 from ccd.solvers.ccd import ccd_step_3d as reference_step_3d
 from ccd.watch import THETA_MAX, THETA_MIN, WatchTime, angle_for_time, minute_hand_tip, watch_time
@@ -136,32 +136,35 @@ class Clock:
         return self.now
 
 
-def test_the_sliders_echoing_an_old_value_are_not_the_students_move():
+def test_a_slider_value_from_the_browser_is_not_taken_for_the_students_move():
+    """The page sends the student's slider moves through the canvas, numbered among the
+    keys; the same value arriving later on the slider's own channel (rounded, or late
+    after a newer key) must not move the target back."""
     moves = []
     sliders = TargetSliders([1.2, 1.0], 3.3, lambda axis, value: moves.append((axis, value)))
-    sliders.follow([1.2, 1.05])  # the scene sets y = 1.05, then the keys move on
-    sliders.widgets[1].value = 1.05 - 1e-15  # 1.05 coming back, rounded by the browser
+    sliders.follow([1.2, 1.05])
+    sliders.widgets[1].set_state({"value": 1.05 - 1e-15})  # rounded by the browser
+    sliders.widgets[1].set_state({"value": 0.5})  # the student's drag, its copy
     assert moves == []
-    sliders.widgets[1].value = 0.5  # the student drags the slider
-    assert moves == [(1, 0.5)]
+    sliders.widgets[1].value = 0.25  # set in a cell of the notebook
+    assert moves == [(1, 0.25)]
 
 
-def test_a_late_echo_of_an_older_value_is_not_the_students_move():
-    """Seen in the browser: the sliders set to 1.25, then 0.95, then 1.25 came back (the
-    browser holds its updates while the kernel is busy) and moved the target back."""
-    clock, moves = Clock(), []
-    sliders = TargetSliders([1.5, 0.5], 3.3, lambda axis, value: moves.append((axis, value)),
-                            clock=clock)
-    sliders.follow([1.25, 0.5])
-    clock.now += 0.45
-    sliders.follow([0.95, 0.5])
-    clock.now += 0.3
-    sliders.widgets[0].value = 1.25  # the late echo
-    sliders.widgets[0].value = 0.95  # and the echo of the last one
-    assert moves == []
-    clock.now += ECHO_WINDOW
-    sliders.widgets[0].value = 1.25  # long after: the student's
-    assert moves == [(0, 1.25)]
+def test_the_page_moves_the_target_in_the_order_of_its_keys():
+    """A key, a slider drag and a pointer drag from the page: applied in order, each
+    frame answering the view's last input; values that are not numbers are ignored."""
+    scene = ChainScene2D(reference_step_2d, target=(1.0, 1.0), play=False)
+    receive = scene.canvas.receive
+    receive({"type": "key", "key": "right", "seq": 1, "id": "a"})
+    receive({"type": "move", "target": [1.05, 0.4], "axis": 1, "seq": 2, "id": "a"})
+    assert scene.canvas.frame["inputs"] == {"a": 2}
+    np.testing.assert_allclose(scene.target, [1.05, 0.4])
+    receive({"type": "move", "target": [9.0, -0.5], "axis": -1, "seq": 3, "id": "a"})
+    np.testing.assert_allclose(scene.target, [scene._bound(), -0.5])
+    assert scene.sliders[0].value == pytest.approx(scene._bound())  # follows (no loop)
+    receive({"type": "move", "target": ["x", 1], "axis": -1, "seq": 4, "id": "a"})
+    np.testing.assert_allclose(scene.target, [scene._bound(), -0.5])
+    assert scene.banner == ""
 
 
 def test_after_a_key_the_sliders_follow_one_period_later():
@@ -365,13 +368,15 @@ def test_frames_go_to_open_views_as_messages_and_wait_in_first_frame_otherwise()
     canvas = SceneCanvas("chain2d", {"width": 64, "height": 48}, on_key=keys.append)
     canvas.send = lambda content, buffers=None: sent.append(content)
     canvas.show({"points": [[0, 0], [1, 0]]})
-    assert sent == [] and canvas.first_frame == {"points": [[0, 0], [1, 0]], "keys": 0}
+    assert sent == []
+    assert canvas.first_frame == {"points": [[0, 0], [1, 0]], "keys": 0, "inputs": {}}
     canvas.receive({"type": "view", "open": True, "id": "a"})
     assert sent == [{"type": "frame", "frame": canvas.first_frame}]  # the new view's frame
     canvas.receive({"type": "key", "key": "up", "seq": 7, "id": "a"})
     canvas.show({"points": [[0, 0], [0, 1]]})
     assert keys == ["up"]
-    assert sent[-1] == {"type": "frame", "frame": {"points": [[0, 0], [0, 1]], "keys": 7}}
+    assert sent[-1] == {"type": "frame", "frame": {"points": [[0, 0], [0, 1]], "keys": 7,
+                                                 "inputs": {"a": 7}}}
     assert canvas.first_frame["points"] == [[0, 0], [1, 0]]  # no trait sync per frame
     canvas.receive({"type": "view", "open": False, "id": "a"})
     assert canvas.first_frame == canvas.frame and canvas.views == 0

@@ -224,6 +224,9 @@ class Scene(OfflineNotice, ipywidgets.VBox):
         What goes under the canvas.
     on_key : callable, optional
         Called with each key pressed on the canvas.
+    on_move : callable, optional
+        Called with ``(target, axis)`` when the page moved the target (a slider's axis, or
+        None for the pointer).
 
     Subclasses call :meth:`_draw` with the points, target and readout lines of
     the current frame, and set :attr:`error` when the student's function fails.
@@ -232,10 +235,12 @@ class Scene(OfflineNotice, ipywidgets.VBox):
     offline_name_key = "scenes.offline.scene"
 
     def __init__(self, kind: str, config: dict, controls: list,
-                 on_key: Callable[[str], None] | None = None) -> None:
+                 on_key: Callable[[str], None] | None = None,
+                 on_move: Callable[[list, int | None], None] | None = None) -> None:
         self.error: StudentError | None = None
         config = dict(config, colours=scene_colours(), texts=scene_texts(kind))
-        self.canvas = SceneCanvas(kind, config, on_key=on_key, on_views=self._views_changed)
+        self.canvas = SceneCanvas(kind, config, on_key=on_key, on_move=on_move,
+                                  on_views=self._views_changed)
         super().__init__(children=[self.canvas, *controls])
         self.add_class("ccd-scene-box")
 

@@ -5,9 +5,13 @@ palette's colours, the words written under the canvas) and ``first_frame`` (what
 draws when it opens). Every later frame (the points q_0 … e, the target t, the readouts,
 the banner) travels as a custom message ``{"type": "frame", "frame": {...}}``, drawn by
 ``static/scene.js`` at the next animation frame (the latest frame wins). Key presses come back as
-custom messages ``{"type": "key", "key": ..., "seq": n}``; each frame carries
-``keys``, the sequence number of the last key it answers. A key let go comes back as
-``{"type": "release"}``.
+custom messages ``{"type": "key", "key": ..., "seq": n}``, and the target dragged
+with a slider or the pointer as ``{"type": "move", "target": [...], "axis": k, "seq": n}``
+(``axis``: the slider's, -1 for the pointer), numbered in the same sequence as the keys:
+each view numbers its own inputs, and each frame carries ``inputs``, for each view, the
+sequence number of the last input it answers (and ``keys``, the last of any view's). A key
+let go, or the pointer, comes back as ``{"type": "release"}``. The page draws the moved
+target at once and reconciles with these frames (``static/scene.js``).
 
 Each view says ``{"type": "view", "open": true, "id": ...}`` when it opens,
 ``{"type": "beat", "id": ...}`` every second while it lives, and ``open: false``
@@ -45,7 +49,10 @@ class SceneCanvas(anywidget.AnyWidget):
     on_key : callable, optional
         Called with ``"left"``, ``"right"``, ``"up"``, ``"down"``, ``"v"`` or ``"b"``
         at each key press on the canvas (auto-repeats included), and with ``"release"``
-        when the key is let go.
+        when the key (or the target dragged by the pointer) is let go.
+    on_move : callable, optional
+        Called with ``(target, axis)`` when the page moved the target: a list of numbers,
+        and the slider's axis (None for the pointer).
     on_views : callable, optional
         Called with the number of live views when a view opens, comes back or closes.
     clock : callable, optional
@@ -71,12 +78,15 @@ class SceneCanvas(anywidget.AnyWidget):
     first_frame = traitlets.Dict().tag(sync=True)
 
     def __init__(self, kind: str, config: dict, on_key: Callable[[str], None] | None = None,
+                 on_move: Callable[[list, int | None], None] | None = None,
                  on_views: Callable[[int], None] | None = None,
                  clock: Callable[[], float] = time.monotonic) -> None:
         if kind not in KINDS:
             raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
         super().__init__(kind=kind, config=dict(config))
         self._on_key = on_key
+        self._on_move = on_move
+        self._inputs: dict[str, int] = {}  # view id → the number of its last input
         self._on_views = on_views
         self._clock = clock
         self._frame: dict = {}
@@ -101,7 +111,7 @@ class SceneCanvas(anywidget.AnyWidget):
         While no view lives, it is kept in `first_frame` instead: the frame a
         view draws when it opens (an opening view then asks for the latest).
         """
-        self._frame = dict(frame, keys=self.key_seq)
+        self._frame = dict(frame, keys=self.key_seq, inputs=dict(self._inputs))
         if self.views:
             self.send({"type": "frame", "frame": self._frame})
         else:
@@ -120,10 +130,21 @@ class SceneCanvas(anywidget.AnyWidget):
             return
         self._alive(view, opened=kind == "view")
         if kind == "key" and self._on_key is not None:
-            self.key_seq = int(content.get("seq", self.key_seq + 1))
+            self._numbered(view, content)
             self._on_key(str(content.get("key", "")))
+        elif kind == "move" and self._on_move is not None:
+            self._numbered(view, content)
+            axis = content.get("axis")
+            self._on_move(content.get("target"), axis if isinstance(axis, int) and axis >= 0
+                          else None)
         elif kind == "release" and self._on_key is not None:
             self._on_key("release")
+
+    def _numbered(self, view: str, content: dict) -> None:
+        """An input of `view` arrived: the frames from now on answer it."""
+        seq = content.get("seq")
+        self.key_seq = int(seq) if isinstance(seq, int) else self.key_seq + 1
+        self._inputs[view] = self.key_seq
 
     def _alive(self, view: str, opened: bool) -> None:
         returning = self.views == 0  # a silent view speaks again (a tab shown again)
@@ -135,6 +156,7 @@ class SceneCanvas(anywidget.AnyWidget):
 
     def _view_closed(self, view: str) -> None:
         self._seen.pop(view, None)
+        self._inputs.pop(view, None)
         if not self.views:
             self.first_frame = self._frame
         if self._on_views is not None:

@@ -43,6 +43,38 @@ def key_moved(target: np.ndarray, key: str, bound: float) -> np.ndarray | None:
     return moved
 
 
+def moved_to(target: np.ndarray, values, bound: float) -> np.ndarray | None:
+    """Where the page's slider or pointer moved `target`: `values` kept within ±`bound`
+    (as the page keeps them), or None for values that are not as many finite numbers.
+
+    Examples
+    --------
+    >>> moved_to(np.array([1.0, 1.0]), [0.5, 9.0], 3.0)
+    array([0.5, 3. ])
+    >>> moved_to(np.array([1.0, 1.0]), [0.5, None], 3.0) is None
+    True
+    """
+    try:
+        moved = np.array(values, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if moved.shape != np.shape(target) or not np.all(np.isfinite(moved)):
+        return None
+    return np.clip(moved, -bound, bound)
+
+
+def key_map() -> dict:
+    """What the page needs to move the target itself as the kernel does: the key step and
+    each key's (axis, sign).
+
+    Examples
+    --------
+    >>> key_map()["moves"]["up"], key_map()["step"]
+    ([1, 1], 0.05)
+    """
+    return {"step": KEY_STEP, "moves": {key: list(move) for key, move in KEY_MOVES.items()}}
+
+
 def play_labels() -> tuple[str, str]:
     """The Play button's two labels, not playing then playing, in the notebook's language.
 

@@ -38,7 +38,7 @@ from ..geometry import as_vector
 from ..messages import say
 from ..sandbox import StudentError, call_student
 from .base import Scene, function_name, guard, guarded, latest_definition, scene_error
-from .chain_controls import RELEASE, ChainButtons, key_moved
+from .chain_controls import RELEASE, ChainButtons, key_map, key_moved, moved_to
 from .frame_diff import FrameDiff, Picture, moved
 from .loop import FrameLoop
 from .stuck import StuckWatch
@@ -77,7 +77,7 @@ class ChainScene(Scene):
             guard(self, lambda playing: self.play() if playing else self.pause()),
             guard(self, self.step), guard(self, self.reset))
         super().__init__(self.kind, self._config(), [self._buttons.row, *self._sliders.widgets],
-                         on_key=self.press)
+                         on_key=self.press, on_move=self.move_target)
         self._redraw(force=True)
         if play:
             self.play()
@@ -187,6 +187,24 @@ class ChainScene(Scene):
         if not self._playing:  # no frame loop to bring the sliders along: a timer does
             self._sliders.follow_later(lambda: self._target, functools.partial(guard, self))
 
+    @guarded
+    def move_target(self, target, axis: int | None = None) -> None:
+        """The page moved the target to `target`: with the slider of `axis`, or with the
+        pointer (None; the sliders follow as for the keys, ``"release"`` when let go).
+        Values that are not the target's numbers are ignored."""
+        moved = moved_to(self._target, target, self._bound())
+        if moved is None:
+            return
+        self._target = moved
+        self._target_moved()
+        if axis is not None:  # the student holds that slider: the others catch up now
+            self._sliders.follow(self._target, skip=axis)
+            return
+        self._sliders.keys_moved()
+        self._sliders.follow_if_due(self._target)
+        if not self._playing:
+            self._sliders.follow_later(lambda: self._target, functools.partial(guard, self))
+
     # ------------------------------------------------------------ one frame
     def _advance(self) -> None:
         """One frame: the step turns a copy of the chain, which replaces the chain only if
@@ -286,8 +304,9 @@ class ChainScene(Scene):
         reach = self.chain.reach
         extent = self._bound() + 0.15
         return {"width": CANVAS_SIZE[0], "height": CANVAS_SIZE[1], "extent": extent,
-                "reach": reach,
-                "center": [0.0, 0.0, reach * 0.3]}
+                "reach": reach, "center": [0.0, 0.0, reach * 0.3],
+                "keys": dict(key_map(), bound=self._bound(), dim=self.dim),
+                "sliders": [slider.model_id for slider in self._sliders.widgets]}
 
     def _bound(self) -> float:
         return round(self.chain.reach + 0.5, 1)

@@ -1,16 +1,16 @@
 """The target sliders of a chain scene, kept in step with a target the keys move.
 
-The keys move the target t at once (the canvas shows it in the next frame); the
-sliders "target x/y/z" follow in a frame of their own, :data:`AFTER_RELEASE` seconds
-after the key is let go (the canvas has drawn its answer by then, and the next key
-press is still to come), or, while a key is held, :data:`SLIDER_PERIOD` seconds after the
-first key that left them behind: a slider update arriving with a key's frame costs the
-browser more than drawing that frame. Held (auto-repeat at about 30 Hz, one
-:data:`~ccd.scenes.chain_controls.KEY_STEP` each), the sliders are never more than about
-eight steps (0.40) behind t, and land on it once the key is released. A value the browser
-sends back (one set here in the last :data:`ECHO_WINDOW` seconds, rounded to the slider's
-step) is not taken for the student's move: the browser holds its updates back while the
-kernel is busy, so an echo may come back after a newer value was set.
+The page moves the target itself, in the animation frame of the key press, the slider drag
+or the pointer drag, and sets the sliders' handles and readouts to the target it draws
+(``static/scene.js``); it sends each move to the kernel through the canvas, numbered
+(:mod:`ccd.scenes.canvas`). So a slider value coming from the browser is never taken for
+the student's move here (the canvas brought it already, in its place among the keys): only
+a value set in the kernel (``scene.sliders[0].value = 1.0`` in a cell) is.
+
+The kernel's own slider values follow the keys' target in a frame of their own,
+:data:`AFTER_RELEASE` seconds after the key is let go, or, while a key is held,
+:data:`SLIDER_PERIOD` seconds after the first key that left them behind: a slider update
+arriving with a key's frame costs the browser more than drawing that frame.
 """
 
 from __future__ import annotations
@@ -30,11 +30,8 @@ SLIDER_PERIOD = 0.25
 first key that left them behind: four times a second."""
 AFTER_RELEASE = 0.05
 """The sliders follow this long (seconds) after the key that moved the target is let go."""
-ECHO_WINDOW = 2.0
-"""Seconds during which a value set here, coming back from the browser, is its echo."""
 SLIDER_STEP = 0.01
-"""The sliders' step; a slider value within half a step of the one last set here is
-that value coming back from the browser (rounded to the step), not the student's move."""
+"""The sliders' step."""
 
 
 class TargetSliders:
@@ -77,9 +74,6 @@ class TargetSliders:
         ]
         self._on_move = on_move
         self._clock = clock
-        # the values set from here (or moved to by the student), with when: their echoes
-        self._set: list[list[tuple[float, float]]] = [[(clock(), slider.value)]
-                                                      for slider in self.widgets]
         self._setting = False
         self._behind_since: float | None = None  # behind the keys' target since then
         self._released_at: float | None = None  # the key let go then
@@ -152,25 +146,28 @@ class TargetSliders:
         try:
             for axis, (slider, value) in enumerate(zip(self.widgets, target, strict=True)):
                 if axis != skip:
-                    value = float(np.clip(value, slider.min, slider.max))
-                    self._remember(axis, value)
-                    slider.value = value
+                    slider.value = float(np.clip(value, slider.min, slider.max))
         finally:
             self._setting = False
 
-    def _remember(self, axis: int, value: float) -> None:
-        now = self._clock()
-        self._set[axis] = [(when, v) for when, v in self._set[axis]
-                           if now - when < ECHO_WINDOW] + [(now, value)]
-
-    def _echo(self, axis: int, value: float) -> bool:
-        """True when `value` is one set from here lately, coming back from the browser."""
-        now = self._clock()
-        return any(now - when < ECHO_WINDOW and abs(value - v) < SLIDER_STEP / 2
-                   for when, v in self._set[axis])
-
     def _changed(self, axis: int, value: float) -> None:
-        if self._setting or self._echo(axis, value):
-            return  # a value set from here, echoed: the keys may have moved t since
-        self._remember(axis, value)
+        if self._setting or from_browser(self.widgets[axis]):
+            return  # set here, or the page's (its canvas sent the move, in order)
         self._on_move(axis, value)
+
+
+def from_browser(widget: ipywidgets.Widget, name: str = "value") -> bool:
+    """True while `widget`'s trait `name` changes because a browser sent it (ipywidgets
+    locks the property while its observers run).
+
+    Examples
+    --------
+    >>> slider = ipywidgets.FloatSlider()
+    >>> seen = []
+    >>> slider.observe(lambda change: seen.append(from_browser(slider)), names="value")
+    >>> slider.value = 0.5                       # set in the kernel
+    >>> slider.set_state({"value": 0.25})        # what a browser's update does
+    >>> seen
+    [False, True]
+    """
+    return name in getattr(widget, "_property_lock", {})

@@ -6,8 +6,12 @@
 // the readouts, the banner and the race's rows in each frame. This file holds no colour
 // and no sentence of its own.
 // Frames arrive as custom messages and are drawn at the next animation frame, at most
-// once per frame, the latest winning. Keys go back numbered; each frame says which
-// key it answers (data-keys). Each view beats every second so the kernel knows it
+// once per frame, the latest winning. The page moves the target itself: a key, a slider
+// drag or a pointer drag moves it in the next animation frame, and goes to the kernel
+// numbered; each frame says which of this view's inputs it answers (frame.inputs[id]),
+// and the target drawn is the kernel's, moved by the inputs not answered yet (the same
+// moves as the kernel's, config.keys: never a jump back, never a double move). The
+// sliders show the target drawn. Each view beats every second so the kernel knows it
 // lives. Orbiting the 3D view is done here only: it never waits for the kernel.
 
 const KEYS = {
@@ -281,7 +285,17 @@ function camera(pen) {
     const z = Math.max(dot(d, f), 1e-3);
     return [width / 2 + (focal * dot(d, r)) / z, height / 2 - (focal * dot(d, u)) / z, z];
   };
-  return { project, focal };
+  return { project, focal, eye, f, r, u };
+}
+
+// Where the pointer at (sx, sy) (CSS px) points in the horizontal plane at height z, or
+// null when it points away from it.
+function onPlane(pen, cam, [sx, sy], z) {
+  const a = (sx - pen.width / 2) / cam.focal, b = (pen.height / 2 - sy) / cam.focal;
+  const d = [0, 1, 2].map((k) => cam.f[k] + a * cam.r[k] + b * cam.u[k]);
+  if (Math.abs(d[2]) < 1e-6) return null;
+  const s = (z - cam.eye[2]) / d[2];
+  return s > 0 && Number.isFinite(s) ? [cam.eye[0] + s * d[0], cam.eye[1] + s * d[1], z] : null;
 }
 
 function groundBackdrop(pen) {
@@ -527,12 +541,12 @@ function drawLimits(pen, frame) {
 
 // ---------------------------------------------------------------- the modes
 const MODES = {
-  chain2d: { backdrop: planeBackdrop, draw: drawPlane, orbits: false },
+  chain2d: { backdrop: planeBackdrop, draw: drawPlane, orbits: false, grip: planeGrip },
   teach: { backdrop: planeBackdrop, draw: drawPlane, orbits: false },
-  chain3d: { backdrop: groundBackdrop, draw: drawSpace, orbits: true },
+  chain3d: { backdrop: groundBackdrop, draw: drawSpace, orbits: true, grip: spaceGrip },
   watch: { backdrop: watchBackdrop, draw: drawWatch, orbits: false },
-  race: { backdrop: planeBackdrop, draw: drawRace, orbits: false },
-  limits: { backdrop: planeBackdrop, draw: drawLimits, orbits: false },
+  race: { backdrop: planeBackdrop, draw: drawRace, orbits: false, grip: planeGrip },
+  limits: { backdrop: planeBackdrop, draw: drawLimits, orbits: false, grip: planeGrip },
 };
 
 // ---------------------------------------------------------------- the view
@@ -604,22 +618,69 @@ function paint(canvas, mode, config, frame, view, cache) {
   return mode.draw(pen, frame) || [];
 }
 
-// In 3D, dragging the canvas orbits the view.
-function pointer(canvas, mode, view, redraw, signal) {
-  if (!mode.orbits) return;
-  let last = null;
+// Grabbing the target with the pointer (mouse, pen or finger): in 2D it goes where it is
+// dragged; in 3D it moves in its horizontal plane. `grip(pen, target, at)` is a function
+// from a pointer position to the target's new place, or null when `at` misses the target.
+const GRIP_PX = 6;  // px around the target's marker that still grab it
+
+function planeGrip(pen, target, at) {
+  const view = plane(pen, pen.config.extent || 3);
+  const s = view.toScreen(target);
+  if (Math.abs(at[0] - s[0]) > TARGET_HALF + GRIP_PX || Math.abs(at[1] - s[1]) > TARGET_HALF + GRIP_PX) return null;
+  const toWorld = (p) => [(p[0] - pen.width / 2) / view.scale, (pen.height / 2 - p[1]) / view.scale];
+  const start = toWorld(at), offset = [target[0] - start[0], target[1] - start[1]];
+  return (p) => { const w = toWorld(p); return [w[0] + offset[0], w[1] + offset[1]]; };
+}
+
+function spaceGrip(pen, target, at) {
+  const cam = camera(pen), t = cam.project(target);
+  const half = Math.max(TARGET_HALF + GRIP_PX, (cam.focal * TARGET_HALF_3D * Math.sqrt(3)) / t[2] + GRIP_PX);
+  if (Math.hypot(at[0] - t[0], at[1] - t[1]) > half) return null;
+  const start = onPlane(pen, cam, at, target[2]);
+  if (!start) return null;
+  const offset = [target[0] - start[0], target[1] - start[1]];
+  return (p) => {
+    const w = onPlane(pen, cam, p, target[2]);
+    return w ? [w[0] + offset[0], w[1] + offset[1], target[2]] : null;
+  };
+}
+
+// Dragging the target moves it (`onDrag(target)`, then `onLetGo()`); in 3D, dragging
+// elsewhere orbits the view. `state()` gives {pen, target} as drawn now.
+function pointer(canvas, mode, view, redraw, drag, signal) {
+  let last = null, moving = null;
+  const at = (event) => {
+    const box = canvas.getBoundingClientRect();
+    return [event.clientX - box.left, event.clientY - box.top];
+  };
+  const gripAt = (event) => {
+    const { pen, target } = drag.state();
+    return target && mode.grip && pen.config.keys ? mode.grip(pen, target, at(event)) : null;
+  };
   canvas.addEventListener("pointerdown", (event) => {
-    last = [event.clientX, event.clientY];
-    canvas.setPointerCapture(event.pointerId);
+    moving = gripAt(event);
+    last = moving || !mode.orbits ? null : [event.clientX, event.clientY];
+    if (moving || last) canvas.setPointerCapture(event.pointerId);
   }, { signal });
   canvas.addEventListener("pointermove", (event) => {
-    if (!last) return;
+    if (moving) {
+      const target = moving(at(event));
+      if (target) drag.onDrag(target);
+      return;
+    }
+    if (!last) {
+      canvas.style.cursor = event.pointerType === "mouse" && gripAt(event) ? "grab" : "";
+      return;
+    }
     view.yaw -= (event.clientX - last[0]) * 0.01;
     view.pitch = Math.max(-0.2, Math.min(1.5, view.pitch + (event.clientY - last[1]) * 0.01));
     last = [event.clientX, event.clientY];
     redraw();
   }, { signal });
-  const release = () => { last = null; };
+  const release = () => {
+    if (moving) drag.onLetGo();
+    last = moving = null;
+  };
   canvas.addEventListener("pointerup", release, { signal });
   canvas.addEventListener("pointercancel", release, { signal });
 }
@@ -629,8 +690,7 @@ function pointer(canvas, mode, view, redraw, signal) {
 // not) goes on to JupyterLab, whose command mode would move, paste or insert cells; nor
 // does a key of the scene with Ctrl, Alt or Meta (Ctrl+V would paste cells). Escape gives
 // the keyboard back (`leave`).
-function keyboard(canvas, send, leave, signal) {
-  let seq = 0;
+function keyboard(canvas, onKey, send, leave, signal) {
   canvas.addEventListener("keydown", (event) => {
     if (event.key === "Escape") {
       event.preventDefault();
@@ -643,8 +703,7 @@ function keyboard(canvas, send, leave, signal) {
     event.preventDefault();
     event.stopPropagation();
     if (event.ctrlKey || event.metaKey || event.altKey) return;
-    seq += 1;
-    send({ type: "key", key, seq });
+    onKey(key);
   }, { signal });
   // The key let go: the kernel brings the sliders along once its frames are drawn.
   canvas.addEventListener("keyup", (event) => {
@@ -716,6 +775,20 @@ function heartbeat(send, signal) {
     if (document.visibilityState === "visible") beat();
   }, { signal });
   signal.addEventListener("abort", () => clearInterval(timer));
+}
+
+// `show(value)` called at most `hz` times a second, the last value always shown.
+function throttled(show, hz, signal) {
+  let due = 0, timer = null, latest;
+  const run = () => { timer = null; due = performance.now() + 1000 / hz; show(latest); };
+  signal.addEventListener("abort", () => clearTimeout(timer));
+  return (value) => {
+    latest = value;
+    if (timer !== null) return;
+    const wait = due - performance.now();
+    if (wait <= 0) run();
+    else timer = setTimeout(run, wait);
+  };
 }
 
 // The readout is for eyes: at most READOUT_HZ text changes a second.
@@ -797,22 +870,95 @@ function noteWriter(note) {
   };
 }
 
+// The target the page draws: the kernel's (the latest frame's), moved by this view's
+// inputs that frame does not answer yet, each applied as the kernel applies it (a key:
+// config.keys.step along its axis, kept within ±config.keys.bound; a slider or the
+// pointer: the target it sends). Inputs are numbered in one sequence per view.
+function clip(value, bound) { return Math.min(bound, Math.max(-bound, value)); }
+
+function keyMove(keys, key) {
+  const move = (keys.moves || {})[key];
+  return (target) => {
+    if (!target || !move || move[0] >= target.length) return target;
+    const moved = target.slice();
+    moved[move[0]] = clip(moved[move[0]] + move[1] * keys.step, keys.bound);
+    return moved;
+  };
+}
+
+function predictor(id) {
+  let truth = null, pending = [], seq = 0;
+  return {
+    // A new input of this view, `move` a function of the target; its number.
+    input: (move) => { seq += 1; pending.push({ seq, move }); return seq; },
+    frame: (frame) => {
+      truth = frame.target || null;
+      const answered = (frame.inputs || {})[id] || 0;
+      pending = pending.filter((input) => input.seq > answered);
+    },
+    target: () => pending.reduce((target, input) => input.move(target), truth),
+    seq: () => seq,
+  };
+}
+
+// The sliders "target x/y/z" of the scene (other widgets of the kernel, by model id): they
+// show the target drawn; a value the student gives one of them (dragged, typed) is an
+// input, `onSlide(axis, value)`. A value the kernel sets arrives with ipywidgets'
+// state lock held (WidgetModel.set_state): it is not the student's, and the slider is
+// set back to the target drawn (the kernel's may be older than the inputs on their way).
+function targetSliders(model, ids, onSlide, current) {
+  const sliders = [];
+  let ours = false;
+  const show = (target) => {
+    if (!target) return;
+    sliders.forEach((slider, axis) => {
+      if (!slider || axis >= target.length || slider.get("value") === target[axis]) return;
+      ours = true;
+      try { slider.set("value", target[axis]); } finally { ours = false; }
+    });
+  };
+  ids.forEach((id, axis) => {
+    const manager = model.widget_manager;
+    if (!manager || !manager.get_model) return;
+    Promise.resolve(manager.get_model(id)).then((slider) => {
+      sliders[axis] = slider;
+      slider.on("change:value", (_model, value) => {
+        if (ours) return;
+        const lock = slider._state_lock;
+        if (lock && "value" in lock) show(current());
+        else if (Number.isFinite(value)) onSlide(axis, value);
+      });
+      show(current());
+    }).catch((error) => console.warn("ccd: the target sliders", error));
+  });
+  return { show };
+}
+
 // Draws the latest frame at the next animation frame, at most once per frame; `onPlay`
 // is called when a frame says the scene plays and the one before did not.
-function drawer(model, mode, dom, view, onPlay, signal) {
+function drawer(model, mode, dom, view, onPlay, signal, predicted) {
   const cache = {}, writeAttributes = attributeWriter(dom.root);
   const showBanner = bannerWriter(dom.banner), showReadout = readoutWriter(dom.readout, signal);
   const showNote = noteWriter(dom.note);
+  const counts = { draws: 0, frames: 0, moving: 0 };
+  dom.root.__ccd = counts;  // for the benchmark: draws, frames received, frames that moved
   let frame = model.get("first_frame") || {}, pending = 0, coloured = null, playing = false;
+  let onDrawn = () => {};
+  predicted.frame(frame);
   const draw = () => {
     pending = 0;
     const config = model.get("config") || {};
     if (config !== coloured) { applyColours(dom.root, config.colours || {}); coloured = config; }
-    writeAttributes(frame);
+    const target = predicted.target();
+    const shown = target ? { ...frame, target } : frame;
+    writeAttributes(shown);
+    dom.root.dataset.shown = String(predicted.seq());
     showBanner(frame.error || "", Boolean(frame.calm));
     showNote(frame.note || "");
     showReadout(frame.lines);
-    writeAttributes.labels(paint(dom.canvas, mode, config, frame, view, cache));
+    writeAttributes.labels(paint(dom.canvas, mode, config, shown, view, cache));
+    counts.draws += 1;
+    onDrawn(target);
     if (frame.playing && !playing) onPlay();
     playing = Boolean(frame.playing);
   };
@@ -820,7 +966,57 @@ function drawer(model, mode, dom, view, onPlay, signal) {
   signal.addEventListener("abort", () => cancelAnimationFrame(pending));
   return {
     schedule,
-    show: (next) => { frame = next || {}; schedule(); },
+    show: (next) => {
+      const before = frame;
+      frame = next || {};
+      counts.frames += 1;
+      if (String(before.points) !== String(frame.points)
+          || String(before.target) !== String(frame.target)) counts.moving += 1;
+      predicted.frame(frame);
+      schedule();
+    },
+    // What the pointer needs: the pen (sizes, config, view) and the target drawn.
+    state: () => {
+      const config = model.get("config") || {};
+      return { pen: { width: config.width || 640, height: config.height || 480, config, view },
+        target: predicted.target() };
+    },
+    afterDraw: (callback) => { onDrawn = callback; },
+  };
+}
+
+// Where the target drawn sits on the canvas (CSS px), for the tests: root.__ccd.target().
+function targetOnScreen(mode, state) {
+  const { pen, target } = state();
+  if (!target) return null;
+  const at = mode.orbits ? camera(pen).project(target) : plane(pen, pen.config.extent || 3).toScreen(target);
+  return [at[0], at[1]];
+}
+
+// The inputs that move the target: keys, sliders, the pointer. Each is drawn at the next
+// animation frame and sent to the kernel, numbered.
+function inputs(model, scene, predicted, send) {
+  const keys = () => (model.get("config") || {}).keys || {};
+  const moveTo = (target, axis) => {
+    const seq = predicted.input(() => target);
+    send({ type: "move", target, axis, seq });
+    scene.schedule();
+  };
+  return {
+    onKey: (key) => {
+      const seq = predicted.input(keyMove(keys(), key));
+      send({ type: "key", key, seq });
+      scene.schedule();
+    },
+    onSlide: (axis, value) => {
+      const target = predicted.target();
+      if (!target || axis >= target.length) return;
+      const moved = target.slice();
+      moved[axis] = clip(value, keys().bound);
+      moveTo(moved, axis);
+    },
+    onDrag: (target) => moveTo(target.map((v) => clip(v, keys().bound)), -1),
+    onLetGo: () => send({ type: "release" }),
   };
 }
 
@@ -833,13 +1029,21 @@ function render({ model, el }) {
   const stop = new AbortController();
   const view = { yaw: -2.2, pitch: 0.42 };
   const owner = KEYED.includes(kind) ? keyboardOwner(dom.root, dom.canvas, stop.signal) : null;
-  const scene = drawer(model, mode, dom, view, owner ? owner.onPlay : () => {}, stop.signal);
+  const predicted = predictor(id);
+  const scene = drawer(model, mode, dom, view, owner ? owner.onPlay : () => {}, stop.signal,
+    predicted);
+  const input = inputs(model, scene, predicted, send);
+  const sliders = targetSliders(model, (model.get("config") || {}).sliders || [], input.onSlide,
+    predicted.target);
+  scene.afterDraw(throttled(sliders.show, READOUT_HZ, stop.signal));
+  dom.root.__ccd.target = () => targetOnScreen(mode, scene.state);
   const onMessage = (msg) => { if (msg && msg.type === "frame" && msg.frame) scene.show(msg.frame); };
   const onFirstFrame = () => scene.show(model.get("first_frame"));
-  if (owner) keyboard(dom.canvas, send, owner.leave, stop.signal);
+  if (owner) keyboard(dom.canvas, input.onKey, send, owner.leave, stop.signal);
   const showHint = focusHint(model, dom, stop.signal);
   const onConfig = () => { showHint(); scene.schedule(); };
-  pointer(dom.canvas, mode, view, scene.schedule, stop.signal);
+  pointer(dom.canvas, mode, view, scene.schedule,
+    { state: scene.state, onDrag: input.onDrag, onLetGo: input.onLetGo }, stop.signal);
   heartbeat(send, stop.signal);
   model.on("msg:custom", onMessage);
   model.on("change:first_frame", onFirstFrame);
