@@ -33,13 +33,28 @@ Measured for each:
 
 JupyterLab and Chromium are driven by the browser tests' harness,
 ``tests/browser/jupyterlab.py``. Run from the repository's root:
-``python -m benchmarks.scene_speed [--presses N] [--only NAME ...]`` (about 3 minutes;
-the server and the browser are stopped at the end).
+``python -m benchmarks.scene_speed [--presses N] [--only NAME ...] [--load N] [--json]``
+(about 3 minutes, twice that with ``--load``; the server, the browser and the busy
+processes are stopped at the end).
+
+- ``--load N``: after the quiet run, the same run again with N busy processes of the
+  benchmark's own (one core's worth of work each) for its whole length;
+- ``--json``: one JSON object on stdout (the tables on stderr): ``target_median_ms``,
+  ``target_p90_ms`` (key -> the target the page moves itself, on screen),
+  ``chain_median_ms``, ``chain_p90_ms`` (ChainScene2D, key -> the chain on screen),
+  ``floor_median_ms``, ``ipympl_median_ms``, ``ipympl_p90_ms``, ``held_frames_per_s``
+  (draws while keys are held), ``held_moving_frames_per_s`` (the kernel's frames received
+  in that window in which the chain or the target moved), ``scenes`` (the same per scene
+  of ours, and where the chain's time goes: the kernel's frame, key -> frame received,
+  received -> drawn, a draw), ``load_average``; with ``--load``, ``load``: the same
+  figures under that load.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import json
 import os
 import statistics
 import sys
@@ -250,7 +265,8 @@ WATCHER = """([canvas, root]) => {
   const [key, shown] = read();
   const w = { key, shown, t0: null, latencies: [], changes: 0, changedAt: performance.now(),
               record: true, stop: false, d0: null, drawn: [], pressedAt: null,
-              frameAt: 0, inFrame: false, read };
+              frameAt: 0, inFrame: false, read, received: [],
+              target: root ? root.dataset.shown : undefined, s0: null, targets: [] };
   window.__watch = w;
   if (root) {
     // The moment the draw itself runs: it writes data-keys right after drawing the
@@ -259,16 +275,26 @@ WATCHER = """([canvas, root]) => {
     // is painted in that frame: it is on screen at that frame's time.
     if (window.__drawObserver) window.__drawObserver.disconnect();
     window.__drawObserver = new MutationObserver(() => {
-      const v = window.__watch, k = root.dataset.keys;
+      const v = window.__watch, k = root.dataset.keys, t = root.dataset.shown;
       if (v.d0 !== null && k !== v.pressedAt) {
-        v.drawn.push(performance.now() - v.d0); v.d0 = null;
+        v.drawn.push(performance.now() - v.d0);
+        if (root.__ccd) v.received.push(root.__ccd.receivedAt - v.d0);
+        v.d0 = null;
       }
       if (v.inFrame && k !== v.key) {
         v.key = k;
         if (v.t0 !== null) { v.latencies.push(v.frameAt - v.t0); v.t0 = null; }
       }
+      // The target the page moves itself (ours only): data-shown, the last input drawn.
+      if (t !== undefined && t !== v.target) {
+        v.target = t;
+        if (v.s0 !== null) {
+          v.targets.push((v.inFrame ? v.frameAt : performance.now()) - v.s0); v.s0 = null;
+        }
+      }
     });
-    window.__drawObserver.observe(root, { attributes: true, attributeFilter: ['data-keys'] });
+    window.__drawObserver.observe(root, { attributes: true,
+                                          attributeFilter: ['data-keys', 'data-shown'] });
   }
   if (!window.__keyListener) {
     window.__keyListener = true;
@@ -276,6 +302,7 @@ WATCHER = """([canvas, root]) => {
       const v = window.__watch;
       if (v.record && v.t0 === null) {
         v.t0 = performance.now(); v.d0 = v.t0; v.pressedAt = v.read()[0];
+        if (v.target !== undefined) v.s0 = v.t0;
       }
     }, true);
   }
@@ -300,7 +327,8 @@ SETTLE = """([quiet, timeout]) => new Promise(done => {
   const w = window.__watch, start = performance.now();
   const check = () => {
     const now = performance.now();
-    if ((now - w.changedAt > quiet && w.t0 === null) || now - start > timeout) done();
+    if ((now - w.changedAt > quiet && w.t0 === null && w.s0 === null)
+        || now - start > timeout) done();
     else setTimeout(check, 10);
   };
   check();
@@ -314,7 +342,8 @@ FLOOD = """async ([target, seconds, rate]) => {
   const fire = (type, key, repeat) => target.dispatchEvent(
     new KeyboardEvent(type, { key, repeat, bubbles: true, cancelable: true }));
   w.record = false;
-  const changes0 = w.changes, frame0 = frame(), t0 = performance.now();
+  const counts = () => (root && root.__ccd ? { ...root.__ccd } : null);
+  const changes0 = w.changes, frame0 = frame(), t0 = performance.now(), before = counts();
   let current = null, sent = 0;
   await new Promise(done => {
     const timer = setInterval(() => {
@@ -328,9 +357,12 @@ FLOOD = """async ([target, seconds, rate]) => {
       if (elapsed > seconds * 1000) { fire('keyup', current, false); clearInterval(timer); done(); }
     }, 1000 / rate);
   });
-  const dt = (performance.now() - t0) / 1000;
+  const dt = (performance.now() - t0) / 1000, after = counts();
   w.record = true;
-  return { redraws: (w.changes - changes0) / dt, loop: (frame() - frame0 - sent) / dt, sent };
+  const draws = after ? after.draws - before.draws : 0;
+  const held = after ? { draws: draws / dt, moving: (after.moving - before.moving) / dt,
+                         drawMs: (after.drawing - before.drawing) / Math.max(1, draws) } : null;
+  return { redraws: (w.changes - changes0) / dt, loop: (frame() - frame0 - sent) / dt, sent, held };
 }"""
 
 
@@ -352,13 +384,14 @@ def measure_latency(page, subject: Subject, presses: int) -> list[float]:
     watch(page, subject)
     settle(page)
     page.evaluate("() => { const w = window.__watch; w.latencies = []; w.drawn = [];"
-                  " w.t0 = null; w.d0 = null; }")
+                  " w.t0 = null; w.d0 = null; w.s0 = null; w.targets = []; w.received = []; }")
     for i in range(presses):
         page.keyboard.press("ArrowRight" if (i // 10) % 2 == 0 else "ArrowLeft")
         page.wait_for_function("(n) => window.__watch.latencies.length > n", arg=i,
                                timeout=5000)
         settle(page)
-    return page.evaluate("() => [window.__watch.latencies, window.__watch.drawn]")
+    return page.evaluate("() => { const w = window.__watch;"
+                         " return [w.latencies, w.drawn, w.targets, w.received]; }")
 
 
 def measure_fps(page, subject: Subject, seconds: float = 3.0) -> dict:
@@ -384,6 +417,14 @@ class Row:
     drawn: list[float] = field(default_factory=list)
     rest_cpu: list[float] = field(default_factory=list)
     closed_cpu: list[float] = field(default_factory=list)
+    targets: list[float] = field(default_factory=list)
+    """Ours: key press -> first animation frame showing the target moved (the page's)."""
+    received: list[float] = field(default_factory=list)
+    """Ours: key press -> the page received the kernel's frame answering it."""
+    held: list[dict] = field(default_factory=list)
+    """Ours, keys held: draws/s, kernel frames that moved/s, ms per draw."""
+    step_ms: list[float] = field(default_factory=list)
+    """Ours: the kernel's frame (the step, its checks, the message sent), ms."""
 
     @property
     def median(self) -> float:
@@ -435,10 +476,13 @@ def measure(browser, server: lab.LabServer, subject: Subject, presses: int,
         page.wait_for_selector(subject.canvas, timeout=30000)
         page.wait_for_timeout(500)
         opened = time.monotonic()
-        latencies, drawn = measure_latency(page, subject, presses)
+        latencies, drawn, targets, received = measure_latency(page, subject, presses)
         fps = measure_fps(page, subject)
         row = Row(subject.name, subject.detector, latencies, [fps["redraws"]],
-                  [fps["loop"]] if subject.root else None, drawn)
+                  [fps["loop"]] if subject.root else None, drawn, targets=targets,
+                  received=received, held=[fps["held"]] if fps.get("held") else [])
+        if subject.ours:
+            row.step_ms.append(kernel_frame_ms(server))
         rows = [row]
         if cross_check and subject.root:
             pixels = Subject(subject.name + " (px)", subject.cell, subject.canvas,
@@ -458,6 +502,22 @@ def measure(browser, server: lab.LabServer, subject: Subject, presses: int,
         lab.shutdown_kernels(server)
 
 
+FRAME_COST = """(lambda t, n: (t.perf_counter(), [scene._advance() for _ in range(n)],
+  t.perf_counter()))(__import__('time'), 100)"""
+
+
+def kernel_frame_ms(server: lab.LabServer) -> float:
+    """What one frame of the scene costs the kernel (its step, checks, message), ms."""
+    client = lab.kernel_client(server)
+    try:
+        start, _, end = lab.kernel_eval(client, FRAME_COST.replace("\n", " "), timeout=30)
+    except (RuntimeError, TimeoutError, ValueError, SyntaxError):
+        return float("nan")
+    finally:
+        client.stop_channels()
+    return (end - start) * 1000 / 100
+
+
 def merge(rows: list[Row]) -> list[Row]:
     """The rows of all rounds, one per subject (latencies pooled, rates averaged)."""
     merged: dict[str, Row] = {}
@@ -470,6 +530,10 @@ def merge(rows: list[Row]) -> list[Row]:
         into.fps += row.fps
         into.rest_cpu += row.rest_cpu
         into.closed_cpu += row.closed_cpu
+        into.targets += row.targets
+        into.received += row.received
+        into.held += row.held
+        into.step_ms += row.step_ms
         if row.loop_fps is not None:
             into.loop_fps = (into.loop_fps or []) + row.loop_fps
     return list(merged.values())
@@ -523,6 +587,107 @@ def print_race(rows: list[Row]) -> None:
           f"{GOAL['fps']:.0f}): {verdict}")
 
 
+def print_breakdown(rows: list[Row]) -> None:
+    """Ours: the target the page moves, and where the chain's time goes."""
+    for row in rows:
+        if not row.targets:
+            continue
+        parts = breakdown(row)
+        print(f"{row.name}: key -> target on screen {median_of(row.targets):.1f} / "
+              f"{p90_of(row.targets):.1f} ms (median / p90); held keys: "
+              f"{parts['held_frames_per_s']:.1f} draws/s for "
+              f"{parts['held_moving_frames_per_s']:.1f} kernel frames/s that moved; the "
+              f"chain: kernel frame {parts['kernel_frame_ms']:.2f} ms, key -> frame received "
+              f"{parts['key_to_frame_received_ms']:.1f} ms, -> drawn "
+              f"{parts['received_to_drawn_ms']:.1f} ms (a draw takes {parts['draw_ms']:.2f} ms)")
+
+
+def median_of(values: list[float]) -> float:
+    return statistics.median(values) if values else float("nan")
+
+
+def p90_of(values: list[float]) -> float:
+    return percentile_90(values) if values else float("nan")
+
+
+def breakdown(row: Row) -> dict:
+    """Where the time of `row` (ours) goes, medians in ms, and its held-key rates."""
+    return {
+        "kernel_frame_ms": median_of(row.step_ms),
+        "key_to_frame_received_ms": median_of(row.received),
+        "received_to_drawn_ms": median_of(row.drawn) - median_of(row.received),
+        "draw_ms": median_of([h["drawMs"] for h in row.held]),
+        "held_frames_per_s": median_of([h["draws"] for h in row.held]),
+        "held_moving_frames_per_s": median_of([h["moving"] for h in row.held]),
+    }
+
+
+def summary(rows: list[Row]) -> dict:
+    """The figures of the issue's goals (``--json``): ChainScene2D's, the floor's, ipympl's;
+    and, per scene of ours, the same and where the time goes."""
+    by_name = {row.name: row for row in rows}
+    chain = by_name.get("ChainScene2D")
+    floor, base = by_name.get("minimal floor"), by_name.get("ipympl baseline")
+    out: dict = {}
+    if chain is not None:
+        parts = breakdown(chain)
+        out.update(target_median_ms=median_of(chain.targets), target_p90_ms=p90_of(chain.targets),
+                   chain_median_ms=chain.median, chain_p90_ms=chain.p90,
+                   held_frames_per_s=parts["held_frames_per_s"],
+                   held_moving_frames_per_s=parts["held_moving_frames_per_s"])
+    if floor is not None:
+        out["floor_median_ms"] = floor.median
+    if base is not None:
+        out.update(ipympl_median_ms=base.median, ipympl_p90_ms=base.p90)
+    out["scenes"] = {row.name: {"target_median_ms": median_of(row.targets),
+                                "target_p90_ms": p90_of(row.targets),
+                                "chain_median_ms": row.median, "chain_p90_ms": row.p90,
+                                **breakdown(row)}
+                     for row in rows if row.targets}
+    return out
+
+
+def burn() -> None:
+    """One busy process of ``--load``: a core's worth of work, until stopped."""
+    while True:
+        pass
+
+
+def start_load(processes: int) -> list:
+    """`processes` busy processes (``--load``), the same for every subject."""
+    import multiprocessing
+
+    busy = [multiprocessing.Process(target=burn, daemon=True) for _ in range(processes)]
+    for process in busy:
+        process.start()
+    return busy
+
+
+def stop_load(busy: list) -> None:
+    for process in busy:
+        process.terminate()
+        process.join(5)
+
+
+def run_subjects(browser, server: lab.LabServer, subjects: list[Subject], rounds: int,
+                 presses: int, cross_check: bool) -> tuple[list[Row], list[float]]:
+    """Every subject, `rounds` times in turn; the rows merged, and the load averages (1 min)
+    before and after."""
+    before, rows = os.getloadavg()[0], []
+    for _round in range(rounds):
+        for subject in subjects:
+            rows += measure(browser, server, subject, presses,
+                            cross_check and subject.name == "ChainScene2D")
+    return merge(rows), [before, os.getloadavg()[0]]
+
+
+def report(rows: list[Row], load: list[float], title: str) -> None:
+    print(f"\n== {title} (load average {load[0]:.1f} -> {load[1]:.1f} on "
+          f"{os.cpu_count()} cores)")
+    print_table(rows)
+    print_breakdown(rows)
+
+
 def main(argv: list[str] | None = None) -> int:
     from playwright.sync_api import sync_playwright
 
@@ -534,6 +699,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--only", nargs="*", help="names of subjects to measure, in order")
     parser.add_argument("--cross-check", action="store_true",
                         help="also measure ChainScene2D with the pixel detector")
+    parser.add_argument("--load", type=int, default=0, metavar="N",
+                        help="measure again with N busy processes of the benchmark's own")
+    parser.add_argument("--json", action="store_true",
+                        help="print one JSON object of the figures (the tables go to stderr)")
     args = parser.parse_args(argv)
     by_name = {s.name: s for s in SUBJECTS}
     unknown = [name for name in args.only or [] if name not in by_name]
@@ -541,8 +710,8 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"unknown subjects {unknown}; choose among {list(by_name)}")
     subjects = [by_name[name] for name in args.only] if args.only else SUBJECTS
     per_round = max(1, -(-args.presses // args.rounds))
-    started, load = time.monotonic(), os.getloadavg()[0]
-    rows: list[Row] = []
+    started = time.monotonic()
+    phases: list[tuple[str, list[Row], list[float]]] = []
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp) / "root"
         root.mkdir()
@@ -551,18 +720,30 @@ def main(argv: list[str] | None = None) -> int:
             with sync_playwright() as p:
                 browser = lab.launch_chromium(p)
                 try:
-                    for _round in range(args.rounds):
-                        for subject in subjects:
-                            rows += measure(browser, server, subject, per_round,
-                                            args.cross_check and subject.name == "ChainScene2D")
+                    run = (browser, server, subjects, args.rounds, per_round, args.cross_check)
+                    phases.append(("quiet", *run_subjects(*run)))
+                    if args.load:
+                        busy = start_load(args.load)
+                        try:
+                            phases.append((f"--load {args.load}", *run_subjects(*run)))
+                        finally:
+                            stop_load(busy)
                 finally:
                     browser.close()
         finally:
             lab.stop_lab(server)
-    print_table(merge(rows))
-    print(f"(measured in {time.monotonic() - started:.0f} s: {args.rounds} rounds, each "
-          f"subject alone in a fresh page and kernel; load average {load:.1f} -> "
-          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)")
+    out = sys.stderr if args.json else sys.stdout
+    with contextlib.redirect_stdout(out):
+        for title, rows, load in phases:
+            report(rows, load, title)
+        print(f"(measured in {time.monotonic() - started:.0f} s: {args.rounds} rounds, each "
+              f"subject alone in a fresh page and kernel)")
+    if args.json:
+        figures = dict(summary(phases[0][1]), load_average=phases[0][2])
+        if args.load:
+            figures["load"] = dict(summary(phases[1][1]), processes=args.load,
+                                   load_average=phases[1][2])
+        print(json.dumps(figures, indent=1))
     return 0
 
 

@@ -6,7 +6,7 @@
 // the readouts, the banner and the race's rows in each frame. This file holds no colour
 // and no sentence of its own.
 // Frames arrive as custom messages and are drawn at the next animation frame, at most
-// once per frame, the latest winning. The page moves the target itself: a key, a slider
+// one per frame (frames that arrive together are drawn in turn, QUEUED at most). The page moves the target itself: a key, a slider
 // drag or a pointer drag moves it in the next animation frame, and goes to the kernel
 // numbered; each frame says which of this view's inputs it answers (frame.inputs[id]),
 // and the target drawn is the kernel's, moved by the inputs not answered yet (the same
@@ -934,19 +934,30 @@ function targetSliders(model, ids, onSlide, current) {
   return { show };
 }
 
-// Draws the latest frame at the next animation frame, at most once per frame; `onPlay`
+// Frames that arrive together (a busy kernel or network bunches them) are drawn one per
+// animation frame, in order, so that every move is seen; beyond QUEUED waiting, the older
+// ones are dropped (the chain is never drawn more than a frame late for it).
+const QUEUED = 2;
+
+// Draws the frames received at the next animation frames, at most one per frame; `onPlay`
 // is called when a frame says the scene plays and the one before did not.
 function drawer(model, mode, dom, view, onPlay, signal, predicted) {
   const cache = {}, writeAttributes = attributeWriter(dom.root);
   const showBanner = bannerWriter(dom.banner), showReadout = readoutWriter(dom.readout, signal);
   const showNote = noteWriter(dom.note);
-  const counts = { draws: 0, frames: 0, moving: 0 };
-  dom.root.__ccd = counts;  // for the benchmark: draws, frames received, frames that moved
+  // For the benchmark: draws (and the time they took, ms), frames received (the last one
+  // when), and the frames received in which the chain or the target moved.
+  const counts = { draws: 0, drawing: 0, frames: 0, moving: 0, receivedAt: 0 };
+  dom.root.__ccd = counts;
   let frame = model.get("first_frame") || {}, pending = 0, coloured = null, playing = false;
-  let onDrawn = () => {};
+  let onDrawn = () => {}, last = frame;
+  const queue = [];  // frames received, not drawn yet (QUEUED at most)
   predicted.frame(frame);
   const draw = () => {
     pending = 0;
+    const began = performance.now();
+    if (queue.length) frame = queue.shift();
+    if (queue.length) schedule();  // the next one in the next animation frame
     const config = model.get("config") || {};
     if (config !== coloured) { applyColours(dom.root, config.colours || {}); coloured = config; }
     const target = predicted.target();
@@ -958,6 +969,7 @@ function drawer(model, mode, dom, view, onPlay, signal, predicted) {
     showReadout(frame.lines);
     writeAttributes.labels(paint(dom.canvas, mode, config, shown, view, cache));
     counts.draws += 1;
+    counts.drawing += performance.now() - began;
     onDrawn(target);
     if (frame.playing && !playing) onPlay();
     playing = Boolean(frame.playing);
@@ -967,12 +979,15 @@ function drawer(model, mode, dom, view, onPlay, signal, predicted) {
   return {
     schedule,
     show: (next) => {
-      const before = frame;
-      frame = next || {};
+      const before = last;
+      last = next || {};
       counts.frames += 1;
-      if (String(before.points) !== String(frame.points)
-          || String(before.target) !== String(frame.target)) counts.moving += 1;
-      predicted.frame(frame);
+      counts.receivedAt = performance.now();
+      if (String(before.points) !== String(last.points)
+          || String(before.target) !== String(last.target)) counts.moving += 1;
+      predicted.frame(last);
+      queue.push(last);
+      if (queue.length > QUEUED) queue.splice(0, queue.length - QUEUED);
       schedule();
     },
     // What the pointer needs: the pen (sizes, config, view) and the target drawn.
