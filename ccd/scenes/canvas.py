@@ -4,7 +4,8 @@ The kernel syncs ``config`` (what does not change: sizes, extent of the view, th
 palette's colours, the words written under the canvas) and ``first_frame`` (what a view
 draws when it opens). Every later frame (the points q_0 … e, the target t, the readouts,
 the banner) travels as a custom message ``{"type": "frame", "frame": {...}}``, drawn by
-``static/scene.js`` at the next animation frame (the latest frame wins). Key presses come back as
+``static/scene.js`` at the next animation frame (frames arriving together are drawn one per
+animation frame, in turn; two wait at most). Key presses come back as
 custom messages ``{"type": "key", "key": ..., "seq": n}``, and the target dragged
 with a slider or the pointer as ``{"type": "move", "target": [...], "axis": k, "seq": n}``
 (``axis``: the slider's, -1 for the pointer), numbered in the same sequence as the keys:

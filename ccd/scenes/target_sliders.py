@@ -54,7 +54,7 @@ class TargetSliders:
     --------
     >>> moves = []
     >>> sliders = TargetSliders([1.0, 0.5], 3.0, lambda axis, value: moves.append((axis, value)))
-    >>> sliders.widgets[1].value = -0.5          # the student drags "target y"
+    >>> sliders.widgets[1].value = -0.5          # set in a cell of the notebook
     >>> moves
     [(1, -0.5)]
     >>> sliders.follow([1.2, 0.0])               # the scene sets them to its target

@@ -261,9 +261,8 @@ def test_held_keys_bring_the_sliders_along_and_land_on_the_target(scenes: dict) 
 
 
 def click_button(scene: Any, text: str) -> None:
-    """Click the scene's button `text`, the keyboard given back first (Escape): a click
-    that takes it from the canvas changes the hint line under it, and the button moves."""
-    scene.locator("canvas").first.press("Escape")
+    """Click the scene's button `text` while the canvas has the keyboard (the hint line
+    under the canvas changes as the press takes it: the button must not move)."""
     cell_of(scene).locator("button", has_text=text).first.click()
 
 
@@ -340,6 +339,7 @@ def test_the_target_dragged_in_2d_goes_where_the_pointer_takes_it(scenes: dict) 
     assert abs(x - grabbed[0] - 60) < 0.5 and abs(y - grabbed[1] + 30) < 0.5, (grabbed, x, y)
     assert_steady(trace(scene), start, end)
     lab.wait_until(lambda: sliders_read(scene, end), 5.0, "the sliders to read the target")
+    lab.save_screenshot(cell_of(scene), "target-dragged-2d")
 
 
 def test_the_3d_target_dragged_moves_in_its_plane_and_a_drag_elsewhere_orbits(
@@ -355,6 +355,7 @@ def test_the_3d_target_dragged_moves_in_its_plane_and_a_drag_elsewhere_orbits(
     _, end = shown(scene)
     assert end[2] == start[2] and lab.distance(end[:2], start[:2]) > 0.1, (start, end)
     lab.wait_until(lambda: sliders_read(scene, end), 5.0, "the sliders to read the target")
+    lab.save_screenshot(cell_of(scene), "target-dragged-3d")
     labels = scene.get_attribute("data-labels")
     box = canvas.bounding_box()
     drag(scene.page, (box["x"] + 30, box["y"] + box["height"] - 30), (120, -40))

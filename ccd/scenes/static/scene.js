@@ -834,7 +834,13 @@ function elements(el, kind) {
   const note = makeElement("div", "ccd-note", stage);
   const readout = makeElement("div", "ccd-readout", root);
   const hint = makeElement("div", "ccd-hint", root);
-  return { root, banner, note, canvas, away, readout, hint };
+  // The line shown, and, hidden in the same place, the other one: the hint is as tall as
+  // the taller, so that the buttons under it never move when the keyboard comes or goes
+  // (a click whose press takes the keyboard from the canvas would miss its button).
+  const hintText = makeElement("span", "ccd-hint-text", hint);
+  const hintSizer = makeElement("span", "ccd-hint-sizer", hint);
+  hintSizer.setAttribute("aria-hidden", "true");
+  return { root, banner, note, canvas, away, readout, hint, hintText, hintSizer };
 }
 
 // The scene says whether it has the keyboard: the hint line under the canvas, and, while
@@ -842,13 +848,15 @@ function elements(el, kind) {
 // send no `unfocused` line: their hint never changes). The kernel sends the lines in
 // config.texts; data-keyboard says "scene" or "away" (for the tests).
 function focusHint(model, dom, signal) {
-  const { root, canvas, hint, away } = dom;
+  const { root, canvas, hint, hintText, hintSizer, away } = dom;
   const show = () => {
     const texts = (model.get("config") || {}).texts || {};
     const focused = document.activeElement === canvas;
     const keyed = Boolean(texts.unfocused);
     const text = (focused || !keyed ? texts.hint : texts.unfocused) || "";
-    if (hint.textContent !== text) hint.textContent = text;
+    const other = (keyed ? (focused ? texts.unfocused : texts.hint) : "") || "";
+    if (hintText.textContent !== text) hintText.textContent = text;
+    if (hintSizer.textContent !== other) hintSizer.textContent = other;
     hint.classList.toggle("ccd-unfocused", !focused && keyed);
     const badge = keyed && !focused ? texts.away || "" : "";
     if (away.textContent !== badge) away.textContent = badge;
@@ -929,9 +937,23 @@ function targetSliders(model, ids, onSlide, current) {
         else if (Number.isFinite(value)) onSlide(axis, value);
       });
       show(current());
-    }).catch((error) => console.warn("ccd: the target sliders", error));
+    }).catch(() => {});  // no such model: the sliders just do not follow
   });
   return { show };
+}
+
+function countFrame(counts, before, next) {
+  counts.frames += 1;
+  counts.receivedAt = performance.now();
+  if (String(before.points) !== String(next.points)
+      || String(before.target) !== String(next.target)) counts.moving += 1;
+}
+
+// What the pointer needs: the pen (sizes, config, view) and the target drawn.
+function drawnState(model, view, predicted) {
+  const config = model.get("config") || {};
+  return { pen: { width: config.width || 640, height: config.height || 480, config, view },
+    target: predicted.target() };
 }
 
 // Frames that arrive together (a busy kernel or network bunches them) are drawn one per
@@ -981,21 +1003,13 @@ function drawer(model, mode, dom, view, onPlay, signal, predicted) {
     show: (next) => {
       const before = last;
       last = next || {};
-      counts.frames += 1;
-      counts.receivedAt = performance.now();
-      if (String(before.points) !== String(last.points)
-          || String(before.target) !== String(last.target)) counts.moving += 1;
+      countFrame(counts, before, last);
       predicted.frame(last);
       queue.push(last);
       if (queue.length > QUEUED) queue.splice(0, queue.length - QUEUED);
       schedule();
     },
-    // What the pointer needs: the pen (sizes, config, view) and the target drawn.
-    state: () => {
-      const config = model.get("config") || {};
-      return { pen: { width: config.width || 640, height: config.height || 480, config, view },
-        target: predicted.target() };
-    },
+    state: () => drawnState(model, view, predicted),
     afterDraw: (callback) => { onDrawn = callback; },
   };
 }
