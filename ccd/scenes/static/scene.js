@@ -918,7 +918,10 @@ function targetSliders(model, ids, onSlide, current) {
   const sliders = [];
   let ours = false;
   const show = (target) => {
-    if (!target) return;
+    // Not while the student types in a readout: its text would be written over.
+    const typing = document.activeElement && document.activeElement.classList
+      && document.activeElement.classList.contains("widget-readout");
+    if (!target || typing) return;
     sliders.forEach((slider, axis) => {
       if (!slider || axis >= target.length || slider.get("value") === target[axis]) return;
       ours = true;
