@@ -87,7 +87,9 @@ def fresh_page(chromium: Any, console_log: lab.ConsoleLog) -> Iterator[Any]:
 @pytest.fixture
 def page(request: pytest.FixtureRequest, chromium: Any, lab_server: lab.LabServer,
          console_log: lab.ConsoleLog) -> Iterator[Any]:
-    """A fresh page (own browser context) listening for JavaScript errors."""
+    """A fresh page (own browser context) listening for JavaScript errors; the kernels it
+    started are shut down after the test (not those of a module's page)."""
+    before = lab.kernel_ids(lab_server)
     with fresh_page(chromium, console_log) as page:
         try:
             yield page
@@ -96,7 +98,7 @@ def page(request: pytest.FixtureRequest, chromium: Any, lab_server: lab.LabServe
             if report is not None and report.failed:
                 name = re.sub(r"[^\w.-]+", "_", request.node.name)
                 lab.save_screenshot(page, f"failed-{name}")
-    lab.shutdown_kernels(lab_server)
+    lab.shutdown_kernels(lab_server, keep=before)
 
 
 @pytest.fixture(scope="module")

@@ -181,9 +181,13 @@ def wait_for_server(server: LabServer, timeout: float) -> None:
                        f"{server.log_tail()}")
 
 
-def shutdown_kernels(server: LabServer) -> None:
-    """Shut down every kernel of the server (between tests, to free CPU and memory)."""
+def shutdown_kernels(server: LabServer, keep: Iterable[str] = ()) -> None:
+    """Shut down every kernel of the server but those of `keep` (ids): between tests, to
+    free CPU and memory, leaving a module's own notebook running."""
+    kept = set(keep)
     for kernel in api_get(server, "kernels"):
+        if kernel["id"] in kept:
+            continue
         request = urllib.request.Request(f"{server.base_url}/api/kernels/{kernel['id']}",
                                          method="DELETE",
                                          headers={"Authorization": f"token {server.token}"})
@@ -616,9 +620,14 @@ def scene_state(scene: Any) -> SceneState:
                       error=raw["error"])
 
 
+SCENE_CELL_XPATH = ("xpath=ancestor::div[contains(concat(' ', normalize-space(@class), ' '),"
+                    " ' jp-Cell ')][1]")
+
+
 def scene_cell(page: Any, scene: Any) -> Any:
-    """The notebook cell whose output holds ``scene`` (to find its sliders and buttons)."""
-    return page.locator(".jp-Cell").filter(has=scene).last
+    """The notebook cell whose output holds ``scene`` (to find its sliders and buttons):
+    its nearest ``.jp-Cell`` ancestor, so that `scene` may be found from a cell itself."""
+    return scene.locator(SCENE_CELL_XPATH)
 
 
 def label(key: str, language: str = "en", **fields: Any) -> str:

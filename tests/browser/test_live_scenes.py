@@ -21,7 +21,9 @@ from . import jupyterlab as lab
 pytestmark = pytest.mark.browser
 
 EPSILON = 0.01  # ε of the course: the effector is "on" the target below this distance
-KEY_TIMEOUT = 5.0
+KEY_TIMEOUT = 15.0
+"""Seconds a key's move, or the sliders, may take to show: a fraction of one on idle cores;
+on loaded ones the kernel works through the queued key presses first (waits, not a limit)."""
 SOLUTIONS = lab.REPO_ROOT / "solutions"
 #: Arrow keys of the TargetController: (key, axis, sign of the move).
 ARROWS = [("ArrowRight", 0, +1), ("ArrowLeft", 0, -1), ("ArrowUp", 1, +1), ("ArrowDown", 1, -1)]
@@ -92,13 +94,14 @@ def target_slider(axis: str, language: str) -> str:
 
 
 def sliders_show_target(page: Any, scene: Any, language: str = "en") -> bool:
-    """True when every "target x/y/z" slider's readout shows the scene's target."""
+    """True when every "target x/y/z" slider's readout shows the scene's target (a readout
+    writes a negative value with U+2212, the minus sign)."""
     target = lab.scene_state(scene).target or []
     for axis, value in zip("xyz", target, strict=False):
         readout = lab.slider(page, scene, target_slider(axis, language)).locator(
             ".widget-readout")
         try:
-            shown = float(readout.inner_text(timeout=2000))
+            shown = float(readout.inner_text(timeout=2000).replace("\u2212", "-"))
         except ValueError:
             return False
         if abs(shown - value) > 0.011:
@@ -226,6 +229,37 @@ def ccd_step_3d(chain, target, joint):
         chain.rotate_around(joint, np.arctan2(np.linalg.norm(axis), a @ b), axis)
     if joint > 0:
         ccd_step_3d(chain, target, joint - 1)'''
+STUCK = '''\
+scene = ChainScene2D(ccd_step_2d, target=(-2.0, 0.0), play=False)
+scene.chain = Chain.from_points([(0, 0), (1, 0), (0.2, 0), (-0.4, 0), (-0.8, 0)])
+scene.play()
+scene'''
+#: The scenes of the issues below, one a cell after the reference steps, in one notebook run
+#: once for the module (each scene rests once its picture is still, so none slows another).
+ISSUE_SCENES = {
+    "labels chain2d": "ChainScene2D(ccd_step_2d, target=(1.2, 1.0))",
+    "labels chain3d": "ChainScene3D(ccd_step_3d, target=(1.0, 0.8, 0.6))",
+    "sliders follow": "ChainScene2D(ccd_step_2d, target=(2.6, 0.3))",
+    "sliders wide": "ChainScene2D(ccd_step_2d, play=False)",
+    "watch": "WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]))",
+    "stuck": STUCK,
+}
+
+
+@pytest.fixture(scope="module")
+def issue_scenes(module_page: Any, lab_server: lab.LabServer) -> Any:
+    """The page of the notebook of :data:`ISSUE_SCENES`, run whole (once for the module)."""
+    cells = [REFERENCE_2D + "\nfrom ccd.scenes import WatchScene", *ISSUE_SCENES.values()]
+    lab.open_notebook(module_page, lab_server,
+                      lab.write_notebook(lab_server.root_dir, "issue_scenes.ipynb", cells))
+    run_notebook(module_page)
+    return module_page
+
+
+def issue_scene(page: Any, name: str, kind: str) -> Any:
+    """The scene of :data:`ISSUE_SCENES` `name` (of `kind`), centred in the view."""
+    cell = 2 + list(ISSUE_SCENES).index(name)  # after the title and the reference steps
+    return lab.centre_in_view(lab.scene_locator(page.locator(".jp-Cell").nth(cell), kind))
 
 
 def label_boxes(scene: Any) -> list[list]:
@@ -245,19 +279,13 @@ def overlapping(boxes: list[list]) -> list[tuple[str, str]]:
     return pairs
 
 
-@pytest.mark.parametrize("kind, make, goal", [
-    ("chain2d", "ChainScene2D(ccd_step_2d, target=(1.2, 1.0))", [1.2, 1.0]),
-    ("chain3d", "ChainScene3D(ccd_step_3d, target=(1.0, 0.8, 0.6))", [1.0, 0.8, 0.6]),
-])
-def test_the_labels_never_overlap_once_the_target_is_reached(page: Any, lab_server: lab.LabServer,
-                                                             kind: str, make: str,
+@pytest.mark.parametrize("kind, goal", [("chain2d", [1.2, 1.0]), ("chain3d", [1.0, 0.8, 0.6])])
+def test_the_labels_never_overlap_once_the_target_is_reached(issue_scenes: Any, kind: str,
                                                              goal: list[float]) -> None:
     """The issue: the e and t labels overlapped once e reached t. Every label's box
     (t, e, q_0 … q_3) is apart from every other, reached and, in 3D, from three views."""
-    name = lab.write_notebook(lab_server.root_dir, f"labels_{kind}.ipynb", [REFERENCE_2D, make])
-    lab.open_notebook(page, lab_server, name)
-    run_notebook(page)
-    scene = lab.centre_in_view(lab.scene_locator(page, kind))
+    page = issue_scenes
+    scene = issue_scene(page, f"labels {kind}", kind)
     lab.wait_converged(scene, goal, EPSILON)
     time.sleep(0.3)
     views = [label_boxes(scene)]
@@ -273,60 +301,81 @@ def test_the_labels_never_overlap_once_the_target_is_reached(page: Any, lab_serv
         assert overlapping(boxes) == [], boxes
 
 
-FOLLOW_JS = """async ([canvas, readout, root, seconds]) => {
-  // A held ← (auto-repeat at 30 Hz) for `seconds`; every 50 ms, what the "target x"
-  // slider shows and the scene's target x.
+FOLLOW_JS = """async ([canvas, readout, root, moves, seconds]) => {
+  // A held ← (auto-repeat at 30 Hz) until the "target x" slider has moved `moves` times,
+  // or for `seconds` at most, then let go; every 50 ms, what the slider shows and the
+  // scene's target x.
   const samples = [];
   const fire = () => canvas.dispatchEvent(new KeyboardEvent('keydown',
     { key: 'ArrowLeft', repeat: true, bubbles: true, cancelable: true }));
-  const keys = setInterval(fire, 1000 / 30);
   const shown = () => Number((readout.textContent || readout.value).replace('\u2212', '-'));
-  const look = setInterval(() => samples.push([shown(), JSON.parse(root.dataset.target)[0]]),
-    50);
-  await new Promise(done => setTimeout(done, seconds * 1000));
+  let changes = 0;
+  const look = () => {
+    const now = [shown(), JSON.parse(root.dataset.target)[0]];
+    if (samples.length && Math.abs(now[0] - samples[samples.length - 1][0]) > 1e-9)
+      changes += 1;
+    samples.push(now);
+  };
+  const started = performance.now();
+  const keys = setInterval(fire, 1000 / 30);
+  await new Promise(done => {
+    const sampler = setInterval(() => {
+      look();
+      if (changes >= moves || performance.now() - started > seconds * 1000) {
+        clearInterval(sampler);
+        done();
+      }
+    }, 50);
+  });
   clearInterval(keys);
-  clearInterval(look);
-  return samples;
+  canvas.dispatchEvent(new KeyboardEvent('keyup', { key: 'ArrowLeft', bubbles: true }));
+  return { samples, seconds: (performance.now() - started) / 1000 };
 }"""
+HELD_MOVES = 3
+"""Slider moves asked for while ← is held (before the fix: not one)."""
+HELD_LIMIT = 3.5
+"""Seconds ← may be held for them: about four moves a second on idle cores, two in 1.2 s
+seen under load; within it the target (0.05 a press at 30 Hz, from x = 2.6) stays inside
+the sliders' bound (±3.3), so it never stops moving."""
+LANDING_LIMIT = 10.0
+"""Seconds the sliders may take to land on the target once ← is let go: a fraction of one
+on idle cores; a loaded kernel first works through the key presses queued before."""
 
 
-def test_the_sliders_follow_the_target_while_a_key_is_held(page: Any,
-                                                          lab_server: lab.LabServer) -> None:
+def test_the_sliders_follow_the_target_while_a_key_is_held(issue_scenes: Any) -> None:
     """The issue: a slider read −2.00 while the target was near −1.35. Held ←, the
-    "target x" slider moves along with t (about five times a second; before, not once
-    while the key was held), and lands on it."""
-    name = lab.write_notebook(lab_server.root_dir, "sliders_follow.ipynb",
-                              [REFERENCE_2D, "ChainScene2D(ccd_step_2d, target=(2.6, 0.3))"])
-    lab.open_notebook(page, lab_server, name)
-    run_notebook(page)
-    scene = lab.centre_in_view(lab.scene_locator(page, "chain2d"))
+    "target x" slider moves along with t (about four times a second on idle cores; before,
+    not once while the key was held), and lands on it. The key is held until the slider
+    has moved three times (within a limit far above what a loaded machine needs), so that
+    load slows the test down rather than failing it."""
+    page = issue_scenes
+    scene = issue_scene(page, "sliders follow", "chain2d")
     canvas = scene.locator("canvas").first
     canvas.click()
     readout = lab.slider(page, scene, "target x").locator(".widget-readout")
-    samples = page.evaluate(FOLLOW_JS, [canvas.element_handle(), readout.element_handle(),
-                                        scene.element_handle(), 1.2])
+    held = page.evaluate(FOLLOW_JS, [canvas.element_handle(), readout.element_handle(),
+                                     scene.element_handle(), HELD_MOVES, HELD_LIMIT])
+    samples = held["samples"]
     shown = [s for s, _ in samples]
     lags = [abs(s - t) for s, t in samples]
     changes = sum(1 for a, b in zip(shown, shown[1:], strict=False) if abs(a - b) > 1e-9)
     print(f"slider lag while ← is held: max {max(lags):.2f}, "
-          f"median {sorted(lags)[len(lags) // 2]:.2f}; {changes} slider moves in 1.2 s")
-    assert changes >= 3, f"the slider moved {changes} times in 1.2 s of a held key: {samples}"
-    lab.wait_until(lambda: sliders_show_target(page, scene), 2.0,
+          f"median {sorted(lags)[len(lags) // 2]:.2f}; {changes} slider moves in "
+          f"{held['seconds']:.1f} s")
+    assert changes >= HELD_MOVES, (
+        f"the slider moved {changes} times in {held['seconds']:.1f} s of a held key: {samples}")
+    lab.wait_until(lambda: sliders_show_target(page, scene), LANDING_LIMIT,
                    "the sliders to land on the target once the key is released")
 
 
-def test_the_sliders_give_a_pixel_about_a_hundredth(page: Any, lab_server: lab.LabServer) -> None:
+def test_the_sliders_give_a_pixel_about_a_hundredth(issue_scenes: Any) -> None:
     """The issue: 124 px of track for the watch's 4π (0.1 rad a pixel). Measured here: the
     track of each slider, and the range one pixel of it spans."""
-    cells = [REFERENCE_2D + "\nfrom ccd.scenes import WatchScene",
-             "ChainScene2D(ccd_step_2d, play=False)",
-             "WatchScene(lambda t: np.array([np.cos(t), np.sin(t)]))"]
-    name = lab.write_notebook(lab_server.root_dir, "sliders_wide.ipynb", cells)
-    lab.open_notebook(page, lab_server, name)
-    run_notebook(page)
-    for kind, description, span, most in [("chain2d", "target x", 6.6, 0.015),
-                                          ("watch", "θ", 4 * math.pi, 0.025)]:
-        scene = lab.centre_in_view(lab.scene_locator(page, kind))
+    page = issue_scenes
+    for name, kind, description, span, most in [
+            ("sliders wide", "chain2d", "target x", 6.6, 0.015),
+            ("watch", "watch", "θ", 4 * math.pi, 0.025)]:
+        scene = issue_scene(page, name, kind)
         track = lab.slider(page, scene, description).locator(".slider-container").first
         width = track.bounding_box()["width"]
         print(f"{kind} slider {description!r}: track {width:.0f} px, "
@@ -334,21 +383,11 @@ def test_the_sliders_give_a_pixel_about_a_hundredth(page: Any, lab_server: lab.L
         assert span / width <= most, (kind, width)
 
 
-STUCK = '''\
-scene = ChainScene2D(ccd_step_2d, target=(-2.0, 0.0), play=False)
-scene.chain = Chain.from_points([(0, 0), (1, 0), (0.2, 0), (-0.4, 0), (-0.8, 0)])
-scene.play()
-scene'''
-
-
-def test_a_stuck_chain_says_so_until_the_target_moves(page: Any,
-                                                     lab_server: lab.LabServer) -> None:
+def test_a_stuck_chain_says_so_until_the_target_moves(issue_scenes: Any) -> None:
     """The issue's pose: the chain folded flat along Ox, t on that line at 1.200 from e.
     The scene says CCD is stuck and what gets it out; moving the target clears it."""
-    name = lab.write_notebook(lab_server.root_dir, "stuck.ipynb", [REFERENCE_2D, STUCK])
-    lab.open_notebook(page, lab_server, name)
-    run_notebook(page)
-    scene = lab.centre_in_view(lab.scene_locator(page, "chain2d"))
+    page = issue_scenes
+    scene = issue_scene(page, "stuck", "chain2d")
     note = scene.locator(".ccd-note")
     lab.wait_until(lambda: note.is_visible(), 10, "the scene to say it is stuck")
     assert note.inner_text().startswith("CCD is stuck: seen from every joint")

@@ -18,9 +18,10 @@ from . import jupyterlab as lab
 
 pytestmark = pytest.mark.browser
 
-STILL = "from ccd.scenes import {scene}\n\ndef still(chain, target, joint):\n    pass"
-CELLS = [STILL.format(scene="ChainScene2D"), "ChainScene2D(still, play=False)"]
-CELLS_3D = [STILL.format(scene="ChainScene3D"), "ChainScene3D(still, play=False)"]
+STILL = ("from ccd.scenes import ChainScene2D, ChainScene3D\n\n"
+         "def still(chain, target, joint):\n    pass")
+#: One 2D and one 3D scene, still: the notebook of the English tests, run once for the module.
+CELLS = [STILL, "ChainScene2D(still, play=False)", "ChainScene3D(still, play=False)"]
 CELL_COUNT_JS = "() => window.jupyterapp.shell.currentWidget.content.model.cells.length"
 MODE_JS = "() => window.jupyterapp.shell.currentWidget.content.mode"
 
@@ -63,8 +64,24 @@ def open_scene(page: Any, server: lab.LabServer, name: str, cells: list[str],
     return lab.centre_in_view(lab.scene_locator(page, kind))
 
 
-def test_the_hint_says_when_the_keys_do_not_reach_the_scene(page: Any, lab_server: lab.LabServer):
-    scene = open_scene(page, lab_server, "focus_hint.ipynb", CELLS, "chain2d")
+@pytest.fixture(scope="module")
+def still_scenes(module_page: Any, lab_server: lab.LabServer) -> Any:
+    """The page of the notebook of :data:`CELLS`, run whole (once for the English tests,
+    which leave the keyboard to JupyterLab, and play no scene before the last of them)."""
+    lab.open_notebook(module_page, lab_server,
+                      lab.write_notebook(lab_server.root_dir, "focus.ipynb", CELLS))
+    lab.run_all(module_page)
+    return module_page
+
+
+def still_scene(page: Any, kind: str) -> Any:
+    """The still scene of `kind` of :data:`CELLS`, centred in the view."""
+    return lab.centre_in_view(lab.scene_locator(page, kind))
+
+
+def test_the_hint_says_when_the_keys_do_not_reach_the_scene(still_scenes: Any):
+    page = still_scenes
+    scene = still_scene(page, "chain2d")
     pointer_away(page)
     text, unfocused = hint(scene)
     assert keyboard(scene) == "away" and unfocused
@@ -94,11 +111,12 @@ def test_the_hint_says_when_the_keys_do_not_reach_the_scene(page: Any, lab_serve
     assert hint(scene)[1]
 
 
-def test_v_and_b_move_the_target_and_insert_no_cell(page: Any, lab_server: lab.LabServer):
+def test_v_and_b_move_the_target_and_insert_no_cell(still_scenes: Any):
     """The issue: in 04, V and B pasted or inserted cells. Under the pointer the scene has
     the keyboard: V, B (and Shift+V, the arrows) move the target and reach no cell; after
     Escape, B is JupyterLab's again (it inserts a cell: the keys really went back)."""
-    scene = open_scene(page, lab_server, "focus_keys.ipynb", CELLS_3D, "chain3d")
+    page = still_scenes
+    scene = still_scene(page, "chain3d")
     command_mode(page)
     cells = page.evaluate(CELL_COUNT_JS)
     scene.locator("canvas").hover()
@@ -123,9 +141,9 @@ def test_v_and_b_move_the_target_and_insert_no_cell(page: Any, lab_server: lab.L
     assert abs(lab.scene_state(scene).target[2] - (z + 0.1)) < 1e-9
 
 
-def test_the_scene_takes_the_keyboard_when_it_starts_playing(page: Any,
-                                                            lab_server: lab.LabServer):
-    scene = open_scene(page, lab_server, "focus_play.ipynb", CELLS, "chain2d")
+def test_the_scene_takes_the_keyboard_when_it_starts_playing(still_scenes: Any):
+    page = still_scenes
+    scene = still_scene(page, "chain2d")
     page.locator(".jp-CodeCell .jp-InputArea-editor").first.click()  # typing in a cell
     scene.locator("canvas").hover()
     time.sleep(0.5)

@@ -38,6 +38,7 @@ def ccd_step_2d(chain, target, joint):
 
 scene = ChainScene2D(ccd_step_2d)'''
 SHOW = "scene"
+SPINNING_NAME = "harness/spinning.ipynb"
 #: Busy the page's main thread 25 ms out of every 30 ms, for `seconds`, counting the
 #: scene's draws (its canvas's drawImage: one per draw) and the animation frames.
 LOAD_JS = """async ([canvas, seconds]) => {
@@ -69,6 +70,13 @@ def open_scene(page: Any, lab_server: lab.LabServer, name: str, sources: list[st
     return lab.scene_locator(page, "chain2d")
 
 
+@pytest.fixture(scope="module")
+def spinning(module_page: Any, lab_server: lab.LabServer) -> Any:
+    """The scene that never rests, on the module's page (run once for the two tests that
+    read it; the second closes that page)."""
+    return open_scene(module_page, lab_server, SPINNING_NAME.split("/")[-1], [SPINNING, SHOW])
+
+
 def run_cell(page: Any, index: int) -> None:
     """Run the notebook's cell `index` (0: the title) only."""
     page.evaluate("i => { window.jupyterapp.shell.currentWidget.content.activeCellIndex = i; }",
@@ -76,45 +84,8 @@ def run_cell(page: Any, index: int) -> None:
     lab.execute_command(page, "notebook:run-cell")
 
 
-def test_closing_the_page_stops_the_frame_loop_and_a_new_view_starts_it(
-        page: Any, lab_server: lab.LabServer) -> None:
-    """No view beats any more: the loop stops (still playing); a view back: it plays on."""
-    open_scene(page, lab_server, "closed.ipynb", [SPINNING, SHOW])
-    client = lab.kernel_client(lab_server)
-    try:
-        lab.wait_until(lambda: lab.kernel_eval(client, "scene.ticking"), 10, "the loop to tick")
-        context = page.context
-        page.close()  # as a closed tab: no cleanup runs, the view just falls silent
-        lab.wait_until(lambda: not lab.kernel_eval(client, "scene.ticking"), 15,
-                       "the loop to stop once no view is heard from")
-        time.sleep(0.3)  # the tick under way when it stopped, if any, finishes
-        before = frame_count(client)
-        time.sleep(1.5)
-        assert frame_count(client) == before, "the frame loop kept stepping for nobody"
-        assert lab.kernel_eval(client, "(scene.playing, scene.ticking)") == (True, False)
-        again = context.new_page()
-        lab.open_notebook(again, lab_server, "harness/closed.ipynb")
-        run_cell(again, 2)  # show the same scene again
-        lab.wait_until(lambda: frame_count(client) > before + 10, 15,
-                       "the frame loop to start again for the new view")
-        again.close()
-    finally:
-        client.stop_channels()
-
-
-def test_the_browser_draws_at_most_once_per_animation_frame_under_load(
-        page: Any, lab_server: lab.LabServer, console_log: lab.ConsoleLog) -> None:
-    """Frames arrive at 60 a second; a busy page draws only the latest, once per frame."""
-    scene = open_scene(page, lab_server, "load.ipynb", [SPINNING, SHOW])
-    canvas = scene.locator("canvas").first.element_handle()
-    counted = page.evaluate(LOAD_JS, [canvas, 3])
-    assert 0 < counted["draws"] <= counted["frames"] + 1, counted
-    start = lab.scene_state(scene).frame
-    lab.wait_until(lambda: lab.scene_state(scene).frame > start + 10, 5,
-                   "the latest frames to be drawn once the load is gone")
-    assert console_log.errors == []
-
-
+# First, on a page of its own: `lab.kernel_client` reads the server's only kernel, and the
+# module's (the spinning scene's) starts with the next test.
 def test_an_endless_step_shows_its_banner_and_the_kernel_answers(
         page: Any, lab_server: lab.LabServer) -> None:
     """``while True: pass`` in the step: banner in the page, scene paused, kernel alive."""
@@ -132,3 +103,42 @@ def test_an_endless_step_shows_its_banner_and_the_kernel_answers(
     finally:
         client.stop_channels()
     lab.save_screenshot(lab.centre_in_view(scene), "endless-step-banner")
+
+
+def test_the_browser_draws_at_most_once_per_animation_frame_under_load(
+        spinning: Any, module_page: Any, module_console_log: lab.ConsoleLog) -> None:
+    """Frames arrive at 60 a second; a busy page draws only the latest, once per frame."""
+    page, scene, console_log = module_page, spinning, module_console_log
+    canvas = scene.locator("canvas").first.element_handle()
+    counted = page.evaluate(LOAD_JS, [canvas, 3])
+    assert 0 < counted["draws"] <= counted["frames"] + 1, counted
+    start = lab.scene_state(scene).frame
+    lab.wait_until(lambda: lab.scene_state(scene).frame > start + 10, 5,
+                   "the latest frames to be drawn once the load is gone")
+    assert console_log.errors == []
+
+
+def test_closing_the_page_stops_the_frame_loop_and_a_new_view_starts_it(
+        spinning: Any, module_page: Any, lab_server: lab.LabServer) -> None:
+    """No view beats any more: the loop stops (still playing); a view back: it plays on."""
+    page = module_page
+    client = lab.kernel_client(lab_server)
+    try:
+        lab.wait_until(lambda: lab.kernel_eval(client, "scene.ticking"), 10, "the loop to tick")
+        context = page.context
+        page.close()  # as a closed tab: no cleanup runs, the view just falls silent
+        lab.wait_until(lambda: not lab.kernel_eval(client, "scene.ticking"), 15,
+                       "the loop to stop once no view is heard from")
+        time.sleep(0.3)  # the tick under way when it stopped, if any, finishes
+        before = frame_count(client)
+        time.sleep(1.5)
+        assert frame_count(client) == before, "the frame loop kept stepping for nobody"
+        assert lab.kernel_eval(client, "(scene.playing, scene.ticking)") == (True, False)
+        again = context.new_page()
+        lab.open_notebook(again, lab_server, SPINNING_NAME)
+        run_cell(again, 2)  # show the same scene again
+        lab.wait_until(lambda: frame_count(client) > before + 10, 15,
+                       "the frame loop to start again for the new view")
+        again.close()
+    finally:
+        client.stop_channels()
