@@ -397,6 +397,7 @@ def test_a_stuck_chain_says_so_until_the_target_moves(issue_scenes: Any) -> None
     canvas = scene.locator("canvas").first
     canvas.click()
     page.keyboard.press("ArrowUp")
-    lab.wait_until(lambda: not note.is_visible(), 5, "the note to go once the target moves")
+    lab.wait_until(lambda: not note.is_visible(), KEY_TIMEOUT,
+                   "the note to go once the target moves")
     lab.wait_until(lambda: lab.scene_state(scene).distance < EPSILON, 10, "e to reach t")
     assert not note.is_visible()
