@@ -33,6 +33,15 @@ from pathlib import Path
 
 import jupytext
 import nbformat
+from nbgrader.preprocessors import (
+    CheckCellMetadata,
+    ClearHiddenTests,
+    ClearMarkScheme,
+    ClearOutput,
+    ClearSolutions,
+    ComputeChecksums,
+    LockCells,
+)
 from traitlets.config import Config
 
 from .markers import (  # noqa: F401 - the markers are read from here too
@@ -146,18 +155,6 @@ def _release_preprocessors(language: str):
     on: a region outside a cell the build marked as a solution or a test is a bug of the
     build, and stops it.
     """
-    # imported here: nbgrader brings its server extensions (about 1 s), which only the
-    # student version needs, not the many readers of this module
-    from nbgrader.preprocessors import (
-        CheckCellMetadata,
-        ClearHiddenTests,
-        ClearMarkScheme,
-        ClearOutput,
-        ClearSolutions,
-        ComputeChecksums,
-        LockCells,
-    )
-
     config = Config(nbgrader_config(language))
     kinds = (LockCells, ClearSolutions, ClearOutput, CheckCellMetadata, ComputeChecksums,
              ClearHiddenTests, ClearMarkScheme, ComputeChecksums, CheckCellMetadata)
