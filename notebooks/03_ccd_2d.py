@@ -285,7 +285,7 @@ replay_step(ccd_step_2d, Chain.from_points(FIGURE_9_POINTS), FIGURE_9_TARGET, sw
 #
 # The scene below is the Unity scene: a chain, a target, and a frame loop that calls
 # **your** `ccd_step_2d` once per frame. Point at it, or click it, then move the target with the arrow keys,
-# or drag the sliders. Things to try:
+# drag the target itself, or drag the sliders. Things to try:
 #
 # - a target within reach, then one out of reach: what does the chain do?
 # - a target very close to the root;

@@ -258,8 +258,8 @@ try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, bent, (0.0, -1.0), 1
 # %% [markdown]
 # ### Exercise 4.4 — the live 3D scene *(session, question 7)*
 #
-# The scene calls **your** `ccd_step_3d` once per frame. Drag with the mouse to turn the
-# view. Point at the scene, or click it, then move the target: the arrow keys move it in the horizontal
+# The scene calls **your** `ccd_step_3d` once per frame. Drag the target with the mouse to
+# move it in its horizontal plane; drag anywhere else to turn the view. Point at the scene, or click it, then move the target: the arrow keys move it in the horizontal
 # plane $(\vec{Ox}, \vec{Oy})$, **V** and **B** along $\vec{Oz}$, as `TargetController.cs` did
 # in Unity; the sliders do the same. Check that your CCD works in 3D: put the target above
 # the chain, below it, behind the root.

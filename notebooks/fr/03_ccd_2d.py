@@ -302,12 +302,12 @@ replay_step(ccd_step_2d, Chain.from_points(FIGURE_9_POINTS), FIGURE_9_TARGET, sw
 # la suit aussitôt.
 # ### END SOLUTION
 
-# %% [markdown] translates="6bb68a9078ff"
+# %% [markdown] translates="d67d347479ff"
 # ### Exercice 3.6 — la scène interactive *(séance, question 5)*
 #
 # La scène ci-dessous remplace la scène Unity : une chaîne, une cible, et une boucle qui
 # appelle **votre** `ccd_step_2d` une fois par image. Placez le pointeur dessus, ou cliquez, puis déplacez la cible
-# avec les flèches directionnelles, ou faites glisser les curseurs. À essayer :
+# avec les flèches directionnelles, faites glisser la cible elle-même, ou les curseurs. À essayer :
 #
 # - une cible atteignable, puis une cible inatteignable : que fait la chaîne ?
 # - une cible très proche de la racine ;

@@ -265,11 +265,11 @@ try_it(compare_2d_and_3d, mine["ccd_step_2d"], ccd_step_3d, bent, (0.0, -1.0), 1
 # cible, et vous lisez `False`. Les deux poses atteignent la cible : le pas 3D fait tourner
 # la chaîne comme le pas 2D, sauf là où le pas 2D la fait tourner de $\pi$.
 
-# %% [markdown] translates="9e9807e35e39"
+# %% [markdown] translates="49e2ffd4dfc2"
 # ### Exercice 4.4 — la scène 3D interactive *(séance, question 7)*
 #
-# La scène appelle **votre** `ccd_step_3d` une fois par image. Faites glisser la souris pour
-# faire tourner la vue. Placez le pointeur sur la scène, ou cliquez dessus, puis déplacez la cible : les flèches directionnelles
+# La scène appelle **votre** `ccd_step_3d` une fois par image. Faites glisser la cible avec la souris
+# pour la déplacer dans son plan horizontal ; faites glisser ailleurs pour faire tourner la vue. Placez le pointeur sur la scène, ou cliquez dessus, puis déplacez la cible : les flèches directionnelles
 # la déplacent dans le plan horizontal $(\vec{Ox}, \vec{Oy})$, les touches **V** et **B** le
 # long de l'axe $\vec{Oz}$, comme le faisait `TargetController.cs` dans Unity ; les curseurs
 # « cible x », « cible y » et « cible z » font de même. Vérifiez que votre CCD fonctionne en
