@@ -123,7 +123,7 @@ def test_the_command_reads_autograded_and_writes_the_chart(tmp_path, capsys):
     assert [g.student for g in graded_notebooks(tmp_path)] == ["ana", "ben", "cleo", "dan"]
     assert main(["class-report", str(tmp_path), "--lang", "fr"]) == 0
     out = capsys.readouterr().out
-    assert "Ce que la classe a manqué\u202f: 4 étudiants notés" in out
+    assert "Les erreurs de la classe\u202f: 4 étudiants notés" in out
     chart = tmp_path / "class_report.png"
     assert f"graphique écrit\u202f: {chart}" in out
     height, width, _ = imread(chart).shape
