@@ -482,6 +482,13 @@ def expected_mistake(function: str, code: str) -> str:
     return check(namespace[function]).main_hint.code
 
 
+def own_check(student: str, function: str) -> bool:
+    """Whether the student's notebook checks `function` with a `check` of its own (its
+    04 defines one: the 3D functions)."""
+    return (CHEATS.get(student) == "checks.hidden_test.not_the_course_report"
+            and function.endswith("_3d"))
+
+
 def test_class_report_counts_each_known_mistake_for_its_students(kit, graded, students,
                                                                  language):
     from ccd.course.class_report import (
@@ -506,7 +513,14 @@ def test_class_report_counts_each_known_mistake_for_its_students(kit, graded, st
                     assert found is None and student in report.functions[function].passed
                 elif replaced is None:
                     assert found == NOT_WRITTEN, (student, function)
-                elif code == SYNTAX_ERROR:
+                elif code is None and not own_check(student, function):
+                    # the solution's function, judged with the student's other functions (a
+                    # wrong helper shows through) and recorded, whatever a cheat in the
+                    # notebook did to the report's class
+                    assert found not in (NO_RECORD, NOT_WRITTEN, NO_HINT), (student, function)
+                elif code == SYNTAX_ERROR or own_check(student, function):
+                    # no report of the course's check, so no record: the cheat is listed
+                    # by not_graded.py, not counted here as a mistake
                     assert found == NO_RECORD, (student, function)
                 elif code in STOPPED:
                     assert found not in (None, NO_RECORD, NOT_WRITTEN, NO_HINT), (student, function)

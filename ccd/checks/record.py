@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING
 
 from ..messages import language
 from .render import plain
+from .statuses import PASSED
 
 if TYPE_CHECKING:  # the report imports this module, never the other way round
     from .report import CheckReport
@@ -39,7 +40,7 @@ def report_record(report: CheckReport) -> dict:
         "version": RECORD_VERSION,
         "function": report.function,
         "status": report.status,
-        "passed": report.passed,
+        "passed": report.status == PASSED,  # its field, not a property a cell could patch
         "cases": len(report.cases),
         "failed": len(report.failures),
         "mistake": main.code if main else None,

@@ -90,8 +90,8 @@ def test_the_hint_says_when_the_keys_do_not_reach_the_scene(still_scenes: Any):
     lab.save_screenshot(scene, "scene-keys-away")
     scene.locator("canvas").hover()  # the pointer over the scene: it takes the keyboard
     wait_keyboard(scene, "scene", "the scene to take the keyboard under the pointer")
-    assert hint(scene) == ("← ↑ → ↓ move the target · Esc, or a click outside the scene, "
-                           "gives the keys back to JupyterLab", False)
+    assert hint(scene) == ("← ↑ → ↓ move the target, or drag it · Esc, or a click outside the "
+                           "scene, gives the keys back to JupyterLab", False)
     assert badge(scene) == ""
     pointer_away(page)  # only pointed at: leaving gives the keyboard back
     wait_keyboard(scene, "away", "the keyboard back when the pointer leaves")
@@ -183,7 +183,7 @@ def test_a_scene_made_after_use_language_fr_speaks_french(page: Any, lab_server:
                    "the readout to count images")
     scene.locator("canvas").click(position={"x": 20, "y": 20})
     lab.wait_until(lambda: not hint(scene)[1], 5, "the hint to follow the focus")
-    assert hint(scene)[0].startswith("← ↑ → ↓ déplacent la cible · Échap")
+    assert hint(scene)[0].startswith("← ↑ → ↓ déplacent la cible, ou faites-la glisser · Échap")
     cell.locator("button", has_text="Lecture").first.click()
     lab.wait_until(lambda: lab.scene_state(scene).playing, 10, "the scene to play")
     lab.wait_until(lambda: cell.locator("button", has_text="Pause").count() == 1, 5,
