@@ -51,7 +51,9 @@ STUDENTS = 8
 WINDOW = 10.0
 """Seconds over which each phase's CPU time is read."""
 SETTLE = 4.0
-"""Seconds left to the scene to converge and rest before the resting window."""
+"""Seconds left to a page to settle before its window; the viewed scene must also have
+stopped drawing new frames (converged, resting) for :data:`STILL` seconds."""
+STILL = 1.5
 GONE = 4.5
 """Seconds after the page is closed before the closed window (a view silent 3 s is gone)."""
 GOAL_REST = 1.0
@@ -71,12 +73,17 @@ IMPORTS = {
     "notebook 03's first cell": None,
     "jupyter_server": "import jupyter_server.serverapp",
     "jupyterlab (server side)": "import jupyterlab.labapp",
-    "nbgrader's server extensions": ("import nbgrader.server_extensions.assignment_list, "
-                                     "nbgrader.server_extensions.course_list, "
-                                     "nbgrader.server_extensions.validate_assignment, "
-                                     "nbgrader.server_extensions.formgrader"),
+    "nbgrader's students' extensions, after jupyterlab": (
+        "import jupyterlab.labapp",
+        "import nbgrader.server_extensions.assignment_list, "
+        "nbgrader.server_extensions.course_list, nbgrader.server_extensions.validate_assignment"),
+    "nbgrader's formgrader (teacher), after those": (
+        "import jupyterlab.labapp, nbgrader.server_extensions.assignment_list, "
+        "nbgrader.server_extensions.course_list, nbgrader.server_extensions.validate_assignment",
+        "import nbgrader.server_extensions.formgrader"),
 }
-"""What is imported, alone, in a fresh interpreter (None: notebook 03's first code cell)."""
+"""What is imported in a fresh interpreter (None: notebook 03's first code cell); a pair is
+(what is imported first, not counted; what is measured)."""
 
 KEYS_HELD = """async ([target, seconds, rate]) => {
   // Held arrow keys: keydown, auto-repeated keydowns at `rate`, keyup; a new key every
@@ -353,10 +360,24 @@ def hold_keys(page, scene, seconds: float) -> None:
         raise RuntimeError(f"the keys did not move the scene: {before} -> {after}")
 
 
+def wait_resting(page, scene, timeout: float = 60.0) -> None:
+    """Wait :data:`SETTLE` s, then until the scene's frame count has not changed for
+    :data:`STILL` s (the chain converged: its frame loop rests)."""
+    page.wait_for_timeout(SETTLE * 1000)
+
+    def still() -> bool:
+        before = lab.scene_state(scene).frame
+        page.wait_for_timeout(STILL * 1000)
+        return lab.scene_state(scene).frame == before
+    lab.wait_until(still, timeout, "the scene to rest")
+
+
 # --------------------------------------------------------------------- imports
-def import_cost(statement: str) -> tuple[float, float]:
-    """RSS (MB) a fresh interpreter adds by running `statement`, and its CPU seconds."""
+def import_cost(statement: str, before: str = "") -> tuple[float, float]:
+    """RSS (MB) a fresh interpreter adds by running `statement` (after `before`, not
+    counted), and its CPU seconds."""
     probe = ("import time, os\n"
+             f"exec({before!r})\n"
              "def rss():\n"
              "    return int(open('/proc/self/statm').read().split()[1]) * os.sysconf("
              "'SC_PAGE_SIZE') / 2**20\n"
@@ -375,7 +396,8 @@ def import_costs() -> dict[str, dict[str, float]]:
     first = code_cells(NOTEBOOK)[0]
     costs = {}
     for what, statement in IMPORTS.items():
-        mb, seconds = import_cost(statement if statement is not None else first)
+        before, statement = statement if isinstance(statement, tuple) else ("", statement)
+        mb, seconds = import_cost(statement if statement is not None else first, before)
         costs[what] = {"mb": round(mb, 1), "cpu_s": round(seconds, 2)}
     return costs
 
@@ -466,7 +488,7 @@ def run_phases(servers: dict, browser, viewed: tuple, window: float
             measured.append(Measured(role, kernel.pid))
     page, scene = viewed
     measure_phase("playing", processes, measured, lambda: hold_keys(page, scene, window))
-    time.sleep(SETTLE)
+    wait_resting(page, scene)
     requests = counted_requests(page, servers["A"], lambda: measure_phase(
         "resting", processes, measured, lambda: page.wait_for_timeout(window * 1000)))
     page.close()
