@@ -15,13 +15,20 @@ singleuser:
     name: <registry>/ccd-course-singleuser
     tag: <tag>
   defaultUrl: /lab
-  # Per student: one server and one kernel. Starting values with headroom: measure what a
-  # student costs on your nodes before a large class.
+  # Per student: one server and one kernel. Measured on 2026-12-21 by
+  # `python -m benchmarks.class_capacity` (8 students on notebook 03, one viewing its live
+  # scene; a shared 2-core machine, load average 3.9): 269 MB resident per student (server
+  # 149 MB + kernel 120-134 MB); 35 % of a core while the student holds the arrow keys on
+  # the scene (35-56 % over three runs), 1.4 % resting with the page open, 0.03 % unseen.
+  # guarantee = that memory + 64 MB, rounded up; limit = twice it (a second notebook's
+  # kernel, the student's own arrays). CPU guarantee = the playing share + 0.05: every
+  # student of a practical session may drive the scene at once; limit = one core.
+  # A 16-core, 64 GB node then holds 32 students (its memory alone would hold 153).
   memory:
-    guarantee: 512M
-    limit: 1G
+    guarantee: 384M
+    limit: 768M
   cpu:
-    guarantee: 0.05
+    guarantee: 0.45
     limit: 1
   storage:
     extraVolumes:
