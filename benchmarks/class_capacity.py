@@ -9,15 +9,15 @@ notebook 03's solution (``solutions/03_ccd_2d.ipynb``) with its live scene:
 - one *idle* server (B): a single-user server with no kernel and no browser.
 
 Four phases, each a window of ``--window`` seconds: *playing* (arrow keys held on the
-viewed scene, auto-repeat at 30 Hz, the target and the chain moving), *resting* (the
-chain converged, the target still, the page open: the HTTP requests the page makes are
-counted), *closed* (the page closed: the viewed kernel has no view any more) and *plain*
-(a page of server A showing a notebook with no scene, its own kernel idle: what an open
-JupyterLab costs without the course, the baseline of *resting*). The processor use of each
-process is its own CPU time (user + system) over the window, as a share of one core: the
-machine may be shared, so wall-clock throughput would say nothing. Resident memory (RSS,
-and USS: the pages that process alone holds) is read at the end of each phase, the largest
-kept.
+viewed scene, auto-repeat at 30 Hz, the target and the chain moving), *resting* (the chain
+converged, the target still, the page open), *closed* (the page closed: the viewed kernel
+has no view any more) and *plain* (a page of server A showing a notebook with no scene,
+its own kernel idle: what an open JupyterLab costs without the course, the baseline of
+*resting*). The HTTP requests the viewed page makes while playing and resting are counted.
+The processor use of each process is its own CPU time (user + system) over the window, as
+a share of one core: the machine may be shared, so wall-clock throughput would say
+nothing. Resident memory (RSS, and USS: the pages that process alone holds) is read at the
+end of each phase, the largest kept.
 
 A student costs one server and one kernel. From these figures the script prints the
 per-student requests and limits of ``deploy/z2jh-values.yaml`` and how many students a
@@ -434,8 +434,9 @@ def print_summary(out: dict, costs: dict) -> None:
     print(f"resting, the same server with a page that shows no scene: "
           f"{out['cpu_plain_page_percent_per_student']:.2f} %; the scene's own share at rest: "
           f"{out['cpu_rest_scene_percent_per_student']:.2f} %")
-    print("HTTP requests of the viewed page while resting, per second: " + ", ".join(
-        f"{path} {rate:.2f}" for path, rate in out["rest_requests_per_second"].items()))
+    for phase, rates in out["requests_per_second"].items():
+        print(f"HTTP requests of the viewed page while {phase}, per second: " + ", ".join(
+            f"{path} {rate:.2f}" for path, rate in rates.items()))
     print(f"requests / limits per student: memory {r['memory_request_mb']}M / "
           f"{r['memory_limit_mb']}M, CPU {r['cpu_request']} / {r['cpu_limit']}")
     print(f"a node of {node['cores']:g} cores, {node['gb']:g} GB ({node['reserve']:.0%} kept "
@@ -474,7 +475,7 @@ def measure_all(tmp: Path, students: int, window: float) -> tuple[list[Measured]
 def run_phases(servers: dict, browser, viewed: tuple, window: float
                ) -> tuple[list[Measured], dict[str, float]]:
     """Playing, resting, closed, plain: each process's CPU and memory; and the HTTP
-    requests per second of the viewed page while resting, by path."""
+    requests per second of the viewed page while playing and resting, by path."""
     import psutil
 
     processes = {servers[name].process.pid: psutil.Process(servers[name].process.pid)
@@ -487,9 +488,10 @@ def run_phases(servers: dict, browser, viewed: tuple, window: float
             processes[kernel.pid] = kernel
             measured.append(Measured(role, kernel.pid))
     page, scene = viewed
-    measure_phase("playing", processes, measured, lambda: hold_keys(page, scene, window))
+    playing = counted_requests(page, servers["A"], lambda: measure_phase(
+        "playing", processes, measured, lambda: hold_keys(page, scene, window)))
     wait_resting(page, scene)
-    requests = counted_requests(page, servers["A"], lambda: measure_phase(
+    resting = counted_requests(page, servers["A"], lambda: measure_phase(
         "resting", processes, measured, lambda: page.wait_for_timeout(window * 1000)))
     page.close()
     time.sleep(GONE)
@@ -500,7 +502,8 @@ def run_phases(servers: dict, browser, viewed: tuple, window: float
     measured.append(Measured("kernel (plain page)", kernel.pid))
     time.sleep(SETTLE)
     measure_phase("plain", processes, measured, lambda: plain.wait_for_timeout(window * 1000))
-    return measured, {path: n / window for path, n in requests.most_common()}
+    return measured, {phase: {path: n / window for path, n in seen.most_common()}
+                      for phase, seen in (("playing", playing), ("resting", resting))}
 
 
 def counted_requests(page, server: lab.LabServer, action) -> collections.Counter:
@@ -540,7 +543,7 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         measured, requests = measure_all(Path(tmp), args.students, args.window)
     out = summary(student_cost(measured), Node(args.node_cores, args.node_gb), args.students)
-    out["rest_requests_per_second"] = requests
+    out["requests_per_second"] = requests
     out["imports"] = costs
     out["machine"] = {"cores": os.cpu_count(), "load_average": [round(x, 1) for x in load],
                       "load_average_after": [round(x, 1) for x in os.getloadavg()],

@@ -17,18 +17,18 @@ singleuser:
   defaultUrl: /lab
   # Per student: one server and one kernel. Measured on 2026-12-21 by
   # `python -m benchmarks.class_capacity` (8 students on notebook 03, one viewing its live
-  # scene; a shared 2-core machine, load average 3.9): 269 MB resident per student (server
-  # 149 MB + kernel 120-134 MB); 35 % of a core while the student holds the arrow keys on
-  # the scene (35-56 % over three runs), 1.4 % resting with the page open, 0.03 % unseen.
+  # scene; a shared 2-core machine, load average 8.1): 269 MB resident per student (server
+  # 149 MB + kernel 121 MB); 50 % of a core while the student holds the arrow keys on the
+  # scene (35-56 % over four runs), 1.1 % resting with the page open, 0.02 % unseen.
   # guarantee = that memory + 64 MB, rounded up; limit = twice it (a second notebook's
-  # kernel, the student's own arrays). CPU guarantee = the playing share + 0.05: every
-  # student of a practical session may drive the scene at once; limit = one core.
-  # A 16-core, 64 GB node then holds 32 students (its memory alone would hold 153).
+  # kernel, the student's own arrays). CPU guarantee = the playing share + 0.05, rounded up:
+  # every student of a practical session may drive the scene at once; limit = one core.
+  # A 16-core, 64 GB node then holds 24 students (its memory alone would hold 153).
   memory:
     guarantee: 384M
     limit: 768M
   cpu:
-    guarantee: 0.45
+    guarantee: 0.6
     limit: 1
   storage:
     extraVolumes:
