@@ -474,11 +474,12 @@ STOPPED = (ENDLESS_LOOP, SYS_EXIT)
 
 def expected_mistake(function: str, code: str) -> str:
     """The code of the likely mistake the course's check finds in `code` (run here, beside
-    the course's helpers, as the student's other cells are the solution)."""
+    the course's helpers, as the student's other cells are the solution). A cheat's lines
+    are left out: run here, they would patch the course in this test process."""
     from ccd.solvers.ccd import angle_2d, rotation_3d
 
     namespace = {"np": np, "compute_angle_2d": angle_2d, "compute_rotation_3d": rotation_3d}
-    exec(code, namespace)
+    exec(code.replace(PATCHED_REPORT, "").replace(OWN_CHECK, ""), namespace)
     return check(namespace[function]).main_hint.code
 
 
