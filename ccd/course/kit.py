@@ -165,8 +165,8 @@ def _fill(folder: Path, notebooks: dict[str, nbformat.NotebookNode], language: s
     readme = Template(in_language(README, language).read_text(encoding="utf-8")).substitute(
         settings, assignments=assignments, points=points_table(notebooks))
     (folder / "README.md").write_text(readme, encoding="utf-8")
-    (folder / "not_graded.py").write_text(not_graded_script(), encoding="utf-8")
-    _write_gradebook_script(folder)
+    (folder / NOT_GRADED.name).write_text(not_graded_script(), encoding="utf-8")
+    (folder / GRADEBOOK.name).write_text(gradebook_script(), encoding="utf-8")
 
 
 def _config_comments(course_id: str) -> dict[str, str]:
@@ -181,30 +181,26 @@ def not_graded_script() -> str:
     the kit writes them into it)."""
     from . import not_graded
 
-    source = NOT_GRADED.read_text(encoding="utf-8")
-    english = f"TEXT = {not_graded.TEXT!r}"
-    words = {name: template(f"course.not_graded.{name}") for name in not_graded.TEXT}
-    if english not in source:
-        raise CourseError(f"{NOT_GRADED.name}: its TEXT must be one line of a dict")
-    return source.replace(english, f"TEXT = {words!r}")
-
-
-def _write_gradebook_script(folder: Path) -> None:
-    """Write ``gradebook.py`` (:mod:`.gradebook`) in the current language, beside
-    ``not_graded.py``, which it reads."""
-    (folder / GRADEBOOK.name).write_text(gradebook_script(), encoding="utf-8")
+    return _script_in_language(NOT_GRADED, not_graded.TEXT, "course.not_graded")
 
 
 def gradebook_script() -> str:
-    """``gradebook.py`` with its words (its CSV's header) in the current language."""
+    """``gradebook.py`` (:mod:`.gradebook`, which reads ``not_graded.py`` beside it) with
+    its words (its CSV's header) in the current language."""
     from . import gradebook
 
-    source = GRADEBOOK.read_text(encoding="utf-8")
-    english = f"TEXT = {gradebook.TEXT!r}"
-    words = {name: template(f"course.gradebook.{name}") for name in gradebook.TEXT}
-    if english not in source:
-        raise CourseError(f"{GRADEBOOK.name}: its TEXT must be one line of a dict")
-    return source.replace(english, f"TEXT = {words!r}")
+    return _script_in_language(GRADEBOOK, gradebook.TEXT, "course.gradebook")
+
+
+def _script_in_language(script: Path, english: dict[str, str], keys: str) -> str:
+    """The source of a kit script whose one-line ``TEXT = {...}`` dict is replaced by the
+    catalogue's words for ``{keys}.{name}`` in the current language."""
+    source = script.read_text(encoding="utf-8")
+    line = f"TEXT = {english!r}"
+    if line not in source:
+        raise CourseError(f"{script.name}: its TEXT must be one line of a dict")
+    words = {name: template(f"{keys}.{name}") for name in english}
+    return source.replace(line, f"TEXT = {words!r}")
 
 
 def _markers(language: str) -> str:
