@@ -181,7 +181,8 @@ def not_graded_script() -> str:
     the kit writes them into it)."""
     from . import not_graded
 
-    return _script_in_language(NOT_GRADED, not_graded.TEXT, "course.not_graded")
+    words = {name: template(f"course.not_graded.{name}") for name in not_graded.TEXT}
+    return _script_in_language(NOT_GRADED, not_graded.TEXT, words)
 
 
 def gradebook_script() -> str:
@@ -189,17 +190,17 @@ def gradebook_script() -> str:
     its words (its CSV's header) in the current language."""
     from . import gradebook
 
-    return _script_in_language(GRADEBOOK, gradebook.TEXT, "course.gradebook")
+    words = {name: template(f"course.gradebook.{name}") for name in gradebook.TEXT}
+    return _script_in_language(GRADEBOOK, gradebook.TEXT, words)
 
 
-def _script_in_language(script: Path, english: dict[str, str], keys: str) -> str:
-    """The source of a kit script whose one-line ``TEXT = {...}`` dict is replaced by the
-    catalogue's words for ``{keys}.{name}`` in the current language."""
+def _script_in_language(script: Path, english: dict[str, str], words: dict[str, str]) -> str:
+    """The source of a kit script whose one-line ``TEXT = {...}`` dict (`english`) is
+    replaced by `words`, the catalogue's in the current language."""
     source = script.read_text(encoding="utf-8")
     line = f"TEXT = {english!r}"
     if line not in source:
         raise CourseError(f"{script.name}: its TEXT must be one line of a dict")
-    words = {name: template(f"{keys}.{name}") for name in english}
     return source.replace(line, f"TEXT = {words!r}")
 
 
