@@ -71,7 +71,7 @@ def clock_forward(theta):
 # %%
 report = check(clock_forward, show=True)
 ### BEGIN HIDDEN TESTS
-from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+from ccd.checks.hidden_test import hidden_test
 hidden_test(report, clock_forward)
 ### END HIDDEN TESTS
 
@@ -126,7 +126,7 @@ def clock_inverse(x, y):
 # %%
 report = check(clock_inverse, show=True)
 ### BEGIN HIDDEN TESTS
-from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+from ccd.checks.hidden_test import hidden_test
 hidden_test(report, clock_inverse)
 ### END HIDDEN TESTS
 

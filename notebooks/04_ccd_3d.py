@@ -134,7 +134,7 @@ def compute_rotation_3d(a, b):
 # %%
 report = check(compute_rotation_3d, show=True)
 ### BEGIN HIDDEN TESTS
-from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+from ccd.checks.hidden_test import hidden_test
 hidden_test(report, compute_rotation_3d)
 ### END HIDDEN TESTS
 
@@ -192,7 +192,7 @@ def ccd_step_3d(chain, target, joint):
 # %%
 report = check(ccd_step_3d, show=True)
 ### BEGIN HIDDEN TESTS
-from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+from ccd.checks.hidden_test import hidden_test
 hidden_test(report, ccd_step_3d)
 ### END HIDDEN TESTS
 

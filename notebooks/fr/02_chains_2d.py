@@ -86,7 +86,7 @@ def forward_kinematics_2d(lengths, thetas):
 # %%
 report = check(forward_kinematics_2d, show=True)
 ### BEGIN HIDDEN TESTS
-from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+from ccd.checks.hidden_test import hidden_test
 hidden_test(report, forward_kinematics_2d)
 ### END HIDDEN TESTS
 

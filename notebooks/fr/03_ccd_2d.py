@@ -196,7 +196,7 @@ def compute_angle_2d(a, b):
 # %%
 report = check(compute_angle_2d, show=True)
 ### BEGIN HIDDEN TESTS
-from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+from ccd.checks.hidden_test import hidden_test
 hidden_test(report, compute_angle_2d)
 ### END HIDDEN TESTS
 
@@ -262,7 +262,7 @@ def ccd_step_2d(chain, target, joint):
 # %%
 report = check(ccd_step_2d, show=True)
 ### BEGIN HIDDEN TESTS
-from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+from ccd.checks.hidden_test import hidden_test
 hidden_test(report, ccd_step_2d)
 ### END HIDDEN TESTS
 

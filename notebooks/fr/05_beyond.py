@@ -230,7 +230,7 @@ def ccd_step_2d_limited(chain, target, joint, lower, upper):
 # %%
 report = check(ccd_step_2d_limited, show=True)
 ### BEGIN HIDDEN TESTS
-from ccd.checks.hidden_test import hidden_test  # noqa: E402, I001 - its own import
+from ccd.checks.hidden_test import hidden_test
 hidden_test(report, ccd_step_2d_limited)
 ### END HIDDEN TESTS
 
