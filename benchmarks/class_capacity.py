@@ -44,18 +44,22 @@ import urllib.request
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from benchmarks import held_keys
+from ccd.scenes.canvas import BEAT, VIEW_SILENCE
 from tests.browser import jupyterlab as lab
 
 NOTEBOOK = lab.REPO_ROOT / "solutions" / "03_ccd_2d.ipynb"
 STUDENTS = 8
-WINDOW = 10.0
-"""Seconds over which each phase's CPU time is read."""
+WINDOW = 4 * BEAT
+"""Seconds over which each phase's CPU time is read: four of a view's heartbeats, each of
+which costs the resting page a kernel's busy and idle and a request."""
 SETTLE = 4.0
 """Seconds left to a page to settle before its window; the viewed scene must also have
 stopped drawing new frames (converged, resting) for :data:`STILL` seconds."""
 STILL = 1.5
-GONE = 4.5
-"""Seconds after the page is closed before the closed window (a view silent 3 s is gone)."""
+GONE = VIEW_SILENCE + 1.5
+"""Seconds after the page is closed before the closed window (a view silent for
+:data:`~ccd.scenes.canvas.VIEW_SILENCE` s is gone)."""
 GOAL_REST = 1.0
 """A resting or unseen scene must cost at most this share of a core (%) per student."""
 NODE_RESERVE = 0.10
@@ -85,28 +89,8 @@ IMPORTS = {
 """What is imported in a fresh interpreter (None: notebook 03's first code cell); a pair is
 (what is imported first, not counted; what is measured)."""
 
-KEYS_HELD = """async ([target, seconds, rate]) => {
-  // Held arrow keys: keydown, auto-repeated keydowns at `rate`, keyup; a new key every
-  // 0.75 s, so the target goes round and the chain keeps moving.
-  const keys = ['ArrowRight', 'ArrowUp', 'ArrowLeft', 'ArrowDown'];
-  const fire = (type, key, repeat) => target.dispatchEvent(
-    new KeyboardEvent(type, { key, repeat, bubbles: true, cancelable: true }));
-  const t0 = performance.now();
-  let current = null, sent = 0;
-  await new Promise(done => {
-    const timer = setInterval(() => {
-      const elapsed = performance.now() - t0;
-      const key = keys[Math.floor(elapsed / 750) % 4];
-      if (key !== current) {
-        if (current) fire('keyup', current, false);
-        current = key; fire('keydown', key, false);
-      } else fire('keydown', key, true);
-      sent += 1;
-      if (elapsed > seconds * 1000) { fire('keyup', current, false); clearInterval(timer); done(); }
-    }, 1000 / rate);
-  });
-  return sent;
-}"""
+KEYS_HELD = held_keys.page_function("return holdKeys(target, seconds, rate);")
+"""Held arrow keys on a canvas at a rate: the key stream of benchmarks/scene_speed.py."""
 
 
 # --------------------------------------------------------------------- figures

@@ -65,6 +65,8 @@ from pathlib import Path
 
 import nbformat
 
+from benchmarks import held_keys
+from ccd.scenes.canvas import VIEW_SILENCE
 from tests.browser import jupyterlab as lab
 
 PRESSES = 40
@@ -74,9 +76,9 @@ RACE_MARGIN_MS = 5.0
 """The race's key → on screen median may exceed ChainScene2D's by at most this much."""
 STILL_WAIT = 3.0
 """Seconds left to the scene to converge and rest before its CPU is read."""
-GONE_WAIT = 4.5
+GONE_WAIT = VIEW_SILENCE + 1.5
 """Seconds after the page is closed before the kernel's CPU is read (a view silent for
-3 s is gone)."""
+:data:`~ccd.scenes.canvas.VIEW_SILENCE` s is gone)."""
 CPU_SECONDS = 5.0
 """Seconds over which the kernel's CPU is read."""
 
@@ -333,37 +335,22 @@ SETTLE = """([quiet, timeout]) => new Promise(done => {
   };
   check();
 })"""
-FLOOD = """async ([target, seconds, rate]) => {
-  // What a held key sends: keydown, auto-repeated keydowns (repeat: true) at `rate`,
-  // keyup; a new key every 0.75 s. The same event stream for every subject.
+FLOOD = held_keys.page_function("""
+  // What a held key sends (benchmarks/held_keys.py): the same event stream for every
+  // subject.
   const w = window.__watch, root = target.closest('.ccd-scene, .floor-scene');
   const frame = () => (root ? Number(root.dataset.frame) : 0);
-  const keys = ['ArrowRight', 'ArrowUp', 'ArrowLeft', 'ArrowDown'];
-  const fire = (type, key, repeat) => target.dispatchEvent(
-    new KeyboardEvent(type, { key, repeat, bubbles: true, cancelable: true }));
   w.record = false;
   const counts = () => (root && root.__ccd ? { ...root.__ccd } : null);
   const changes0 = w.changes, frame0 = frame(), t0 = performance.now(), before = counts();
-  let current = null, sent = 0;
-  await new Promise(done => {
-    const timer = setInterval(() => {
-      const elapsed = performance.now() - t0;
-      const key = keys[Math.floor(elapsed / 750) % 4];
-      if (key !== current) {
-        if (current) fire('keyup', current, false);
-        current = key; fire('keydown', key, false);
-      } else fire('keydown', key, true);
-      sent += 1;
-      if (elapsed > seconds * 1000) { fire('keyup', current, false); clearInterval(timer); done(); }
-    }, 1000 / rate);
-  });
+  const sent = await holdKeys(target, seconds, rate);
   const dt = (performance.now() - t0) / 1000, after = counts();
   w.record = true;
   const draws = after ? after.draws - before.draws : 0;
   const held = after ? { draws: draws / dt, moving: (after.moving - before.moving) / dt,
                          drawMs: (after.drawing - before.drawing) / Math.max(1, draws) } : null;
   return { redraws: (w.changes - changes0) / dt, loop: (frame() - frame0 - sent) / dt, sent, held };
-}"""
+""")
 
 
 def watch(page, subject: Subject) -> None:

@@ -78,3 +78,12 @@ def test_the_plain_page_is_the_baseline_of_resting():
     assert student.rss_mb == pytest.approx(160 + 146)  # the plain page's kernel is no student
     out = cc.summary(student, cc.Node(16, 64), 3)
     assert out["cpu_rest_scene_percent_per_student"] == pytest.approx(0.7 - 0.35)
+
+
+def test_both_benchmarks_hold_the_keys_with_the_one_shared_stream():
+    from benchmarks import held_keys, scene_speed
+
+    assert doctest.testmod(held_keys).failed == 0
+    for page_function in (cc.KEYS_HELD, scene_speed.FLOOD):
+        assert held_keys.HOLD_KEYS in page_function
+        assert page_function.count("KeyboardEvent") == 1  # no second copy of the stream

@@ -6,6 +6,7 @@ import asyncio
 import math
 import re
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -383,18 +384,30 @@ def test_frames_go_to_open_views_as_messages_and_wait_in_first_frame_otherwise()
 
 
 def test_a_view_silent_for_a_while_counts_as_gone_until_it_beats_again():
-    clock, counts = Clock(), []
+    clock, counts, sent = Clock(), [], []
     canvas = SceneCanvas("chain2d", {}, on_views=counts.append, clock=clock)
-    canvas.send = lambda content, buffers=None: None
+    canvas.send = lambda content, buffers=None: sent.append(content)
     canvas.receive({"type": "view", "open": True, "id": "a"})
-    clock.now += 2.0
+    clock.now += canvas_module.BEAT
     canvas.receive({"type": "beat", "id": "a"})
-    clock.now += 2.0
-    assert canvas.views == 1  # it beat 2 s ago
-    clock.now += 1.5
+    clock.now += canvas_module.VIEW_SILENCE - 0.5
+    assert canvas.views == 1  # two beats missed (a hidden tab, a busy kernel): not yet gone
+    clock.now += 1.0
     assert canvas.views == 0  # a closed tab: no goodbye, no beat
+    canvas.show({"points": [[0, 0], [0, 1]]})
+    assert canvas.first_frame["points"] == [[0, 0], [0, 1]] and len(sent) == 1  # to nobody
     canvas.receive({"type": "beat", "id": "a"})
     assert canvas.views == 1 and counts == [1, 1]  # it came back: the scene is told
+    assert sent[-1] == {"type": "frame", "frame": canvas.frame}  # and it gets the latest
+
+
+def test_the_page_beats_as_often_as_the_kernel_expects():
+    """scene.js's ``BEAT_MS`` is :data:`BEAT`, and the silence that counts a view gone
+    leaves room for two beats missed."""
+    source = (Path(canvas_module.__file__).parent / "static" / "scene.js").read_text()
+    beat_ms = int(re.search(r"const BEAT_MS = (\d+);", source).group(1))
+    assert beat_ms == 1000 * canvas_module.BEAT
+    assert canvas_module.VIEW_SILENCE >= 2 * canvas_module.BEAT + 1.0
 
 
 def test_a_key_that_changes_nothing_is_still_answered_by_a_frame():

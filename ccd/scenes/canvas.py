@@ -15,9 +15,10 @@ let go, or the pointer, comes back as ``{"type": "release"}``. The page draws th
 target at once and reconciles with these frames (``static/scene.js``).
 
 Each view says ``{"type": "view", "open": true, "id": ...}`` when it opens,
-``{"type": "beat", "id": ...}`` every second while it lives, and ``open: false``
-when it is removed. A view silent for :data:`VIEW_SILENCE` seconds (a closed tab, a
-notebook closed in JupyterLab, a browser gone) counts as gone. Nothing here knows
+``{"type": "beat", "id": ...}`` every :data:`BEAT` seconds while it lives, and
+``open: false`` when it is removed. A view silent for :data:`VIEW_SILENCE` seconds (a
+closed tab, a notebook closed in JupyterLab, a browser gone) counts as gone; when it speaks
+again (a tab shown again), it is sent the latest frame. Nothing here knows
 about CCD: the scenes of :mod:`ccd.scenes` drive it.
 """
 
@@ -32,9 +33,15 @@ import traitlets
 
 STATIC = pathlib.Path(__file__).parent / "static"
 KINDS = ("chain2d", "chain3d", "watch", "teach", "race", "limits")
-VIEW_SILENCE = 3.0
-"""Seconds without a heartbeat after which a view counts as gone (views beat every
-second; a background tab's timers may slow down to once a second)."""
+BEAT = 5.0
+"""Seconds between a view's heartbeats (``BEAT_MS`` in ``static/scene.js``). Each message
+turns the kernel busy then idle, and JupyterLab fetches its busy favicon: a beat every
+second cost a resting page about 1 % of a core (``benchmarks/class_capacity.py``)."""
+VIEW_SILENCE = 12.0
+"""Seconds without a message from a view after which it counts as gone: two beats missed,
+and 2 s more (a hidden tab's timers wake at most once a second, a busy kernel reads its
+messages late). After 5 minutes hidden, Chromium wakes a tab's timers once a minute: its
+view then counts as gone, and comes back with each beat."""
 
 
 class SceneCanvas(anywidget.AnyWidget):

@@ -1,7 +1,7 @@
 """The life of a live scene in a real JupyterLab: views that beat, draws, a hostile step.
 
-- Closing the page (no goodbye from the view) stops the kernel's frame loop within a
-  few seconds; showing the scene again starts it again.
+- Closing the page (no goodbye from the view) stops the kernel's frame loop once the view
+  has been silent for ``VIEW_SILENCE`` (12 s); showing the scene again starts it again.
 - Under load the browser draws at most once per animation frame.
 - A step that loops forever pauses the scene with a banner in the page, and the kernel
   answers the next request within 5 s.
@@ -15,6 +15,8 @@ import time
 from typing import Any
 
 import pytest
+
+from ccd.scenes.canvas import VIEW_SILENCE
 
 from . import jupyterlab as lab
 
@@ -127,8 +129,8 @@ def test_closing_the_page_stops_the_frame_loop_and_a_new_view_starts_it(
         lab.wait_until(lambda: lab.kernel_eval(client, "scene.ticking"), 10, "the loop to tick")
         context = page.context
         page.close()  # as a closed tab: no cleanup runs, the view just falls silent
-        lab.wait_until(lambda: not lab.kernel_eval(client, "scene.ticking"), 15,
-                       "the loop to stop once no view is heard from")
+        lab.wait_until(lambda: not lab.kernel_eval(client, "scene.ticking"),
+                       VIEW_SILENCE + 10, "the loop to stop once no view is heard from")
         time.sleep(0.3)  # the tick under way when it stopped, if any, finishes
         before = frame_count(client)
         time.sleep(1.5)

@@ -11,7 +11,7 @@
 // numbered; each frame says which of this view's inputs it answers (frame.inputs[id]),
 // and the target drawn is the kernel's, moved by the inputs not answered yet (the same
 // moves as the kernel's, config.keys: never a jump back, never a double move). The
-// sliders show the target drawn. Each view beats every second so the kernel knows it
+// sliders show the target drawn. Each view beats every 5 s so the kernel knows it
 // lives. Orbiting the 3D view is done here only: it never waits for the kernel.
 
 const KEYS = {
@@ -20,7 +20,10 @@ const KEYS = {
 };
 // The kinds of scene the keys drive (ccd.scenes.base.KEYED_KINDS).
 const KEYED = ["chain2d", "chain3d", "race", "limits"];
-const BEAT_MS = 1000; // the kernel counts a view silent for 3 s as gone (canvas.py)
+// Each beat turns the kernel busy then idle, and JupyterLab fetches its busy favicon: a
+// slow beat keeps a resting page cheap. The kernel counts a view silent for 12 s (two beats
+// missed) as gone (canvas.py VIEW_SILENCE).
+const BEAT_MS = 5000;
 const READOUT_HZ = 12; // readout text changes per second, at most (the last one always shown)
 const FONT = '"DejaVu Sans", "Helvetica Neue", Arial, sans-serif';
 
@@ -767,7 +770,9 @@ function keyboardOwner(root, canvas, signal) {
   return { leave, onPlay: () => { if (onScreen(canvas)) take(); } };
 }
 
-// Beat every second, and at once when the page is shown again.
+// Beat every BEAT_MS, and at once when the page is shown again: a hidden tab's timers may
+// wake only once a minute (Chromium's intensive throttling), so the kernel may have counted
+// the view gone, and its beat then brings the latest frame.
 function heartbeat(send, signal) {
   const beat = () => send({ type: "beat" });
   const timer = setInterval(beat, BEAT_MS);
