@@ -17,11 +17,13 @@ singleuser:
   defaultUrl: /lab
   # Per student: one server and one kernel. Measured on 2026-12-21 by
   # `python -m benchmarks.class_capacity` (8 students on notebook 03, one viewing its live
-  # scene; a shared 2-core machine, load average 8.1): 269 MB resident per student (server
-  # 149 MB + kernel 121 MB); 50 % of a core while the student holds the arrow keys on the
-  # scene (35-56 % over four runs), 1.1 % resting with the page open, 0.02 % unseen.
+  # scene; a shared 2-core machine, load average 5 to 14): 270 MB resident per student
+  # (server 150 MB + kernel 120 MB); 26 to 56 % of a core while the student holds the arrow
+  # keys on the scene (seven runs: it moves with the load), 0.35 to 0.55 % resting
+  # with the page open (the view's heartbeat every 5 s), 0.02 % unseen.
   # guarantee = that memory + 64 MB, rounded up; limit = twice it (a second notebook's
-  # kernel, the student's own arrays). CPU guarantee = the playing share + 0.05, rounded up:
+  # kernel, the student's own arrays). CPU guarantee = the playing share + 0.05, rounded up,
+  # from the run that measured 50 % (load 8.1; three runs at load 5 to 14 printed 0.35 to 0.45):
   # every student of a practical session may drive the scene at once; limit = one core.
   # A 16-core, 64 GB node then holds 24 students (its memory alone would hold 153).
   memory:
