@@ -85,11 +85,26 @@ def single_user_env() -> Path:
         CACHE.mkdir(parents=True, exist_ok=True)
         subprocess.run(["bash", str(DEPLOY / "single_user_env.sh"), str(env), str(ROOT)],
                        check=True, capture_output=True, timeout=1500)
-    subprocess.run([str(env / "bin" / "python"), "-m", "pip", "install", "-q", "--no-deps",
-                    "--force-reinstall", str(ROOT)], check=True, capture_output=True,
-                   timeout=600)
-    subprocess.run(["chmod", "-R", "a+rX", str(env)], check=True)
+    stamp, course = env / "ccd-course.sha256", course_digest()
+    if not stamp.exists() or stamp.read_text() != course:  # `prepare` installed it already
+        subprocess.run([str(env / "bin" / "python"), "-m", "pip", "install", "-q",
+                        "--no-deps", "--force-reinstall", str(ROOT)], check=True,
+                       capture_output=True, timeout=600)
+        subprocess.run(["chmod", "-R", "a+rX", str(env)], check=True)
+        stamp.write_text(course)
     return env
+
+
+def course_digest() -> str:
+    """A digest of what pip installs from this clone (the package and pyproject.toml): the
+    environment is given the course again only when it changed (pip takes ~12 s of CPU)."""
+    files = [ROOT / "pyproject.toml", *sorted(
+        path for path in (ROOT / "ccd").rglob("*")
+        if path.is_file() and "__pycache__" not in path.parts)]
+    digest = hashlib.sha256()
+    for path in files:
+        digest.update(str(path.relative_to(ROOT)).encode() + b"\0" + path.read_bytes())
+    return digest.hexdigest()
 
 
 def prepare() -> str:
@@ -114,8 +129,14 @@ def remove_user(name: str) -> None:
         pwd.getpwnam(name)
     except KeyError:
         return
-    subprocess.run(["pkill", "-KILL", "-u", name], capture_output=True)
+    end_processes(name)
     subprocess.run(["userdel", "--remove", name], capture_output=True)
+
+
+def end_processes(name: str) -> None:
+    """Kill every process of the test's user `name` (their server and its kernels): the hub
+    then stops at once, without waiting on each server's own shutdown."""
+    subprocess.run(["pkill", "-KILL", "-u", name], capture_output=True)
 
 
 def as_user(name: str, command: list[str], cwd: Path, env: Path,
@@ -147,11 +168,15 @@ class Hub:
         return requests.request(method, f"{self.url}/user/{user}/{path}", timeout=600,
                                 headers={"Authorization": f"token {self.token}"}, **options)
 
-    def start_servers(self, users: list[str], wait: float = 300) -> None:
-        """Start the servers of `users`, all at once, and wait until each answers."""
+    def spawn(self, users: list[str]) -> None:
+        """Ask the hub to start the servers of `users`, without waiting: they start side by
+        side while the test goes on (:meth:`wait_ready` waits for them)."""
         for user in users:
             started = self.api("POST", f"users/{user}/server")
             assert started.status_code in (201, 202), started.text
+
+    def wait_ready(self, users: list[str], wait: float = 300) -> None:
+        """Wait until the hub says each server of `users` is ready (polled every 0.2 s)."""
         deadline = time.monotonic() + wait
         waiting = list(users)
         while waiting and time.monotonic() < deadline:
@@ -159,7 +184,7 @@ class Hub:
             if model.get("servers", {}).get("", {}).get("ready"):
                 waiting.pop(0)
             else:
-                time.sleep(0.5)
+                time.sleep(0.2)
         assert not waiting, f"no server for {waiting}:\n{self.log.read_text()[-3000:]}"
 
     def stop(self) -> None:
@@ -217,7 +242,7 @@ def start_hub(folder: Path, teacher: str, users: set[str], env: Path) -> Hub:
                 return hub
         except requests.ConnectionError:
             pass
-        time.sleep(0.5)
+        time.sleep(0.2)
     hub.stop()
     raise AssertionError(f"the hub did not start:\n{log.read_text()[-3000:]}")
 

@@ -19,6 +19,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from urllib.parse import parse_qsl, urlsplit
 
@@ -65,14 +66,17 @@ def hub():
             harness.make_user(user)
         course = teacher_kit(folder, exchange)
         shutil.copy(course / STUDENTS_CONFIG, env / "etc" / "jupyter" / "nbgrader_config.py")
-        done = harness.as_user(TEACHER, ["bash", str(harness.DEPLOY / "teacher_tools.sh"),
-                                         str(env)], course, env)
-        assert done.returncode == 0, done.stderr
         running = harness.start_hub(folder, TEACHER, set(users), env)
         try:
-            running.start_servers(users)
+            running.spawn(list(CLASS))  # the students' servers start while the teacher works
+            done = harness.as_user(TEACHER, ["bash", str(harness.DEPLOY / "teacher_tools.sh"),
+                                             str(env)], course, env)
+            assert done.returncode == 0, done.stderr
+            running.spawn([TEACHER])
             yield {"hub": running, "course": course, "env": env, "folder": folder}
         finally:
+            for user in users:
+                harness.end_processes(user)
             running.stop()
     finally:
         for user in users:
@@ -115,23 +119,28 @@ def cycle(hub):
     running, course = hub["hub"], hub["course"]
     teacher(hub, "generate_assignment", ASSIGNMENT, "--create")
     teacher(hub, "release_assignment", ASSIGNMENT)
-    fetched = {}
-    for student, (replaced, _) in CLASS.items():
+    source = nbformat.read(course / "source" / ASSIGNMENT / "01_clock_hand.ipynb", 4)
+    running.wait_ready(list(CLASS))
+
+    def fetch_work_submit(student: str) -> list:
+        replaced, path = CLASS[student][0], f"{ASSIGNMENT}/01_clock_hand.ipynb"
         listed = harness.assignments(running, student, "fetch", COURSE, ASSIGNMENT)
-        fetched[student] = listed
-        source = nbformat.read(course / "source" / ASSIGNMENT / "01_clock_hand.ipynb", 4)
-        path = f"{ASSIGNMENT}/01_clock_hand.ipynb"
         if replaced is not None:
             work = student_work(harness.notebook_of(running, student, path), source, replaced)
             harness.write_notebook(running, student, path, work)
         harness.assignments(running, student, "submit", COURSE, ASSIGNMENT)
+        return listed
+
+    with ThreadPoolExecutor() as students:  # each on their own server, side by side
+        fetched = dict(zip(CLASS, students.map(fetch_work_submit, CLASS), strict=True))
     teacher(hub, "collect", ASSIGNMENT)
     teacher(hub, "autograde", ASSIGNMENT, "--create")
     teacher(hub, "generate_feedback", ASSIGNMENT)
     teacher(hub, "release_feedback", ASSIGNMENT)
     teacher(hub, "export", "--to", "grades.csv")
-    feedback = {student: harness.assignments(running, student, "fetch_feedback", COURSE,
-                                             ASSIGNMENT) for student in CLASS}
+    with ThreadPoolExecutor() as students:
+        feedback = dict(zip(CLASS, students.map(lambda student: harness.assignments(
+            running, student, "fetch_feedback", COURSE, ASSIGNMENT), CLASS), strict=True))
     return {"fetched": fetched, "feedback": feedback}
 
 
@@ -183,6 +192,7 @@ def relative(feedback_path: str) -> str:
 
 
 def test_students_do_not_see_formgrader_and_the_teacher_does(hub):
+    hub["hub"].wait_ready([TEACHER, "ccd-correct"])
     assert hub["hub"].server(TEACHER, "GET", "formgrader").status_code == 200
     assert hub["hub"].server("ccd-correct", "GET", "formgrader").status_code == 404
 
@@ -210,6 +220,7 @@ def served_handout(hub):
 
 def test_the_students_link_puts_the_handout_in_their_home(hub, served_handout):
     running, student = hub["hub"], "ccd-untouched"
+    running.wait_ready([student])
     browser = harness.logged_in(running, student)
     link = hub_link(running.url, served_handout)
     page = browser.get(link, timeout=120)  # the hub, then the student's server, then the page
@@ -232,6 +243,7 @@ def fetched_03(hub):
     running, course, student = hub["hub"], hub["course"], "ccd-correct"
     teacher(hub, "generate_assignment", "ccd", "--create")
     teacher(hub, "release_assignment", "ccd")
+    running.wait_ready([student])
     harness.assignments(running, student, "fetch", COURSE, "ccd")
     path = "ccd/03_ccd_2d.ipynb"
     source = nbformat.read(course / "source" / "ccd" / "03_ccd_2d.ipynb", 4)
