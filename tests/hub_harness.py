@@ -14,7 +14,6 @@ import pwd
 import shutil
 import socket
 import subprocess
-import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -216,6 +215,9 @@ c.JupyterHub.services = [{{"name": "course-test", "api_token": {token!r}}}]
 c.JupyterHub.load_roles = [{{"name": "course-test", "services": ["course-test"],
     "scopes": ["admin:users", "admin:servers", "access:servers", "read:users"]}}]
 c.Spawner.http_timeout = 180
+# The API answers a server's start at once (202) and the test polls, so that the servers
+# start side by side (zero-to-jupyterhub sets the same; the default waits up to 10 s each).
+c.JupyterHub.tornado_settings = {{"slow_spawn_timeout": 0}}
 c.Spawner.args = ["--LabApp.expose_app_in_browser=True"]  # the browser test reads JupyterLab
 c.Spawner.start_timeout = 240
 """
@@ -231,7 +233,8 @@ def start_hub(folder: Path, teacher: str, users: set[str], env: Path) -> Hub:
         teacher=teacher, token=token), encoding="utf-8")
     log = folder / "hub.log"
     with log.open("w") as output:  # the hub writes it; the test reads it on a failure
-        process = subprocess.Popen([sys.executable, "-m", "jupyterhub", "-f", str(config)],
+        process = subprocess.Popen([str(env / "bin" / "python"), "-m", "jupyterhub", "-f",
+                                    str(config)],  # the hub of deploy/requirements.txt
                                    cwd=folder, stdout=output, stderr=subprocess.STDOUT,
                                    env={**os.environ, "CCD_COURSE_ENV": str(env)})
     hub = Hub(f"http://127.0.0.1:{port}", token, process, log)
