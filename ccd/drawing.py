@@ -28,6 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from matplotlib.axes import Axes
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Annulus, Circle
 from matplotlib.transforms import offset_copy
@@ -126,6 +127,9 @@ class CourseFigure(Figure):
 
     def __init__(self, *args, alt: str = "", **kwargs) -> None:
         super().__init__(*args, **kwargs)
+        # Its own Agg canvas keeps one renderer for the layout (spread_labels) and the
+        # PNG: the texts' sizes (mathtext) are measured once, not again for the picture.
+        FigureCanvasAgg(self)
         self.alt = alt
 
     def _repr_png_(self) -> bytes:
