@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import ast
 import functools
+import json
 import linecache
 import os
 import re
-import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -182,14 +182,29 @@ def _raised_in(error: BaseException, namespace: dict) -> str | None:
 
 
 def _code_cells(notebook: str) -> list[str]:
-    # Imported here: nbformat's validator (jsonschema and its format grammars) costs seconds,
-    # and every kernel that imports ccd would pay them before its first cell.
-    import nbformat
+    # Read as the JSON it is, not with nbformat: importing nbformat's validator (jsonschema)
+    # and validating cost a kernel that reads another notebook (04, 05) about 0.2 s of CPU,
+    # 2 s with a jsonschema that imports rfc3987-syntax (4.25 and later). Only the code
+    # cells' sources are read; a file that is not a notebook is a ValueError, as before.
+    with open(notebook, encoding="utf-8") as file:
+        try:
+            found = json.load(file)
+        except json.JSONDecodeError as error:
+            raise NotJSONError(str(error)) from None
+    cells = found.get("cells") if isinstance(found, dict) else None
+    if not isinstance(cells, list) or not all(isinstance(cell, dict) for cell in cells):
+        raise ValueError(f"{notebook}: not a notebook (no list of cells)")
+    return [_joined(cell.get("source", "")) for cell in cells if cell.get("cell_type") == "code"]
 
-    with warnings.catch_warnings():  # an older notebook's missing cell ids: not the student's
-        warnings.simplefilter("ignore")
-        cells = nbformat.read(notebook, as_version=4).cells
-    return [cell.source for cell in cells if cell.cell_type == "code"]
+
+class NotJSONError(ValueError):
+    """A notebook file that is not JSON (the name nbformat gives it, which
+    :func:`functions_from`'s message shows)."""
+
+
+def _joined(source: str | list[str]) -> str:
+    """A cell's source, as the notebook file holds it: one string or a list of lines."""
+    return source if isinstance(source, str) else "".join(source)
 
 
 def _wanted_cells(sources: list[str], names: tuple[str, ...]) -> list[tuple[int, str]]:
