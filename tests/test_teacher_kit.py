@@ -450,19 +450,42 @@ def test_feedback_of_a_right_step_says_which_helper_to_fix_first(kit, graded, la
     assert all(words in page for words in FIX_FIRST[language])
 
 
-def test_validate_names_each_function_that_still_fails(kit, tmp_path, language):
-    notebook = tmp_path / NOTEBOOK_03
-    shutil.copy(kit / "release" / ASSIGNMENT / NOTEBOOK_03, notebook)
-    done = nbgrader(kit, "validate", str(notebook))
-    assert "compute_angle_2d" in done.stdout and "ccd_step_2d" in done.stdout
-    assert STUBS[language][1] in done.stdout
-    assert "Success" not in done.stdout
+SUCCESS = "Success! Your notebook passes all the tests.\n"
+"""What ``nbgrader validate`` prints, and only that, for a notebook passing every check."""
 
 
-def test_validate_says_success_for_a_notebook_that_passes_everything(kit, graded):
-    notebook = kit / "submitted" / "all_correct" / ASSIGNMENT / NOTEBOOK_03
-    done = nbgrader(kit, "validate", str(notebook))
-    assert "Success! Your notebook passes all the tests." in done.stdout, done.stdout
+@pytest.fixture(scope="module")
+def validate_passing() -> bool:
+    """Whether :func:`validated` also validates a notebook passing every check: here, not in
+    the French file (validate's success does not go through the language)."""
+    return True
+
+
+@pytest.fixture(scope="module")
+def validated(kit, graded, tmp_path_factory, validate_passing) -> dict[str, str]:
+    """What one ``nbgrader validate`` (one nbgrader started) printed for notebook 03 as
+    released and, with `validate_passing`, for all_correct's 03: nbgrader validates them in
+    the order given, printing nothing between them, so the passing one goes first and its
+    one line of success is where the two outputs part."""
+    released = tmp_path_factory.mktemp("validate") / NOTEBOOK_03
+    shutil.copy(kit / "release" / ASSIGNMENT / NOTEBOOK_03, released)
+    passing = kit / "submitted" / "all_correct" / ASSIGNMENT / NOTEBOOK_03
+    notebooks = [passing, released] if validate_passing else [released]
+    done = nbgrader(kit, "validate", *map(str, notebooks))
+    said = {"passing": done.stdout[:len(SUCCESS)] if validate_passing else ""}
+    said["released"] = done.stdout[len(said["passing"]):]
+    return said
+
+
+def test_validate_names_each_function_that_still_fails(validated, language):
+    released = validated["released"]
+    assert "compute_angle_2d" in released and "ccd_step_2d" in released
+    assert STUBS[language][1] in released
+    assert "Success" not in released
+
+
+def test_validate_says_success_for_a_notebook_that_passes_everything(validated):
+    assert validated["passing"] == SUCCESS, validated
 
 
 # --- what the class got wrong, and the feedback pages seen in Chromium (issue 19, §4–5) --

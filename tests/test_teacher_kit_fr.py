@@ -33,6 +33,7 @@ from test_teacher_kit import (  # noqa: F401 - the fixtures and tests collected 
     test_untouched_written_answers_read_nbgraders_stub,
     test_untouched_written_answers_score_zero_without_a_teacher,
     test_validate_names_each_function_that_still_fails,
+    validated,
 )
 
 FRENCH_CLASS = ("all_correct", "untouched", "signs_reversed", "endless_loop", "kernel_death")
@@ -47,6 +48,12 @@ def language() -> str:
 @pytest.fixture(scope="module")
 def students() -> dict:
     return {student: CLASS[student] for student in FRENCH_CLASS}
+
+
+@pytest.fixture(scope="module")
+def validate_passing() -> bool:
+    """Only the released 03 is validated here (validate's success runs in the English file)."""
+    return False
 
 
 @pytest.mark.parametrize("student", [s for s in FRENCH_CLASS if CLASS[s][2] is not None])
