@@ -106,6 +106,14 @@ def test_functions_from_a_missing_notebook_says_where_it_should_be(tmp_path):
     assert "03_ccd_2d.ipynb was not found next to this notebook" in try_it(step).text
 
 
+@pytest.mark.parametrize("text", ["{not json", "[1, 2]", '{"cells": 3}', '{"cells": [1]}'])
+def test_functions_from_a_file_that_is_not_a_notebook_says_it_could_not_be_read(tmp_path, text):
+    notebook = tmp_path / "other.ipynb"
+    notebook.write_text(text)
+    step = functions_from(str(notebook), "ccd_step_2d")["ccd_step_2d"]
+    assert "other.ipynb could not be read" in repr(try_it(step))
+
+
 def test_an_error_in_a_function_from_another_notebook_shows_that_notebooks_line(tmp_path):
     notebook = tmp_path / "other.ipynb"
     write_notebook(notebook, ["def step(x):\n    y = 2 * x\n    return y / 0"])
