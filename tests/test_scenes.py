@@ -5,6 +5,7 @@ from __future__ import annotations
 import asyncio
 import math
 import re
+import selectors
 import time
 
 import numpy as np
@@ -640,6 +641,63 @@ def test_a_converged_scene_rests_and_wakes_at_once_on_a_key():
     resting, frames, still, woken, after = asyncio.run(main())
     assert resting and frames == still  # no step while resting
     assert woken and after > still + 5
+
+
+class VirtualTime(selectors.DefaultSelector):
+    """A selector that never waits: it moves its event loop's clock on instead."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.now = 0.0
+
+    def select(self, timeout=None):
+        if timeout:
+            self.now += timeout
+        return super().select(0)
+
+
+def virtual_loop() -> asyncio.AbstractEventLoop:
+    """An event loop on a virtual clock: ``asyncio.sleep`` returns at once, its time
+    passed."""
+    selector = VirtualTime()
+    loop = asyncio.SelectorEventLoop(selector)
+    loop.time = lambda: selector.now
+    return loop
+
+
+def frames_sent(scene, loop) -> list[tuple[float, int]]:
+    """The frames `scene` sends from now on: (the loop's time, the last key answered)."""
+    sent = []
+    scene.canvas.send = lambda content, buffers=None: sent.append(
+        (loop.time(), content["frame"]["keys"]))
+    return sent
+
+
+@pytest.mark.parametrize("rested", [False, True])
+def test_a_key_is_answered_in_its_handler_and_the_next_tick_comes_a_period_later(rested):
+    loop = virtual_loop()
+
+    async def main():
+        scene = watched(ChainScene2D(reference_step_2d, play=True))
+        await asyncio.sleep(2.0 if rested else 0.105)  # between two ticks
+        resting = scene.resting
+        sent = frames_sent(scene, loop)
+        pressed = loop.time()
+        scene.canvas.receive({"type": "key", "key": "up", "seq": 1, "id": "test"})
+        answered = list(sent)
+        await asyncio.sleep(0.2)
+        ticking = scene.ticking
+        scene.pause()
+        return resting, pressed, answered, sent, ticking
+
+    try:
+        resting, pressed, answered, sent, ticking = loop.run_until_complete(main())
+    finally:
+        loop.close()
+    assert resting is rested and ticking
+    assert answered == [(pressed, 1)]  # sent by the key's handler, at once
+    after = [when - pressed for when, _keys in sent[1:len(answered) + 1]]
+    assert after and after[0] >= 1 / 60 - 1e-9  # no second frame right behind it
 
 
 def test_the_loop_stops_when_no_view_is_alive_and_starts_again_when_one_is(monkeypatch):

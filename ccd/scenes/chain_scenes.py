@@ -269,12 +269,16 @@ class ChainScene(Scene):
             self._loop.start()
 
     def _target_moved(self) -> None:
+        """The target moved (an input): playing, the frame that answers it is stepped and
+        sent now, and the frame loop's next tick comes one period after it."""
         self._stuck.clear()
-        if self._playing:
-            self._wake()
-            self._advance()
-        else:
+        if not self._playing:
             self._redraw()
+            return
+        self._still = 0
+        self._advance()
+        if self._playing and self.canvas.views:  # the step may have paused the scene
+            self._loop.answered()
 
     # ------------------------------------------------------------ drawing
     def _redraw(self, force: bool = False) -> None:

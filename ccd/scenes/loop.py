@@ -9,6 +9,12 @@ A scene whose picture no longer changes lets its loop *rest*: it then ticks
 :data:`REST_RATE` times a second only (enough to notice a new definition of the
 student's step or a view gone), until :meth:`FrameLoop.wake` brings it back to
 :data:`FRAME_RATE` at once.
+
+A scene answers an input (a key, a slider, the pointer) in the handler that receives it: it
+steps and sends that frame itself, then calls :meth:`FrameLoop.answered`, which puts the
+loop's next tick one period after that frame (a resting loop is back at the frame rate). So
+the answer never waits for a tick, and a tick never sends a second frame right behind it
+(the page paints one frame per animation frame: the two would take two).
 """
 
 from __future__ import annotations
@@ -52,6 +58,8 @@ class FrameLoop:
         self._rest_period = 1.0 / rest_rate
         self._resting = False
         self._task: asyncio.Task | None = None
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._due = 0.0  # the event loop's time of the next tick
 
     @property
     def rate(self) -> float:
@@ -68,8 +76,9 @@ class FrameLoop:
         """True while the loop ticks at the rest rate."""
         return self._resting
 
-    def start(self) -> bool:
-        """Start ticking at the frame rate; return False when there is no running event loop."""
+    def start(self, delay: float = 0.0) -> bool:
+        """Start ticking at the frame rate, the first tick `delay` seconds from now (a
+        running loop is woken instead); return False when there is no running event loop."""
         if self.running:
             self.wake()
             return True
@@ -78,8 +87,36 @@ class FrameLoop:
         except RuntimeError:
             return False
         self._resting = False
+        self._loop, self._due = loop, loop.time() + delay
         self._task = loop.create_task(self._run(loop))
         return True
+
+    def answered(self) -> bool:
+        """A frame was just made outside the loop, in answer to an input: tick at the frame
+        rate, the next tick one period from now. Return False when there is no running
+        event loop.
+
+        Examples
+        --------
+        >>> ticks = []
+        >>> loop = FrameLoop(lambda: ticks.append(1), rate=20)
+        >>> async def main():
+        ...     loop.start()
+        ...     await asyncio.sleep(0.01)       # the first tick, at once
+        ...     loop.answered()                 # a key's frame: the next tick 50 ms later
+        ...     await asyncio.sleep(0.03)
+        ...     early = len(ticks)
+        ...     await asyncio.sleep(0.05)
+        ...     loop.stop()
+        ...     return early, len(ticks)
+        >>> asyncio.run(main())
+        (1, 2)
+        """
+        if self.running and not self._resting and self._loop is not None:
+            self._due = self._loop.time() + self._period
+            return True
+        self.stop()
+        return self.start(delay=self._period)
 
     def rest(self) -> None:
         """Tick at the rest rate from the next tick on."""
@@ -99,11 +136,15 @@ class FrameLoop:
         self._task = None
 
     async def _run(self, loop: asyncio.AbstractEventLoop) -> None:
-        due = loop.time()
         while True:
+            delay = self._due - loop.time()
+            if delay > 0:  # not due yet (an answered input may have put it later)
+                await asyncio.sleep(delay)
+                continue
             self._tick()
-            due += self._rest_period if self._resting else self._period
-            delay = due - loop.time()
-            if delay < -self._period:  # fell behind: do not try to catch up
-                due, delay = loop.time(), 0.0
-            await asyncio.sleep(max(delay, 0.0))
+            if self._task is not asyncio.current_task():
+                return  # the tick stopped the loop (or started a new one)
+            self._due += self._rest_period if self._resting else self._period
+            if self._due - loop.time() < -self._period:  # fell behind: do not catch up
+                self._due = loop.time()
+            await asyncio.sleep(max(self._due - loop.time(), 0.0))
