@@ -899,10 +899,14 @@ function predictor(id) {
   return {
     // A new input of this view, `move` a function of the target; its number.
     input: (move) => { seq += 1; pending.push({ seq, move }); return seq; },
+    // A frame received: the kernel's target is the truth; true when the frame answers an
+    // input of this view that no earlier frame answered.
     frame: (frame) => {
       truth = frame.target || null;
       const answered = (frame.inputs || {})[id] || 0;
+      const fresh = pending.some((input) => input.seq <= answered);
       pending = pending.filter((input) => input.seq > answered);
+      return fresh;
     },
     target: () => pending.reduce((target, input) => input.move(target), truth),
     seq: () => seq,
@@ -1007,7 +1011,10 @@ function drawer(model, mode, dom, view, onPlay, signal, predicted) {
       const before = last;
       last = next || {};
       countFrame(counts, before, last);
-      predicted.frame(last);
+      // The answer to an input is drawn at the next animation frame: the older frames
+      // waiting are dropped (the target drawn is the latest frame's, moved by the inputs
+      // not answered yet, whichever frame's chain is drawn).
+      if (predicted.frame(last)) queue.length = 0;
       queue.push(last);
       if (queue.length > QUEUED) queue.splice(0, queue.length - QUEUED);
       schedule();
