@@ -380,7 +380,11 @@ def measure_latency(page, subject: Subject, presses: int) -> list[float]:
     """Milliseconds from each key press to the first animation frame showing its answer."""
     focus = page.locator(subject.focus).first
     focus.scroll_into_view_if_needed()
-    focus.click(position={"x": 5, "y": 5})
+    try:
+        focus.click(position={"x": 5, "y": 5}, timeout=10000)
+    except lab_errors() as exc:  # ipympl's toolbar, faded in over that corner, took it
+        print(f"  {subject.name}: clicked lower ({type(exc).__name__})", file=sys.stderr)
+        focus.click(position={"x": 5, "y": 120}, force=True)
     watch(page, subject)
     settle(page)
     page.evaluate("() => { const w = window.__watch; w.latencies = []; w.drawn = [];"
@@ -392,6 +396,13 @@ def measure_latency(page, subject: Subject, presses: int) -> list[float]:
         settle(page)
     return page.evaluate("() => { const w = window.__watch;"
                          " return [w.latencies, w.drawn, w.targets, w.received]; }")
+
+
+def lab_errors() -> type[Exception]:
+    """What a click that another element intercepts raises (Playwright's timeout)."""
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
+    return PlaywrightTimeout
 
 
 def measure_fps(page, subject: Subject, seconds: float = 3.0) -> dict:

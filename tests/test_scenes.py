@@ -377,7 +377,7 @@ def test_frames_go_to_open_views_as_messages_and_wait_in_first_frame_otherwise()
     canvas.show({"points": [[0, 0], [0, 1]]})
     assert keys == ["up"]
     assert sent[-1] == {"type": "frame", "frame": {"points": [[0, 0], [0, 1]], "keys": 7,
-                                                 "inputs": {"a": 7}}}
+                                                 "inputs": {"a": 7}, "sent": 1}}
     assert canvas.first_frame["points"] == [[0, 0], [1, 0]]  # no trait sync per frame
     canvas.receive({"type": "view", "open": False, "id": "a"})
     assert canvas.first_frame == canvas.frame and canvas.views == 0
@@ -698,6 +698,31 @@ def test_a_key_is_answered_in_its_handler_and_the_next_tick_comes_a_period_later
     assert answered == [(pressed, 1)]  # sent by the key's handler, at once
     after = [when - pressed for when, _keys in sent[1:len(answered) + 1]]
     assert after and after[0] >= 1 / 60 - 1e-9  # no second frame right behind it
+
+
+def test_the_loop_holds_its_steps_while_a_view_says_frames_are_on_their_way():
+    loop = virtual_loop()
+
+    async def main():
+        scene = watched(ChainScene2D(reference_step_2d, target=(-1.0, 1.0), play=True))
+        scene.canvas._clock = loop.time  # the canvas on the loop's virtual clock
+        await asyncio.sleep(0.2)  # the chain turns, frames sent
+        sent = frames_sent(scene, loop)
+        scene.canvas.receive({"type": "key", "key": "up", "seq": 1, "got": 0, "id": "test"})
+        answered, held = len(sent), scene.frame_count
+        await asyncio.sleep(canvas_module.SAID_FOR / 2)
+        during = (len(sent), scene.frame_count)
+        await asyncio.sleep(canvas_module.SAID_FOR)  # that input's word is old now
+        after = scene.frame_count
+        scene.pause()
+        return answered, held, during, after
+
+    try:
+        answered, held, (sent_during, frames_during), after = loop.run_until_complete(main())
+    finally:
+        loop.close()
+    assert answered == 1 and sent_during == 1 and frames_during == held  # the key's frame only
+    assert after > held + 2  # the loop steps again
 
 
 def test_the_loop_stops_when_no_view_is_alive_and_starts_again_when_one_is(monkeypatch):

@@ -5,14 +5,19 @@ palette's colours, the words written under the canvas) and ``first_frame`` (what
 draws when it opens). Every later frame (the points q_0 … e, the target t, the readouts,
 the banner) travels as a custom message ``{"type": "frame", "frame": {...}}``, drawn by
 ``static/scene.js`` at the next animation frame (frames arriving together are drawn one per
-animation frame, in turn; two wait at most). Key presses come back as
+animation frame, in turn; two wait at most; a frame answering an input of that view is drawn
+next, the older ones waiting dropped). Key presses come back as
 custom messages ``{"type": "key", "key": ..., "seq": n}``, and the target dragged
 with a slider or the pointer as ``{"type": "move", "target": [...], "axis": k, "seq": n}``
 (``axis``: the slider's, -1 for the pointer), numbered in the same sequence as the keys:
 each view numbers its own inputs, and each frame carries ``inputs``, for each view, the
 sequence number of the last input it answers (and ``keys``, the last of any view's). A key
 let go, or the pointer, comes back as ``{"type": "release"}``. The page draws the moved
-target at once and reconciles with these frames (``static/scene.js``).
+target at once and reconciles with these frames (``static/scene.js``). Each frame sent is
+numbered too (``sent``), and each input says the number of the last frame its view received
+(``got``): while inputs keep coming, the canvas knows how many frames are still on their way
+to that view (:attr:`SceneCanvas.lagging`), and a scene holds back its frame loop's steps
+rather than pile up frames the page cannot draw yet (a busy machine or network).
 
 Each view says ``{"type": "view", "open": true, "id": ...}`` when it opens,
 ``{"type": "beat", "id": ...}`` every second while it lives, and ``open: false``
@@ -35,6 +40,11 @@ KINDS = ("chain2d", "chain3d", "watch", "teach", "race", "limits")
 VIEW_SILENCE = 3.0
 """Seconds without a heartbeat after which a view counts as gone (views beat every
 second; a background tab's timers may slow down to once a second)."""
+IN_FLIGHT = 6
+"""Frames sent that a view has not received yet beyond which the canvas is
+:attr:`SceneCanvas.lagging` (six frames: 0.1 s at 60 frames a second)."""
+SAID_FOR = 0.1
+"""Seconds during which what an input said of the frames its view received still holds."""
 
 
 class SceneCanvas(anywidget.AnyWidget):
@@ -92,6 +102,8 @@ class SceneCanvas(anywidget.AnyWidget):
         self._clock = clock
         self._frame: dict = {}
         self._seen: dict[str, float] = {}  # view id → when it last said it lives
+        self._sent = 0  # frames sent to the views
+        self._got: dict[str, tuple[int, float]] = {}  # view id → (its last frame, said when)
         self.key_seq = 0
         self.on_msg(lambda _widget, content, _buffers: self.receive(content))
 
@@ -114,9 +126,35 @@ class SceneCanvas(anywidget.AnyWidget):
         """
         self._frame = dict(frame, keys=self.key_seq, inputs=dict(self._inputs))
         if self.views:
+            self._sent += 1
+            self._frame["sent"] = self._sent
             self.send({"type": "frame", "frame": self._frame})
         else:
             self.first_frame = self._frame
+
+    @property
+    def lagging(self) -> bool:
+        """True when an input of the last :data:`SAID_FOR` seconds said that its view has
+        not received more than :data:`IN_FLIGHT` of the frames sent since.
+
+        Examples
+        --------
+        >>> now = [0.0]
+        >>> canvas = SceneCanvas("chain2d", {}, on_key=lambda key: None, clock=lambda: now[0])
+        >>> canvas.send = lambda content, buffers=None: None
+        >>> canvas.receive({"type": "view", "open": True, "id": "a"})
+        >>> for _ in range(10):
+        ...     canvas.show({"points": []})
+        >>> canvas.receive({"type": "key", "key": "up", "seq": 1, "got": 2, "id": "a"})
+        >>> canvas.lagging                   # frames 3 … 10 are on their way
+        True
+        >>> now[0] = 0.2                     # no input said anything since
+        >>> canvas.lagging
+        False
+        """
+        now = self._clock()
+        return any(now - said < SAID_FOR and self._sent - got > IN_FLIGHT
+                   for got, said in self._got.values())
 
     def receive(self, content) -> None:
         """Handle a message a view sent: a key, a heartbeat, a view opened or closed.
@@ -143,9 +181,11 @@ class SceneCanvas(anywidget.AnyWidget):
 
     def _numbered(self, view: str, content: dict) -> None:
         """An input of `view` arrived: the frames from now on answer it."""
-        seq = content.get("seq")
+        seq, got = content.get("seq"), content.get("got")
         self.key_seq = int(seq) if isinstance(seq, int) else self.key_seq + 1
         self._inputs[view] = self.key_seq
+        if isinstance(got, int) and not isinstance(got, bool):
+            self._got[view] = (got, self._clock())
 
     def _alive(self, view: str, opened: bool) -> None:
         returning = self.views == 0  # a silent view speaks again (a tab shown again)
@@ -158,6 +198,7 @@ class SceneCanvas(anywidget.AnyWidget):
     def _view_closed(self, view: str) -> None:
         self._seen.pop(view, None)
         self._inputs.pop(view, None)
+        self._got.pop(view, None)
         if not self.views:
             self.first_frame = self._frame
         if self._on_views is not None:

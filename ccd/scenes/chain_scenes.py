@@ -14,7 +14,11 @@ chain pauses the scene with a banner saying so, the chain shown as it was before
 frame. Once nothing moves any more
 (the chain converged, the target still), the frame loop rests until a key, a
 slider, a button or a new definition of the step wakes it; it stops while no view
-of the scene is alive.
+of the scene is alive. A key, a slider or the pointer is answered at once, in the handler
+that receives it (the loop's next tick one period later); and while the inputs of a view say
+that frames are still on their way to it (a busy machine:
+:attr:`~ccd.scenes.canvas.SceneCanvas.lagging`), the loop holds its steps rather than pile
+up frames the page cannot draw yet.
 
 Its parts: :mod:`~ccd.scenes.chain_controls` (the keys and the buttons),
 :mod:`~ccd.scenes.target_sliders` (the sliders that follow the target),
@@ -256,6 +260,8 @@ class ChainScene(Scene):
         elif self._loop.resting:
             if latest_definition(self._step) is not self._step:
                 self._wake()
+        elif self.canvas.lagging:
+            pass  # frames still on their way to the page: no step it could not draw yet
         else:
             self._advance()
             if self._still >= REST_AFTER:

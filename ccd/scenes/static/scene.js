@@ -6,7 +6,10 @@
 // the readouts, the banner and the race's rows in each frame. This file holds no colour
 // and no sentence of its own.
 // Frames arrive as custom messages and are drawn at the next animation frame, at most
-// one per frame (frames that arrive together are drawn in turn, QUEUED at most). The page moves the target itself: a key, a slider
+// one per frame (frames that arrive together are drawn in turn, QUEUED at most; the frame
+// that answers an input of this view is drawn next, the older ones waiting dropped). Each
+// input says the number of the last frame received (got), so that the kernel does not pile
+// up frames the page cannot draw yet. The page moves the target itself: a key, a slider
 // drag or a pointer drag moves it in the next animation frame, and goes to the kernel
 // numbered; each frame says which of this view's inputs it answers (frame.inputs[id]),
 // and the target drawn is the kernel's, moved by the inputs not answered yet (the same
@@ -965,7 +968,8 @@ function drawnState(model, view, predicted) {
 
 // Frames that arrive together (a busy kernel or network bunches them) are drawn one per
 // animation frame, in order, so that every move is seen; beyond QUEUED waiting, the older
-// ones are dropped (the chain is never drawn more than a frame late for it).
+// ones are dropped (the chain is never drawn more than a frame late for it), and so are
+// they all when a frame answers an input of this view (that answer is drawn next).
 const QUEUED = 2;
 
 // Draws the frames received at the next animation frames, at most one per frame; `onPlay`
@@ -1019,6 +1023,8 @@ function drawer(model, mode, dom, view, onPlay, signal, predicted) {
       if (queue.length > QUEUED) queue.splice(0, queue.length - QUEUED);
       schedule();
     },
+    // The number of the last kernel frame received (each input says it to the kernel).
+    got: () => (Number.isInteger(last.sent) ? last.sent : 0),
     state: () => drawnState(model, view, predicted),
     afterDraw: (callback) => { onDrawn = callback; },
   };
@@ -1038,13 +1044,13 @@ function inputs(model, scene, predicted, send) {
   const keys = () => (model.get("config") || {}).keys || {};
   const moveTo = (target, axis) => {
     const seq = predicted.input(() => target);
-    send({ type: "move", target, axis, seq });
+    send({ type: "move", target, axis, seq, got: scene.got() });
     scene.schedule();
   };
   return {
     onKey: (key) => {
       const seq = predicted.input(keyMove(keys(), key));
-      send({ type: "key", key, seq });
+      send({ type: "key", key, seq, got: scene.got() });
       scene.schedule();
     },
     onSlide: (axis, value) => {
