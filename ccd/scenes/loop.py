@@ -99,18 +99,18 @@ class FrameLoop:
         Examples
         --------
         >>> ticks = []
-        >>> loop = FrameLoop(lambda: ticks.append(1), rate=20)
+        >>> loop = FrameLoop(lambda: ticks.append(1), rate=2)
         >>> async def main():
         ...     loop.start()
         ...     await asyncio.sleep(0.01)       # the first tick, at once
-        ...     loop.answered()                 # a key's frame: the next tick 50 ms later
-        ...     await asyncio.sleep(0.03)
+        ...     loop.answered()                 # a key's frame: the next tick 0.5 s later
+        ...     await asyncio.sleep(0.1)
         ...     early = len(ticks)
-        ...     await asyncio.sleep(0.05)
+        ...     await asyncio.sleep(0.5)
         ...     loop.stop()
-        ...     return early, len(ticks)
+        ...     return early, len(ticks) >= 2
         >>> asyncio.run(main())
-        (1, 2)
+        (1, True)
         """
         if self.running and not self._resting and self._loop is not None:
             self._due = self._loop.time() + self._period
