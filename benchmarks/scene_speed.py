@@ -382,9 +382,11 @@ def measure_latency(page, subject: Subject, presses: int) -> list[float]:
     focus.scroll_into_view_if_needed()
     try:
         focus.click(position={"x": 5, "y": 5}, timeout=10000)
-    except lab_errors() as exc:  # ipympl's toolbar, faded in over that corner, took it
-        print(f"  {subject.name}: clicked lower ({type(exc).__name__})", file=sys.stderr)
-        focus.click(position={"x": 5, "y": 120}, force=True)
+    except lab_errors() as exc:  # ipympl's toolbar, faded in down that side, took it
+        print(f"  {subject.name}: clicked in the middle ({type(exc).__name__})",
+              file=sys.stderr)
+        box = focus.bounding_box()
+        focus.click(position={"x": box["width"] / 2, "y": box["height"] / 2}, force=True)
     watch(page, subject)
     settle(page)
     page.evaluate("() => { const w = window.__watch; w.latencies = []; w.drawn = [];"
