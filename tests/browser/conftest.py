@@ -1,9 +1,12 @@
-"""Fixtures of the browser tests: one JupyterLab server and one Chromium per session.
+"""Fixtures of the browser tests: one JupyterLab server per session, one Chromium for the
+browser modules a worker runs in a row.
 
 Every test gets a fresh browser context (``page``) whose JavaScript errors are recorded
 in ``console_log``; after the test the context is closed, the kernels are shut down and,
 if the test failed, a screenshot ``failed-<test>.png`` is saved to the artifacts folder.
-A module whose tests all read one notebook run whole opens it once, in ``module_page``.
+A module whose tests all read one notebook run whole opens it once, in ``module_page``;
+tests that each open a notebook of their own share it too, as ``shared_page``, where
+JupyterLab loads once and ``lab.switch_notebook`` changes the notebook.
 """
 
 from __future__ import annotations
@@ -44,13 +47,15 @@ def lab_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[lab.LabServ
         lab.stop_lab(server)
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="package")
 def chromium(lab_server: lab.LabServer) -> Iterator[Any]:
     """Debian's Chromium, headless, driven by Playwright.
 
-    Module-scoped: Playwright's sync API holds an asyncio loop marked as running in
-    this thread while it is started, which would leak into the tests that the same
-    worker runs next (anything that starts an event loop of its own).
+    Package-scoped: one Chromium for the browser modules a worker runs one after the
+    other, stopped before it runs a test of any other folder. Playwright's sync API
+    holds an asyncio loop marked as running in this thread while it is started
+    (``playwright/sync_api/_context_manager.py``), which would leak into the tests
+    that the same worker runs next (anything that starts an event loop of its own).
     """
     from playwright.sync_api import sync_playwright
 
@@ -94,11 +99,16 @@ def page(request: pytest.FixtureRequest, chromium: Any, lab_server: lab.LabServe
         try:
             yield page
         finally:
-            report = getattr(request.node, "report_call", None)
-            if report is not None and report.failed:
-                name = re.sub(r"[^\w.-]+", "_", request.node.name)
-                lab.save_screenshot(page, f"failed-{name}")
+            screenshot_if_failed(request, page)
     lab.shutdown_kernels(lab_server, keep=before)
+
+
+def screenshot_if_failed(request: pytest.FixtureRequest, page: Any) -> None:
+    """Save ``failed-<test>.png`` of `page` if the test's call failed."""
+    report = getattr(request.node, "report_call", None)
+    if report is not None and report.failed:
+        name = re.sub(r"[^\w.-]+", "_", request.node.name)
+        lab.save_screenshot(page, f"failed-{name}")
 
 
 @pytest.fixture(scope="module")
@@ -114,6 +124,19 @@ def module_page(chromium: Any, lab_server: lab.LabServer,
     with fresh_page(chromium, module_console_log) as page:
         yield page
     lab.shutdown_kernels(lab_server)
+
+
+@pytest.fixture
+def shared_page(request: pytest.FixtureRequest, module_page: Any,
+                module_console_log: lab.ConsoleLog) -> Iterator[Any]:
+    """The module's page, for a test that opens its own notebook in it with
+    ``lab.switch_notebook``: ``module_console_log`` holds this test's JavaScript errors
+    only."""
+    module_console_log.errors.clear()
+    try:
+        yield module_page
+    finally:
+        screenshot_if_failed(request, module_page)
 
 
 @pytest.fixture

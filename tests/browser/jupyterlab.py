@@ -397,16 +397,60 @@ def open_notebook(page: Any, server: LabServer, name: str, timeout: float = 60.0
     wait_kernel_idle(page, timeout)
 
 
+#: JavaScript: the path of the current document (``None`` before JupyterLab is there).
+CURRENT_PATH_JS = """() => {
+  const panel = window.jupyterapp && window.jupyterapp.shell.currentWidget;
+  return panel && panel.context ? panel.context.path : null;
+}"""
+#: JavaScript: close every document of the main area, unsaved ones without asking (a test's
+#: run notebook is "modified"; its kernel is shut down apart, through the server's API).
+CLOSE_DOCUMENTS_JS = """() => {
+  for (const widget of Array.from(window.jupyterapp.shell.widgets('main'))) {
+    if (widget.context) widget.context.model.dirty = false;
+    widget.dispose();
+  }
+}"""
+
+
+def current_path(page: Any) -> str | None:
+    """The path (relative to the server root) of the notebook the page shows, if any."""
+    return page.evaluate(CURRENT_PATH_JS) if page.url.startswith("http") else None
+
+
+def switch_notebook(page: Any, server: LabServer, name: str, timeout: float = 60.0) -> None:
+    """Show notebook ``name`` in ``page``, JupyterLab loaded once for many notebooks.
+
+    A page already showing this server's JupyterLab closes its documents, the server
+    shuts their kernels down, and ``docmanager:open`` opens ``name`` in the same
+    application (a fresh kernel, no page load: loading JupyterLab is the dearest step of a
+    browser test, about 5 s of Chromium's CPU); any other page opens it with
+    :func:`open_notebook`. Only ``name``'s cells are then in the page (the error and
+    scene helpers read the whole page).
+    """
+    if not page.url.startswith(server.base_url):
+        open_notebook(page, server, name, timeout)
+        return
+    page.evaluate(CLOSE_DOCUMENTS_JS)
+    shutdown_kernels(server)
+    page.evaluate("path => window.jupyterapp.commands.execute('docmanager:open', {path})",
+                  name)
+    page.wait_for_function(CURRENT_PATH_IS_JS, arg=name, timeout=timeout * 1000)
+    page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Cell").first.wait_for(
+        state="visible", timeout=timeout * 1000)
+    wait_kernel_idle(page, timeout)
+
+
 def open_course_notebook(page: Any, server: LabServer, source: Path, name: str,
-                         extra: tuple[Path, ...] = ()) -> str:
+                         extra: tuple[Path, ...] = (), *, reuse: bool = False) -> str:
     """Copy a notebook (and companion files, beside it) into the server root as `name`
-    (relative to the root) and open it; return `name`."""
+    (relative to the root) and open it (in the JupyterLab the page shows, if `reuse`:
+    :func:`switch_notebook`); return `name`."""
     if not source.exists():
         raise AssertionError(f"notebook under test not found: {source}")
     for path in extra:
         copy_notebook(path, server.root_dir, str(Path(name).parent / path.name))
     copy_notebook(source, server.root_dir, name)
-    open_notebook(page, server, name)
+    (switch_notebook if reuse else open_notebook)(page, server, name)
     return name
 
 

@@ -1,7 +1,8 @@
 """The browser harness itself: it must see errors and cells that did not run.
 
 Notebooks are generated (``lab.write_notebook``) straight into the server's root dir, so these
-tests do not depend on the course's notebooks.
+tests do not depend on the course's notebooks. They share one page (JupyterLab loaded once,
+``lab.switch_notebook`` for each test's notebook), each with its own console log.
 """
 
 from __future__ import annotations
@@ -27,8 +28,8 @@ JS_ERROR = """from IPython.display import Javascript
 Javascript("console.error('deliberate console error')")"""
 
 
-def test_errors_are_reported(page: Any, lab_server: lab.LabServer,
-                             console_log: lab.ConsoleLog) -> None:
+def test_errors_are_reported(shared_page: Any, lab_server: lab.LabServer,
+                             module_console_log: lab.ConsoleLog) -> None:
     """stderr, broken or missing widgets, console errors and tracebacks are reported."""
     name = lab.write_notebook(lab_server.root_dir, "errors.ipynb", [
         "import sys; print('deliberate stderr', file=sys.stderr)",
@@ -38,9 +39,10 @@ def test_errors_are_reported(page: Any, lab_server: lab.LabServer,
         "raise ValueError('deliberate error')",
         "after_the_error = True",
     ])
-    lab.open_notebook(page, lab_server, name)
+    page = shared_page
+    lab.switch_notebook(page, lab_server, name)
     result = lab.run_all(page)
-    report = "\n".join(lab.all_errors(page, console_log))
+    report = "\n".join(lab.all_errors(page, module_console_log))
     assert result.attempts == 1, "an error must not be mistaken for a dropped Run All"
     assert result.unexecuted == [5], "the cell after the error does not run"
     for expected in ("deliberate stderr", "Error displaying widget", "widget error view",
@@ -48,24 +50,26 @@ def test_errors_are_reported(page: Any, lab_server: lab.LabServer,
         assert expected in report, f"{expected!r} not reported in:\n{report}"
 
 
-def test_unexecuted_cells_are_detected(page: Any, lab_server: lab.LabServer,
-                                       console_log: lab.ConsoleLog) -> None:
+def test_unexecuted_cells_are_detected(shared_page: Any, lab_server: lab.LabServer,
+                                       module_console_log: lab.ConsoleLog) -> None:
     """Before Run All every code cell counts as unexecuted; after it, none does."""
     name = lab.write_notebook(lab_server.root_dir, "clean.ipynb",
                           ["import ipywidgets as w", "w.FloatSlider(description='target x')",
                            "print('ok')"])
-    lab.open_notebook(page, lab_server, name)
+    page = shared_page
+    lab.switch_notebook(page, lab_server, name)
     assert lab.wait_kernel_idle(page).unexecuted == [0, 1, 2]
     result = lab.run_all(page)
     assert result.unexecuted == []
-    assert lab.all_errors(page, console_log) == []
+    assert lab.all_errors(page, module_console_log) == []
     lab.save_screenshot(page, "harness-clean")
 
 
-def test_dropped_run_all_is_retried(page: Any, lab_server: lab.LabServer) -> None:
+def test_dropped_run_all_is_retried(shared_page: Any, lab_server: lab.LabServer) -> None:
     """A Run All that runs nothing (seen after a fresh start) is detected and reissued."""
     name = lab.write_notebook(lab_server.root_dir, "dropped.ipynb", ["a = 1", "b = a + 1"])
-    lab.open_notebook(page, lab_server, name)
+    page = shared_page
+    lab.switch_notebook(page, lab_server, name)
     issued: list[int] = []
 
     def drop_first(page_: Any) -> None:

@@ -1,6 +1,7 @@
 """The live scenes of the solution notebooks, driven in a real JupyterLab.
 
-Each test runs a whole solution notebook in JupyterLab (headless Chromium), then uses
+Each test runs a whole solution notebook in JupyterLab (headless Chromium: one page, where
+JupyterLab loads once and each test opens its notebook with ``lab.switch_notebook``), then uses
 the scene as a student would: keyboard on the canvas, target sliders, play button, and
 reads the scene's DOM contract (``.ccd-scene`` ``data-*`` attributes) to check that the
 chain follows the target, with no error shown anywhere.
@@ -11,7 +12,6 @@ from __future__ import annotations
 import json
 import math
 import time
-from collections.abc import Callable
 from typing import Any
 
 import pytest
@@ -184,29 +184,34 @@ def check_orbit_keeps_target(page: Any, scene: Any, console_log: lab.ConsoleLog)
     assert_no_errors(page, scene, console_log)
 
 
-def test_ccd_2d_scene_follows_target(page: Any, console_log: lab.ConsoleLog,
-                                     open_in_lab: Callable[..., str]) -> None:
+def test_ccd_2d_scene_follows_target(shared_page: Any, lab_server: lab.LabServer,
+                                     module_console_log: lab.ConsoleLog) -> None:
     """Solution 03: the 2D chain chases a target moved by arrows and sliders."""
-    open_in_lab(SOLUTIONS / "03_ccd_2d.ipynb", "solutions/03_ccd_2d.ipynb")
-    drive_chain_scene(page, console_log, "chain2d", "03_ccd_2d-scene")
+    lab.open_course_notebook(shared_page, lab_server, SOLUTIONS / "03_ccd_2d.ipynb",
+                             "solutions/03_ccd_2d.ipynb", reuse=True)
+    drive_chain_scene(shared_page, module_console_log, "chain2d", "03_ccd_2d-scene")
 
 
-def test_ccd_3d_scene_follows_target(page: Any, console_log: lab.ConsoleLog,
-                                     open_in_lab: Callable[..., str]) -> None:
+def test_ccd_3d_scene_follows_target(shared_page: Any, lab_server: lab.LabServer,
+                                     module_console_log: lab.ConsoleLog) -> None:
     """Solution 04: arrows, V/B and sliders move the 3D target; orbiting does not."""
-    open_in_lab(SOLUTIONS / "04_ccd_3d.ipynb", "solutions/04_ccd_3d.ipynb")
-    drive_chain_scene(page, console_log, "chain3d", "04_ccd_3d-scene")
-    check_orbit_keeps_target(page, lab.scene_locator(page, "chain3d"), console_log)
+    page = shared_page
+    lab.open_course_notebook(page, lab_server, SOLUTIONS / "04_ccd_3d.ipynb",
+                             "solutions/04_ccd_3d.ipynb", reuse=True)
+    drive_chain_scene(page, module_console_log, "chain3d", "04_ccd_3d-scene")
+    check_orbit_keeps_target(page, lab.scene_locator(page, "chain3d"), module_console_log)
     lab.save_screenshot(page, "04_ccd_3d-orbited")
 
 
-def test_clock_hand_watch_renders(page: Any, console_log: lab.ConsoleLog,
-                                  open_in_lab: Callable[..., str]) -> None:
+def test_clock_hand_watch_renders(shared_page: Any, lab_server: lab.LabServer,
+                                  module_console_log: lab.ConsoleLog) -> None:
     """Solution 01: the live watch renders after Run All, without any error."""
-    open_in_lab(SOLUTIONS / "01_clock_hand.ipynb", "solutions/01_clock_hand.ipynb")
+    page = shared_page
+    lab.open_course_notebook(page, lab_server, SOLUTIONS / "01_clock_hand.ipynb",
+                             "solutions/01_clock_hand.ipynb", reuse=True)
     run_notebook(page)
     scene = lab.scene_locator(page, "watch")
-    assert_no_errors(page, scene, console_log)
+    assert_no_errors(page, scene, module_console_log)
     lab.save_screenshot(lab.centre_in_view(scene).page, "01_clock_hand-watch")
 
 
@@ -246,13 +251,27 @@ ISSUE_SCENES = {
 }
 
 
-@pytest.fixture(scope="module")
-def issue_scenes(module_page: Any, lab_server: lab.LabServer) -> Any:
-    """The page of the notebook of :data:`ISSUE_SCENES`, run whole (once for the module)."""
+def open_issue_scenes(page: Any, server: lab.LabServer) -> str:
+    """Open the notebook of :data:`ISSUE_SCENES` in `page` and run it whole; its name."""
     cells = [REFERENCE_2D + "\nfrom ccd.scenes import WatchScene", *ISSUE_SCENES.values()]
-    lab.open_notebook(module_page, lab_server,
-                      lab.write_notebook(lab_server.root_dir, "issue_scenes.ipynb", cells))
-    run_notebook(module_page)
+    name = lab.write_notebook(server.root_dir, "issue_scenes.ipynb", cells)
+    lab.switch_notebook(page, server, name)
+    run_notebook(page)
+    return name
+
+
+@pytest.fixture(scope="module")
+def issue_notebook(module_page: Any, lab_server: lab.LabServer) -> str:
+    """The notebook of :data:`ISSUE_SCENES`, run whole in the module's page (once)."""
+    return open_issue_scenes(module_page, lab_server)
+
+
+@pytest.fixture
+def issue_scenes(issue_notebook: str, module_page: Any, lab_server: lab.LabServer) -> Any:
+    """The module's page showing the notebook of :data:`ISSUE_SCENES` (the page the
+    solution tests share: run again only if one of them came in between)."""
+    if lab.current_path(module_page) != issue_notebook:
+        open_issue_scenes(module_page, lab_server)
     return module_page
 
 

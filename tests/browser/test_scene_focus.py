@@ -59,18 +59,27 @@ def command_mode(page: Any) -> None:
 
 def open_scene(page: Any, server: lab.LabServer, name: str, cells: list[str],
                kind: str) -> Any:
-    lab.open_notebook(page, server, lab.write_notebook(server.root_dir, name, cells))
+    """Write the notebook of `cells`, show it in the page and run it; its scene of `kind`."""
+    lab.switch_notebook(page, server, lab.write_notebook(server.root_dir, name, cells))
     lab.run_all(page)
     return lab.centre_in_view(lab.scene_locator(page, kind))
 
 
 @pytest.fixture(scope="module")
-def still_scenes(module_page: Any, lab_server: lab.LabServer) -> Any:
-    """The page of the notebook of :data:`CELLS`, run whole (once for the English tests,
-    which leave the keyboard to JupyterLab, and play no scene before the last of them)."""
-    lab.open_notebook(module_page, lab_server,
-                      lab.write_notebook(lab_server.root_dir, "focus.ipynb", CELLS))
-    lab.run_all(module_page)
+def focus_notebook(module_page: Any, lab_server: lab.LabServer) -> str:
+    """The notebook of :data:`CELLS`, run whole in the module's page (once for the English
+    tests, which leave the keyboard to JupyterLab, and play no scene before the last of
+    them); its name."""
+    open_scene(module_page, lab_server, "focus.ipynb", CELLS, "chain2d")
+    return lab.current_path(module_page)
+
+
+@pytest.fixture
+def still_scenes(focus_notebook: str, module_page: Any, lab_server: lab.LabServer) -> Any:
+    """The module's page showing the notebook of :data:`CELLS` (the page the French test
+    shares: run again only if it came in between)."""
+    if lab.current_path(module_page) != focus_notebook:
+        open_scene(module_page, lab_server, "focus.ipynb", CELLS, "chain2d")
     return module_page
 
 
@@ -167,7 +176,9 @@ FRENCH_CELLS = ["from ccd import use_language\nuse_language('fr')",
                 "ChainScene2D(still, play=False)"]
 
 
-def test_a_scene_made_after_use_language_fr_speaks_french(page: Any, lab_server: lab.LabServer):
+def test_a_scene_made_after_use_language_fr_speaks_french(shared_page: Any,
+                                                          lab_server: lab.LabServer):
+    page = shared_page
     scene = open_scene(page, lab_server, "scene_en_francais.ipynb", FRENCH_CELLS, "chain2d")
     pointer_away(page)
     cell = lab.scene_cell(page, scene)
