@@ -11,7 +11,8 @@ import secrets
 import shlex
 import shutil
 import subprocess
-import time
+import urllib.error
+import urllib.request
 from pathlib import Path
 from typing import Any
 
@@ -85,8 +86,31 @@ def open_paths(page: Any) -> list[str]:
     return page.evaluate(OPEN_PATHS_JS)
 
 
+def saved_documents(server: lab.LabServer, url: str) -> str:
+    """What the server has saved of the workspace that `url` opens (JSON text)."""
+    workspace = url.split("/lab/workspaces/", 1)[1].split("/", 1)[0].split("?", 1)[0]
+    request = urllib.request.Request(
+        f"{server.base_url}/lab/api/workspaces/{workspace}",
+        headers={"Authorization": f"token {server.token}"})
+    try:
+        with urllib.request.urlopen(request, timeout=5) as answer:
+            return answer.read().decode()
+    except (urllib.error.URLError, OSError):
+        return ""
+
+
+def wait_saved(page: Any, server: lab.LabServer, url: str) -> list[str]:
+    """Wait until the server has saved the workspace with every document the page shows
+    (JupyterLab saves it a moment after each change); return those documents."""
+    def saved() -> list[str] | None:
+        shown, stored = open_paths(page), saved_documents(server, url)
+        return shown if shown and all(f'"{path}"' in stored for path in shown) else None
+    return lab.wait_until(saved, 30, "the workspace to be saved", interval=0.25)
+
+
 def open_edition(browser: Any, server: lab.LabServer, url: str, extra: str = "") -> list[str]:
-    """Open `url` (then the notebook `extra`, if given) and return the open documents."""
+    """Open `url` (then the notebook `extra`, if given) and return the open documents, once
+    the workspace is saved with them."""
     context = browser.new_context(viewport={"width": 1280, "height": 900})
     page = context.new_page()
     try:
@@ -100,8 +124,7 @@ def open_edition(browser: Any, server: lab.LabServer, url: str, extra: str = "")
             page.evaluate("(path) => window.jupyterapp.commands.execute('docmanager:open', "
                           "{path})", extra)
             lab.wait_until(lambda: extra in open_paths(page), 60, f"{extra} to open")
-        time.sleep(3)  # JupyterLab saves its workspace a moment after each change
-        return open_paths(page)
+        return wait_saved(page, server, url)
     finally:
         context.close()
 
