@@ -411,6 +411,12 @@ CLOSE_DOCUMENTS_JS = """() => {
   }
 }"""
 
+#: JavaScript: open a document; the widget it resolves to is not sent back (Playwright would
+#: serialise the whole notebook panel for nothing).
+OPEN_DOCUMENT_JS = """async path => {
+  await window.jupyterapp.commands.execute('docmanager:open', {path});
+}"""
+
 
 def current_path(page: Any) -> str | None:
     """The path (relative to the server root) of the notebook the page shows, if any."""
@@ -432,8 +438,7 @@ def switch_notebook(page: Any, server: LabServer, name: str, timeout: float = 60
         return
     page.evaluate(CLOSE_DOCUMENTS_JS)
     shutdown_kernels(server)
-    page.evaluate("path => window.jupyterapp.commands.execute('docmanager:open', {path})",
-                  name)
+    page.evaluate(OPEN_DOCUMENT_JS, name)
     page.wait_for_function(CURRENT_PATH_IS_JS, arg=name, timeout=timeout * 1000)
     page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Cell").first.wait_for(
         state="visible", timeout=timeout * 1000)
@@ -463,8 +468,9 @@ def wait_kernel_idle(page: Any, timeout: float = 60.0) -> NotebookState:
 
 
 def execute_command(page: Any, command: str) -> None:
-    """Execute a JupyterLab command through ``window.jupyterapp.commands``."""
-    page.evaluate("c => window.jupyterapp.commands.execute(c)", command)
+    """Execute a JupyterLab command through ``window.jupyterapp.commands`` (its result is
+    awaited, not sent back: it may be a widget, which Playwright would serialise whole)."""
+    page.evaluate("async c => { await window.jupyterapp.commands.execute(c); }", command)
 
 
 @dataclass

@@ -121,8 +121,7 @@ def open_edition(browser: Any, server: lab.LabServer, url: str, extra: str = "")
         if not extra:
             lab.wait_until(lambda: open_paths(page), 60, "a notebook to open")
         else:
-            page.evaluate("(path) => window.jupyterapp.commands.execute('docmanager:open', "
-                          "{path})", extra)
+            page.evaluate(lab.OPEN_DOCUMENT_JS, extra)
             lab.wait_until(lambda: extra in open_paths(page), 60, f"{extra} to open")
         return wait_saved(page, server, url)
     finally:

@@ -5,6 +5,9 @@ opened again later, its widgets say calmly that the cell must run again.
   leaves it unmodified, so autosave never rewrites a tracked file just from reading it.
 - A notebook run, saved, and opened again with a new kernel shows the calm notice of each
   live widget (the same as a notebook never run), never "Error displaying widget".
+
+The tests share one page: JupyterLab loads once, ``lab.switch_notebook`` opens each notebook,
+and it loads again only for the student who comes back another day.
 """
 
 from __future__ import annotations
@@ -55,11 +58,12 @@ def as_built_here(source: Path, root: Path, name: str) -> str:
 
 
 @pytest.mark.parametrize("folder", ["exercises", "solutions"])
-def test_a_course_notebook_opened_stays_unmodified(page: Any, lab_server: lab.LabServer,
+def test_a_course_notebook_opened_stays_unmodified(shared_page: Any, lab_server: lab.LabServer,
                                                     folder: str):
+    page = shared_page
     source = lab.REPO_ROOT / folder / "03_ccd_2d.ipynb"
     name = as_built_here(source, lab_server.root_dir, f"opened_{folder}.ipynb")
-    lab.open_notebook(page, lab_server, name)
+    lab.switch_notebook(page, lab_server, name)
     page.evaluate(KERNEL_KNOWN_JS)  # JupyterLab fills in the kernel's metadata from these
     dirty = page.evaluate(DIRTY_JS)
     lab.save_screenshot(page, f"notebook-opened-{folder}")
@@ -74,16 +78,18 @@ def widget_outputs(page: Any, timeout: float = 30.0) -> list[str]:
     return lab.wait_until(settled, timeout, "the widget outputs to settle")
 
 
-def test_a_saved_notebook_opened_again_shows_calm_notices(page: Any, lab_server: lab.LabServer):
+def test_a_saved_notebook_opened_again_shows_calm_notices(shared_page: Any,
+                                                          lab_server: lab.LabServer):
+    page = shared_page
     name = lab.write_notebook(lab_server.root_dir, "saved_and_reopened.ipynb", LIVE_WIDGETS)
-    lab.open_notebook(page, lab_server, name)
+    lab.switch_notebook(page, lab_server, name)
     lab.run_all(page)
     lab.scene_locator(page, "chain2d")
     lab.execute_command(page, "docmanager:save")
     lab.wait_until(lambda: not page.evaluate(DIRTY_JS)["model"], 10, "the notebook saved")
     lab.save_screenshot(page, "notebook-saved-live")
-    page.goto("about:blank")
-    lab.shutdown_kernels(lab_server)  # the student comes back another day: a new kernel
+    page.goto("about:blank")  # the student comes back another day: JupyterLab loads again,
+    lab.shutdown_kernels(lab_server)  # with a new kernel
 
     lab.open_notebook(page, lab_server, name)
     texts = widget_outputs(page)
