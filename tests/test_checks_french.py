@@ -1,17 +1,26 @@
-"""The checks in French: every word a report shows comes from the French catalogue.
+"""The checks in French: every word a report shows comes from the French catalogue; and in
+either language, a report shows only the course's words.
 
 Each function of the contract is checked on every typical wrong answer the English tests
 know (``wrong_answers.WRONG``: a sign error, a missing ``return``, an exception, an endless
 loop, an unwritten function, …) with the messages in French. The report — as text, its
 headline and as HTML — must hold no English word (the student's code, the exception Python
 wrote and what the function printed set aside), and find the very mistakes the English
-report finds.
+report finds. In both languages, the text and HTML reports of every wrong answer show no
+class of the package and no hint code (the report keeps those, as ``hint_codes``).
+
+Each wrong answer is checked once per language for the whole module (:func:`report_of`):
+the French reports, the English ones and the search for internal names all read the same
+reports (they were judged twice, once in a file of their own, until issue 17).
 """
 
 from __future__ import annotations
 
 import functools
 import html
+import importlib
+import inspect
+import pkgutil
 import re
 import types
 
@@ -28,11 +37,13 @@ from wrong_answers import (
     notebook,
 )
 
+import ccd
 import ccd.checks as checks_package
 from ccd import check
 from ccd.checks import CHECKS, CheckReport
+from ccd.checks.errors import ERROR_HINTS
 from ccd.checks.report import Case
-from ccd.messages import catalogue, speaking
+from ccd.messages import LANGUAGES, catalogue, speaking
 
 
 def test_every_function_of_the_contract_has_wrong_answers_here():
@@ -89,6 +100,67 @@ def test_a_french_report_is_all_french_and_finds_the_same_mistakes(wrong, french
     english = report_of(wrong, "en")
     assert mistakes(report) == mistakes(english)
     assert not report.passed or report.notes
+
+
+# ------------------------------------------- in either language: only the course's words
+def _internal_class_names() -> set[str]:
+    """The names of the package's own classes a student never hears of: every class of a
+    module of ``ccd`` whose name is a compound word (``RecordingChain``, ``StudentError``),
+    except those the course gives the student (``Chain``)."""
+    names = set()
+    for module in pkgutil.walk_packages(ccd.__path__, "ccd."):
+        if ".scenes" in module.name or module.name.endswith("__main__"):
+            continue  # the scenes' own classes never reach a check's report
+        for name, value in inspect.getmembers(importlib.import_module(module.name),
+                                              inspect.isclass):
+            if value.__module__.startswith("ccd.") and len(re.findall("[A-Z]", name)) > 1:
+                names.add(name)
+    return names - set(ccd.__all__)
+
+
+INTERNAL = _internal_class_names()
+
+
+def _every_text(report) -> dict[str, str]:
+    """Every text of a report, the student's own included: text, HTML without tags, headline."""
+    page = html.unescape(re.sub(r"<[^>]+>", " ", report._repr_html_()))
+    return {"text": str(report), "html": page, "headline": report.headline}
+
+
+def _raw_codes(text: str, codes: set[str]) -> list[str]:
+    """The hint codes `text` shows: in brackets, counted (``unsigned ×14``), or any code
+    that is not an ordinary word (``cos_sin_swapped``)."""
+    found = [code for code in codes if f"[{code}]" in text or f"{code} ×" in text]
+    return found + [code for code in codes if "_" in code
+                    and re.search(rf"(?<![\w.]){re.escape(code)}(?![\w(])", text)]
+
+
+@pytest.mark.parametrize("code", LANGUAGES)
+@pytest.mark.parametrize("wrong", WRONG.values(), ids=WRONG.keys())
+def test_a_report_shows_no_internal_name_and_no_hint_code(wrong, code):
+    report = report_of(wrong, code)
+    with speaking(code):
+        texts = _every_text(report)
+    codes = set(report.hint_codes) | set(ERROR_HINTS)
+    for kind, text in texts.items():
+        assert [name for name in INTERNAL if re.search(rf"\b{name}\b", text)] == [], kind
+        assert _raw_codes(text, codes) == [], f"{kind}:\n{text}"
+
+
+def test_the_names_looked_for_include_the_recording_chain():
+    assert {"RecordingChain", "StudentError", "CheckReport"} <= INTERNAL
+    assert _raw_codes("hint [unsigned]: …", {"unsigned"}) == ["unsigned"]
+
+
+@pytest.mark.parametrize("code", LANGUAGES)
+def test_a_misspelt_attribute_of_the_chain_names_the_chain_the_student_knows(code):
+    def ccd_step_2d(chain, target, joint):
+        return chain.effectr
+
+    with speaking(code):
+        report = check(ccd_step_2d)
+    assert "'Chain' object has no attribute 'effectr'" in report.failures[0].got
+    assert "RecordingChain" not in str(report) + report._repr_html_()
 
 
 @pytest.mark.parametrize("step, note", [
