@@ -1,4 +1,11 @@
-"""Tests of ccd.figures: every figure of the seed builds, with the expected labels."""
+"""Tests of ccd.figures: every figure of the seed builds, with the expected labels.
+
+The tests only read a figure (its artists; only the PNG test renders pixels, from figures of
+its own), so each figure of :data:`FIGURES` is drawn once per language for the module
+(:func:`drawn`), English first, and the tests that read it share that drawing.
+"""
+
+import functools
 
 import numpy as np
 import pytest
@@ -34,8 +41,31 @@ def posed(lengths, thetas):
     return np.array(Chain.from_angles(lengths, thetas).points)
 
 
+FIGURES = {
+    "figure_1": figures.figure_1, "figure_2": figures.figure_2, "figure_3": figures.figure_3,
+    "figure_4": figures.figure_4, "figure_5": figures.figure_5,
+    "figure_5_reached": lambda: figures.figure_5(target=(1.0, 1.0)),
+    "figure_5_hole": lambda: figures.figure_5(lengths=(2.0, 0.5, 0.4), target=(0.3, 0.4)),
+    "figure_6": lambda: figures.figure_6(posed),
+    "figure_6_differ": lambda: figures.figure_6(lambda lengths, thetas: posed(
+        lengths, np.cumsum(thetas))),
+    "figure_7": figures.figure_7, "figure_8": figures.figure_8, "figure_9": figures.figure_9,
+}
+
+
+@functools.cache
+def drawn(name: str, language: str = "en") -> Figure:
+    """Figure `name` of :data:`FIGURES`, drawn in `language` once for the module (the tests
+    only read it). The English drawing comes first, as when the modules were imported, so
+    that a French one is always drawn after an English one (see the test of the moment)."""
+    if language != "en":
+        drawn(name)
+    with speaking(language):
+        return FIGURES[name]()
+
+
 def test_figure_1_two_watches_at_2h15_the_second_with_the_frame():
-    fig = figures.figure_1()
+    fig = drawn("figure_1")
     assert isinstance(fig, Figure) and len(fig.axes) == 2
     left, right = ([t.get_text() for t in ax.texts] for ax in fig.axes)
     assert "2:15" in fig.axes[0].get_title()
@@ -43,17 +73,17 @@ def test_figure_1_two_watches_at_2h15_the_second_with_the_frame():
 
 
 def test_figure_2_reads_2h30_with_the_effector_at_0_minus_1():
-    text = joined(figures.figure_2())
+    text = joined(drawn("figure_2"))
     assert "2:30" in text and "$e = (0, -1)$" in text and r"\theta = -\pi/2" in text
 
 
 def test_figure_3_names_the_root_and_the_effector():
-    text = joined(figures.figure_3())
+    text = joined(drawn("figure_3"))
     assert "root $q_0$" in text and "effector" in text and "$e$" in text
 
 
 def test_figure_4_annotates_bars_joints_and_relative_angles():
-    labels = set(all_texts(figures.figure_4()))
+    labels = set(all_texts(drawn("figure_4")))
     for i in range(4):
         assert {f"$c_{{{i}}}$", f"$q_{{{i}}}$", rf"$\theta_{{{i}}}$"} <= labels
     assert "$e$" in labels
@@ -65,13 +95,13 @@ def test_figure_4_needs_one_angle_per_bar():
 
 
 def test_figure_5_says_whether_the_target_can_be_reached():
-    assert "cannot be reached" in joined(figures.figure_5())
-    assert "can be reached" in joined(figures.figure_5(target=(1.0, 1.0)))
-    assert "reachable workspace" in joined(figures.figure_5())
+    assert "cannot be reached" in joined(drawn("figure_5"))
+    assert "can be reached" in joined(drawn("figure_5_reached"))
+    assert "reachable workspace" in joined(drawn("figure_5"))
 
 
 def test_figure_6_draws_the_students_poses_reaching_one_point():
-    fig = figures.figure_6(posed)
+    fig = drawn("figure_6")
     text = joined(fig)
     assert "same effector position" in text
     assert "elbow down" in text and "elbow up" in text
@@ -114,7 +144,7 @@ def test_figure_6_shows_the_students_mistake_instead_of_crashing(function, expec
 
 
 def test_figure_7_three_rotations_about_the_three_axes():
-    fig = figures.figure_7()
+    fig = drawn("figure_7")
     assert fig.axes[0].name == "3d"
     labels = set(all_texts(fig))
     assert {r"$\theta_x$", r"$\theta_y$", r"$\theta_z$", "$q_i$"} <= labels
@@ -122,7 +152,7 @@ def test_figure_7_three_rotations_about_the_three_axes():
 
 
 def test_figure_8_vectors_axis_and_angle():
-    labels = set(all_texts(figures.figure_8()))
+    labels = set(all_texts(drawn("figure_8")))
     expected = {r"$\vec{a}$", r"$\vec{b}$", r"$\vec{u} = \vec{a} \wedge \vec{b}$", r"$\alpha$"}
     assert expected <= labels
 
@@ -134,7 +164,7 @@ def test_figure_8_refuses_parallel_vectors():
 
 # ----------------------------------------------------------------- figure 9
 def test_figure_9_has_the_initial_pose_and_six_rotation_panels():
-    fig = figures.figure_9()
+    fig = drawn("figure_9")
     assert len(fig.axes) == 7
     titles = [ax.get_title() for ax in fig.axes]
     assert titles[0] == "initial pose"
@@ -164,7 +194,7 @@ def test_figure_9_reaches_the_target_within_epsilon():
     final = figures.figure_9_rotations()[-1].after[-1]
     distance = np.linalg.norm(final - np.asarray(figures.FIGURE_9_TARGET))
     assert distance < figures.EPSILON
-    assert "< \\varepsilon" in figures.figure_9()._suptitle.get_text()
+    assert "< \\varepsilon" in drawn("figure_9")._suptitle.get_text()
     assert "\\geq" in figures.figure_9_caption(0.5)
 
 
@@ -198,13 +228,10 @@ def panel_labels_and_markers(ax):
     return centres, np.vstack(markers)
 
 
-@pytest.mark.parametrize("make", [
-    figures.figure_4, figures.figure_5, lambda: figures.figure_5(lengths=(2.0, 0.5, 0.4),
-                                                                 target=(0.3, 0.4)),
-    lambda: figures.figure_6(posed), figures.figure_9,
-])
-def test_labels_stay_off_one_another_and_off_the_joints(make):
-    fig = make()
+@pytest.mark.parametrize("name", ["figure_4", "figure_5", "figure_5_hole", "figure_6",
+                                  "figure_9"])
+def test_labels_stay_off_one_another_and_off_the_joints(name):
+    fig = drawn(name)
     points = 72.0 / fig.dpi
     for ax in fig.axes:
         centres, markers = panel_labels_and_markers(ax)
@@ -228,46 +255,33 @@ def every_text(fig):
             if t.get_text().strip() and id(t) not in ticks]
 
 
-FIGURES = {
-    "figure_1": figures.figure_1, "figure_2": figures.figure_2, "figure_3": figures.figure_3,
-    "figure_4": figures.figure_4, "figure_5": figures.figure_5,
-    "figure_5_reached": lambda: figures.figure_5(target=(1.0, 1.0)),
-    "figure_5_hole": lambda: figures.figure_5(lengths=(2.0, 0.5, 0.4), target=(0.3, 0.4)),
-    "figure_6": lambda: figures.figure_6(posed),
-    "figure_6_differ": lambda: figures.figure_6(lambda lengths, thetas: posed(
-        lengths, np.cumsum(thetas))),
-    "figure_7": figures.figure_7, "figure_8": figures.figure_8, "figure_9": figures.figure_9,
-}
-
-
 @pytest.mark.parametrize("name", FIGURES)
-def test_a_figure_drawn_in_french_shows_no_english_word(name, french, english_left):
-    shown = every_text(FIGURES[name]())
+def test_a_figure_drawn_in_french_shows_no_english_word(name, english_left):
+    shown = every_text(drawn(name, "fr"))
     assert shown and [(text, english_left(text)) for text in shown if english_left(text)] == []
 
 
 @pytest.mark.parametrize("name", FIGURES)
 def test_a_figure_speaks_the_language_of_the_moment_it_is_drawn(name):
-    english = every_text(FIGURES[name]())  # the modules were imported in English
-    with speaking("fr"):
-        french = every_text(FIGURES[name]())
+    english = every_text(drawn(name))  # the modules were imported in English
+    french = every_text(drawn(name, "fr"))  # drawn after the English one
     assert every_text(FIGURES[name]()) == english  # and English again after
     worded = [t for t in english if any(w.isalpha() and len(w) > 2 for w in t.split())]
     assert worded and set(worded).isdisjoint(french), "a worded text left in English"
 
 
-def test_figure_9_in_french_reads_the_sessions_words(french):
-    shown = " ".join(every_text(figures.figure_9()))
+def test_figure_9_in_french_reads_the_sessions_words():
+    shown = " ".join(every_text(drawn("figure_9", "fr")))
     for words in ("pose initiale", "rotation 1 (balayage 1)\u202f:", "deux fois", "cible t",
                   "pose avant la rotation"):
         assert words in shown
-    assert "< \\varepsilon" in figures.figure_9()._suptitle.get_text()
+    assert "< \\varepsilon" in drawn("figure_9", "fr")._suptitle.get_text()
 
 
-def test_figures_1_and_2_read_the_time_as_the_session_writes_it(french):
-    assert "Une montre indiquant 2\u00a0h\u00a015" in every_text(figures.figure_1())
+def test_figures_1_and_2_read_the_time_as_the_session_writes_it():
+    assert "Une montre indiquant 2\u00a0h\u00a015" in every_text(drawn("figure_1", "fr"))
     shows = r"$\theta = -\pi/2$ : la montre indique " "2\u00a0h\u00a030"
-    assert shows in every_text(figures.figure_2())
+    assert shows in every_text(drawn("figure_2", "fr"))
 
 
 def others_words(function, lengths=(1.0, 1.0), thetas=(0.0, np.pi / 2)):
@@ -292,7 +306,7 @@ def test_figure_6_tells_the_students_mistake_in_french(function, own, french, en
 
 
 def test_figure_6_names_the_elbows_in_french_unless_given_names(french):
-    legend = every_text(figures.figure_6(posed))
+    legend = every_text(drawn("figure_6", "fr"))
     assert any(text.endswith(": coude en bas") for text in legend)
     assert any(text.endswith(": coude en haut") for text in legend)
     assert any(text.endswith(": mine") for text in every_text(figures.figure_6(
