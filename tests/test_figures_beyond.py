@@ -1,6 +1,13 @@
-"""Notebook 05's figures and numbers: drawn from the student's step, calm when it is unwritten."""
+"""Notebook 05's figures and numbers: drawn from the student's step, calm when it is unwritten.
+
+The tests only read a figure drawn with a right step (its texts; the PNG test renders it at
+30 dpi), so each is drawn once per language for the module (:func:`drawn_right`), English
+first, and the tests that read it share that drawing.
+"""
 
 from __future__ import annotations
+
+import functools
 
 import numpy as np
 import pytest
@@ -58,11 +65,8 @@ def test_a_step_that_breaks_the_chain_stops_the_run_with_a_sentence():
 
 
 def test_every_figure_draws_with_a_right_step():
-    figures = [convergence_figure(ccd_step_2d), sweep_order_figure(),
-               distance_map_figure(resolution=41), rivals_figure(ccd_step_2d),
-               shapes_figure(ccd_step_2d), two_bar_figure(ccd_step_2d),
-               limits_figure(ccd_step_2d_limited, free_step=ccd_step_2d)]
-    for fig in figures:
+    for name in FIGURES:
+        fig = drawn_right(name)
         assert to_png(fig, dpi=30)[:4] == b"\x89PNG"
         assert "not implemented" not in texts(fig)
 
@@ -138,17 +142,26 @@ def drawn(name, step=None):
     return FIGURES[name](step or RIGHT.get(name, ccd_step_2d))
 
 
+@functools.cache
+def drawn_right(name: str, language: str = "en"):
+    """Figure `name` drawn with a right step in `language`, once for the module (the tests
+    only read it); the English drawing comes first, as when the modules were imported."""
+    if language != "en":
+        drawn_right(name)
+    with speaking(language):
+        return drawn(name)
+
+
 @pytest.mark.parametrize("name", FIGURES)
-def test_a_figure_of_05_drawn_in_french_shows_no_english_word(name, french, english_left):
-    shown = every_text(drawn(name))
+def test_a_figure_of_05_drawn_in_french_shows_no_english_word(name, english_left):
+    shown = every_text(drawn_right(name, "fr"))
     assert shown and [(text, english_left(text)) for text in shown if english_left(text)] == []
 
 
 @pytest.mark.parametrize("name", FIGURES)
 def test_a_figure_of_05_speaks_the_language_of_the_moment_it_is_drawn(name):
-    english = every_text(drawn(name))
-    with speaking("fr"):
-        french = every_text(drawn(name))
+    english = every_text(drawn_right(name))
+    french = every_text(drawn_right(name, "fr"))  # drawn after the English one
     worded = [t for t in english if any(w.isalpha() and len(w) > 2 for w in t.split())
               and t not in SAME_IN_FRENCH]
     assert worded and set(worded).isdisjoint(french), "a worded text left in English"
