@@ -5,7 +5,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from matplotlib.colors import to_hex
 from matplotlib.figure import Figure
@@ -59,6 +59,10 @@ def test_the_figure_reads_the_time_of_the_watch_model_past_one_turn(theta, readi
                                atol=1e-9)
 
 
+# Each example draws a whole watch on new Axes (about 15 ms, 100 examples were 3 s of CPU);
+# the drawing only reads the model (watch_time, hour_hand_tip), whose turns and edges the
+# two tests above pin down: 30 examples over the two turns and the centres are enough.
+@settings(max_examples=30)
 @given(st.floats(-2 * np.pi, 2 * np.pi, exclude_max=True), st.tuples(coords, coords))
 def test_the_figure_agrees_with_the_watch_model_everywhere(theta, center):
     shown = draw_watch(new_axes(), theta, center=center)
