@@ -8,21 +8,9 @@ one of :data:`WHOLE_RUNS`) or a whole command in a subprocess is marked ``slow``
 ``python -m pytest -m "not slow"`` runs everything else in under a minute.
 """
 
-import sys
-
-# jsonschema (which nbval imports, through nbformat) builds the grammar of RFC 3987 when it
-# imports `rfc3987_syntax`, to check the "iri" formats: about 2 s of CPU in every pytest
-# process (each worker, each pytest a test starts). No schema read in these processes uses
-# those formats (nbformat's is draft 4, which has none), so jsonschema goes without them.
-# nbval is therefore loaded here, after this line, not as an entry point (pyproject.toml's
-# `-p no:nbval`); the kernels and servers the tests start are other processes, untouched.
-sys.modules.setdefault("rfc3987_syntax", None)
-
-import pytest  # noqa: E402
-from hypothesis import settings  # noqa: E402
-from nbval.plugin import IPyNbCell  # noqa: E402
-
-pytest_plugins = ("nbval.plugin",)
+import pytest
+from hypothesis import settings
+from nbval.plugin import IPyNbCell
 
 # Two shared cores: a property is judged on its result, never on its speed.
 settings.register_profile("course", deadline=None)

@@ -255,7 +255,8 @@ def fetched_03(hub):
 @pytest.mark.browser
 def test_the_live_scene_follows_the_arrow_keys_behind_the_hubs_proxy(hub, fetched_03):
     """Chromium logs in as the student, runs their fetched 03 through the hub's proxy:
-    the scene's messages and heartbeat pass it, and the target follows the arrow keys."""
+    the scene's messages pass it (its keys and frames; the heartbeat takes the same comm
+    channel), and the target follows the arrow keys."""
     from browser import jupyterlab as lab
     from browser.test_live_scenes import check_arrow_keys
     from playwright.sync_api import sync_playwright
