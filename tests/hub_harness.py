@@ -11,6 +11,7 @@ import hashlib
 import json
 import os
 import pwd
+import re
 import shutil
 import socket
 import subprocess
@@ -175,16 +176,28 @@ class Hub:
             assert started.status_code in (201, 202), started.text
 
     def wait_ready(self, users: list[str], wait: float = 300) -> None:
-        """Wait until the hub says each server of `users` is ready (polled every 0.2 s)."""
+        """Wait until the hub says each server of `users` is ready (polled every 0.2 s);
+        fail at once, with what the hub logged, when it gave up on one."""
         deadline = time.monotonic() + wait
         waiting = list(users)
         while waiting and time.monotonic() < deadline:
-            model = self.api("GET", f"users/{waiting[0]}").json()
-            if model.get("servers", {}).get("", {}).get("ready"):
+            server = self.api("GET", f"users/{waiting[0]}").json().get("servers", {}).get("")
+            if server is None:  # neither starting nor ready: the hub gave up on it
+                raise AssertionError(f"the hub did not start {waiting[0]}'s server:\n"
+                                     f"{self.log_lines()}")
+            if server.get("ready"):
                 waiting.pop(0)
             else:
                 time.sleep(0.2)
-        assert not waiting, f"no server for {waiting}:\n{self.log.read_text()[-3000:]}"
+        assert not waiting, f"no server for {waiting} in {wait} s:\n{self.log_lines()}"
+
+    def log_lines(self, last: int = 60) -> str:
+        """The hub's last `last` log lines but the routine ones (the test's polling, the
+        servers' activity reports): what a failure is read from."""
+        routine = re.compile(r"\] 20\d (GET|POST) /hub/api/users/")
+        lines = [line for line in self.log.read_text(errors="replace").splitlines()
+                 if not routine.search(line)]
+        return "\n".join(lines[-last:])
 
     def stop(self) -> None:
         self.process.terminate()
@@ -247,7 +260,7 @@ def start_hub(folder: Path, teacher: str, users: set[str], env: Path) -> Hub:
             pass
         time.sleep(0.2)
     hub.stop()
-    raise AssertionError(f"the hub did not start:\n{log.read_text()[-3000:]}")
+    raise AssertionError(f"the hub did not start:\n{hub.log_lines()}")
 
 
 def logged_in(hub: Hub, user: str) -> requests.Session:
