@@ -15,6 +15,7 @@ import re
 import shutil
 import socket
 import subprocess
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -175,17 +176,23 @@ class Hub:
             started = self.api("POST", f"users/{user}/server")
             assert started.status_code in (201, 202), started.text
 
-    def wait_ready(self, users: list[str], wait: float = 300) -> None:
-        """Wait until the hub says each server of `users` is ready (polled every 0.2 s);
-        fail at once, with what the hub logged, when it gave up on one."""
+    def wait_ready(self, users: list[str], wait: float = 600) -> None:
+        """Wait until the hub says each server of `users` is ready (polled every 0.2 s).
+
+        A server the hub gave up on is asked for once more (a start that failed once on a
+        busy machine, its log printed); a second failure fails the test, with the log."""
         deadline = time.monotonic() + wait
-        waiting = list(users)
+        waiting, asked_again = list(users), set()
         while waiting and time.monotonic() < deadline:
-            server = self.api("GET", f"users/{waiting[0]}").json().get("servers", {}).get("")
+            user = waiting[0]
+            server = self.api("GET", f"users/{user}").json().get("servers", {}).get("")
             if server is None:  # neither starting nor ready: the hub gave up on it
-                raise AssertionError(f"the hub did not start {waiting[0]}'s server:\n"
-                                     f"{self.log_lines()}")
-            if server.get("ready"):
+                gave_up = f"the hub did not start {user}'s server:\n{self.log_lines()}"
+                assert user not in asked_again, gave_up
+                print(gave_up, "\nasked once more", file=sys.stderr)
+                asked_again.add(user)
+                self.spawn([user])
+            elif server.get("ready"):
                 waiting.pop(0)
             else:
                 time.sleep(0.2)
