@@ -113,13 +113,12 @@ folder, then run the cells again from the one that reads no_such_notebook.ipynb.
     file = os.path.basename(notebook)
     try:
         sources = _code_cells(notebook)
-    except (OSError, ValueError) as error:
-        kind = type(error).__name__
-        problem = (functools.partial(say, "student.functions_from.not_found", notebook=file)
-                   if isinstance(error, FileNotFoundError) else
-                   functools.partial(say, "student.functions_from.unreadable", notebook=file,
-                                     problem=kind))
-        return {n: _stand_in(n, problem) for n in names}
+    except FileNotFoundError:
+        return _stand_ins(names, "student.functions_from.not_found", file)
+    except ValueError:  # not JSON, not UTF-8, or no list of cells
+        return _stand_ins(names, "student.functions_from.not_a_notebook", file)
+    except OSError:  # a folder, a file it may not read
+        return _stand_ins(names, "student.functions_from.unreadable", file)
     namespace: dict[str, Any] = {}
     problems = [_run_cell(text, say("student.functions_from.cell", notebook=file, number=k + 1),
                           namespace)
@@ -185,21 +184,19 @@ def _code_cells(notebook: str) -> list[str]:
     # Read as the JSON it is, not with nbformat: importing nbformat's validator (jsonschema)
     # and validating cost a kernel that reads another notebook (04, 05) about 0.2 s of CPU,
     # 2 s with a jsonschema that imports rfc3987-syntax (4.25 and later). Only the code
-    # cells' sources are read; a file that is not a notebook is a ValueError, as before.
+    # cells' sources are read; a file that is not a notebook is a ValueError.
     with open(notebook, encoding="utf-8") as file:
-        try:
-            found = json.load(file)
-        except json.JSONDecodeError as error:
-            raise NotJSONError(str(error)) from None
+        found = json.load(file)  # json.JSONDecodeError and UnicodeDecodeError: ValueErrors
     cells = found.get("cells") if isinstance(found, dict) else None
     if not isinstance(cells, list) or not all(isinstance(cell, dict) for cell in cells):
         raise ValueError(f"{notebook}: not a notebook (no list of cells)")
     return [_joined(cell.get("source", "")) for cell in cells if cell.get("cell_type") == "code"]
 
 
-class NotJSONError(ValueError):
-    """A notebook file that is not JSON (the name nbformat gives it, which
-    :func:`functions_from`'s message shows)."""
+def _stand_ins(names: tuple[str, ...], key: str, file: str) -> dict[str, Callable]:
+    """Every function of `names` replaced by a stand-in saying message `key` of `file`."""
+    problem = functools.partial(say, key, notebook=file)
+    return {name: _stand_in(name, problem) for name in names}
 
 
 def _joined(source: str | list[str]) -> str:

@@ -111,7 +111,15 @@ def test_functions_from_a_file_that_is_not_a_notebook_says_it_could_not_be_read(
     notebook = tmp_path / "other.ipynb"
     notebook.write_text(text)
     step = functions_from(str(notebook), "ccd_step_2d")["ccd_step_2d"]
-    assert "other.ipynb could not be read" in repr(try_it(step))
+    text = try_it(step).text
+    assert "other.ipynb could not be read: it is not a notebook file" in text
+    assert "Error" not in text  # no class name of Python's or the course's
+
+
+def test_functions_from_a_folder_in_place_of_the_notebook_says_it_could_not_be_read(tmp_path):
+    (tmp_path / "other.ipynb").mkdir()
+    text = try_it(functions_from(str(tmp_path / "other.ipynb"), "ccd_step_2d")["ccd_step_2d"]).text
+    assert "other.ipynb could not be read (a folder, or a file you may not open)" in text
 
 
 def test_an_error_in_a_function_from_another_notebook_shows_that_notebooks_line(tmp_path):
@@ -167,7 +175,10 @@ def test_functions_from_speaks_french(tmp_path, french, english_left):
     write_notebook(notebook, ["x = 1", "def ccd_step_2d(chain, target, joint):\n    return ("])
     broken = try_it(functions_from(str(notebook), "ccd_step_2d")["ccd_step_2d"]).text
     assert "✘ other.ipynb, cellule 2 n'a pas pu s'exécuter\u202f: SyntaxError" in broken
-    assert english_left(text) == []
+    (tmp_path / "text.ipynb").write_text("{not json")
+    unread = try_it(functions_from(str(tmp_path / "text.ipynb"), "ccd_step_2d")["ccd_step_2d"]).text
+    assert "text.ipynb n'a pas pu être lu\u202f: ce n'est pas un fichier de notebook" in unread
+    assert english_left(text) == english_left(unread) == []
 
 
 def test_a_stand_in_says_what_is_missing_in_the_language_it_is_called_in(tmp_path):
