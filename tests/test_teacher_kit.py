@@ -356,8 +356,16 @@ def test_a_renamed_notebook_is_named_with_what_to_do(kit, graded):
         student="kernel_death", assignment=ASSIGNMENT, notebook=copy, original=original)
 
 
-def test_a_cheat_scores_nothing_and_its_feedback_says_why(kit, graded, language):
-    for student, key in CHEATS.items():
+@pytest.fixture(scope="module")
+def cheats() -> dict[str, str]:
+    """The students whose feedback is read for their cheat (:data:`CHEATS`): both here; the
+    French file reads one (which cheat gets which refusal does not go through the language,
+    that the refusal is said in the kit's language does)."""
+    return CHEATS
+
+
+def test_a_cheat_scores_nothing_and_its_feedback_says_why(kit, graded, language, cheats):
+    for student, key in cheats.items():
         with speaking(language):
             said = say(key, function="compute_rotation_3d", changed="CheckReport.passed")
         page = html.unescape(feedback_page(kit, student, NOTEBOOK_04))

@@ -2,28 +2,30 @@
 
 Only the tests whose outcome goes through the language run again here, on the French kit
 and on the students whose grading goes through the language: full marks, the French stubs
-left untouched, a French report and its "fix the helper first" in the feedback, the endless
-loop stopped with a French message, the dead kernel listed by the kit's French
+left untouched, a French report and its "fix the helper first" in the feedback, a cheat
+refused in French in its feedback, the dead kernel listed by the kit's French
 ``not_graded.py``, ``nbgrader validate`` naming what still fails beside the French stub,
-the two cheats refused in French in their feedback, the French gradebook (its header, "non
-rendu", "à noter à la main", "non noté") and the renamed notebook named in French.
+the French gradebook (its header, "non rendu", "à noter à la main", "non noté") and the
+renamed notebook named in French.
 The rest does not depend on the language and runs once, in the English file: the other
-students' grading rules, the kit refusing a folder that is not empty, the assignments
-keeping together the notebooks that read one another, ``validate``'s success (here, the
-French notebook passing every check is the full marks of ``all_correct``). A file of its
-own, so that pytest-xdist (``--dist loadfile``) grades the two editions on two workers at
-once.
+students' grading rules, the endless loop stopped within seconds (its French words:
+tests/test_checks_french.py), which cheat gets which refusal (here, signs_reversed's own
+check shows that a refusal is said in French), the kit refusing a folder that is not empty,
+the assignments keeping together the notebooks that read one another, ``validate``'s success
+(here, the French notebook passing every check is the full marks of ``all_correct``). A file
+of its own, so that pytest-xdist (``--dist loadfile``) grades the two editions on two
+workers at once.
 """
 
 import pytest
 from test_teacher_kit import (  # noqa: F401 - the fixtures and tests collected again here
+    CHEATS,
     CLASS,
     cell_points,
     graded,
     kit,
     test_a_cheat_scores_nothing_and_its_feedback_says_why,
     test_a_dead_kernel_is_reported_as_not_graded_not_as_zero,
-    test_an_endless_loop_costs_seconds_not_the_cell_time_limit,
     test_autograde_has_no_warning_about_scores_that_are_not_numbers,
     test_feedback_of_a_right_step_says_which_helper_to_fix_first,
     test_feedback_shows_the_checks_report_and_the_headline,
@@ -36,7 +38,11 @@ from test_teacher_kit import (  # noqa: F401 - the fixtures and tests collected 
     validated,
 )
 
-FRENCH_CLASS = ("all_correct", "untouched", "signs_reversed", "endless_loop", "kernel_death")
+FRENCH_CLASS = ("all_correct", "untouched", "signs_reversed", "kernel_death")
+"""The students whose grading goes through the language. endless_loop's does not: its
+loop is stopped by the same limits in any language, and its cheat (the report's class
+patched) is refused by the same hidden test, in the notebook's language, as
+signs_reversed's (a check of its own), which this file reads in French."""
 
 
 @pytest.fixture(scope="module")
@@ -48,6 +54,11 @@ def language() -> str:
 @pytest.fixture(scope="module")
 def students() -> dict:
     return {student: CLASS[student] for student in FRENCH_CLASS}
+
+
+@pytest.fixture(scope="module")
+def cheats() -> dict[str, str]:
+    return {student: CHEATS[student] for student in FRENCH_CLASS if student in CHEATS}
 
 
 @pytest.fixture(scope="module")
