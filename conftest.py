@@ -8,6 +8,8 @@ one of :data:`WHOLE_RUNS`) or a whole command in a subprocess is marked ``slow``
 ``python -m pytest -m "not slow"`` runs everything else in under a minute.
 """
 
+import collections
+
 import pytest
 from hypothesis import settings
 from nbval.plugin import IPyNbCell
@@ -16,11 +18,51 @@ from nbval.plugin import IPyNbCell
 settings.register_profile("course", deadline=None)
 settings.load_profile("course")
 
-# The two editions' simulated classes (the real nbgrader grading the students) take
-# minutes where every other file takes seconds: collected first, they are the first files
-# pytest-xdist hands out (``--dist loadfile``), one to each worker, and the rest fills in
-# around them.
+# The two editions' simulated classes (the real nbgrader grading the students), and the
+# hub: in the first two, a test that needs the kit's fixture is ``slow`` for nbgrader.
 SLOWEST_FIRST = ("tests/test_teacher_kit.py", "tests/test_teacher_kit_fr.py", "tests/test_hub.py")
+
+EXPECTED_SECONDS = {
+    "tests/test_teacher_kit.py": 103, "tests/test_hub.py": 89,
+    "tests/browser/test_live_scenes.py": 83, "tests/test_teacher_kit_fr.py": 77,
+    "tests/browser/test_scene_life.py": 50, "tests/browser/test_target_prediction.py": 43,
+    "tests/browser/test_beyond.py": 42, "tests/browser/test_edition_workspaces.py": 40,
+    "tests/browser/test_notebook_files.py": 33, "tests/browser/test_scene_focus.py": 31,
+    "tests/test_alt_text.py": 24, "tests/browser/test_harness.py": 24,
+    "tests/browser/test_french_edition.py": 20, "tests/test_checks_french.py": 18,
+    "tests/test_scenes.py": 18, "tests/test_course_handout.py": 17,
+    "tests/test_course_notebooks.py": 12, "tests/test_figures.py": 10,
+    "tests/test_figures_beyond.py": 9, "tests/test_sandbox.py": 9,
+}
+"""Seconds each of the longest files took on its worker (``python -m pytest`` on two cores,
+main e00557e): only their order uses them. pytest-xdist (``--dist loadfile``, and
+``--no-loadscope-reorder`` in pyproject.toml, so that it keeps this order) hands out the
+files in the order of :func:`expected_seconds`, the longest first, so that the run ends
+on files of a second or less on both workers instead of one worker finishing a browser
+file alone. A wrong figure here costs only some of that packing, never a test."""
+
+SECONDS_PER_TEST = 0.05
+"""What a test of any other file takes, about (a notebook's cell under nbval too)."""
+KERNEL_SECONDS = 4.0
+"""What starting a notebook's kernel and the course's imports take, about (nbval)."""
+
+
+def expected_seconds(path: str, tests: int) -> float:
+    """About how long the file at `path` (its node id's first part) with `tests` tests
+    takes on one worker: :data:`EXPECTED_SECONDS`, else from its number of tests.
+
+    Examples
+    --------
+    >>> expected_seconds("tests/test_hub.py", 7), expected_seconds("tests/test_x.py", 20)
+    (89, 1.0)
+    >>> expected_seconds("solutions/01_clock_hand.ipynb", 10)
+    4.5
+    """
+    if path in EXPECTED_SECONDS:
+        return EXPECTED_SECONDS[path]
+    kernel = KERNEL_SECONDS if path.endswith(".ipynb") else 0.0
+    return kernel + SECONDS_PER_TEST * tests
+
 
 WHOLE_RUNS = ("run_command", "run_notebook")
 """The fixtures of tests/conftest.py that run a whole command or notebook in a subprocess:
@@ -61,4 +103,12 @@ def pytest_collection_modifyitems(items):
         item.add_marker(pytest.mark.slow)
         if reason in TIME_LIMITS and item.get_closest_marker("timeout") is None:
             item.add_marker(pytest.mark.timeout(TIME_LIMITS[reason]))
-    items.sort(key=lambda item: item.nodeid.split("::")[0] not in SLOWEST_FIRST)
+    _longest_files_first(items)
+
+
+def _longest_files_first(items: list[pytest.Item]) -> None:
+    """Sort `items` file by file, the longest file first (:func:`expected_seconds`), each
+    file's tests in their own order."""
+    tests = collections.Counter(item.nodeid.split("::")[0] for item in items)
+    items.sort(key=lambda item: -expected_seconds(item.nodeid.split("::")[0],
+                                                  tests[item.nodeid.split("::")[0]]))
