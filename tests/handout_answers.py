@@ -11,6 +11,7 @@ exercise's own statement (x = cos θ, y = sin θ).
 from __future__ import annotations
 
 import dataclasses
+import functools
 import importlib
 import inspect
 import pkgutil
@@ -58,19 +59,29 @@ def under_the_name(function: Callable, name: str) -> Callable:
     return candidate
 
 
+@functools.cache
+def first_case(name: str):
+    """The check of `name` on its first case alone, built once (building a check makes
+    all its cases: a step's check makes some sixty)."""
+    from ccd.checks import CHECKS
+
+    full = CHECKS[name]()
+    return dataclasses.replace(full, cases=full.cases[:1])
+
+
 def passes(function: Callable, name: str) -> bool:
     """True when `function`, named `name`, passes ``check``.
 
     It is first run on the check's first case alone: a function that fails one case fails
     the check, so only those that pass it (few) are checked in full, by ``ccd.check``
-    itself. (The package's figures take a while to draw whatever they are given.)
+    itself. (The package's figures take a while to draw whatever they are given.) The
+    first case gets fresh arguments for each function (the check's ``prepare``).
     """
     from ccd import check
-    from ccd.checks import CHECKS
     from ccd.checks.framework import run_check
 
-    candidate, full = under_the_name(function, name), CHECKS[name]()
-    if not run_check(candidate, dataclasses.replace(full, cases=full.cases[:1])).passed:
+    candidate = under_the_name(function, name)
+    if not run_check(candidate, first_case(name)).passed:
         return False
     return check(candidate).passed
 
