@@ -119,6 +119,20 @@ def _internal_class_names() -> set[str]:
 
 
 INTERNAL = _internal_class_names()
+_NAMES = "|".join(sorted(map(re.escape, INTERNAL)))
+_ANY_INTERNAL = re.compile(rf"\b(?:{_NAMES})\b")
+"""Any of :data:`INTERNAL` as a word: one search of each text, not one for each name."""
+
+
+def internal_names_in(text: str) -> list[str]:
+    """The names of :data:`INTERNAL` that `text` shows as words.
+
+    Examples
+    --------
+    >>> internal_names_in("a RecordingChain, not a Chain; CheckReports")
+    ['RecordingChain']
+    """
+    return sorted(set(_ANY_INTERNAL.findall(text)))
 
 
 def _every_text(report) -> dict[str, str]:
@@ -143,7 +157,7 @@ def test_a_report_shows_no_internal_name_and_no_hint_code(wrong, code):
         texts = _every_text(report)
     codes = set(report.hint_codes) | set(ERROR_HINTS)
     for kind, text in texts.items():
-        assert [name for name in INTERNAL if re.search(rf"\b{name}\b", text)] == [], kind
+        assert internal_names_in(text) == [], kind
         assert _raw_codes(text, codes) == [], f"{kind}:\n{text}"
 
 
