@@ -46,19 +46,41 @@ def sentence_starts(language: str) -> list[str]:
             if key.startswith("figures.alt.")]
 
 
-def every_figure(language: str) -> nbformat.NotebookNode:
-    """A notebook that shows every figure of the course in `language` (not yet run)."""
+LANGUAGES = ("fr", "en")
+"""The notebook shows every figure in French first (its kernel fresh), then in English."""
+
+
+def every_figure() -> nbformat.NotebookNode:
+    """A notebook that shows every figure of the course in each of :data:`LANGUAGES`, each
+    language's figures after the cell that chooses it (not yet run)."""
     cells = [nbformat.v4.new_code_cell(
         "import numpy as np\nfrom ccd import use_language\nfrom ccd.figures import *\n"
-        f"from ccd.figures_beyond import *\nuse_language({language!r})\n{STEP}")]
-    cells += [nbformat.v4.new_code_cell(figure) for figure in FIGURES]
+        f"from ccd.figures_beyond import *\n{STEP}")]
+    for language in LANGUAGES:
+        cells.append(nbformat.v4.new_code_cell(f"use_language({language!r})"))
+        cells += [nbformat.v4.new_code_cell(figure) for figure in FIGURES]
     return nbformat.v4.new_notebook(cells=cells)
 
 
+def in_language(notebook: nbformat.NotebookNode, language: str) -> nbformat.NotebookNode:
+    """The cells of the executed `notebook` that show the figures in `language`, with the
+    cell choosing it, as a notebook of their own."""
+    start = 1 + LANGUAGES.index(language) * (1 + len(FIGURES))
+    return nbformat.v4.new_notebook(cells=notebook.cells[start:start + 1 + len(FIGURES)],
+                                    metadata=notebook.metadata)
+
+
+@pytest.fixture(scope="module")
+def executed(run_notebook):
+    """:func:`every_figure`, run in one kernel (one kernel for both languages: its start
+    and the course's imports cost more than a language's figures)."""
+    return run_notebook(every_figure())
+
+
 @pytest.fixture(scope="module", params=["en", "fr"])
-def exported(request, run_notebook):
+def exported(request, executed):
     """(language, the exported HTML, what nbconvert warned)."""
-    notebook = run_notebook(every_figure(request.param))
+    notebook = in_language(executed, request.param)
     exporter = HTMLExporter()
     warned = []
     handler = logging.Handler()
