@@ -1,5 +1,6 @@
 """No solution reaches a student: not in exercises/, not in the handout."""
 
+import functools
 import os
 import re
 import shutil
@@ -19,8 +20,12 @@ from ccd.course.notebooks import read_source, solution_regions
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def solution_lines():
-    """Every line of every solution region that says something (not `else:` nor `)`)."""
+@functools.cache
+def solution_lines() -> frozenset[str]:
+    """Every line of every solution region that says something (not `else:` nor `)`).
+
+    Read once, when a test first needs them (not when pytest collects the file: each
+    worker of pytest-xdist collects every file, and only one runs these tests)."""
     lines = set()
     editions = [edition(ROOT / "notebooks", language) for language in LANGUAGES]
     for source in (folder / english.name for english in sources(ROOT) for folder in editions):
@@ -29,10 +34,7 @@ def solution_lines():
                 text = line.strip().lstrip("#").strip()
                 if len(re.sub(r"[\W_]", "", text)) >= 8:
                     lines.add(text)
-    return lines
-
-
-SOLUTION_LINES = solution_lines()
+    return frozenset(lines)
 
 
 TEXT_FILES = {".ipynb", ".py", ".md", ".js", ".toml", ".txt", ".css"}
@@ -57,14 +59,14 @@ def leaks(folder: Path):
     for path in tracked_or_kept(folder):
         if path.suffix in TEXT_FILES:
             text = path.read_text(encoding="utf-8")
-            found += [f"{path.relative_to(folder)}: {line}" for line in SOLUTION_LINES
+            found += [f"{path.relative_to(folder)}: {line}" for line in solution_lines()
                       if line in text]
     return found
 
 
 def test_there_are_solutions_to_look_for_in_both_editions():
-    assert len(SOLUTION_LINES) >= 2
-    assert any("é" in line or "è" in line for line in SOLUTION_LINES)  # the French answers
+    assert len(solution_lines()) >= 2
+    assert any("é" in line or "è" in line for line in solution_lines())  # the French answers
 
 
 def test_no_solution_line_in_the_student_notebooks_of_either_edition():
@@ -73,7 +75,7 @@ def test_no_solution_line_in_the_student_notebooks_of_either_edition():
 
 
 def test_the_leak_test_ignores_what_git_ignores_and_nothing_else(tmp_path):
-    line = next(iter(SOLUTION_LINES))
+    line = next(iter(solution_lines()))
     subprocess.run(["git", "init", "-q", str(tmp_path)], check=True)
     (tmp_path / ".gitignore").write_text(".ipynb_checkpoints/\n")
     (tmp_path / ".ipynb_checkpoints").mkdir()
