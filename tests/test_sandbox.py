@@ -209,8 +209,8 @@ def test_a_real_interrupt_of_the_caller_goes_through():
         pytest.skip("signals reach the main thread only")
     timer = threading.Timer(0.1, lambda: signal.raise_signal(signal.SIGINT))
     timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        call_student(forever, limit=5.0)
+    with pytest.raises(KeyboardInterrupt):  # at 0.1 s, well before the limit
+        call_student(forever, limit=2.0)  # (the worker spins on until its limit)
 
 
 def test_a_worker_left_asleep_does_not_slow_traced_code_elsewhere():
