@@ -26,6 +26,7 @@ nbgrader's checksums (an untouched written answer is graded 0 automatically).
 from __future__ import annotations
 
 import copy
+import functools
 import re
 import sys
 from dataclasses import dataclass
@@ -77,8 +78,16 @@ def read_source(path: Path) -> nbformat.NotebookNode:
     The notebook carries the kernel's metadata in full, as ipykernel reports it (the version
     is this Python's): JupyterLab, which writes what the kernel reports into a notebook it
     opens, then finds nothing to change and does not mark the notebook modified.
+
+    A text is parsed once (jupytext validates every cell it makes: most of a build's
+    time); reading the same text again, from any file, gives a copy of that notebook.
     """
-    notebook = jupytext.read(path, fmt="py:percent")
+    return copy.deepcopy(_parsed_source(Path(path).read_text(encoding="utf-8")))
+
+
+@functools.lru_cache(maxsize=64)
+def _parsed_source(text: str) -> nbformat.NotebookNode:
+    notebook = jupytext.reads(text, fmt="py:percent")
     notebook.metadata.pop("jupytext", None)
     notebook.metadata["kernelspec"] = {
         "display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3",
