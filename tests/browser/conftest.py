@@ -1,12 +1,18 @@
 """Fixtures of the browser tests: one JupyterLab server per session, one Chromium for the
-browser modules a worker runs in a row.
+browser modules a worker runs in a row, and in it one JupyterLab page that they share.
 
-Every test gets a fresh browser context (``page``) whose JavaScript errors are recorded
-in ``console_log``; after the test the context is closed, the kernels are shut down and,
-if the test failed, a screenshot ``failed-<test>.png`` is saved to the artifacts folder.
-A module whose tests all read one notebook run whole opens it once, in ``module_page``;
-tests that each open a notebook of their own share it too, as ``shared_page``, where
-JupyterLab loads once and ``lab.switch_notebook`` changes the notebook.
+Chromium runs on a profile of its own (``lab.launch_chromium_profile``): every page is a
+tab of that one browser, whose HTTP and code caches make each load of JupyterLab after
+the first cheaper. Every test that asks for ``page`` gets a fresh tab, whose JavaScript
+errors are recorded in ``console_log``; after the test the tab is closed, the kernels it
+started are shut down and, if the test failed, a screenshot ``failed-<test>.png`` is
+saved to the artifacts folder. The modules share one more tab, ``module_page``, where
+JupyterLab loads once for all of them: a module opens its notebooks in it with
+``lab.switch_notebook`` (which closes the notebooks of the module before and shuts their
+kernels down), and its JavaScript errors go to ``module_console_log``, the module's own.
+A module whose tests all read one notebook run whole opens it once there; tests that
+each open a notebook of their own ask for it as ``shared_page``, where
+``module_console_log`` holds only their own errors.
 """
 
 from __future__ import annotations
@@ -48,8 +54,10 @@ def lab_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[lab.LabServ
 
 
 @pytest.fixture(scope="package")
-def chromium(lab_server: lab.LabServer) -> Iterator[Any]:
-    """Debian's Chromium, headless, driven by Playwright.
+def chromium(lab_server: lab.LabServer,
+             tmp_path_factory: pytest.TempPathFactory) -> Iterator[Any]:
+    """Debian's Chromium, headless, driven by Playwright, on a profile of its own: the
+    browser context its pages (tabs) share.
 
     Package-scoped: one Chromium for the browser modules a worker runs one after the
     other, stopped before it runs a test of any other folder. Playwright's sync API
@@ -61,11 +69,13 @@ def chromium(lab_server: lab.LabServer) -> Iterator[Any]:
 
     playwright = sync_playwright().start()
     try:
-        browser = lab.launch_chromium(playwright)
+        context = lab.launch_chromium_profile(playwright,
+                                              tmp_path_factory.mktemp("chromium_profile"))
         try:
-            yield browser
+            context.set_default_timeout(30_000)
+            yield context
         finally:
-            browser.close()
+            context.close()
     finally:
         playwright.stop()
 
@@ -78,22 +88,20 @@ def console_log() -> lab.ConsoleLog:
 
 @contextmanager
 def fresh_page(chromium: Any, console_log: lab.ConsoleLog) -> Iterator[Any]:
-    """A page in a browser context of its own, listening for JavaScript errors."""
-    context = chromium.new_context(viewport={"width": 1400, "height": 1000})
-    context.set_default_timeout(30_000)
-    page = context.new_page()
+    """A new tab of the browser, listening for JavaScript errors; closed after use."""
+    page = chromium.new_page()
     console_log.attach(page)
     try:
         yield page
     finally:
-        context.close()
+        page.close()
 
 
 @pytest.fixture
 def page(request: pytest.FixtureRequest, chromium: Any, lab_server: lab.LabServer,
          console_log: lab.ConsoleLog) -> Iterator[Any]:
-    """A fresh page (own browser context) listening for JavaScript errors; the kernels it
-    started are shut down after the test (not those of a module's page)."""
+    """A fresh page (a new tab) listening for JavaScript errors; the kernels it started
+    are shut down after the test (not those of the module's page)."""
     before = lab.kernel_ids(lab_server)
     with fresh_page(chromium, console_log) as page:
         try:
@@ -117,13 +125,30 @@ def module_console_log() -> lab.ConsoleLog:
     return lab.ConsoleLog(ignored=IGNORED_CONSOLE)
 
 
-@pytest.fixture(scope="module")
-def module_page(chromium: Any, lab_server: lab.LabServer,
-                module_console_log: lab.ConsoleLog) -> Iterator[Any]:
-    """One page for all the tests of a module (they share its notebook, run once)."""
-    with fresh_page(chromium, module_console_log) as page:
+@pytest.fixture(scope="package")
+def lab_page(chromium: Any) -> Iterator[Any]:
+    """The tab the modules share (JupyterLab loads in it with a module's first notebook)."""
+    page = chromium.new_page()
+    try:
         yield page
-    lab.shutdown_kernels(lab_server)
+    finally:
+        if not page.is_closed():
+            page.close()
+
+
+@pytest.fixture(scope="module")
+def module_page(lab_page: Any, lab_server: lab.LabServer,
+                module_console_log: lab.ConsoleLog) -> Iterator[Any]:
+    """The modules' shared tab, for all the tests of a module (they share its notebook, run
+    once), its JavaScript errors recorded in ``module_console_log``. After the module, its
+    notebooks are closed and the kernels shut down."""
+    module_console_log.attach(lab_page)
+    try:
+        yield lab_page
+    finally:
+        module_console_log.detach(lab_page)
+        if not lab_page.is_closed():
+            lab.close_notebooks(lab_page, lab_server)
 
 
 @pytest.fixture

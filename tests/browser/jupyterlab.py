@@ -300,6 +300,25 @@ def launch_chromium(playwright: Any) -> Any:
                                       headless=True)
 
 
+#: The browser tests' window: every page and screenshot of :func:`launch_chromium_profile`.
+VIEWPORT = {"width": 1400, "height": 1000}
+
+
+def launch_chromium_profile(playwright: Any, profile_dir: Path) -> Any:
+    """Launch Debian's Chromium headless on a profile of its own kept in `profile_dir`: the
+    browser context (``BrowserContext``) all its pages share, as one student's browser.
+
+    Unlike a fresh context, a profile on disk keeps Chromium's HTTP cache and V8's code
+    cache from one page load to the next: loading JupyterLab again costs about 6 s of
+    Chromium's CPU instead of 8 to 9. Cookies and storage are per origin (host and port)
+    as in any browser; JupyterLab's workspaces are kept by the server (``?reset`` of
+    :meth:`LabServer.notebook_url` empties them).
+    """
+    return playwright.chromium.launch_persistent_context(
+        str(profile_dir), executable_path=str(CHROMIUM), args=CHROMIUM_ARGS, headless=True,
+        viewport=VIEWPORT)
+
+
 @dataclass
 class ConsoleLog:
     """JavaScript errors of a page: ``console.error`` messages and uncaught exceptions."""
@@ -310,12 +329,20 @@ class ConsoleLog:
     def attach(self, page: Any) -> ConsoleLog:
         """Start listening to ``page``; return self."""
         page.on("console", self._on_console)
-        page.on("pageerror", lambda error: self._add(f"uncaught: {error}"))
+        page.on("pageerror", self._on_page_error)
         return self
+
+    def detach(self, page: Any) -> None:
+        """Stop listening to ``page`` (a page that other tests go on using)."""
+        page.remove_listener("console", self._on_console)
+        page.remove_listener("pageerror", self._on_page_error)
 
     def _on_console(self, message: Any) -> None:
         if message.type == "error":
             self._add(f"console.error: {message.text}")
+
+    def _on_page_error(self, error: Any) -> None:
+        self._add(f"uncaught: {error}")
 
     def _add(self, text: str) -> None:
         if not any(pattern in text for pattern in self.ignored):
@@ -423,6 +450,14 @@ def current_path(page: Any) -> str | None:
     return page.evaluate(CURRENT_PATH_JS) if page.url.startswith("http") else None
 
 
+def close_notebooks(page: Any, server: LabServer) -> None:
+    """Close every document the page shows (if it shows this server's JupyterLab) and shut
+    the server's kernels down: the page is then as freshly loaded, for the next notebook."""
+    if page.url.startswith(server.base_url):
+        page.evaluate(CLOSE_DOCUMENTS_JS)
+    shutdown_kernels(server)
+
+
 def switch_notebook(page: Any, server: LabServer, name: str, timeout: float = 60.0) -> None:
     """Show notebook ``name`` in ``page``, JupyterLab loaded once for many notebooks.
 
@@ -436,8 +471,7 @@ def switch_notebook(page: Any, server: LabServer, name: str, timeout: float = 60
     if not page.url.startswith(server.base_url):
         open_notebook(page, server, name, timeout)
         return
-    page.evaluate(CLOSE_DOCUMENTS_JS)
-    shutdown_kernels(server)
+    close_notebooks(page, server)
     page.evaluate(OPEN_DOCUMENT_JS, name)
     page.wait_for_function(CURRENT_PATH_IS_JS, arg=name, timeout=timeout * 1000)
     page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Cell").first.wait_for(

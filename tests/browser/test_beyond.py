@@ -33,7 +33,8 @@ SOLUTIONS = lab.REPO_ROOT / "solutions"
 def notebook_05(module_page: Any, lab_server: lab.LabServer) -> Any:
     """The page of solution 05, run whole (once for every test of the module)."""
     lab.open_course_notebook(module_page, lab_server, SOLUTIONS / "05_beyond.ipynb",
-                             "solutions/05_beyond.ipynb", extra=(SOLUTIONS / "03_ccd_2d.ipynb",))
+                             "solutions/05_beyond.ipynb", extra=(SOLUTIONS / "03_ccd_2d.ipynb",),
+                             reuse=True)
     run_notebook(module_page)
     return module_page
 

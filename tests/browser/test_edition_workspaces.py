@@ -1,7 +1,7 @@
 """The commands the README gives, run as a student runs them: each edition opens its own
-JupyterLab workspace, so opening the French edition after the English one restores no
-English tab (and starts no kernel for one); and what the terminal prints is what the
-README's list of harmless messages explains.
+JupyterLab workspace, so opening the French edition after the English one (in the same
+browser, at the same address) restores no English tab (and starts no kernel for one); and
+what the terminal prints is what the README's list of harmless messages explains.
 """
 
 from __future__ import annotations
@@ -57,10 +57,10 @@ def warnings_of(log: str) -> list[str]:
             and re.match(r"\[W |\[\w+ ?\| ?WARNING\]|\[\w+\] WARNING", line)]
 
 
-def start(course: Path, arguments: list[str], state: Path) -> lab.LabServer:
-    """JupyterLab started in `course` with the README's `arguments` (and the tests' port,
+def start(course: Path, arguments: list[str], state: Path, port: int) -> lab.LabServer:
+    """JupyterLab started in `course` with the README's `arguments` (and the tests' `port`,
     token and settings), its workspaces kept in `state` from one start to the next."""
-    port, token = lab.free_port(), secrets.token_hex(16)
+    token = secrets.token_hex(16)
     lab.write_lab_settings(state / "settings")
     ours = [word for word in lab.lab_command(port, token, course, state)
             if not word.startswith("--ServerApp.root_dir=")]
@@ -109,10 +109,9 @@ def wait_saved(page: Any, server: lab.LabServer, url: str) -> list[str]:
 
 
 def open_edition(browser: Any, server: lab.LabServer, url: str, extra: str = "") -> list[str]:
-    """Open `url` (then the notebook `extra`, if given) and return the open documents, once
-    the workspace is saved with them."""
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
-    page = context.new_page()
+    """Open `url` in a new tab of `browser` (then the notebook `extra`, if given) and return
+    the open documents, once the workspace is saved with them."""
+    page = browser.new_page()
     try:
         page.goto(url)
         lab.wait_until(lambda: page.evaluate("() => !!(window.jupyterapp && "
@@ -125,7 +124,7 @@ def open_edition(browser: Any, server: lab.LabServer, url: str, extra: str = "")
             lab.wait_until(lambda: extra in open_paths(page), 60, f"{extra} to open")
         return wait_saved(page, server, url)
     finally:
-        context.close()
+        page.close()
 
 
 @pytest.fixture(scope="module")
@@ -140,9 +139,12 @@ def course(tmp_path_factory) -> Path:
 
 
 def test_french_after_english_restores_only_french_tabs(course, tmp_path, chromium):
+    """Both editions in one browser and at one address (one port), as a student's two
+    commands: the French one is opened where the English one was."""
     english = readme_command("Quick start", "next time")
     french = readme_command("Démarrage rapide", "la première fois")
-    english_server = start(course, english, tmp_path)
+    port = lab.free_port()
+    english_server = start(course, english, tmp_path, port)
     logs = []
     try:
         shown = open_edition(chromium, english_server, opened_url(english_server, english),
@@ -152,7 +154,7 @@ def test_french_after_english_restores_only_french_tabs(course, tmp_path, chromi
     finally:
         lab.shutdown_kernels(english_server)
         lab.stop_lab(english_server)
-    french_server = start(course, french, tmp_path)
+    french_server = start(course, french, tmp_path, port)
     try:
         shown = open_edition(chromium, french_server, opened_url(french_server, french))
         assert shown == ["00_start_here.ipynb"], shown

@@ -34,10 +34,12 @@ def shown_text(page: Any) -> str:
 
 
 def test_the_french_notebook_03_runs_and_its_scene_speaks_french(
-        page: Any, console_log: lab.ConsoleLog, open_in_lab: Callable[..., str],
+        shared_page: Any, module_console_log: lab.ConsoleLog, lab_server: lab.LabServer,
         english_left: Callable[[str], list[str]]) -> None:
-    open_in_lab(FRENCH_SOLUTIONS / "03_ccd_2d.ipynb", "solutions/fr/03_ccd_2d.ipynb")
-    drive_chain_scene(page, console_log, "chain2d", "fr-03_ccd_2d-scene", "fr")
+    page = shared_page
+    lab.open_course_notebook(page, lab_server, FRENCH_SOLUTIONS / "03_ccd_2d.ipynb",
+                             "solutions/fr/03_ccd_2d.ipynb", reuse=True)
+    drive_chain_scene(page, module_console_log, "chain2d", "fr-03_ccd_2d-scene", "fr")
     cell = lab.scene_cell(page, lab.scene_locator(page, "chain2d"))
     scene_text = cell.inner_text()
     for words in ("Pause", "Une image", "Réinitialiser", "cible x", "cible y"):

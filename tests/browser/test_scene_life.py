@@ -12,6 +12,7 @@ The kernel is read beside JupyterLab through ``jupyter_client`` (``lab.kernel_cl
 from __future__ import annotations
 
 import time
+from collections.abc import Iterator
 from typing import Any
 
 import pytest
@@ -66,17 +67,34 @@ def frame_count(client: Any) -> int:
 
 
 def open_scene(page: Any, lab_server: lab.LabServer, name: str, sources: list[str]) -> Any:
-    """Write and open a notebook, run it, return its scene's locator."""
-    lab.open_notebook(page, lab_server, lab.write_notebook(lab_server.root_dir, name, sources))
+    """Write a notebook, show it in `page`, run it; return its scene's locator."""
+    lab.switch_notebook(page, lab_server, lab.write_notebook(lab_server.root_dir, name, sources))
     lab.run_all(page)
     return lab.scene_locator(page, "chain2d")
 
 
 @pytest.fixture(scope="module")
-def spinning(module_page: Any, lab_server: lab.LabServer) -> Any:
-    """The scene that never rests, on the module's page (run once for the two tests that
-    read it; the second closes that page)."""
-    return open_scene(module_page, lab_server, SPINNING_NAME.split("/")[-1], [SPINNING, SHOW])
+def spinning_page(chromium: Any, module_page: Any, lab_server: lab.LabServer,
+                  module_console_log: lab.ConsoleLog) -> Iterator[Any]:
+    """A tab of its own for the scene that never rests (the second test that reads it closes
+    it), its JavaScript errors in ``module_console_log``; the module's notebooks are
+    closed first, so that the scene's kernel is the server's only one."""
+    lab.close_notebooks(module_page, lab_server)
+    page = chromium.new_page()
+    module_console_log.attach(page)
+    try:
+        yield page
+    finally:
+        if not page.is_closed():
+            page.close()
+
+
+@pytest.fixture(scope="module")
+def spinning(spinning_page: Any, lab_server: lab.LabServer) -> Any:
+    """The scene that never rests, on its own tab (run once for the two tests that read it;
+    the second closes that tab)."""
+    return open_scene(spinning_page, lab_server, SPINNING_NAME.split("/")[-1],
+                      [SPINNING, SHOW])
 
 
 def run_cell(page: Any, index: int) -> None:
@@ -86,12 +104,12 @@ def run_cell(page: Any, index: int) -> None:
     lab.execute_command(page, "notebook:run-cell")
 
 
-# First, on a page of its own: `lab.kernel_client` reads the server's only kernel, and the
-# module's (the spinning scene's) starts with the next test.
+# First, in the modules' page (its notebook's kernel the server's only one, read by
+# `lab.kernel_client`); the spinning scene's tab and kernel start with the next test.
 def test_an_endless_step_shows_its_banner_and_the_kernel_answers(
-        page: Any, lab_server: lab.LabServer) -> None:
+        shared_page: Any, lab_server: lab.LabServer) -> None:
     """``while True: pass`` in the step: banner in the page, scene paused, kernel alive."""
-    scene = open_scene(page, lab_server, "endless.ipynb", [ENDLESS, SHOW])
+    scene = open_scene(shared_page, lab_server, "endless.ipynb", [ENDLESS, SHOW])
     state = lab.wait_until(lambda: (lambda s: s if s.error else None)(lab.scene_state(scene)),
                            10, "the banner")
     assert "ran longer than its time limit" in state.error and "while True:" in state.error
@@ -108,9 +126,9 @@ def test_an_endless_step_shows_its_banner_and_the_kernel_answers(
 
 
 def test_the_browser_draws_at_most_once_per_animation_frame_under_load(
-        spinning: Any, module_page: Any, module_console_log: lab.ConsoleLog) -> None:
+        spinning: Any, spinning_page: Any, module_console_log: lab.ConsoleLog) -> None:
     """Frames arrive at 60 a second; a busy page draws only the latest, once per frame."""
-    page, scene, console_log = module_page, spinning, module_console_log
+    page, scene, console_log = spinning_page, spinning, module_console_log
     canvas = scene.locator("canvas").first.element_handle()
     counted = page.evaluate(LOAD_JS, [canvas, 3])
     assert 0 < counted["draws"] <= counted["frames"] + 1, counted
@@ -121,9 +139,9 @@ def test_the_browser_draws_at_most_once_per_animation_frame_under_load(
 
 
 def test_closing_the_page_stops_the_frame_loop_and_a_new_view_starts_it(
-        spinning: Any, module_page: Any, lab_server: lab.LabServer) -> None:
+        spinning: Any, spinning_page: Any, lab_server: lab.LabServer) -> None:
     """No view beats any more: the loop stops (still playing); a view back: it plays on."""
-    page = module_page
+    page = spinning_page
     client = lab.kernel_client(lab_server)
     try:
         lab.wait_until(lambda: lab.kernel_eval(client, "scene.ticking"), 10, "the loop to tick")

@@ -92,7 +92,7 @@ def scenes(module_page: Any, lab_server: lab.LabServer) -> Iterator[dict[str, An
     """The notebook of the scenes, run: each scene's locator by name."""
     cells = [STEPS, *(cell for cell, _kind, _index in SCENES.values())]
     name = lab.write_notebook(lab_server.root_dir, "prediction.ipynb", cells)
-    lab.open_notebook(module_page, lab_server, name)
+    lab.switch_notebook(module_page, lab_server, name)
     result = lab.run_all(module_page)
     assert result.unexecuted == [], lab.error_outputs(module_page)
     yield {name: module_page.locator(f'.ccd-scene[data-kind="{kind}"]').nth(index)
