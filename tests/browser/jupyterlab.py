@@ -468,10 +468,19 @@ def switch_notebook(page: Any, server: LabServer, name: str, timeout: float = 60
     :func:`open_notebook`. Only ``name``'s cells are then in the page (the error and
     scene helpers read the whole page).
     """
+    if page.url.startswith(server.base_url):
+        close_notebooks(page, server)
+    show_notebook(page, server, name, timeout)
+
+
+def show_notebook(page: Any, server: LabServer, name: str, timeout: float = 60.0) -> None:
+    """Open notebook ``name`` in the JupyterLab ``page`` shows, beside the documents it
+    has open, on the kernel the server already runs for ``name`` if there is one (as a
+    second tab of a notebook would); a page not showing it opens it with
+    :func:`open_notebook` (which loads JupyterLab)."""
     if not page.url.startswith(server.base_url):
         open_notebook(page, server, name, timeout)
         return
-    close_notebooks(page, server)
     page.evaluate(OPEN_DOCUMENT_JS, name)
     page.wait_for_function(CURRENT_PATH_IS_JS, arg=name, timeout=timeout * 1000)
     page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Cell").first.wait_for(

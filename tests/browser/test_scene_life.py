@@ -139,13 +139,16 @@ def test_the_browser_draws_at_most_once_per_animation_frame_under_load(
 
 
 def test_closing_the_page_stops_the_frame_loop_and_a_new_view_starts_it(
-        spinning: Any, spinning_page: Any, lab_server: lab.LabServer) -> None:
-    """No view beats any more: the loop stops (still playing); a view back: it plays on."""
+        spinning: Any, spinning_page: Any, module_page: Any,
+        lab_server: lab.LabServer) -> None:
+    """No view beats any more: the loop stops (still playing); a view back: it plays on.
+
+    The view comes back in another tab: the modules' page, where JupyterLab is loaded
+    already (it opens the notebook on the kernel that runs it)."""
     page = spinning_page
     client = lab.kernel_client(lab_server)
     try:
         lab.wait_until(lambda: lab.kernel_eval(client, "scene.ticking"), 10, "the loop to tick")
-        context = page.context
         page.close()  # as a closed tab: no cleanup runs, the view just falls silent
         lab.wait_until(lambda: not lab.kernel_eval(client, "scene.ticking"),
                        VIEW_SILENCE + 10, "the loop to stop once no view is heard from")
@@ -154,11 +157,11 @@ def test_closing_the_page_stops_the_frame_loop_and_a_new_view_starts_it(
         time.sleep(1.5)
         assert frame_count(client) == before, "the frame loop kept stepping for nobody"
         assert lab.kernel_eval(client, "(scene.playing, scene.ticking)") == (True, False)
-        again = context.new_page()
-        lab.open_notebook(again, lab_server, SPINNING_NAME)
+        again = module_page
+        lab.show_notebook(again, lab_server, SPINNING_NAME)
+        assert len(lab.kernel_ids(lab_server)) == 1, "the notebook got a kernel of its own"
         run_cell(again, 2)  # show the same scene again
         lab.wait_until(lambda: frame_count(client) > before + 10, 15,
                        "the frame loop to start again for the new view")
-        again.close()
     finally:
         client.stop_channels()
