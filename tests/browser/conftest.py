@@ -18,9 +18,8 @@ each open a notebook of their own ask for it as ``shared_page``, where
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from contextlib import contextmanager
-from pathlib import Path
 from typing import Any
 
 import pytest
@@ -162,15 +161,3 @@ def shared_page(request: pytest.FixtureRequest, module_page: Any,
         yield module_page
     finally:
         screenshot_if_failed(request, module_page)
-
-
-@pytest.fixture
-def open_in_lab(page: Any, lab_server: lab.LabServer) -> Callable[..., str]:
-    """Copy a notebook (and companion files) into the server root and open it.
-
-    Call as ``open_in_lab(source, name, extra=())`` with ``name`` the path relative to the
-    server root; returns ``name``.
-    """
-    def open_(source: Path, name: str, extra: tuple[Path, ...] = ()) -> str:
-        return lab.open_course_notebook(page, lab_server, source, name, extra)
-    return open_
