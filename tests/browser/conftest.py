@@ -136,18 +136,22 @@ def lab_page(chromium: Any) -> Iterator[Any]:
 
 
 @pytest.fixture(scope="module")
-def module_page(lab_page: Any, lab_server: lab.LabServer,
+def module_page(request: pytest.FixtureRequest, lab_page: Any, lab_server: lab.LabServer,
                 module_console_log: lab.ConsoleLog) -> Iterator[Any]:
     """The modules' shared tab, for all the tests of a module (they share its notebook, run
     once), its JavaScript errors recorded in ``module_console_log``. After the module, its
-    notebooks are closed and the kernels shut down."""
+    notebooks are closed and the kernels shut down; if one of its tests failed, the tab
+    leaves JupyterLab too (``about:blank``), so that nothing the failure left on screen (a
+    dialog, a half-open notebook) reaches the next module, which loads JupyterLab again."""
+    failed_before = request.session.testsfailed
     module_console_log.attach(lab_page)
     try:
         yield lab_page
     finally:
         module_console_log.detach(lab_page)
-        if not lab_page.is_closed():
-            lab.close_notebooks(lab_page, lab_server)
+        lab.close_notebooks(lab_page, lab_server)
+        if request.session.testsfailed > failed_before:
+            lab_page.goto("about:blank")
 
 
 @pytest.fixture
