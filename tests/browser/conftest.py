@@ -127,12 +127,8 @@ def module_console_log() -> lab.ConsoleLog:
 @pytest.fixture(scope="package")
 def lab_page(chromium: Any) -> Iterator[Any]:
     """The tab the modules share (JupyterLab loads in it with a module's first notebook)."""
-    page = chromium.new_page()
-    try:
+    with lab.own_tab(chromium) as page:
         yield page
-    finally:
-        if not page.is_closed():
-            page.close()
 
 
 @pytest.fixture(scope="module")

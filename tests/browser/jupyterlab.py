@@ -24,7 +24,8 @@ import sys
 import time
 import urllib.error
 import urllib.request
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -292,6 +293,17 @@ def copy_notebook(source: Path, root_dir: Path, name: str) -> str:
 
 
 # --------------------------------------------------------------------------- browser
+
+
+@contextmanager
+def own_tab(chromium: Any) -> Iterator[Any]:
+    """A new tab of `chromium`'s profile, closed after (unless a test closed it already)."""
+    page = chromium.new_page()
+    try:
+        yield page
+    finally:
+        if not page.is_closed():
+            page.close()
 
 
 def launch_chromium(playwright: Any) -> Any:

@@ -80,13 +80,9 @@ def spinning_page(chromium: Any, module_page: Any, lab_server: lab.LabServer,
     it), its JavaScript errors in ``module_console_log``; the module's notebooks are
     closed first, so that the scene's kernel is the server's only one."""
     lab.close_notebooks(module_page, lab_server)
-    page = chromium.new_page()
-    module_console_log.attach(page)
-    try:
+    with lab.own_tab(chromium) as page:
+        module_console_log.attach(page)
         yield page
-    finally:
-        if not page.is_closed():
-            page.close()
 
 
 @pytest.fixture(scope="module")
