@@ -23,19 +23,21 @@ settings.load_profile("course")
 SLOWEST_FIRST = ("tests/test_teacher_kit.py", "tests/test_teacher_kit_fr.py", "tests/test_hub.py")
 
 EXPECTED_SECONDS = {
-    "tests/test_teacher_kit.py": 103, "tests/test_hub.py": 89,
-    "tests/browser/test_live_scenes.py": 83, "tests/test_teacher_kit_fr.py": 77,
-    "tests/browser/test_scene_life.py": 50, "tests/browser/test_target_prediction.py": 43,
-    "tests/browser/test_beyond.py": 42, "tests/browser/test_edition_workspaces.py": 40,
-    "tests/browser/test_notebook_files.py": 33, "tests/browser/test_scene_focus.py": 31,
-    "tests/test_alt_text.py": 24, "tests/browser/test_harness.py": 24,
-    "tests/browser/test_french_edition.py": 20, "tests/test_checks_french.py": 18,
-    "tests/test_scenes.py": 18, "tests/test_course_handout.py": 17,
-    "tests/test_course_notebooks.py": 12, "tests/test_figures.py": 10,
-    "tests/test_figures_beyond.py": 9, "tests/test_sandbox.py": 9,
+    "tests/browser/test_live_scenes.py": 90, "tests/test_teacher_kit.py": 69,
+    "tests/test_teacher_kit_fr.py": 54, "tests/browser/test_scene_life.py": 49,
+    "tests/test_hub.py": 45, "tests/test_alt_text.py": 31,
+    "tests/browser/test_target_prediction.py": 30, "tests/browser/test_scene_focus.py": 25,
+    "tests/test_checks_french.py": 23, "tests/browser/test_notebook_files.py": 23,
+    "tests/browser/test_beyond.py": 23, "tests/browser/test_french_edition.py": 22,
+    "tests/test_scenes.py": 21, "tests/browser/test_harness.py": 20,
+    "tests/browser/test_edition_workspaces.py": 18, "tests/test_course_handout.py": 11,
+    "solutions/05_beyond.ipynb": 11, "solutions/fr/05_beyond.ipynb": 10,
+    "tests/test_figures.py": 10, "tests/test_course_notebooks.py": 10,
+    "tests/test_figures_beyond.py": 9,
 }
 """Seconds each of the longest files took on its worker (``python -m pytest`` on two cores,
-main e00557e): only their order uses them. pytest-xdist (``--dist loadfile``, and
+main 957dddd; a worker's first browser module also starts Chromium and JupyterLab): only
+their order uses them. pytest-xdist (``--dist loadfile``, and
 ``--no-loadscope-reorder`` in pyproject.toml, so that it keeps this order) hands out the
 files in the order of :func:`expected_seconds`, the longest first, so that the run ends
 on files of a second or less on both workers instead of one worker finishing a browser
@@ -54,7 +56,7 @@ def expected_seconds(path: str, tests: int) -> float:
     Examples
     --------
     >>> expected_seconds("tests/test_hub.py", 7), expected_seconds("tests/test_x.py", 20)
-    (89, 1.0)
+    (45, 1.0)
     >>> expected_seconds("solutions/01_clock_hand.ipynb", 10)
     4.5
     """

@@ -58,6 +58,7 @@ def students() -> dict:
 
 @pytest.fixture(scope="module")
 def cheats() -> dict[str, str]:
+    """The cheats of this class's students, whose refusals are read in French."""
     return {student: CHEATS[student] for student in FRENCH_CLASS if student in CHEATS}
 
 

@@ -3,23 +3,21 @@ browser modules a worker runs in a row, and in it one JupyterLab page that they 
 
 Chromium runs on a profile of its own (``lab.launch_chromium_profile``): every page is a
 tab of that one browser, whose HTTP and code caches make each load of JupyterLab after
-the first cheaper. Every test that asks for ``page`` gets a fresh tab, whose JavaScript
-errors are recorded in ``console_log``; after the test the tab is closed, the kernels it
-started are shut down and, if the test failed, a screenshot ``failed-<test>.png`` is
-saved to the artifacts folder. The modules share one more tab, ``module_page``, where
-JupyterLab loads once for all of them: a module opens its notebooks in it with
+the first cheaper. The modules share one tab, ``module_page``, where JupyterLab loads
+once for all of them: a module opens its notebooks in it with
 ``lab.switch_notebook`` (which closes the notebooks of the module before and shuts their
 kernels down), and its JavaScript errors go to ``module_console_log``, the module's own.
 A module whose tests all read one notebook run whole opens it once there; tests that
 each open a notebook of their own ask for it as ``shared_page``, where
-``module_console_log`` holds only their own errors.
+``module_console_log`` holds only their own errors, and which leaves a screenshot
+``failed-<test>.png`` in the artifacts folder when such a test fails. A test that needs a tab of its
+own opens one with ``lab.own_tab``.
 """
 
 from __future__ import annotations
 
 import re
 from collections.abc import Iterator
-from contextlib import contextmanager
 from typing import Any
 
 import pytest
@@ -77,37 +75,6 @@ def chromium(lab_server: lab.LabServer,
             context.close()
     finally:
         playwright.stop()
-
-
-@pytest.fixture
-def console_log() -> lab.ConsoleLog:
-    """The JavaScript errors of the test's page."""
-    return lab.ConsoleLog(ignored=IGNORED_CONSOLE)
-
-
-@contextmanager
-def fresh_page(chromium: Any, console_log: lab.ConsoleLog) -> Iterator[Any]:
-    """A new tab of the browser, listening for JavaScript errors; closed after use."""
-    page = chromium.new_page()
-    console_log.attach(page)
-    try:
-        yield page
-    finally:
-        page.close()
-
-
-@pytest.fixture
-def page(request: pytest.FixtureRequest, chromium: Any, lab_server: lab.LabServer,
-         console_log: lab.ConsoleLog) -> Iterator[Any]:
-    """A fresh page (a new tab) listening for JavaScript errors; the kernels it started
-    are shut down after the test (not those of the module's page)."""
-    before = lab.kernel_ids(lab_server)
-    with fresh_page(chromium, console_log) as page:
-        try:
-            yield page
-        finally:
-            screenshot_if_failed(request, page)
-    lab.shutdown_kernels(lab_server, keep=before)
 
 
 def screenshot_if_failed(request: pytest.FixtureRequest, page: Any) -> None:

@@ -430,6 +430,11 @@ CURRENT_PATH_IS_JS = """name => {
 def open_notebook(page: Any, server: LabServer, name: str, timeout: float = 60.0) -> None:
     """Open notebook ``name`` and wait for the JupyterLab shell and an idle kernel."""
     page.goto(server.notebook_url(name), timeout=timeout * 1000)
+    wait_shown(page, name, timeout)
+
+
+def wait_shown(page: Any, name: str, timeout: float) -> None:
+    """Wait until the page shows notebook ``name``, its cells drawn and its kernel idle."""
     page.wait_for_function(CURRENT_PATH_IS_JS, arg=name, timeout=timeout * 1000)
     page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Cell").first.wait_for(
         state="visible", timeout=timeout * 1000)
@@ -494,10 +499,7 @@ def show_notebook(page: Any, server: LabServer, name: str, timeout: float = 60.0
         open_notebook(page, server, name, timeout)
         return
     page.evaluate(OPEN_DOCUMENT_JS, name)
-    page.wait_for_function(CURRENT_PATH_IS_JS, arg=name, timeout=timeout * 1000)
-    page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-Cell").first.wait_for(
-        state="visible", timeout=timeout * 1000)
-    wait_kernel_idle(page, timeout)
+    wait_shown(page, name, timeout)
 
 
 def open_course_notebook(page: Any, server: LabServer, source: Path, name: str,
