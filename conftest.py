@@ -9,6 +9,7 @@ one of :data:`WHOLE_RUNS`) or a whole command in a subprocess is marked ``slow``
 """
 
 import collections
+import os
 
 import pytest
 from hypothesis import settings
@@ -22,26 +23,31 @@ settings.load_profile("course")
 # hub: in the first two, a test that needs the kit's fixture is ``slow`` for nbgrader.
 SLOWEST_FIRST = ("tests/test_teacher_kit.py", "tests/test_teacher_kit_fr.py", "tests/test_hub.py")
 
+BROWSER_SHARE = "tests/browser/"
+"""The browser modules: one worker runs them all, one after the other (one JupyterLab server,
+one Chromium and its one tab for all of them; :func:`share_of`)."""
+
 EXPECTED_SECONDS = {
-    "tests/browser/test_live_scenes.py": 90, "tests/test_teacher_kit.py": 69,
-    "tests/test_teacher_kit_fr.py": 54, "tests/browser/test_scene_life.py": 49,
-    "tests/test_hub.py": 45, "tests/test_alt_text.py": 31,
-    "tests/browser/test_target_prediction.py": 30, "tests/browser/test_scene_focus.py": 25,
-    "tests/test_checks_french.py": 23, "tests/browser/test_notebook_files.py": 23,
-    "tests/browser/test_beyond.py": 23, "tests/browser/test_french_edition.py": 22,
-    "tests/test_scenes.py": 21, "tests/browser/test_harness.py": 20,
-    "tests/browser/test_edition_workspaces.py": 18, "tests/test_course_handout.py": 11,
-    "solutions/05_beyond.ipynb": 11, "solutions/fr/05_beyond.ipynb": 10,
+    "tests/browser/test_live_scenes.py": 74, "tests/test_teacher_kit.py": 87,
+    "tests/test_teacher_kit_fr.py": 55, "tests/browser/test_scene_life.py": 27,
+    "tests/test_hub.py": 73, "tests/test_alt_text.py": 14,
+    "tests/browser/test_target_prediction.py": 26, "tests/browser/test_scene_focus.py": 16,
+    "tests/test_checks_french.py": 13, "tests/browser/test_notebook_files.py": 17,
+    "tests/browser/test_beyond.py": 26, "tests/browser/test_french_edition.py": 24,
+    "tests/test_scenes.py": 21, "tests/browser/test_harness.py": 12,
+    "tests/browser/test_edition_workspaces.py": 13, "tests/test_course_handout.py": 10,
+    "solutions/05_beyond.ipynb": 7, "solutions/fr/05_beyond.ipynb": 4,
     "tests/test_figures.py": 10, "tests/test_course_notebooks.py": 10,
-    "tests/test_figures_beyond.py": 9,
+    "tests/test_figures_beyond.py": 6,
 }
-"""Seconds each of the longest files took on its worker (``python -m pytest`` on two cores,
-main 957dddd; a worker's first browser module also starts Chromium and JupyterLab): only
-their order uses them. pytest-xdist (``--dist loadfile``, and
-``--no-loadscope-reorder`` in pyproject.toml, so that it keeps this order) hands out the
-files in the order of :func:`expected_seconds`, the longest first, so that the run ends
-on files of a second or less on both workers instead of one worker finishing a browser
-file alone. A wrong figure here costs only some of that packing, never a test."""
+"""Seconds each of the longest files took on its worker (``python -m pytest``, three workers
+on two cores, main 45938dd with the browser modules on one worker; the first browser module
+also starts Chromium and JupyterLab): only their order uses them. pytest-xdist (``--dist
+loadgroup``, and ``--no-loadscope-reorder`` in pyproject.toml, so that it keeps this order)
+hands out the shares of :func:`share_of` in the order of their expected seconds, the
+longest first (the browser modules together, then the graded classes and the hub), so that
+the run ends on files of a second or less on every worker instead of one worker finishing a
+long file alone. A wrong figure here costs only some of that packing, never a test."""
 
 SECONDS_PER_TEST = 0.05
 """What a test of any other file takes, about (a notebook's cell under nbval too)."""
@@ -55,8 +61,10 @@ def expected_seconds(path: str, tests: int) -> float:
 
     Examples
     --------
-    >>> expected_seconds("tests/test_hub.py", 7), expected_seconds("tests/test_x.py", 20)
-    (45, 1.0)
+    >>> expected_seconds("tests/test_hub.py", 7) == EXPECTED_SECONDS["tests/test_hub.py"]
+    True
+    >>> expected_seconds("tests/test_x.py", 20)
+    1.0
     >>> expected_seconds("solutions/01_clock_hand.ipynb", 10)
     4.5
     """
@@ -108,9 +116,42 @@ def pytest_collection_modifyitems(items):
     _longest_files_first(items)
 
 
+def share_of(path: str) -> str:
+    """The share of the run that the file at `path` belongs to, which one worker runs whole
+    (pytest-xdist's ``xdist_group``): every browser module together, else the file alone
+    (a notebook's cells share one kernel, a module's fixtures are made once).
+
+    Examples
+    --------
+    >>> share_of("tests/browser/test_beyond.py"), share_of("tests/test_hub.py")
+    ('tests/browser/', 'tests/test_hub.py')
+    """
+    return BROWSER_SHARE if path.startswith(BROWSER_SHARE) else path
+
+
 def _longest_files_first(items: list[pytest.Item]) -> None:
-    """Sort `items` file by file, the longest file first (:func:`expected_seconds`), each
-    file's tests in their own order."""
-    tests = collections.Counter(item.nodeid.split("::")[0] for item in items)
-    items.sort(key=lambda item: -expected_seconds(item.nodeid.split("::")[0],
-                                                  tests[item.nodeid.split("::")[0]]))
+    """Put each of `items` in its share (:func:`share_of`) and sort them share by share, the
+    longest share first (:func:`expected_seconds` of its files), then file by file, the
+    longest first, each file's tests in their own order."""
+    files = collections.Counter(_path(item) for item in items)
+    seconds = {path: expected_seconds(path, tests) for path, tests in files.items()}
+    shares = collections.Counter()
+    for path, expected in seconds.items():
+        shares[share_of(path)] += expected
+    for item in items:
+        item.add_marker(pytest.mark.xdist_group(share_of(_path(item))))
+    items.sort(key=lambda item: (-shares[share_of(_path(item))], -seconds[_path(item)]))
+
+
+def _path(item: pytest.Item) -> str:
+    return item.nodeid.split("::")[0]
+
+
+def pytest_xdist_auto_num_workers(config: pytest.Config) -> int:
+    """``-n auto``: one worker per core, and one more for the browser modules, which spend
+    most of their time waiting for Chromium, the kernel and JupyterLab, so that the cores
+    stay busy with the other files meanwhile. Measured on two cores, main
+    45938dd: every test in 243 s with three workers, 386 s with two; the fast loop
+    (``-m "not slow"``) in 46 s, 50 to 52 s with two."""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    return (cores or 1) + 1

@@ -13,8 +13,8 @@ tests/test_checks_french.py), which cheat gets which refusal (here, signs_revers
 check shows that a refusal is said in French), the kit refusing a folder that is not empty,
 the assignments keeping together the notebooks that read one another, ``validate``'s success
 (here, the French notebook passing every check is the full marks of ``all_correct``). A file
-of its own, so that pytest-xdist (``--dist loadfile``) grades the two editions on two
-workers at once.
+of its own, so that pytest-xdist (each file whole on one worker, conftest.py's ``share_of``)
+grades the two editions on two workers at once.
 """
 
 import pytest

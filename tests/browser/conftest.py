@@ -1,5 +1,6 @@
 """Fixtures of the browser tests: one JupyterLab server per session, one Chromium for the
-browser modules a worker runs in a row, and in it one JupyterLab page that they share.
+browser modules, which one worker runs one after the other (the root conftest.py's
+``share_of``), and in it one JupyterLab page that they share.
 
 Chromium runs on a profile of its own (``lab.launch_chromium_profile``): every page is a
 tab of that one browser, whose HTTP and code caches make each load of JupyterLab after
