@@ -2,6 +2,7 @@
 not a module of a test path, so its doctests run here."""
 
 import doctest
+import inspect
 from pathlib import Path
 
 import pytest
@@ -14,9 +15,20 @@ def root_conftest(config: pytest.Config):
                 if getattr(plugin, "__file__", None) and Path(plugin.__file__) == path)
 
 
+def run_examples(module) -> doctest.TestResults:
+    """Run the examples of the functions of `module`, named ``conftest`` as tests/conftest.py
+    is (which doctest.testmod would take for it)."""
+    finder, runner = doctest.DocTestFinder(), doctest.DocTestRunner()
+    for name, value in vars(module).items():
+        if inspect.isfunction(value) and value.__globals__ is vars(module):
+            for test in finder.find(value, name, module=False, globs=dict(vars(module))):
+                runner.run(test)
+    return runner.summarize(verbose=False)
+
+
 def test_the_examples_of_the_root_conftest_hold(pytestconfig):
     module = root_conftest(pytestconfig)
-    failures, tried = doctest.testmod(module)
+    failures, tried = run_examples(module)
     assert (failures, tried) == (0, Path(module.__file__).read_text().count(">>> "))
 
 
