@@ -182,11 +182,30 @@ def wait_for_server(server: LabServer, timeout: float) -> None:
                        f"{server.log_tail()}")
 
 
+KERNELS_ANSWER = 10.0
+"""Seconds :func:`kernels` asks again while the server answers 500: jupyter_server's
+``GET /api/kernels`` fails so while a kernel starts (its ``last_activity`` not set yet, a
+``TraitError``), for a fraction of a second."""
+
+
+def kernels(server: LabServer) -> list[dict]:
+    """The models of the server's kernels (``GET /api/kernels``), asked again while it
+    answers 500 (a kernel starting: :data:`KERNELS_ANSWER`)."""
+    deadline = time.monotonic() + KERNELS_ANSWER
+    while True:
+        try:
+            return api_get(server, "kernels")
+        except urllib.error.HTTPError as error:
+            if error.code != 500 or time.monotonic() > deadline:
+                raise
+            time.sleep(0.2)
+
+
 def shutdown_kernels(server: LabServer, keep: Iterable[str] = ()) -> None:
     """Shut down every kernel of the server but those of `keep` (ids): between tests, to
     free CPU and memory, leaving a module's own notebook running."""
     kept = set(keep)
-    for kernel in api_get(server, "kernels"):
+    for kernel in kernels(server):
         if kernel["id"] in kept:
             continue
         request = urllib.request.Request(f"{server.base_url}/api/kernels/{kernel['id']}",
@@ -200,7 +219,7 @@ def shutdown_kernels(server: LabServer, keep: Iterable[str] = ()) -> None:
 
 def kernel_ids(server: LabServer) -> list[str]:
     """The ids of the server's running kernels."""
-    return [kernel["id"] for kernel in api_get(server, "kernels")]
+    return [kernel["id"] for kernel in kernels(server)]
 
 
 def kernel_client(server: LabServer, kernel_id: str | None = None) -> Any:

@@ -78,3 +78,32 @@ def test_dropped_run_all_is_retried(shared_page: Any, lab_server: lab.LabServer)
             lab.issue_run_all(page_)
     result = lab.run_all(page, start_timeout=3.0, issue=drop_first)
     assert (result.attempts, result.unexecuted) == (2, [])
+
+
+def test_the_kernel_list_is_asked_again_while_a_kernel_starts(tmp_path) -> None:
+    """jupyter_server answers ``GET /api/kernels`` with 500 while a kernel starts: the
+    harness asks again (a server answering 500 twice, then the list)."""
+    import http.server
+    import threading
+
+    answers = [500, 500, 200]
+
+    class Handler(http.server.BaseHTTPRequestHandler):
+        def do_GET(self) -> None:  # noqa: N802 - http.server's name
+            code = answers.pop(0)
+            self.send_response(code)
+            self.end_headers()
+            self.wfile.write(b'[{"id": "k1"}]' if code == 200 else b"")
+
+        def log_message(self, *args: Any) -> None:
+            pass
+
+    httpd = http.server.HTTPServer(("127.0.0.1", 0), Handler)
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    try:
+        server = lab.LabServer(None, httpd.server_address[1], "token", tmp_path,
+                               tmp_path / "log")
+        assert lab.kernel_ids(server) == ["k1"] and answers == []
+    finally:
+        httpd.shutdown()
+        httpd.server_close()
