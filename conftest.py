@@ -150,8 +150,9 @@ def _path(item: pytest.Item) -> str:
 def pytest_xdist_auto_num_workers(config: pytest.Config) -> int:
     """``-n auto``: one worker per core, and one more for the browser modules, which spend
     most of their time waiting for Chromium, the kernel and JupyterLab, so that the cores
-    stay busy with the other files meanwhile. Measured on two cores, main
-    45938dd: every test in 243 s with three workers, 386 s with two; the fast loop
-    (``-m "not slow"``) in 46 s, 50 to 52 s with two."""
+    stay busy with the other files meanwhile. Measured on two cores with ``.ci/run`` from
+    a fresh clone: every test in 256 s with three workers (main 6e86e67), 386 s with two
+    (45938dd); the fast loop (``-m "not slow"``), in one tree and one hour: 46 to 47 s
+    with three workers, 49 to 52 s with two."""
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     return (cores or 1) + 1
