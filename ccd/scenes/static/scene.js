@@ -65,14 +65,24 @@ function pointName(i, n) {
 const LABEL_DIRECTIONS = [[1, 1], [1, -1], [1, 0], [-1, 1], [-1, -1], [-1, 0], [0, 1], [0, -1]];
 const LABEL_GAP = 4;  // px between a marker and its label
 
+// A label's size depends on its text and size only: measured once per page (setting the
+// font and measuring took a sixth of each frame's drawing).
+const LABEL_SIZES = new Map();
+
 function labelSize(ctx, item) {
-  ctx.font = `italic ${item.size}px ${FONT}`;
-  let width = ctx.measureText(item.base).width;
-  if (item.sub) {
-    ctx.font = `${Math.round(item.size * 0.7)}px ${FONT}`;
-    width += 1 + ctx.measureText(String(item.sub)).width;
+  const key = `${item.size}|${item.base}|${item.sub || ""}`;
+  let size = LABEL_SIZES.get(key);
+  if (!size) {
+    ctx.font = `italic ${item.size}px ${FONT}`;
+    let width = ctx.measureText(item.base).width;
+    if (item.sub) {
+      ctx.font = `${Math.round(item.size * 0.7)}px ${FONT}`;
+      width += 1 + ctx.measureText(String(item.sub)).width;
+    }
+    size = [Math.ceil(width) + 2, Math.ceil(item.size * 1.3)];
+    LABEL_SIZES.set(key, size);
   }
-  return [Math.ceil(width) + 2, Math.ceil(item.size * 1.3)];
+  return size;
 }
 
 function overlap(a, b) {
@@ -88,12 +98,17 @@ function boxAround(item, [ux, uy], [width, height]) {
     width, height };
 }
 
-// True when the bar from a to b (about `half` px on each side of its axis) crosses `box`.
+// True when the bar from a to b (about `half` px on each side of its axis) crosses `box`:
+// one of 17 points along it falls in the box widened by `half` (none can when the bar's
+// own bounding box misses that widened box, as it does for most boxes tried).
 function crosses(box, a, b, half) {
+  const left = box.left - half, right = box.left + box.width + half;
+  const top = box.top - half, bottom = box.top + box.height + half;
+  if (Math.max(a[0], b[0]) <= left || Math.min(a[0], b[0]) >= right
+      || Math.max(a[1], b[1]) <= top || Math.min(a[1], b[1]) >= bottom) return false;
   for (let k = 0; k <= 16; k++) {
     const x = a[0] + ((b[0] - a[0]) * k) / 16, y = a[1] + ((b[1] - a[1]) * k) / 16;
-    if (x > box.left - half && x < box.left + box.width + half && y > box.top - half
-        && y < box.top + box.height + half) return true;
+    if (x > left && x < right && y > top && y < bottom) return true;
   }
   return false;
 }
