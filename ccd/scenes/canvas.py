@@ -5,8 +5,8 @@ palette's colours, the words written under the canvas) and ``first_frame`` (what
 draws when it opens). Every later frame (the points q_0 … e, the target t, the readouts,
 the banner) travels as a custom message ``{"type": "frame", "frame": {...}}``, drawn by
 ``static/scene.js`` at the next animation frame (frames arriving together are drawn one per
-animation frame, in turn; two wait at most; a frame answering an input of that view is drawn
-next, the older ones waiting dropped). Key presses come back as
+animation frame, in turn; two wait at most, the older ones dropped, so that a frame, the
+answer to an input too, is drawn at most one animation frame late). Key presses come back as
 custom messages ``{"type": "key", "key": ..., "seq": n}``, and the target dragged
 with a slider or the pointer as ``{"type": "move", "target": [...], "axis": k, "seq": n}``
 (``axis``: the slider's, -1 for the pointer), numbered in the same sequence as the keys:

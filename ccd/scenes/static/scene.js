@@ -6,8 +6,8 @@
 // the readouts, the banner and the race's rows in each frame. This file holds no colour
 // and no sentence of its own.
 // Frames arrive as custom messages and are drawn at the next animation frame, at most
-// one per frame (frames that arrive together are drawn in turn, QUEUED at most; the frame
-// that answers an input of this view is drawn next, the older ones waiting dropped). Each
+// one per frame (frames that arrive together are drawn in turn, QUEUED at most, the older
+// ones dropped: a frame, the answer to an input too, is drawn at most a frame late). Each
 // input says the number of the last frame received (got), so that the kernel does not pile
 // up frames the page cannot draw yet. The page moves the target itself: a key, a slider
 // drag or a pointer drag moves it in the next animation frame, and goes to the kernel
@@ -988,8 +988,10 @@ function drawnState(model, view, predicted) {
 
 // Frames that arrive together (a busy kernel or network bunches them) are drawn one per
 // animation frame, in order, so that every move is seen; beyond QUEUED waiting, the older
-// ones are dropped (the chain is never drawn more than a frame late for it), and so are
-// they all when a frame answers an input of this view (that answer is drawn next).
+// ones are dropped, so that the chain is never drawn more than a frame late: the answer to
+// an input neither. (Dropping every frame waiting before an answer left animation frames
+// without a new picture while keys were held: 0.75 of the kernel's moving frames were drawn,
+// 0.83 once the one before it was kept: six holds of 3 s each way, on two cores.)
 const QUEUED = 2;
 
 // Draws the frames received at the next animation frames, at most one per frame; `onPlay`
@@ -1035,10 +1037,9 @@ function drawer(model, mode, dom, view, onPlay, signal, predicted) {
       const before = last;
       last = next || {};
       countFrame(counts, before, last);
-      // The answer to an input is drawn at the next animation frame: the older frames
-      // waiting are dropped (the target drawn is the latest frame's, moved by the inputs
-      // not answered yet, whichever frame's chain is drawn).
-      if (predicted.frame(last)) queue.length = 0;
+      // The target drawn is the latest frame's, moved by the inputs it does not answer
+      // yet, whichever frame's chain is drawn.
+      predicted.frame(last);
       queue.push(last);
       if (queue.length > QUEUED) queue.splice(0, queue.length - QUEUED);
       schedule();
