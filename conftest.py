@@ -19,9 +19,9 @@ from nbval.plugin import IPyNbCell
 settings.register_profile("course", deadline=None)
 settings.load_profile("course")
 
-# The two editions' simulated classes (the real nbgrader grading the students), and the
-# hub: in the first two, a test that needs the kit's fixture is ``slow`` for nbgrader.
-SLOWEST_FIRST = ("tests/test_teacher_kit.py", "tests/test_teacher_kit_fr.py", "tests/test_hub.py")
+GRADED_CLASSES = ("tests/test_teacher_kit.py", "tests/test_teacher_kit_fr.py")
+"""The two editions' simulated classes (the real nbgrader grading the students): there, a
+test that needs the kit's fixture is ``slow`` for nbgrader."""
 
 BROWSER_SHARE = "tests/browser/"
 """The browser modules: one worker runs them all, one after the other (one JupyterLab server,
@@ -90,7 +90,7 @@ Both are several times the time they take on two loaded cores, so that only a ha
 def why_slow(item: pytest.Item) -> str | None:
     """What makes `item` slow: ``"nbgrader"``, ``"browser"``, ``"notebook"``,
     ``"whole run"``, ``"hub"``, or None."""
-    graded_class = item.nodeid.split("::")[0] in SLOWEST_FIRST
+    graded_class = _path(item) in GRADED_CLASSES
     fixtures = getattr(item, "fixturenames", ())
     if graded_class and "kit" in fixtures:
         return "nbgrader"  # the kit's fixture runs nbgrader (the kit's files alone do not)

@@ -11,8 +11,8 @@ kernels down), and its JavaScript errors go to ``module_console_log``, the modul
 A module whose tests all read one notebook run whole opens it once there; tests that
 each open a notebook of their own ask for it as ``shared_page``, where
 ``module_console_log`` holds only their own errors, and which leaves a screenshot
-``failed-<test>.png`` in the artifacts folder when such a test fails. A test that needs a tab of its
-own opens one with ``lab.own_tab``.
+``failed-<test>.png`` in the artifacts folder when such a test fails. A test that needs a
+tab of its own opens one with ``lab.own_tab``.
 """
 
 from __future__ import annotations

@@ -7,6 +7,8 @@ tests do not depend on the course's notebooks. They share one page (JupyterLab l
 
 from __future__ import annotations
 
+import http.server
+import threading
 from typing import Any
 
 import pytest
@@ -83,9 +85,6 @@ def test_dropped_run_all_is_retried(shared_page: Any, lab_server: lab.LabServer)
 def test_the_kernel_list_is_asked_again_while_a_kernel_starts(tmp_path) -> None:
     """jupyter_server answers ``GET /api/kernels`` with 500 while a kernel starts: the
     harness asks again (a server answering 500 twice, then the list)."""
-    import http.server
-    import threading
-
     answers = [500, 500, 200]
 
     class Handler(http.server.BaseHTTPRequestHandler):

@@ -66,7 +66,7 @@ const LABEL_DIRECTIONS = [[1, 1], [1, -1], [1, 0], [-1, 1], [-1, -1], [-1, 0], [
 const LABEL_GAP = 4;  // px between a marker and its label
 
 // A label's size depends on its text and size only: measured once per page (setting the
-// font and measuring took a sixth of each frame's drawing).
+// font and measuring it at each frame cost about a tenth of a draw's CPU).
 const LABEL_SIZES = new Map();
 
 function labelSize(ctx, item) {
