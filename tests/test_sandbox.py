@@ -267,3 +267,23 @@ def test_a_scenes_banner_says_the_same_place_as_the_check():
     banner = banner_text(error)
     assert banner == error.summary and f"at line {error.line_number}" in banner
     assert "slow_helper" in banner
+
+
+def test_a_stopped_call_keeps_a_time_limit_landing_in_a_callback_out_of_sight(monkeypatch):
+    """The stopper's TimeLimit may land in a ``__del__`` the worker runs: Python prints it
+    as "Exception ignored in", unless the hook a stopped call installs drops it."""
+    seen = []
+    monkeypatch.setattr(sys, "unraisablehook", lambda unraisable: seen.append(unraisable))
+
+    def forever():
+        while True:
+            pass
+
+    assert call_student(forever, limit=0.05).error.code == "too_slow"
+
+    class Raises:
+        def __del__(self):
+            raise TimeLimit
+
+    Raises()
+    assert seen == []

@@ -21,6 +21,7 @@ import traceback
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -93,6 +94,7 @@ class Worker:
     def abandon(self) -> None:
         """Stop waiting for this worker; keep sending it :class:`TimeLimit` until it stops."""
         self._abandoned = True
+        quiet_time_limits()
         threading.Thread(target=self._stop, args=(self._job,), name="ccd-student-stop",
                          daemon=True).start()
 
@@ -120,6 +122,45 @@ class Worker:
         frame = sys._current_frames().get(self._thread.ident)
         walked = traceback.walk_stack(frame) if frame is not None else iter(())
         return list(reversed(traceback.StackSummary.extract(walked, lookup_lines=False)))
+
+
+def quiet_time_limits() -> None:
+    """From now on, a :class:`TimeLimit` that lands in a callback the worker was running is
+    not printed; every other unraisable exception still goes to the hook in place before.
+
+    The stopper's exception can arrive while the worker runs an object's ``__del__`` or a
+    weak reference's callback (the garbage collector runs them in whatever thread it is
+    in). Python cannot raise there: it would print "Exception ignored in …" with
+    ``TimeLimit`` in the student's notebook, though the stopper simply sends it again until
+    the call ends. Installed once, by the first call stopped.
+
+    Examples
+    --------
+    >>> import sys
+    >>> seen, before = [], sys.unraisablehook
+    >>> sys.unraisablehook = lambda unraisable: seen.append(unraisable.exc_type.__name__)
+    >>> quiet_time_limits(); quiet_time_limits()            # the second call changes nothing
+    >>> class Raises:
+    ...     def __init__(self, exception):
+    ...         self.exception = exception
+    ...     def __del__(self):
+    ...         raise self.exception
+    >>> Raises(TimeLimit).exception.__name__, Raises(ValueError).exception.__name__
+    ('TimeLimit', 'ValueError')
+    >>> seen
+    ['ValueError']
+    >>> sys.unraisablehook = before
+    """
+    previous = sys.unraisablehook
+    if getattr(previous, "drops_time_limits", False):
+        return
+
+    def hook(unraisable: Any) -> None:
+        if unraisable.exc_type is not TimeLimit:
+            previous(unraisable)
+
+    hook.drops_time_limits = True  # type: ignore[attr-defined]
+    sys.unraisablehook = hook
 
 
 def cpu_clock(ident: int | None) -> Callable[[], float | None] | None:
