@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import gc
 import inspect
+import io
 import signal
 import subprocess
 import sys
@@ -171,6 +173,22 @@ def test_output_is_captured_per_call_and_bounded(capsys):
     assert outcome.value == 1 and len(outcome.printed) < 3000
     assert "more characters" in outcome.printed
     assert capsys.readouterr().out == ""
+
+
+def test_a_call_neither_flushes_nor_closes_the_real_output(monkeypatch):
+    class Stream(io.StringIO):
+        flushed = 0
+
+        def flush(self):
+            Stream.flushed += 1
+
+    stream = Stream()
+    monkeypatch.setattr(sys, "stdout", stream)
+    for _ in range(3):
+        assert call_student(lambda: print("hidden") or 1).value == 1
+    gc.collect()  # the wrappers dropped by the calls are gone
+    assert sys.stdout is stream and not stream.closed
+    assert (Stream.flushed, stream.getvalue()) == (0, "")
 
 
 def test_other_threads_still_print_during_a_call(capsys):

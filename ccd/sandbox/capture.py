@@ -34,6 +34,14 @@ class ThreadOutput(io.TextIOBase):
         if threading.get_ident() not in self.buffers:
             self.underlying.flush()
 
+    def close(self) -> None:
+        """Nothing: the real stream stays open, and is not flushed.
+
+        A wrapper is dropped after each call, and Python closes what it drops; closing
+        flushes. In a Jupyter kernel, a flush from the worker's thread waits for the
+        kernel's output thread to answer twice: about a millisecond of every call.
+        """
+
     def __getattr__(self, name):  # encoding, isatty, fileno… of the real stream
         return getattr(self.underlying, name)
 
