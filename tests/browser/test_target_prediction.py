@@ -86,6 +86,16 @@ SLIDER_WATCH_JS = """([root, readout]) => {
   root.__sliderWatch = { seen, stop: () => window.removeEventListener('mousemove', look) };
 }"""
 
+SLIDER_CHANGES_JS = """([root, readout]) => {
+  // At each change of a slider's readout: the last input drawn, and the last input the
+  // frame drawn answers.
+  const seen = [];
+  const observer = new MutationObserver(() =>
+    seen.push([Number(root.dataset.shown), Number(root.dataset.keys)]));
+  observer.observe(readout, { childList: true, characterData: true, subtree: true });
+  root.__sliderChanges = { seen, stop: () => observer.disconnect() };
+}"""
+
 
 @pytest.fixture(scope="module")
 def scenes(module_page: Any, lab_server: lab.LabServer) -> Iterator[dict[str, Any]]:
@@ -258,6 +268,26 @@ def test_held_keys_bring_the_sliders_along_and_land_on_the_target(scenes: dict) 
     assert len(set(values)) >= 6, values
     lab.wait_until(lambda: abs(read(readout) - target[0]) <= 0.005, 2.0,
                    "the slider to read the target")
+
+
+def test_a_key_moves_the_sliders_with_the_frame_that_answers_it(scenes: dict) -> None:
+    """The sliders show the target drawn, but not in the animation frame that draws a key
+    ahead of the kernel (a slider's update there held the kernel's answer back): the
+    slider moves when the frame answering the key is drawn."""
+    scene = scenes["chain2d"]
+    canvas = focused(scene)
+    readout = slider_of(scene, "x").locator(".widget-readout")
+    seq, start = shown(scene)
+    wait_answered(scene, seq)
+    scene.page.wait_for_timeout(300)  # the sliders' last update well past
+    scene.page.evaluate(SLIDER_CHANGES_JS, [scene.element_handle(), readout.element_handle()])
+    key, sign = ("ArrowLeft", -1) if start[0] > 0 else ("ArrowRight", 1)
+    press(scene, canvas, [key])
+    wait_answered(scene, seq + 1)
+    lab.wait_until(lambda: abs(read(readout) - (start[0] + sign * KEY_STEP)) <= 0.005, 5.0,
+                   "the slider to read the target the key moved")
+    seen = scene.evaluate("r => { r.__sliderChanges.stop(); return r.__sliderChanges.seen; }")
+    assert seen and all(answered >= seq + 1 for _drawn, answered in seen), seen
 
 
 def click_button(scene: Any, text: str) -> None:

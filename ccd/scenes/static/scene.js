@@ -932,6 +932,8 @@ function predictor(id) {
       return fresh;
     },
     target: () => pending.reduce((target, input) => input.move(target), truth),
+    // True while an input of this view waits for the frame that answers it.
+    waiting: () => pending.length > 0,
     seq: () => seq,
   };
 }
@@ -993,6 +995,27 @@ function drawnState(model, view, predicted) {
 // without a new picture while keys were held: 0.75 of the kernel's moving frames were drawn,
 // 0.83 once the one before it was kept: six holds of 3 s each way, on two cores.)
 const QUEUED = 2;
+
+// After a draw, the sliders show the target drawn: at once when the frame drawn answers
+// every input; after a draw that moved the target ahead of the kernel, once that answer
+// is drawn, or SLIDERS_LATE_MS later at most. A slider's update costs the page more than a
+// draw: in the animation frame of a key it held the kernel's answer back (key -> chain
+// drawn 27.6-29.2 ms at the median with it, 24.8-26.9 without, on two cores).
+const SLIDERS_LATE_MS = 100;
+
+function afterDraws(show, predicted, signal) {
+  let late = null;
+  signal.addEventListener("abort", () => clearTimeout(late));
+  return (target) => {
+    if (!predicted.waiting()) {
+      clearTimeout(late);
+      late = null;
+      show(target);
+    } else if (late === null) {
+      late = setTimeout(() => { late = null; show(predicted.target()); }, SLIDERS_LATE_MS);
+    }
+  };
+}
 
 // Draws the frames received at the next animation frames, at most one per frame; `onPlay`
 // is called when a frame says the scene plays and the one before did not.
@@ -1101,7 +1124,8 @@ function render({ model, el }) {
   const input = inputs(model, scene, predicted, send);
   const sliders = targetSliders(model, (model.get("config") || {}).sliders || [], input.onSlide,
     predicted.target);
-  scene.afterDraw(throttled(sliders.show, READOUT_HZ, stop.signal));
+  scene.afterDraw(afterDraws(throttled(sliders.show, READOUT_HZ, stop.signal), predicted,
+    stop.signal));
   dom.root.__ccd.target = () => targetOnScreen(mode, scene.state);
   const onMessage = (msg) => { if (msg && msg.type === "frame" && msg.frame) scene.show(msg.frame); };
   const onFirstFrame = () => scene.show(model.get("first_frame"));
