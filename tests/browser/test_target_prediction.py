@@ -290,6 +290,15 @@ def test_a_key_moves_the_sliders_with_the_frame_that_answers_it(scenes: dict) ->
     assert seen and all(answered >= seq + 1 for _drawn, answered in seen), seen
 
 
+def test_every_scene_draws_on_an_opaque_canvas(scenes: dict) -> None:
+    """An opaque canvas is not blended with the page under it: a cheaper frame, the key's
+    answer drawn sooner."""
+    for name, scene in scenes.items():
+        alpha = scene.locator("canvas").first.evaluate(
+            "c => c.getContext('2d').getContextAttributes().alpha")
+        assert alpha is False, name
+
+
 def click_button(scene: Any, text: str) -> None:
     """Click the scene's button `text` while the canvas has the keyboard (the hint line
     under the canvas changes as the press takes it: the button must not move)."""

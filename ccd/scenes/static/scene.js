@@ -631,7 +631,10 @@ function paint(canvas, mode, config, frame, view, cache) {
     canvas.style.width = `${width}px`;
     canvas.style.height = `${height}px`;
   }
-  const ctx = canvas.getContext("2d");
+  // Opaque (every draw covers it with the backdrop): the compositor need not blend the
+  // canvas with the page under it. Key -> chain drawn, median of 40 keys, the two ways in
+  // turn: faster in 7 rounds of 8 (36.8 -> 32.1 ms, then 32.4 -> 31.0 ms, on two busy cores).
+  const ctx = canvas.getContext("2d", { alpha: false });
   const pen = { ctx, c: config.colours || {}, width, height, config, view };
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.drawImage(backdrop(cache, mode, pen, ratio), 0, 0);
