@@ -39,7 +39,8 @@ class ThreadOutput(io.TextIOBase):
 
         A wrapper is dropped after each call, and Python closes what it drops; closing
         flushes. In a Jupyter kernel, a flush from the worker's thread waits for the
-        kernel's output thread to answer twice: about a millisecond of every call.
+        kernel's output thread, once per stream: in a playing scene that was 0.5 ms of each
+        frame's call and 1.2 ms of a key's, at the median.
         """
 
     def __getattr__(self, name):  # encoding, isatty, fileno… of the real stream
