@@ -14,7 +14,8 @@
 // numbered; each frame says which of this view's inputs it answers (frame.inputs[id]),
 // and the target drawn is the kernel's, moved by the inputs not answered yet (the same
 // moves as the kernel's, config.keys: never a jump back, never a double move). The
-// sliders show the target drawn. Each view beats every 5 s so the kernel knows it
+// sliders show the target drawn, once the frame answering the input is drawn (or
+// SLIDERS_LATE_MS later). Each view beats every 5 s so the kernel knows it
 // lives. Orbiting the 3D view is done here only: it never waits for the kernel.
 
 const KEYS = {
