@@ -14,9 +14,9 @@
 // numbered; each frame says which of this view's inputs it answers (frame.inputs[id]),
 // and the target drawn is the kernel's, moved by the inputs not answered yet (the same
 // moves as the kernel's, config.keys: never a jump back, never a double move). The
-// sliders show the target drawn, once the frame answering the input is drawn (or
-// SLIDERS_LATE_MS later). Each view beats every 5 s so the kernel knows it
-// lives. Orbiting the 3D view is done here only: it never waits for the kernel.
+// sliders show the target drawn, once the kernel has answered the input (or
+// SLIDERS_LATE_MS after the draw that ran ahead). Each view beats every 5 s so the kernel
+// knows it lives. Orbiting the 3D view is done here only: it never waits for the kernel.
 
 const KEYS = {
   ArrowLeft: "left", ArrowRight: "right", ArrowUp: "up", ArrowDown: "down",
@@ -926,14 +926,12 @@ function predictor(id) {
   return {
     // A new input of this view, `move` a function of the target; its number.
     input: (move) => { seq += 1; pending.push({ seq, move }); return seq; },
-    // A frame received: the kernel's target is the truth; true when the frame answers an
-    // input of this view that no earlier frame answered.
+    // A frame received: the kernel's target is the truth, and the inputs it answers wait
+    // no more.
     frame: (frame) => {
       truth = frame.target || null;
       const answered = (frame.inputs || {})[id] || 0;
-      const fresh = pending.some((input) => input.seq <= answered);
       pending = pending.filter((input) => input.seq > answered);
-      return fresh;
     },
     target: () => pending.reduce((target, input) => input.move(target), truth),
     // True while an input of this view waits for the frame that answers it.
@@ -1000,11 +998,12 @@ function drawnState(model, view, predicted) {
 // 0.83 once the one before it was kept: six holds of 3 s each way, on two cores.)
 const QUEUED = 2;
 
-// After a draw, the sliders show the target drawn: at once when the frame drawn answers
-// every input; after a draw that moved the target ahead of the kernel, once that answer
-// is drawn, or SLIDERS_LATE_MS later at most. A slider's update costs the page more than a
-// draw: in the animation frame of a key it held the kernel's answer back (key -> chain
-// drawn 27.6-29.2 ms at the median with it, 24.8-26.9 without, on two cores).
+// After a draw, the sliders show the target drawn (READOUT_HZ times a second at most): at
+// once when no input waits for the kernel's answer; after a draw that moved the target
+// ahead of the kernel, at the first draw once the answer has come, or SLIDERS_LATE_MS
+// after that draw if it has not. A slider's update costs the page more than a draw: in the
+// animation frame of a key it held the kernel's answer back (key -> chain drawn 27.6-29.2
+// ms at the median with it, 24.8-26.9 without, on two cores).
 const SLIDERS_LATE_MS = 100;
 
 function afterDraws(show, predicted, signal) {
