@@ -33,12 +33,16 @@ Measured for each:
 
 JupyterLab and Chromium are driven by the browser tests' harness,
 ``tests/browser/jupyterlab.py``. Run from the repository's root:
-``python -m benchmarks.scene_speed [--presses N] [--only NAME ...] [--load N] [--json]``
+``python -m benchmarks.scene_speed [--presses N] [--only NAME ...] [--load N] [--plain-lab]
+[--json]``
 (about 3 minutes, twice that with ``--load``; the server, the browser and the busy
 processes are stopped at the end).
 
 - ``--load N``: after the quiet run, the same run again with N busy processes of the
   benchmark's own (one core's worth of work each) for its whole length;
+- ``--plain-lab``: JupyterLab started as ``jupyter lab`` starts it, without the course's
+  setting (``python -m ccd lab``, :mod:`ccd.course.lab`: JupyterLab does not show the kernel
+  busy for a widget's messages), for every subject;
 - ``--json``: one JSON object on stdout (the tables on stderr): ``target_median_ms``,
   ``target_p90_ms`` (key -> the target the page moves itself, on screen),
   ``chain_median_ms``, ``chain_p90_ms`` (ChainScene2D, key -> the chain on screen),
@@ -46,8 +50,8 @@ processes are stopped at the end).
   (draws while keys are held), ``held_moving_frames_per_s`` (the kernel's frames received
   in that window in which the chain or the target moved), ``scenes`` (the same per scene
   of ours, and where the chain's time goes: the kernel's frame, key -> frame received,
-  received -> drawn, a draw), ``load_average``; with ``--load``, ``load``: the same
-  figures under that load.
+  received -> drawn, a draw), ``load_average``, ``lab`` (the command that started JupyterLab);
+  with ``--load``, ``load``: the same figures under that load.
 """
 
 from __future__ import annotations
@@ -701,6 +705,8 @@ def main(argv: list[str] | None = None) -> int:
                         help="also measure ChainScene2D with the pixel detector")
     parser.add_argument("--load", type=int, default=0, metavar="N",
                         help="measure again with N busy processes of the benchmark's own")
+    parser.add_argument("--plain-lab", action="store_true",
+                        help="start JupyterLab as `jupyter lab` does, not as `python -m ccd lab`")
     parser.add_argument("--json", action="store_true",
                         help="print one JSON object of the figures (the tables go to stderr)")
     args = parser.parse_args(argv)
@@ -715,7 +721,7 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp) / "root"
         root.mkdir()
-        server = lab.start_lab(root, Path(tmp) / "state")
+        server = lab.start_lab(root, Path(tmp) / "state", plain=args.plain_lab)
         try:
             with sync_playwright() as p:
                 browser = lab.launch_chromium(p)
@@ -733,13 +739,15 @@ def main(argv: list[str] | None = None) -> int:
         finally:
             lab.stop_lab(server)
     out = sys.stderr if args.json else sys.stdout
+    command = "jupyter lab" if args.plain_lab else "python -m ccd lab"
     with contextlib.redirect_stdout(out):
+        print(f"JupyterLab started by {command}")
         for title, rows, load in phases:
             report(rows, load, title)
         print(f"(measured in {time.monotonic() - started:.0f} s: {args.rounds} rounds, each "
               f"subject alone in a fresh page and kernel)")
     if args.json:
-        figures = dict(summary(phases[0][1]), load_average=phases[0][2])
+        figures = dict(summary(phases[0][1]), load_average=phases[0][2], lab=command)
         if args.load:
             figures["load"] = dict(summary(phases[1][1]), processes=args.load,
                                    load_average=phases[1][2])

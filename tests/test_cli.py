@@ -1,5 +1,6 @@
 """The command line, through ``main(argv)``: options per subcommand, one-line errors."""
 
+import json
 import shutil
 import sys
 from pathlib import Path
@@ -7,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from ccd.course.__main__ import main
+from ccd.course.lab import untracked_message_types
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -115,7 +117,15 @@ def test_help_names_every_command(capsys):
     status, out, _ = run(capsys, "--help")
     assert status == 0
     assert out.startswith("usage: python -m ccd")
-    assert all(command in out for command in ("build", "handout", "teacher-kit"))
+    assert all(command in out for command in ("lab", "server-config", "build", "handout",
+                                              "teacher-kit"))
+
+
+def test_server_config_prints_the_setting_of_the_course_lab(capsys):
+    status, out, err = run(capsys, "server-config")
+    assert status == 0 and err == ""
+    setting = json.loads(out)["MappingKernelManager"]["untracked_message_types"]
+    assert setting == untracked_message_types()
 
 
 def test_teacher_kit_writes_an_nbgrader_course_directory(capsys, tmp_path):

@@ -30,6 +30,7 @@ from ccd.course.exchange import SHARED_MODE, STUDENTS_CONFIG, Exchange
 from ccd.course.handout import write_handout
 from ccd.course.hub_link import hub_link
 from ccd.course.kit import write_kit
+from ccd.course.lab import WIDGET_MESSAGE
 
 pytest.importorskip("jupyterhub")
 pytest.importorskip("nbgrader")
@@ -46,6 +47,9 @@ def clock_inverse(x, y):
 CLASS = {"ccd-correct": ({}, 3.0), "ccd-mistake": ({"clock_inverse": INVERSE_WITHOUT_SIGN}, 1.0),
          "ccd-untouched": (None, 0.0)}
 """student: (the solution cells they replace, None when untouched; autograded score)."""
+UNTRACKED_JS = """() => JSON.parse(document.getElementById('jupyter-config-data').textContent)
+  .untracked_message_types"""
+"""JavaScript: the message types whose status JupyterLab does not follow (its page config)."""
 
 
 @pytest.fixture(scope="module")
@@ -256,7 +260,8 @@ def fetched_03(hub):
 def test_the_live_scene_follows_the_arrow_keys_behind_the_hubs_proxy(hub, fetched_03):
     """Chromium logs in as the student, runs their fetched 03 through the hub's proxy:
     the scene's messages pass it (its keys and frames; the heartbeat takes the same comm
-    channel), and the target follows the arrow keys."""
+    channel), and the target follows the arrow keys. The student's JupyterLab has the
+    course's setting (deploy/single_user_env.sh: the widgets' messages untracked)."""
     from browser import jupyterlab as lab
     from browser.test_live_scenes import check_arrow_keys
     from playwright.sync_api import sync_playwright
@@ -277,6 +282,7 @@ def test_the_live_scene_follows_the_arrow_keys_behind_the_hubs_proxy(hub, fetche
             page.goto(f"{running.url}/user/{student}/lab/tree/{path}", timeout=120_000)
             page.wait_for_function(lab.CURRENT_PATH_IS_JS, arg=path, timeout=120_000)
             lab.wait_kernel_idle(page, 120)
+            assert WIDGET_MESSAGE in page.evaluate(UNTRACKED_JS)
             ran = lab.run_all(page, timeout=300)
             assert ran.unexecuted == [], ran
             scene = lab.scene_locator(page, "chain2d")

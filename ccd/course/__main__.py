@@ -1,5 +1,7 @@
-"""The course's command line: ``python -m ccd build``, ``handout DEST``, ``teacher-kit DEST``,
-``hub-link HUB_URL REPO_URL`` (the students' link on a JupyterHub), ``messages ACTION`` (the
+"""The course's command line: ``python -m ccd lab [ARGUMENTS]`` (JupyterLab as the course opens
+it, :mod:`ccd.course.lab`), ``server-config`` (that setting, for a hub), ``build``,
+``handout DEST``, ``teacher-kit DEST``, ``hub-link HUB_URL REPO_URL`` (the students' link on
+a JupyterHub), ``messages ACTION`` (the
 translators' review of the French edition) and ``class-report COURSE_DIR`` (what the class
 got wrong, :mod:`ccd.course.class_report`).
 
@@ -19,6 +21,7 @@ from .exchange import HUB_ROOT, Exchange
 from .handout import write_handout
 from .hub_link import hub_link
 from .kit import write_kit
+from .lab import open_lab, server_config
 from .layout import ENGLISH, LANGUAGES, PACKAGE, SOURCES, CourseError, course_root, edition, sources
 
 PROG = "python -m ccd"
@@ -34,6 +37,9 @@ class _Parser(argparse.ArgumentParser):
 
 def main(argv: list[str] | None = None) -> int:
     """Run the command line `argv` (default: ``sys.argv[1:]``); return the exit status."""
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ["lab"]:  # every argument after it is JupyterLab's, --help too
+        return open_lab(argv[1:])
     try:
         args = _parser().parse_args(argv)
     except SystemExit as stop:  # argparse's --help (0) or its one-line usage error (2)
@@ -126,6 +132,11 @@ def _teacher_kit(args: argparse.Namespace) -> int:
     return 0
 
 
+def _server_config(_args: argparse.Namespace) -> int:
+    print(server_config())
+    return 0
+
+
 def _hub_link(args: argparse.Namespace) -> int:
     print(hub_link(args.hub_url, args.repo_url, args.lang, args.branch))
     return 0
@@ -158,8 +169,18 @@ def _class_report_parser(commands) -> argparse.ArgumentParser:
 
 
 def _parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog=PROG, description="The course's tooling, for teachers and maintainers.")
+    parser = _Parser(prog=PROG, description="The course's command line: JupyterLab as the course "
+                     "opens it, and the tooling of teachers and maintainers.")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    commands.add_parser("lab", help="open JupyterLab as the course opens it (the arguments of "
+                        "jupyter lab follow)", add_help=False).add_argument(
+        "arguments", nargs=argparse.REMAINDER, help="the arguments of jupyter lab")
+    commands.add_parser(
+        "server-config", help="print the course's Jupyter server setting (JSON), for a hub",
+        description="Print the setting of `python -m ccd lab` as a Jupyter server "
+        "configuration file, for an environment whose every server is the course's (a hub's "
+        "single-user environment: ENV/etc/jupyter/jupyter_server_config.d/ccd-course.json)."
+    ).set_defaults(run=_server_config)
     make = commands.add_parser("build", help="generate exercises/ and solutions/ from notebooks/",
                                description="Generate exercises/ and solutions/ from notebooks/.")
     make.add_argument("--check", action="store_true",

@@ -40,8 +40,10 @@ STATIC = pathlib.Path(__file__).parent / "static"
 KINDS = ("chain2d", "chain3d", "watch", "teach", "race", "limits")
 BEAT = 5.0
 """Seconds between a view's heartbeats (``BEAT_MS`` in ``static/scene.js``). Each message
-turns the kernel busy then idle, and JupyterLab fetches its busy favicon: a beat every
-second cost a resting page about 1 % of a core (``benchmarks/class_capacity.py``)."""
+turns the kernel busy then idle, and, in a JupyterLab started without the course's setting
+(``jupyter lab``, not ``python -m ccd lab``: :mod:`ccd.course.lab`), JupyterLab then fetches
+its busy favicon: there, a beat every second cost a resting page about 1 % of a core
+(``benchmarks/class_capacity.py``)."""
 VIEW_SILENCE = 12.0
 """Seconds without a message from a view after which it counts as gone: two beats missed,
 and 2 s more (a hidden tab's timers wake at most once a second, a busy kernel reads its

@@ -1,10 +1,10 @@
 """A small harness that drives a real JupyterLab in headless Chromium.
 
-The server side starts ``python -m jupyter lab`` (same interpreter as the tests) on a
-free local port with a random token; the browser side uses Playwright's sync API on
-Debian's Chromium. The helpers below open a notebook, run all its cells, check that the
-cells really ran, collect every error a user would see, and read the live scenes'
-DOM contract (``.ccd-scene`` with ``data-*`` attributes).
+The server side starts ``python -m ccd lab`` (JupyterLab as the course opens it, with the
+same interpreter as the tests) on a free local port with a random token; the browser side
+uses Playwright's sync API on Debian's Chromium. The helpers below open a notebook, run all
+its cells, check that the cells really ran, collect every error a user would see, and read
+the live scenes' DOM contract (``.ccd-scene`` with ``data-*`` attributes).
 
 JupyterLab is started with ``expose_app_in_browser`` so that ``window.jupyterapp``
 (the application object) is available to the page: commands are executed through
@@ -118,10 +118,13 @@ def write_lab_settings(settings_dir: Path) -> None:
         path.write_text(json.dumps(values))
 
 
-def lab_command(port: int, token: str, root_dir: Path, state_dir: Path) -> list[str]:
-    """The command line starting JupyterLab with the same Python as the tests."""
+def lab_command(port: int, token: str, root_dir: Path, state_dir: Path,
+                plain: bool = False) -> list[str]:
+    """The command line starting JupyterLab with the same Python as the tests, as the course
+    opens it (``python -m ccd lab``, :mod:`ccd.course.lab`), or as ``jupyter lab`` does
+    when `plain` (the benchmark's ``--plain-lab``)."""
     return [
-        sys.executable, "-m", "jupyter", "lab",
+        sys.executable, "-m", *(["jupyter"] if plain else ["ccd"]), "lab",
         "--no-browser", "--allow-root",
         "--ServerApp.ip=127.0.0.1",
         f"--ServerApp.port={port}",
@@ -134,8 +137,10 @@ def lab_command(port: int, token: str, root_dir: Path, state_dir: Path) -> list[
     ]
 
 
-def start_lab(root_dir: Path, state_dir: Path, timeout: float = 90.0) -> LabServer:
-    """Start JupyterLab serving ``root_dir``; return once ``/api/status`` answers.
+def start_lab(root_dir: Path, state_dir: Path, timeout: float = 90.0,
+              plain: bool = False) -> LabServer:
+    """Start JupyterLab serving ``root_dir`` (:func:`lab_command`, `plain` or not); return
+    once ``/api/status`` answers.
 
     ``state_dir`` receives the server's log, runtime files and user settings, so that
     nothing of the developer's own JupyterLab configuration leaks in or is touched.
@@ -147,8 +152,8 @@ def start_lab(root_dir: Path, state_dir: Path, timeout: float = 90.0) -> LabServ
                JUPYTER_PLATFORM_DIRS="1")
     log_path = state_dir / "jupyterlab.log"
     with log_path.open("wb") as log:
-        process = subprocess.Popen(lab_command(port, token, root_dir, state_dir), env=env,
-                                   stdout=log, stderr=subprocess.STDOUT, cwd=root_dir)
+        process = subprocess.Popen(lab_command(port, token, root_dir, state_dir, plain),
+                                   env=env, stdout=log, stderr=subprocess.STDOUT, cwd=root_dir)
     server = LabServer(process, port, token, root_dir, log_path)
     try:
         wait_for_server(server, timeout)

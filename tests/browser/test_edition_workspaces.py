@@ -29,11 +29,11 @@ OPEN_PATHS_JS = """() => Array.from(window.jupyterapp.shell.widgets('main'))
 
 
 def readme_command(heading: str, comment: str) -> list[str]:
-    """The ``jupyter lab …`` arguments of the README's command under `comment` in the
-    section `heading`."""
+    """The ``python -m ccd lab …`` arguments of the README's command under `comment` in the
+    section `heading` (:func:`lab.lab_command` starts JupyterLab with that command)."""
     section = README.read_text().split(f"## {heading}", 1)[1]
     line = section.split(f"# {comment}", 1)[1].split("\n")[1]
-    words = shlex.split(line.split("jupyter lab", 1)[1])
+    words = shlex.split(line.split("python -m ccd lab", 1)[1])
     return words
 
 

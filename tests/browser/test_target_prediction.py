@@ -299,6 +299,44 @@ def test_every_scene_draws_on_an_opaque_canvas(scenes: dict) -> None:
         assert alpha is False, name
 
 
+STATUS_WATCH_JS = """() => {
+  // Every status JupyterLab shows for the notebook's kernel from now on.
+  const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+  const seen = [];
+  const onStatus = (_kernel, status) => seen.push(status);
+  kernel.statusChanged.connect(onStatus);
+  window.__statuses = { seen, stop: () => kernel.statusChanged.disconnect(onStatus) };
+}"""
+RUN_CELL_CODE_JS = """async () => {
+  // A cell's code, run in the notebook's kernel as a cell runs it (an execute_request).
+  const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+  await kernel.requestExecute({ code: 'import time; time.sleep(0.2)' }).done;
+  for (let waited = 0; kernel.status !== 'idle' && waited < 5000; waited += 20) {
+    await new Promise(done => setTimeout(done, 20));
+  }
+}"""
+
+
+def test_keys_leave_the_kernel_shown_idle_and_a_running_cell_shows_it_busy(scenes: dict) -> None:
+    """``python -m ccd lab`` (ccd/course/lab.py), which started this JupyterLab: the kernel's
+    busy and idle around each key are not shown (they changed the toolbar and the tab's icon
+    twice per key); those of code that runs still are."""
+    scene = scenes["chain2d"]
+    canvas = focused(scene)
+    seq = shown(scene)[0]
+    wait_answered(scene, seq)
+    scene.page.evaluate(STATUS_WATCH_JS)
+    press(scene, canvas, ["ArrowUp"] * 10 + ["ArrowDown"] * 10)
+    wait_answered(scene, seq + 20)
+    scene.page.wait_for_timeout(300)  # the frame loop's frames, and the sliders', all in
+    during_keys = scene.page.evaluate("() => window.__statuses.seen.slice()")
+    scene.page.evaluate(RUN_CELL_CODE_JS)
+    statuses = scene.page.evaluate("() => { window.__statuses.stop(); "
+                                   "return window.__statuses.seen; }")
+    assert during_keys == [], during_keys
+    assert statuses[-2:] == ["busy", "idle"], statuses
+
+
 def click_button(scene: Any, text: str) -> None:
     """Click the scene's button `text` while the canvas has the keyboard (the hint line
     under the canvas changes as the press takes it: the button must not move)."""

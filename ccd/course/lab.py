@@ -1,0 +1,80 @@
+"""``python -m ccd lab [ARGUMENTS]``: JupyterLab as the course opens it; ``python -m ccd
+server-config``: the same setting for a hub's single-user environment.
+
+It is ``jupyter lab [ARGUMENTS]`` with one setting more: the kernel's status messages that
+answer a widget's message (``comm_msg``: a key, a slider, a beat of a live scene) no longer
+change the status that JupyterLab shows. The kernel still says busy then idle around each
+message it handles, as the Jupyter protocol asks; the setting tells JupyterLab, through
+jupyter_server's ``MappingKernelManager.untracked_message_types`` (which JupyterLab reads
+from its page config), not to follow those two for widget messages, as it already does not
+for ``kernel_info_request`` or ``comm_info_request``.
+
+Without it, each key of a held arrow key (about 30 a second) turned the kernel's indicator
+busy, then idle: JupyterLab updated its toolbar and changed the tab's icon twice per key,
+and the page, busy with that, painted fewer of the scene's frames (the README's benchmark
+figures, ``python -m benchmarks.scene_speed`` with and without ``--plain-lab``). A cell that
+runs still shows the kernel busy.
+
+One consequence: jupyter_server counts a kernel that only exchanges widget messages as
+idle, so its kernel culler (``MappingKernelManager.cull_idle_timeout``, off unless
+configured) could stop a kernel whose student only drives a scene.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+
+WIDGET_MESSAGE = "comm_msg"
+"""The message type of a widget's messages (Jupyter's comms)."""
+
+
+def untracked_message_types() -> list[str]:
+    """jupyter_server's untracked message types, and the widgets' (:data:`WIDGET_MESSAGE`).
+
+    Examples
+    --------
+    >>> types = untracked_message_types()
+    >>> "kernel_info_request" in types, types[-1]
+    (True, 'comm_msg')
+    """
+    from jupyter_server.services.kernels.kernelmanager import MappingKernelManager
+
+    default = list(MappingKernelManager.class_traits()["untracked_message_types"].default())
+    return default + ([WIDGET_MESSAGE] if WIDGET_MESSAGE not in default else [])
+
+
+def lab_arguments() -> list[str]:
+    """The command-line options that :func:`open_lab` gives JupyterLab before the user's
+    (one per type: traitlets appends each to the list).
+
+    Examples
+    --------
+    >>> lab_arguments()[-1]
+    '--MappingKernelManager.untracked_message_types=comm_msg'
+    """
+    return [f"--MappingKernelManager.untracked_message_types={kind}"
+            for kind in untracked_message_types()]
+
+
+def open_lab(arguments: Sequence[str]) -> int:
+    """Run JupyterLab, in this process, with :func:`lab_arguments` and then `arguments`
+    (those of ``jupyter lab``); return once it has stopped (Ctrl+C)."""
+    from jupyterlab.labapp import LabApp
+
+    LabApp.launch_instance(argv=[*lab_arguments(), *arguments])
+    return 0
+
+
+def server_config() -> str:
+    """The setting of :func:`open_lab` as a Jupyter server configuration file (JSON), for an
+    environment whose every server is the course's (``deploy/single_user_env.sh`` writes it
+    in the hub's ``etc/jupyter/jupyter_server_config.d/``).
+
+    Examples
+    --------
+    >>> json.loads(server_config())["MappingKernelManager"]["untracked_message_types"][-1]
+    'comm_msg'
+    """
+    return json.dumps({"MappingKernelManager": {
+        "untracked_message_types": untracked_message_types()}}, indent=2)
