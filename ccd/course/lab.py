@@ -15,9 +15,10 @@ and the page, busy with that, painted fewer of the scene's frames (the README's 
 figures, ``python -m benchmarks.scene_speed`` with and without ``--plain-lab``). A cell that
 runs still shows the kernel busy.
 
-One consequence: jupyter_server counts a kernel that only exchanges widget messages as
-idle, so its kernel culler (``MappingKernelManager.cull_idle_timeout``, off unless
-configured) could stop a kernel whose student only drives a scene.
+One consequence: jupyter_server no longer counts a widget's message, or what the kernel
+sends in answer to it, as the kernel's activity, so its kernel culler
+(``MappingKernelManager.cull_idle_timeout``, off unless configured) could stop a kernel
+whose student only drives a scene.
 """
 
 from __future__ import annotations
