@@ -121,11 +121,26 @@ def test_help_names_every_command(capsys):
                                               "teacher-kit"))
 
 
-def test_server_config_prints_the_setting_of_the_course_lab(capsys):
-    status, out, err = run(capsys, "server-config")
-    assert status == 0 and err == ""
-    setting = json.loads(out)["MappingKernelManager"]["untracked_message_types"]
-    assert setting == untracked_message_types()
+def test_server_config_writes_the_setting_of_the_course_lab_and_keeps_the_others(
+        capsys, tmp_path):
+    path = tmp_path / "etc" / "jupyter_server_config.json"
+    status, out, err = run(capsys, "server-config", str(path))  # made
+    assert status == 0 and err == "" and str(path) in out
+    path.write_text(json.dumps({**json.loads(path.read_text()),
+                                "ServerApp": {"jpserver_extensions": {"x": True}}}))
+    assert run(capsys, "server-config", str(path))[0] == 0
+    config = json.loads(path.read_text())
+    assert config["ServerApp"] == {"jpserver_extensions": {"x": True}}
+    assert config["MappingKernelManager"]["untracked_message_types"] == untracked_message_types()
+
+
+@pytest.mark.parametrize("text", ["{not json", "[1, 2]", '{"MappingKernelManager": 3}'])
+def test_server_config_refuses_a_file_that_is_no_configuration(capsys, tmp_path, text):
+    path = tmp_path / "jupyter_server_config.json"
+    path.write_text(text)
+    status, out, err = run(capsys, "server-config", str(path))
+    assert status == 2 and out == "" and path.read_text() == text
+    one_line_error(err, str(path))
 
 
 def test_teacher_kit_writes_an_nbgrader_course_directory(capsys, tmp_path):

@@ -1,5 +1,5 @@
 """The course's command line: ``python -m ccd lab [ARGUMENTS]`` (JupyterLab as the course opens
-it, :mod:`ccd.course.lab`), ``server-config`` (that setting, for a hub), ``build``,
+it, :mod:`ccd.course.lab`), ``server-config FILE`` (that setting, for a hub), ``build``,
 ``handout DEST``, ``teacher-kit DEST``, ``hub-link HUB_URL REPO_URL`` (the students' link on
 a JupyterHub), ``messages ACTION`` (the
 translators' review of the French edition) and ``class-report COURSE_DIR`` (what the class
@@ -21,7 +21,7 @@ from .exchange import HUB_ROOT, Exchange
 from .handout import write_handout
 from .hub_link import hub_link
 from .kit import write_kit
-from .lab import open_lab, server_config
+from .lab import open_lab, write_server_config
 from .layout import ENGLISH, LANGUAGES, PACKAGE, SOURCES, CourseError, course_root, edition, sources
 
 PROG = "python -m ccd"
@@ -132,8 +132,8 @@ def _teacher_kit(args: argparse.Namespace) -> int:
     return 0
 
 
-def _server_config(_args: argparse.Namespace) -> int:
-    print(server_config())
+def _server_config(args: argparse.Namespace) -> int:
+    print(f"wrote the course's setting in {write_server_config(args.file)}")
     return 0
 
 
@@ -175,12 +175,15 @@ def _parser() -> argparse.ArgumentParser:
     commands.add_parser("lab", help="open JupyterLab as the course opens it (the arguments of "
                         "jupyter lab follow)", add_help=False).add_argument(
         "arguments", nargs=argparse.REMAINDER, help="the arguments of jupyter lab")
-    commands.add_parser(
-        "server-config", help="print the course's Jupyter server setting (JSON), for a hub",
-        description="Print the setting of `python -m ccd lab` as a Jupyter server "
-        "configuration file, for an environment whose every server is the course's (a hub's "
-        "single-user environment: ENV/etc/jupyter/jupyter_server_config.d/ccd-course.json)."
-    ).set_defaults(run=_server_config)
+    config = commands.add_parser(
+        "server-config", help="write the course's Jupyter server setting in FILE, for a hub",
+        description="Write the setting of `python -m ccd lab` in a Jupyter server "
+        "configuration file, keeping its other settings, for an environment whose every "
+        "server is the course's (a hub's single-user environment: "
+        "ENV/etc/jupyter/jupyter_server_config.json).")
+    config.add_argument("file", type=Path, metavar="FILE",
+                        help="the jupyter_server_config.json to write (made if missing)")
+    config.set_defaults(run=_server_config)
     make = commands.add_parser("build", help="generate exercises/ and solutions/ from notebooks/",
                                description="Generate exercises/ and solutions/ from notebooks/.")
     make.add_argument("--check", action="store_true",

@@ -1,5 +1,5 @@
 """``python -m ccd lab [ARGUMENTS]``: JupyterLab as the course opens it; ``python -m ccd
-server-config``: the same setting for a hub's single-user environment.
+server-config FILE``: the same setting in a Jupyter configuration file, for a hub.
 
 It is ``jupyter lab [ARGUMENTS]`` with one setting more: the kernel's status messages that
 answer a widget's message (``comm_msg``: a key, a slider, a beat of a live scene) no longer
@@ -25,6 +25,9 @@ from __future__ import annotations
 
 import json
 from collections.abc import Sequence
+from pathlib import Path
+
+from .layout import CourseError
 
 WIDGET_MESSAGE = "comm_msg"
 """The message type of a widget's messages (Jupyter's comms)."""
@@ -67,15 +70,33 @@ def open_lab(arguments: Sequence[str]) -> int:
     return 0
 
 
-def server_config() -> str:
-    """The setting of :func:`open_lab` as a Jupyter server configuration file (JSON), for an
-    environment whose every server is the course's (``deploy/single_user_env.sh`` writes it
-    in the hub's ``etc/jupyter/jupyter_server_config.d/``).
+def write_server_config(path: Path) -> Path:
+    """Put the setting of :func:`open_lab` in the Jupyter server configuration file `path`
+    (``jupyter_server_config.json``), keeping every other setting it holds (the file is made
+    if missing), for an environment whose every server is the course's: a hub's single-user
+    environment (``deploy/single_user_env.sh``: ``ENV/etc/jupyter/``). Jupyter reads only the
+    servers' extensions from ``jupyter_server_config.d/``, the other settings from this file.
 
     Examples
     --------
-    >>> json.loads(server_config())["MappingKernelManager"]["untracked_message_types"][-1]
-    'comm_msg'
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = Path(folder) / "jupyter_server_config.json"
+    ...     _ = path.write_text('{"ServerApp": {"ip": "127.0.0.1"}}')
+    ...     config = json.loads(write_server_config(path).read_text())
+    >>> config["ServerApp"], config["MappingKernelManager"]["untracked_message_types"][-1]
+    ({'ip': '127.0.0.1'}, 'comm_msg')
     """
-    return json.dumps({"MappingKernelManager": {
-        "untracked_message_types": untracked_message_types()}}, indent=2)
+    try:
+        config = json.loads(path.read_text(encoding="utf-8")) if path.exists() else {}
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise CourseError(f"{path} is not a readable JSON configuration file: {error}") from None
+    if not isinstance(config, dict) or not isinstance(config.get("MappingKernelManager", {}),
+                                                      dict):
+        raise CourseError(f"{path} is not a Jupyter configuration file (a JSON object of "
+                          "classes, each an object of settings)")
+    config.setdefault("MappingKernelManager", {})["untracked_message_types"] = (
+        untracked_message_types())
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(config, indent=2) + "\n", encoding="utf-8")
+    return path
