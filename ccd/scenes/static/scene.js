@@ -1012,8 +1012,7 @@ function afterDraws(show, predicted, signal) {
   signal.addEventListener("abort", () => clearTimeout(late));
   return (target) => {
     if (!predicted.waiting()) {
-      clearTimeout(late);
-      late = null;
+      if (late !== null) { clearTimeout(late); late = null; }
       show(target);
     } else if (late === null) {
       late = setTimeout(() => { late = null; show(predicted.target()); }, SLIDERS_LATE_MS);
