@@ -46,12 +46,14 @@ processes are stopped at the end).
 - ``--json``: one JSON object on stdout (the tables on stderr): ``target_median_ms``,
   ``target_p90_ms`` (key -> the target the page moves itself, on screen),
   ``chain_median_ms``, ``chain_p90_ms`` (ChainScene2D, key -> the chain on screen),
-  ``floor_median_ms``, ``ipympl_median_ms``, ``ipympl_p90_ms``, ``held_frames_per_s``
-  (draws while keys are held), ``held_moving_frames_per_s`` (the kernel's frames received
-  in that window in which the chain or the target moved), ``scenes`` (the same per scene
-  of ours, and where the chain's time goes: the kernel's frame, key -> frame received,
-  received -> drawn, a draw), ``load_average``, ``lab`` (the command that started JupyterLab);
-  with ``--load``, ``load``: the same figures under that load.
+  ``floor_median_ms``, ``floor_p90_ms``, ``chain_way`` and ``floor_way`` (key -> the page
+  received the kernel's frame answering it: ``received_median_ms``, ``received_p90_ms``),
+  ``ipympl_median_ms``, ``ipympl_p90_ms``, ``held_frames_per_s`` (draws while keys are
+  held), ``held_moving_frames_per_s`` (the kernel's frames received in that window in which
+  the chain or the target moved), ``scenes`` (the same per scene of ours, and where the
+  chain's time goes: the kernel's frame, key -> frame received, received -> drawn, a draw),
+  ``load_average``, ``lab`` (the command that started JupyterLab); with ``--load``,
+  ``load``: the same figures under that load.
 """
 
 from __future__ import annotations
@@ -108,6 +110,7 @@ export default { render({ model, el }) {
   });
   const screen = (p) => [320 + p[0] * 70, 240 - p[1] * 70];
   model.on("msg:custom", (m) => {
+    root.__received = performance.now();
     ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, 640, 480);
     ctx.lineWidth = 9; ctx.strokeStyle = "#2f6db5"; ctx.beginPath();
     m.points.map(screen).forEach((s, i) => (i ? ctx.lineTo(s[0], s[1]) : ctx.moveTo(s[0], s[1])));
@@ -284,7 +287,8 @@ WATCHER = """([canvas, root]) => {
       const v = window.__watch, k = root.dataset.keys, t = root.dataset.shown;
       if (v.d0 !== null && k !== v.pressedAt) {
         v.drawn.push(performance.now() - v.d0);
-        if (root.__ccd) v.received.push(root.__ccd.receivedAt - v.d0);
+        const at = root.__ccd ? root.__ccd.receivedAt : root.__received;
+        if (at !== undefined) v.received.push(at - v.d0);
         v.d0 = null;
       }
       if (v.inFrame && k !== v.key) {
@@ -424,7 +428,7 @@ class Row:
     targets: list[float] = field(default_factory=list)
     """Ours: key press -> first animation frame showing the target moved (the page's)."""
     received: list[float] = field(default_factory=list)
-    """Ours: key press -> the page received the kernel's frame answering it."""
+    """Ours and the floor: key press -> the page received the kernel's frame answering it."""
     held: list[dict] = field(default_factory=list)
     """Ours, keys held: draws/s, kernel frames that moved/s, ms per draw."""
     step_ms: list[float] = field(default_factory=list)
@@ -592,8 +596,13 @@ def print_race(rows: list[Row]) -> None:
 
 
 def print_breakdown(rows: list[Row]) -> None:
-    """Ours: the target the page moves, and where the chain's time goes."""
+    """Ours: the target the page moves, and where the chain's time goes; the floor's."""
     for row in rows:
+        if row.received:
+            way = message_way(row)
+            print(f"{row.name}: key -> kernel's frame received {way['received_median_ms']:.1f} / "
+                  f"{way['received_p90_ms']:.1f} ms, -> on screen {row.median:.1f} / "
+                  f"{row.p90:.1f} ms (median / p90)")
         if not row.targets:
             continue
         parts = breakdown(row)
@@ -626,6 +635,12 @@ def breakdown(row: Row) -> dict:
     }
 
 
+def message_way(row: Row) -> dict:
+    """Key press -> the page received the kernel's frame answering it: median and p90, ms."""
+    return {"received_median_ms": median_of(row.received),
+            "received_p90_ms": p90_of(row.received)}
+
+
 def summary(rows: list[Row]) -> dict:
     """The figures of the issue's goals (``--json``): ChainScene2D's, the floor's, ipympl's;
     and, per scene of ours, the same and where the time goes."""
@@ -640,7 +655,10 @@ def summary(rows: list[Row]) -> dict:
                    held_frames_per_s=parts["held_frames_per_s"],
                    held_moving_frames_per_s=parts["held_moving_frames_per_s"])
     if floor is not None:
-        out["floor_median_ms"] = floor.median
+        out.update(floor_median_ms=floor.median, floor_p90_ms=floor.p90,
+                   floor_way=message_way(floor))
+    if chain is not None:
+        out["chain_way"] = message_way(chain)
     if base is not None:
         out.update(ipympl_median_ms=base.median, ipympl_p90_ms=base.p90)
     out["scenes"] = {row.name: {"target_median_ms": median_of(row.targets),
