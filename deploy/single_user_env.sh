@@ -14,8 +14,9 @@ python=${CCD_SYSTEM_PYTHON:-/usr/bin/python3}
 
 "$python" -m venv "$env"
 "$env/bin/python" -m pip install -q -r "$here/requirements.txt" "$course"
-# The course's setting (what `python -m ccd lab` gives JupyterLab on a student's machine):
-# JupyterLab does not show the kernel busy for each message of a widget (ccd/course/lab.py).
+# The course's settings (what `python -m ccd lab` gives JupyterLab on a student's machine):
+# JupyterLab does not show the kernel busy for each message of a widget, and the kernel's
+# websocket sends each message at once (ccd/course/lab.py).
 "$env/bin/python" -m ccd server-config "$env/etc/jupyter/jupyter_server_config.json"
 "$env/bin/jupyter" server extension disable --sys-prefix nbgrader.server_extensions.formgrader
 "$env/bin/jupyter" labextension disable --level=sys_prefix \

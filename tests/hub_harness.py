@@ -74,7 +74,8 @@ def proxy_command() -> str:
 def single_user_env() -> Path:
     """deploy/'s single-user environment, made once per version of its files and of the
     course's dependencies (about a minute of processor), then given this clone's course
-    package (a few seconds)."""
+    package and its server settings (a few seconds), as deploy/README.md says to update
+    the course on a hub."""
     made_by = [(DEPLOY / name).read_bytes() for name in ("requirements.txt",
                                                          "single_user_env.sh")]
     project = (ROOT / "pyproject.toml").read_text(encoding="utf-8")
@@ -91,6 +92,9 @@ def single_user_env() -> Path:
         subprocess.run([str(env / "bin" / "python"), "-m", "pip", "install", "-q",
                         "--no-deps", "--force-reinstall", str(ROOT)], check=True,
                        capture_output=True, timeout=600)
+        subprocess.run([str(env / "bin" / "python"), "-m", "ccd", "server-config",  # its own
+                        str(env / "etc" / "jupyter" / "jupyter_server_config.json")],
+                       check=True, capture_output=True, timeout=120)
         subprocess.run(["chmod", "-R", "a+rX", str(env)], check=True)
         stamp.write_text(course)
     return env

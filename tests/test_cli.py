@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from ccd.course.__main__ import main
-from ccd.course.lab import untracked_message_types
+from ccd.course.lab import CHANNELS, untracked_message_types
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -121,7 +121,7 @@ def test_help_names_every_command(capsys):
                                               "teacher-kit"))
 
 
-def test_server_config_writes_the_setting_of_the_course_lab_and_keeps_the_others(
+def test_server_config_writes_the_settings_of_the_course_lab_and_keeps_the_others(
         capsys, tmp_path):
     path = tmp_path / "etc" / "jupyter_server_config.json"
     status, out, err = run(capsys, "server-config", str(path))  # made
@@ -130,11 +130,13 @@ def test_server_config_writes_the_setting_of_the_course_lab_and_keeps_the_others
                                 "ServerApp": {"jpserver_extensions": {"x": True}}}))
     assert run(capsys, "server-config", str(path))[0] == 0
     config = json.loads(path.read_text())
-    assert config["ServerApp"] == {"jpserver_extensions": {"x": True}}
+    assert config["ServerApp"] == {"jpserver_extensions": {"x": True},
+                                   "kernel_websocket_connection_class": CHANNELS}
     assert config["MappingKernelManager"]["untracked_message_types"] == untracked_message_types()
 
 
-@pytest.mark.parametrize("text", ["{not json", "[1, 2]", '{"MappingKernelManager": 3}'])
+@pytest.mark.parametrize("text", ["{not json", "[1, 2]", '{"MappingKernelManager": 3}',
+                                  '{"ServerApp": []}'])
 def test_server_config_refuses_a_file_that_is_no_configuration(capsys, tmp_path, text):
     path = tmp_path / "jupyter_server_config.json"
     path.write_text(text)

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import csv
 import html
+import json
 import os
 import shutil
 import subprocess
@@ -30,7 +31,7 @@ from ccd.course.exchange import SHARED_MODE, STUDENTS_CONFIG, Exchange
 from ccd.course.handout import write_handout
 from ccd.course.hub_link import hub_link
 from ccd.course.kit import write_kit
-from ccd.course.lab import WIDGET_MESSAGE
+from ccd.course.lab import WIDGET_MESSAGE, server_settings
 
 pytest.importorskip("jupyterhub")
 pytest.importorskip("nbgrader")
@@ -254,6 +255,16 @@ def fetched_03(hub):
     harness.write_notebook(running, student, path, student_work(
         harness.notebook_of(running, student, path), source, {}))
     return student, path
+
+
+def test_the_students_servers_read_the_settings_of_python_m_ccd_lab(hub):
+    """Jupyter in the single-user environment reads the course's server settings, as
+    deploy/single_user_env.sh (and the update of deploy/README.md) writes them."""
+    done = subprocess.run([str(hub["env"] / "bin" / "jupyter-server"), "--show-config-json"],
+                          capture_output=True, text=True, timeout=120, check=True)
+    config = json.loads(done.stdout)
+    for owner, traits in server_settings().items():
+        assert {name: config.get(owner, {}).get(name) for name in traits} == traits
 
 
 @pytest.mark.browser

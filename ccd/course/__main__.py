@@ -132,7 +132,7 @@ def _teacher_kit(args: argparse.Namespace) -> int:
 
 
 def _server_config(args: argparse.Namespace) -> int:
-    print(f"wrote the course's setting in {write_server_config(args.file)}")
+    print(f"wrote the course's settings in {write_server_config(args.file)}")
     return 0
 
 
@@ -175,8 +175,8 @@ def _parser() -> argparse.ArgumentParser:
                         "jupyter lab follow)", add_help=False).add_argument(
         "arguments", nargs=argparse.REMAINDER, help="the arguments of jupyter lab")
     config = commands.add_parser(
-        "server-config", help="write the course's Jupyter server setting in FILE, for a hub",
-        description="Write the setting of `python -m ccd lab` in a Jupyter server "
+        "server-config", help="write the course's Jupyter server settings in FILE, for a hub",
+        description="Write the settings of `python -m ccd lab` in a Jupyter server "
         "configuration file, keeping its other settings, for an environment whose every "
         "server is the course's (a hub's single-user environment: "
         "ENV/etc/jupyter/jupyter_server_config.json).")
