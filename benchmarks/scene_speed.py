@@ -41,8 +41,9 @@ processes are stopped at the end).
 - ``--load N``: after the quiet run, the same run again with N busy processes of the
   benchmark's own (one core's worth of work each) for its whole length;
 - ``--plain-lab``: JupyterLab started as ``jupyter lab`` starts it, without the course's
-  setting (``python -m ccd lab``, :mod:`ccd.course.lab`: JupyterLab does not show the kernel
-  busy for a widget's messages), for every subject;
+  settings (``python -m ccd lab``, :mod:`ccd.course.lab`: JupyterLab does not show the
+  kernel busy for a widget's messages, and the kernel's websocket sends each message at
+  once), for every subject;
 - ``--json``: one JSON object on stdout (the tables on stderr): ``target_median_ms``,
   ``target_p90_ms`` (key -> the target the page moves itself, on screen),
   ``chain_median_ms``, ``chain_p90_ms`` (ChainScene2D, key -> the chain on screen),
