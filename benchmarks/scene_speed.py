@@ -597,7 +597,8 @@ def print_race(rows: list[Row]) -> None:
 
 
 def print_breakdown(rows: list[Row]) -> None:
-    """Ours: the target the page moves, and where the chain's time goes; the floor's."""
+    """The floor's and ours: key -> the kernel's frame received, and on screen; ours: the
+    target the page moves, and where the rest of the chain's time goes."""
     for row in rows:
         if row.received:
             way = message_way(row)
@@ -611,8 +612,7 @@ def print_breakdown(rows: list[Row]) -> None:
               f"{p90_of(row.targets):.1f} ms (median / p90); held keys: "
               f"{parts['held_frames_per_s']:.1f} draws/s for "
               f"{parts['held_moving_frames_per_s']:.1f} kernel frames/s that moved; the "
-              f"chain: kernel frame {parts['kernel_frame_ms']:.2f} ms, key -> frame received "
-              f"{parts['key_to_frame_received_ms']:.1f} ms, -> drawn "
+              f"chain: kernel frame {parts['kernel_frame_ms']:.2f} ms, frame received -> drawn "
               f"{parts['received_to_drawn_ms']:.1f} ms (a draw takes {parts['draw_ms']:.2f} ms)")
 
 

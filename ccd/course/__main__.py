@@ -1,5 +1,5 @@
 """The course's command line: ``python -m ccd lab [ARGUMENTS]`` (JupyterLab as the course opens
-it, :mod:`ccd.course.lab`), ``server-config FILE`` (that setting, for a hub), ``build``,
+it, :mod:`ccd.course.lab`), ``server-config FILE`` (its settings, for a hub), ``build``,
 ``handout DEST``, ``teacher-kit DEST``, ``hub-link HUB_URL REPO_URL`` (the students' link on
 a JupyterHub), ``messages ACTION`` (the translators' review of the French edition) and
 ``class-report COURSE_DIR`` (what the class got wrong, :mod:`ccd.course.class_report`).

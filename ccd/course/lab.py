@@ -38,6 +38,8 @@ from .layout import CourseError
 
 WIDGET_MESSAGE = "comm_msg"
 """The message type of a widget's messages (Jupyter's comms)."""
+CHANNELS = "ccd.course.websocket.NoDelayChannels"
+"""The kernel websocket connection class of the course's server (its import name)."""
 
 
 def untracked_message_types() -> list[str]:
@@ -53,10 +55,6 @@ def untracked_message_types() -> list[str]:
 
     default = list(MappingKernelManager.class_traits()["untracked_message_types"].default())
     return default + ([WIDGET_MESSAGE] if WIDGET_MESSAGE not in default else [])
-
-
-CHANNELS = "ccd.course.websocket.NoDelayChannels"
-"""The kernel websocket connection class of the course's server (its import name)."""
 
 
 def server_settings() -> dict[str, dict]:

@@ -40,7 +40,7 @@ STATIC = pathlib.Path(__file__).parent / "static"
 KINDS = ("chain2d", "chain3d", "watch", "teach", "race", "limits")
 BEAT = 5.0
 """Seconds between a view's heartbeats (``BEAT_MS`` in ``static/scene.js``). Each message
-turns the kernel busy then idle, and, in a JupyterLab started without the course's setting
+turns the kernel busy then idle, and, in a JupyterLab started without the course's settings
 (``jupyter lab``, not ``python -m ccd lab``: :mod:`ccd.course.lab`), JupyterLab then fetches
 its busy favicon: there, a beat every second cost a resting page about 1 % of a core
 (``benchmarks/class_capacity.py``)."""

@@ -25,7 +25,7 @@ const KEYS = {
 // The kinds of scene the keys drive (ccd.scenes.base.KEYED_KINDS).
 const KEYED = ["chain2d", "chain3d", "race", "limits"];
 // Each beat turns the kernel busy then idle, and, in a JupyterLab started without the
-// course's setting (jupyter lab, not python -m ccd lab), JupyterLab fetches its busy
+// course's settings (jupyter lab, not python -m ccd lab), JupyterLab fetches its busy
 // favicon: a slow beat keeps a resting page cheap. The kernel counts a view silent for
 // 12 s (two beats missed) as gone (canvas.py VIEW_SILENCE).
 const BEAT_MS = 5000;
